@@ -1,0 +1,2 @@
+add_subdirectory(Gallery)
+add_subdirectory(Examples)

@@ -1,0 +1,34 @@
+// The demo gallery's scenes. Each one fills a render window; txk-gallery writes them to PNG and
+// the regression-image tests compare them with baselines, so the two can never drift apart.
+#ifndef TxkGalleryScenes_h
+#define TxkGalleryScenes_h
+
+#include <string>
+#include <vector>
+
+class vtkRenderWindow;
+
+namespace txkgallery
+{
+
+struct Scene
+{
+  std::string Name;        // file-name friendly, e.g. "plane-map-wuson-grid"
+  std::string Description; // one line for the gallery's index
+  // Adds a renderer with the scene to the window; false with a message in *error when it cannot.
+  bool (*Build)(vtkRenderWindow* window, const std::string& dataDirectory, std::string* error);
+};
+
+// Every scene, in gallery order.
+const std::vector<Scene>& AllScenes();
+
+// The scene with that name, or nullptr.
+const Scene* FindScene(const std::string& name);
+
+// Window size every scene is rendered at.
+constexpr int SceneWidth = 480;
+constexpr int SceneHeight = 360;
+
+} // namespace txkgallery
+
+#endif

@@ -1,0 +1,87 @@
+// txk-gallery: renders Texkit's demo scenes to PNG files.
+//   txk-gallery --data <Texkit's Data folder> --output <folder> [scene ...]
+#include "TxkGalleryScenes.h"
+
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkRenderWindow.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <cstring>
+#include <iostream>
+#include <sys/stat.h>
+
+int main(int argc, char* argv[])
+{
+  std::string dataDirectory = TEXKIT_DATA_DIR;
+  std::string outputDirectory = "gallery";
+  std::vector<std::string> names;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "--data") && i + 1 < argc)
+    {
+      dataDirectory = argv[++i];
+    }
+    else if (!std::strcmp(argv[i], "--output") && i + 1 < argc)
+    {
+      outputDirectory = argv[++i];
+    }
+    else if (!std::strcmp(argv[i], "--list"))
+    {
+      for (const auto& scene : txkgallery::AllScenes())
+      {
+        std::cout << scene.Name << "\t" << scene.Description << "\n";
+      }
+      return 0;
+    }
+    else if (argv[i][0] == '-')
+    {
+      std::cerr << "usage: txk-gallery [--data DIR] [--output DIR] [--list] [scene ...]\n";
+      return 2;
+    }
+    else
+    {
+      names.emplace_back(argv[i]);
+    }
+  }
+  if (names.empty())
+  {
+    for (const auto& scene : txkgallery::AllScenes())
+    {
+      names.push_back(scene.Name);
+    }
+  }
+  mkdir(outputDirectory.c_str(), 0755);
+
+  int failures = 0;
+  for (const auto& name : names)
+  {
+    const txkgallery::Scene* scene = txkgallery::FindScene(name);
+    if (!scene)
+    {
+      std::cerr << "txk-gallery: no scene named '" << name << "' (see --list)\n";
+      ++failures;
+      continue;
+    }
+    vtkNew<vtkRenderWindow> window;
+    window->SetOffScreenRendering(1);
+    std::string error;
+    if (!scene->Build(window, dataDirectory, &error))
+    {
+      std::cerr << "txk-gallery: " << name << ": " << error << "\n";
+      ++failures;
+      continue;
+    }
+    window->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->ReadFrontBufferOff();
+    vtkNew<vtkPNGWriter> writer;
+    const std::string path = outputDirectory + "/" + name + ".png";
+    writer->SetFileName(path.c_str());
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->Write();
+    std::cout << "wrote " << path << "  (" << scene->Description << ")\n";
+  }
+  return failures == 0 ? 0 : 1;
+}

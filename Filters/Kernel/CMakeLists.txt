@@ -1,0 +1,21 @@
+# txk: Texkit's VTK-free kernel library (C++17, GLM). Small value types and pure functions.
+add_library(txkKernel
+  src/PlaneMapping.cpp)
+add_library(Texkit::Kernel ALIAS txkKernel)
+set_target_properties(txkKernel PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  EXPORT_NAME Kernel)
+target_compile_features(txkKernel PUBLIC cxx_std_17)
+target_include_directories(txkKernel PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/texkit>")
+target_link_libraries(txkKernel PUBLIC glm::glm)
+
+install(TARGETS txkKernel EXPORT TexkitTargets
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+install(DIRECTORY include/txk DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/texkit")
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

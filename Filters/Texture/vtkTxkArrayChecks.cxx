@@ -1,0 +1,74 @@
+#include "vtkTxkArrayChecks.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace
+{
+struct FirstNonFiniteWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, vtkIdType& result) const
+  {
+    constexpr vtkIdType none = std::numeric_limits<vtkIdType>::max();
+    vtkSMPThreadLocal<vtkIdType> firstPerThread(none);
+    vtkSMPTools::For(0, array->GetNumberOfTuples(), [&](vtkIdType begin, vtkIdType end) {
+      vtkIdType& first = firstPerThread.Local();
+      if (first < begin)
+      {
+        return; // this thread already found an earlier one
+      }
+      const auto tuples = vtk::DataArrayTupleRange(array, begin, end);
+      vtkIdType id = begin;
+      for (const auto tuple : tuples)
+      {
+        for (const auto value : tuple)
+        {
+          if (!std::isfinite(static_cast<double>(value)))
+          {
+            first = std::min(first, id);
+            return;
+          }
+        }
+        ++id;
+      }
+    });
+    vtkIdType first = none;
+    for (vtkIdType candidate : firstPerThread)
+    {
+      first = std::min(first, candidate);
+    }
+    result = first == none ? -1 : first;
+  }
+};
+} // namespace
+
+namespace vtkTxk
+{
+vtkIdType FindFirstNonFiniteTuple(vtkDataArray* array)
+{
+  if (!array || array->GetNumberOfTuples() == 0)
+  {
+    return -1;
+  }
+  if (array->GetDataType() != VTK_FLOAT && array->GetDataType() != VTK_DOUBLE)
+  {
+    return -1; // integer values are always finite
+  }
+  vtkIdType result = -1;
+  FirstNonFiniteWorker worker;
+  using Reals = vtkArrayDispatch::Reals;
+  if (!vtkArrayDispatch::DispatchByValueType<Reals>::Execute(array, worker, result))
+  {
+    worker(array, result); // any other real-valued array type, through the generic API
+  }
+  return result;
+}
+} // namespace vtkTxk

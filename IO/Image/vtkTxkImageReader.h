@@ -1,0 +1,80 @@
+/**
+ * @class   vtkTxkImageReader
+ * @brief   reads a texture image (PNG, JPEG, TIFF, OpenEXR, Radiance HDR, ...) through OpenImageIO
+ *
+ * The output is a vtkImageData whose point scalars hold the pixels: 1 to 4
+ * components (grey, grey+alpha, RGB, RGBA), stored as unsigned char (8-bit
+ * files), unsigned short (16-bit files) or float (half, float and every other
+ * type). Row 0 of the output is the bottom row of the picture, so that texture
+ * coordinate v = 0 is the bottom edge as in VTK. Files with more than 4
+ * channels give their first 4 and a warning.
+ *
+ * The colour space the file declares is recorded: GetColorSpace() returns
+ * OpenImageIO's name for it ("sRGB", "Linear", ...), GetIsSRGB() tells whether
+ * the values are sRGB-encoded (to be linearised before filtering), and the
+ * output's field data carries both as the arrays "ColorSpace" and "IsSRGB".
+ *
+ * A missing, unreadable, truncated or corrupt file gives one error message,
+ * an error code (vtkErrorCode) and an empty output.
+ */
+#ifndef vtkTxkImageReader_h
+#define vtkTxkImageReader_h
+
+#include "vtkImageAlgorithm.h"
+#include "vtkTxkIOImageModule.h"
+
+#include <string>
+
+class VTKTXKIOIMAGE_EXPORT vtkTxkImageReader : public vtkImageAlgorithm
+{
+public:
+  static vtkTxkImageReader* New();
+  vtkTypeMacro(vtkTxkImageReader, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The file to read.
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  /// 1 when OpenImageIO can open this file as an image, else 0 (used by ParaView's reader factory).
+  int CanReadFile(const char* fileName);
+
+  /// After an update: the colour space declared by the file ("sRGB", "Linear", ...; empty if unknown).
+  const char* GetColorSpace() const { return this->ColorSpace.c_str(); }
+
+  /// After an update: 1 when the pixel values are sRGB-encoded, 0 when linear.
+  vtkGetMacro(IsSRGB, int);
+
+  /// After an update: the number of channels in the file (the output keeps at most 4).
+  vtkGetMacro(NumberOfFileChannels, int);
+
+  /// After an update: the file's own format name as OpenImageIO calls it ("png", "openexr", ...).
+  const char* GetFileFormat() const { return this->FileFormat.c_str(); }
+
+protected:
+  vtkTxkImageReader();
+  ~vtkTxkImageReader() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* FileName = nullptr;
+
+private:
+  vtkTxkImageReader(const vtkTxkImageReader&) = delete;
+  void operator=(const vtkTxkImageReader&) = delete;
+
+  // What RequestInformation learnt from the file header; Valid is false when it could not be read.
+  bool HeaderValid = false;
+  int Dimensions[3] = { 0, 0, 0 };
+  int ScalarType = 0;
+  int NumberOfComponents = 0;
+  int NumberOfFileChannels = 0;
+  int IsSRGB = 0;
+  std::string ColorSpace;
+  std::string FileFormat;
+};
+
+#endif

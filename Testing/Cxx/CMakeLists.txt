@@ -1,0 +1,19 @@
+# GoogleTest tests of the VTK filters and readers (no rendering).
+add_library(TexkitTestSupport STATIC TxkMessageCatcher.cxx)
+target_include_directories(TexkitTestSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(TexkitTestSupport PUBLIC VTK::CommonCore)
+
+function (texkit_add_vtk_gtest name)
+  add_executable(${name} ${name}.cxx)
+  target_link_libraries(${name} PRIVATE TexkitTestSupport GTest::gtest GTest::gtest_main ${ARGN})
+  target_compile_definitions(${name} PRIVATE TEXKIT_TEST_TEMP_DIR="${TEXKIT_TEST_TEMP_DIR}")
+  gtest_discover_tests(${name}
+    TEST_PREFIX "vtk."
+    PROPERTIES LABELS unit
+    DISCOVERY_TIMEOUT 60)
+endfunction ()
+
+texkit_add_vtk_gtest(TestTxkTextureMapToPlane
+  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
+texkit_add_vtk_gtest(TestTxkImageReader
+  Texkit::IOImage VTK::CommonCore VTK::CommonDataModel OpenImageIO::OpenImageIO)

@@ -1,0 +1,21 @@
+# Python tests, run by pvpython (ParaView's interpreter) with the build tree's 'txk' package on the path.
+find_program(TEXKIT_PVPYTHON NAMES pvpython DOC "ParaView's Python interpreter")
+if (TEXKIT_PVPYTHON)
+  set(_texkit_python "${TEXKIT_PVPYTHON}")
+else ()
+  set(_texkit_python "${Python3_EXECUTABLE}")
+endif ()
+set(_texkit_python_env
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${TEXKIT_PYTHON_DESTINATION}"
+  "TEXKIT_DATA_DIR=${CMAKE_SOURCE_DIR}/Data"
+  "TEXKIT_TEST_TEMP_DIR=${TEXKIT_TEST_TEMP_DIR}")
+
+add_test(NAME python.txk-pipeline
+  COMMAND "${_texkit_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkPipeline.py")
+set_tests_properties(python.txk-pipeline PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
+
+if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
+  add_test(NAME python.paraview-plugin
+    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkPlugin.py" "$<TARGET_FILE:Texkit>")
+  set_tests_properties(python.paraview-plugin PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
+endif ()

@@ -1,0 +1,18 @@
+# Regression images: every gallery scene rendered offscreen and compared with its baseline in Data/Baseline.
+# A failing test leaves <scene>.png (what it rendered) and <scene>.diff.png in Testing/Temporary.
+add_executable(TestGalleryScene TestGalleryScene.cxx)
+target_link_libraries(TestGalleryScene PRIVATE
+  TexkitGalleryScenes VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::TestingRendering
+  VTK::InteractionStyle VTK::RenderingFreeType)
+vtk_module_autoinit(TARGETS TestGalleryScene MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::RenderingFreeType)
+
+set(TEXKIT_IMAGE_SCENES plane-map-wuson-grid plane-map-wuson-wood)
+foreach (scene IN LISTS TEXKIT_IMAGE_SCENES)
+  add_test(NAME "image.${scene}"
+    COMMAND TestGalleryScene "${scene}"
+      -D "${CMAKE_SOURCE_DIR}/Data"
+      -V "${CMAKE_SOURCE_DIR}/Data/Baseline/${scene}.png"
+      -T "${TEXKIT_TEST_TEMP_DIR}")
+  set_tests_properties("image.${scene}" PROPERTIES LABELS image)
+endforeach ()
