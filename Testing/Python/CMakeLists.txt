@@ -19,3 +19,12 @@ if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
     COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkPlugin.py" "$<TARGET_FILE:Texkit>")
   set_tests_properties(python.paraview-plugin PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
 endif ()
+
+# The README's pvpython example, run as written (it renders, so it needs the X server ctest runs under).
+if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
+  add_test(NAME python.readme-example
+    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_SOURCE_DIR}/Apps/Examples/Python/plane_map.py"
+      "$<TARGET_FILE:Texkit>" "${TEXKIT_TEST_TEMP_DIR}/readme-example.png")
+  set_tests_properties(python.readme-example PROPERTIES LABELS python
+    PASS_REGULAR_EXPRESSION "u in \\[0.000, 1.000\\]")
+endif ()
