@@ -43,6 +43,12 @@ endif ()
 if (NOT VTK_DIR AND EXISTS "${TEXKIT_PARAVIEW_VTK_DIR}")
   set(VTK_DIR "${TEXKIT_PARAVIEW_VTK_DIR}" CACHE PATH "VTK's CMake package directory")
 endif ()
+if (VTK_DIR STREQUAL TEXKIT_PARAVIEW_VTK_DIR)
+  # ParaView's VTK links GLEW and MPI through their development packages; without them its CMake
+  # package fails with messages that do not say which package is missing.
+  texkit_require_package(GLEW libglew-dev)
+  texkit_require_package(MPI libopenmpi-dev COMPONENTS C)
+endif ()
 
 set(TEXKIT_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc CommonSystem CommonTransforms
