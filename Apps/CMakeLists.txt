@@ -1,2 +1,3 @@
 add_subdirectory(Gallery)
+add_subdirectory(Map)
 add_subdirectory(Examples)

@@ -6,7 +6,7 @@ target_link_libraries(TexkitGalleryScenes
     VTK::RenderingCore
   PRIVATE
     Texkit::FiltersTexture Texkit::IOImage
-    VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOPLY VTK::IOGeometry)
+    VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::IOPLY VTK::IOGeometry)
 target_compile_definitions(TexkitGalleryScenes PRIVATE
   TEXKIT_ASSIMP_MODELS="/usr/share/assimp/models")
 

@@ -1,6 +1,18 @@
 # txk: Texkit's VTK-free kernel library (C++17, GLM). Small value types and pure functions.
 add_library(txkKernel
-  src/PlaneMapping.cpp)
+  src/BoxMapping.cpp
+  src/CylinderMapping.cpp
+  src/Footprint.cpp
+  src/FrameFit.cpp
+  src/IntermediateSurface.cpp
+  src/MappingFrame.cpp
+  src/MipPyramid.cpp
+  src/PlaneMapping.cpp
+  src/SeamSplit.cpp
+  src/SphereMapping.cpp
+  src/TextureApplication.cpp
+  src/TextureImage.cpp
+  src/TextureSampler.cpp)
 add_library(Texkit::Kernel ALIAS txkKernel)
 set_target_properties(txkKernel PROPERTIES
   POSITION_INDEPENDENT_CODE ON

@@ -1,8 +1,23 @@
 vtk_module_add_module(Texkit::FiltersTexture
   CLASSES
     vtkTxkTextureMapToPlane
+    vtkTxkTextureMapToCylinder
+    vtkTxkTextureMapToSphere
+    vtkTxkTwoStageTextureMap
+    vtkTxkApplyTexture
+    vtkTxkTextureRenderer
   PRIVATE_HEADERS
     vtkTxkArrayChecks.h
+    vtkTxkAxisMapping.h
+    vtkTxkTextureImageConversion.h
+    vtkTxkTextureSampling.h
+    vtkTxkSeamSplitter.h
+    vtkTxkAutomaticFrame.h
   SOURCES
-    vtkTxkArrayChecks.cxx)
+    vtkTxkArrayChecks.cxx
+    vtkTxkAxisMapping.cxx
+    vtkTxkTextureImageConversion.cxx
+    vtkTxkTextureSampling.cxx
+    vtkTxkSeamSplitter.cxx
+    vtkTxkAutomaticFrame.cxx)
 vtk_module_link(Texkit::FiltersTexture PRIVATE Texkit::Kernel)

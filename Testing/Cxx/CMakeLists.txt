@@ -15,5 +15,15 @@ endfunction ()
 
 texkit_add_vtk_gtest(TestTxkTextureMapToPlane
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
+texkit_add_vtk_gtest(TestTxkTextureMapToCylinder
+  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
+texkit_add_vtk_gtest(TestTxkTextureMapToSphere
+  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkImageReader
   Texkit::IOImage VTK::CommonCore VTK::CommonDataModel OpenImageIO::OpenImageIO)
+texkit_add_vtk_gtest(TestTxkSeamSplitter
+  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)
+texkit_add_vtk_gtest(TestTxkTwoStageTextureMap
+  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
+texkit_add_vtk_gtest(TestTxkApplyTexture
+  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)

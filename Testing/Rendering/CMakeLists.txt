@@ -8,6 +8,18 @@ vtk_module_autoinit(TARGETS TestGalleryScene MODULES VTK::RenderingOpenGL2 VTK::
   VTK::RenderingFreeType)
 
 set(TEXKIT_IMAGE_SCENES plane-map-wuson-grid plane-map-wuson-wood)
+# 2D image textures through vtkTxkTextureRenderer (software rendered, the same on any machine).
+list(APPEND TEXKIT_IMAGE_SCENES
+  texture-checker-point texture-checker-bilinear texture-checker-mip1 texture-checker-mip2
+  texture-checker-mip3 texture-checker-mip4 texture-checker-anisotropic texture-checker-ewa
+  texture-wuson-photo)
+# Cylinder and sphere maps seen across the seam and from above a pole.
+list(APPEND TEXKIT_IMAGE_SCENES
+  sphere-map-seam sphere-map-pole cylinder-map-seam cylinder-map-top)
+# Two-stage maps of the Wuson, one per projection.
+list(APPEND TEXKIT_IMAGE_SCENES
+  two-stage-wuson-object-normal two-stage-wuson-intermediate-normal two-stage-wuson-centroid-ray
+  two-stage-wuson-reflected-ray)
 foreach (scene IN LISTS TEXKIT_IMAGE_SCENES)
   add_test(NAME "image.${scene}"
     COMMAND TestGalleryScene "${scene}"

@@ -1,6 +1,19 @@
 add_executable(txkKernelTests
-  TestPlaneMapping.cpp)
+  TestCylinderMapping.cpp
+  TestFootprint.cpp
+  TestFrameFit.cpp
+  TestIntermediateSurface.cpp
+  TestMipPyramid.cpp
+  TestPlaneMapping.cpp
+  TestSeamSplit.cpp
+  TestSphereMapping.cpp
+  TestTextureApplication.cpp
+  TestTextureImage.cpp
+  TestTextureSampler.cpp)
 target_link_libraries(txkKernelTests PRIVATE Texkit::Kernel GTest::gtest GTest::gtest_main)
+# The mip pyramid tests start std::threads.
+find_package(Threads REQUIRED)
+target_link_libraries(txkKernelTests PRIVATE Threads::Threads)
 # One ctest entry per GoogleTest case, labelled 'unit'.
 gtest_discover_tests(txkKernelTests
   TEST_PREFIX "kernel."

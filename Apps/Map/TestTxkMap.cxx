@@ -1,0 +1,339 @@
+// txk-map end to end: map the assimp sample models, read the files back with VTK's readers and
+// check that the texture coordinates survived the format; bad command lines fail cleanly.
+#include "vtkTxkTextureMapToCylinder.h"
+#include "vtkTxkTextureMapToPlane.h"
+#include "vtkTxkTextureMapToSphere.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkGenericDataObjectReader.h"
+#include "vtkIdList.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSTLReader.h"
+#include "vtkSmartPointer.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+const std::string Models = TEXKIT_ASSIMP_MODELS;
+const std::string Temp = TEXKIT_TEST_TEMP_DIR;
+
+// Exit status of txk-map run with the given arguments (its output goes to a log file).
+int RunTxkMap(const std::string& arguments, const std::string& log)
+{
+  const std::string command =
+    std::string("\"") + TXK_MAP_EXECUTABLE + "\" " + arguments + " > \"" + Temp + "/" + log + "\" 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string ReadLog(const std::string& log)
+{
+  std::ifstream in(Temp + "/" + log);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+template <typename Reader>
+vtkSmartPointer<vtkPolyData> ReadPolyData(const std::string& path)
+{
+  vtkNew<Reader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->ShallowCopy(reader->GetOutputDataObject(0));
+  return mesh;
+}
+
+// The plane frame txk-map chooses for `mode` on a mesh, found by running the filter directly.
+struct Frame
+{
+  double O[3], I[3], J[3];
+};
+
+Frame FitPlane(vtkPolyData* mesh, int mode)
+{
+  vtkNew<vtkTxkTextureMapToPlane> map;
+  map->SetInputData(mesh);
+  map->SetPlaneMode(mode);
+  map->Update();
+  Frame frame;
+  map->GetComputedOrigin(frame.O);
+  map->GetComputedAxisI(frame.I);
+  map->GetComputedAxisJ(frame.J);
+  return frame;
+}
+
+// Every read-back point's (u, v) must be what the frame gives at that point's position:
+// the coordinates belong to the right points, not merely exist.
+void ExpectTCoordsOfFrame(vtkPolyData* written, const Frame& frame, double tolerance,
+  const double sRange[2] = nullptr)
+{
+  vtkDataArray* tc = written->GetPointData()->GetTCoords();
+  ASSERT_NE(tc, nullptr) << "the texture coordinates were lost";
+  ASSERT_EQ(tc->GetNumberOfComponents(), 2);
+  ASSERT_EQ(tc->GetNumberOfTuples(), written->GetNumberOfPoints());
+  ASSERT_GT(written->GetNumberOfPoints(), 0);
+  vtkNew<vtkTxkTextureMapToPlane> reference;
+  reference->SetInputData(written);
+  reference->SetOrigin(frame.O);
+  reference->SetAxisI(frame.I);
+  reference->SetAxisJ(frame.J);
+  if (sRange)
+  {
+    reference->SetSRange(sRange[0], sRange[1]);
+  }
+  reference->SetOutputPrecision(vtkTxkTextureMapToPlane::DOUBLE_PRECISION);
+  reference->Update();
+  vtkDataArray* expected = reference->GetOutput()->GetPointData()->GetTCoords();
+  ASSERT_NE(expected, nullptr);
+  for (vtkIdType id = 0; id < tc->GetNumberOfTuples(); ++id)
+  {
+    ASSERT_NEAR(tc->GetComponent(id, 0), expected->GetComponent(id, 0), tolerance) << "point " << id;
+    ASSERT_NEAR(tc->GetComponent(id, 1), expected->GetComponent(id, 1), tolerance) << "point " << id;
+  }
+}
+
+void ExpectSpansUnitSquare(vtkDataArray* tc, double tolerance)
+{
+  for (int c = 0; c < 2; ++c)
+  {
+    double range[2];
+    tc->GetRange(range, c);
+    EXPECT_NEAR(range[0], 0.0, tolerance);
+    EXPECT_NEAR(range[1], 1.0, tolerance);
+  }
+}
+
+TEST(TxkMap, LeastSquaresPlaneOfAPlyModelSurvivesOBJ)
+{
+  const std::string in = Models + "/PLY/Wuson.ply", out = Temp + "/wuson-auto.obj";
+  ASSERT_EQ(RunTxkMap("--plane auto --in \"" + in + "\" --out \"" + out + "\"", "wuson-auto.log"), 0)
+    << ReadLog("wuson-auto.log");
+  auto original = ReadPolyData<vtkPLYReader>(in);
+  auto written = ReadPolyData<vtkOBJReader>(out);
+  ExpectTCoordsOfFrame(written, FitPlane(original, vtkTxkTextureMapToPlane::LEAST_SQUARES), 1e-5);
+  ExpectSpansUnitSquare(written->GetPointData()->GetTCoords(), 1e-5);
+}
+
+TEST(TxkMap, BoundingBoxPlaneOfAnSTLModelSurvivesPLY)
+{
+  const std::string in = Models + "/STL/Spider_ascii.stl";
+  for (const std::string ascii : { "", " --ascii" })
+  {
+    const std::string out = Temp + "/spider-bbox" + (ascii.empty() ? "" : "-ascii") + ".ply";
+    ASSERT_EQ(RunTxkMap("--in \"" + in + "\" --out \"" + out + "\" --plane bbox" + ascii,
+                "spider-bbox.log"),
+      0)
+      << ReadLog("spider-bbox.log");
+    auto original = ReadPolyData<vtkSTLReader>(in);
+    auto written = ReadPolyData<vtkPLYReader>(out);
+    EXPECT_EQ(written->GetNumberOfPoints(), original->GetNumberOfPoints());
+    ExpectTCoordsOfFrame(written, FitPlane(original, vtkTxkTextureMapToPlane::BOUNDING_BOX), 1e-5);
+    ExpectSpansUnitSquare(written->GetPointData()->GetTCoords(), 1e-5);
+  }
+}
+
+TEST(TxkMap, ExplicitPlaneWithRangeSurvivesVTP)
+{
+  const std::string in = Models + "/OBJ/spider.obj", out = Temp + "/spider-explicit.vtp";
+  ASSERT_EQ(RunTxkMap("--in \"" + in + "\" --out \"" + out +
+                "\" --plane 1,2,3,10,0,0,0,0,-20 --s-range -0.5,0.5",
+              "spider-explicit.log"),
+    0)
+    << ReadLog("spider-explicit.log");
+  auto written = ReadPolyData<vtkXMLPolyDataReader>(out);
+  const Frame frame{ { 1, 2, 3 }, { 10, 0, 0 }, { 0, 0, -20 } };
+  const double sRange[2] = { -0.5, 0.5 };
+  ExpectTCoordsOfFrame(written, frame, 1e-6, sRange);
+}
+
+TEST(TxkMap, DoublePrecisionSurvivesLegacyVTK)
+{
+  const std::string in = Models + "/PLY/Wuson.ply", out = Temp + "/wuson-double.vtk";
+  ASSERT_EQ(RunTxkMap("--in \"" + in + "\" --out \"" + out + "\" --double --plane auto",
+              "wuson-double.log"),
+    0)
+    << ReadLog("wuson-double.log");
+  vtkNew<vtkGenericDataObjectReader> reader;
+  reader->SetFileName(out.c_str());
+  reader->Update();
+  vtkPolyData* written = reader->GetPolyDataOutput();
+  ASSERT_NE(written, nullptr);
+  EXPECT_NE(vtkDoubleArray::SafeDownCast(written->GetPointData()->GetTCoords()), nullptr);
+  auto original = ReadPolyData<vtkPLYReader>(in);
+  ExpectTCoordsOfFrame(written, FitPlane(original, vtkTxkTextureMapToPlane::LEAST_SQUARES), 1e-12);
+}
+
+// The written file against the filter run here with the same settings, point by point. Seam
+// splitting may leave original points that no face uses any more: OBJ readers cannot give those a
+// texture coordinate (vtkOBJReader writes -1), so only points some cell uses are compared.
+void ExpectSameTCoordsOnUsedPoints(vtkPolyData* written, vtkDataSet* direct, const std::string& what)
+{
+  ASSERT_EQ(written->GetNumberOfPoints(), direct->GetNumberOfPoints()) << what;
+  vtkDataArray* got = written->GetPointData()->GetTCoords();
+  vtkDataArray* expected = direct->GetPointData()->GetTCoords();
+  ASSERT_NE(got, nullptr) << what;
+  ASSERT_NE(expected, nullptr) << what;
+  std::vector<bool> used(static_cast<std::size_t>(written->GetNumberOfPoints()), false);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < written->GetNumberOfCells(); ++c)
+  {
+    written->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      used[ids->GetId(k)] = true;
+    }
+  }
+  vtkIdType compared = 0;
+  for (vtkIdType id = 0; id < written->GetNumberOfPoints(); ++id)
+  {
+    if (!used[id])
+    {
+      continue;
+    }
+    ++compared;
+    double p[3], q[3];
+    written->GetPoint(id, p);
+    direct->GetPoint(id, q);
+    ASSERT_NEAR(vtkMath::Distance2BetweenPoints(p, q), 0.0, 1e-10) << what << ": point " << id;
+    ASSERT_NEAR(got->GetComponent(id, 0), expected->GetComponent(id, 0), 1e-5) << what << ": " << id;
+    ASSERT_NEAR(got->GetComponent(id, 1), expected->GetComponent(id, 1), 1e-5) << what << ": " << id;
+  }
+  EXPECT_GT(compared, written->GetNumberOfPoints() * 9 / 10) << what;
+}
+
+TEST(TxkMap, CylinderAndSphereCoordinatesSurviveOBJAndPLY)
+{
+  const std::string in = Models + "/PLY/Wuson.ply";
+  auto original = ReadPolyData<vtkPLYReader>(in);
+  struct Case
+  {
+    std::string Options;
+    vtkSmartPointer<vtkAlgorithm> Filter;
+  };
+  std::vector<Case> cases;
+  {
+    vtkNew<vtkTxkTextureMapToCylinder> cylinder; // defaults: automatic frame, split seams
+    cases.push_back({ "--cylinder auto", cylinder.Get() });
+  }
+  {
+    vtkNew<vtkTxkTextureMapToCylinder> cylinder;
+    cylinder->AutomaticFrameOff();
+    cylinder->SetBase(0.0, -1.0, 0.0);
+    cylinder->SetAxis(0.0, 1.0, 0.0);
+    cylinder->SetReferenceDirection(0.0, 0.0, 1.0);
+    cylinder->SetHeight(2.0);
+    cylinder->SetSeamMode(vtkTxkTextureMapToCylinder::NO_SPLIT);
+    cases.push_back({ "--cylinder 0,-1,0,0,1,0,0,0,1,2 --seams none", cylinder.Get() });
+  }
+  {
+    vtkNew<vtkTxkTextureMapToSphere> sphere;
+    sphere->SetAutomaticCenter(vtkTxkTextureMapToSphere::AREA_WEIGHTED_CENTROID);
+    cases.push_back({ "--sphere auto", sphere.Get() });
+  }
+  {
+    vtkNew<vtkTxkTextureMapToSphere> sphere;
+    sphere->SetAutomaticCenter(vtkTxkTextureMapToSphere::BOUNDING_BOX);
+    sphere->SetPoleMode(vtkTxkTextureMapToSphere::KEEP_POLES);
+    cases.push_back({ "--sphere bbox --poles keep", sphere.Get() });
+  }
+  {
+    vtkNew<vtkTxkTextureMapToSphere> sphere;
+    sphere->SetAutomaticCenter(vtkTxkTextureMapToSphere::OFF);
+    sphere->SetCenter(0.0, 0.0, 0.0);
+    sphere->SetPolarAxis(0.0, 1.0, 0.0);
+    sphere->SetReferenceDirection(1.0, 0.0, 0.0);
+    cases.push_back({ "--sphere 0,0,0,0,1,0,1,0,0", sphere.Get() });
+  }
+  for (const Case& c : cases)
+  {
+    c.Filter->SetInputDataObject(0, original);
+    c.Filter->Update();
+    vtkDataSet* direct = vtkDataSet::SafeDownCast(c.Filter->GetOutputDataObject(0));
+    ASSERT_NE(direct, nullptr);
+    for (const std::string extension : { ".obj", ".ply" })
+    {
+      const std::string out = Temp + "/wuson-axis" + extension;
+      ASSERT_EQ(RunTxkMap(c.Options + " --in \"" + in + "\" --out \"" + out + "\"", "wuson-axis.log"), 0)
+        << c.Options << '\n'
+        << ReadLog("wuson-axis.log");
+      auto written = extension == ".obj" ? ReadPolyData<vtkOBJReader>(out) : ReadPolyData<vtkPLYReader>(out);
+      ExpectSameTCoordsOnUsedPoints(written, direct, c.Options + " " + extension);
+    }
+  }
+}
+
+// ---- bad command lines and files ----
+
+void ExpectFailure(const std::string& arguments, int status, const std::string& wordInMessage)
+{
+  const int got = RunTxkMap(arguments, "failure.log");
+  const std::string log = ReadLog("failure.log");
+  EXPECT_EQ(got, status) << arguments << '\n' << log;
+  EXPECT_NE(log.find(wordInMessage), std::string::npos) << arguments << '\n' << log;
+}
+
+TEST(TxkMapFailures, ReportsBadOptionsWithStatus2)
+{
+  const std::string in = " --in \"" + Models + "/PLY/Wuson.ply\"";
+  ExpectFailure(in + " --out " + Temp + "/x.xyz", 2, "unknown output extension");
+  ExpectFailure(in + " --out " + Temp + "/x.stl", 2, "STL cannot store");
+  ExpectFailure(" --in mesh.dae --out " + Temp + "/x.obj", 2, "unknown input extension");
+  ExpectFailure(in, 2, "--out are required");
+  ExpectFailure(in + " --out " + Temp + "/x.obj --frobnicate", 2, "unknown option");
+  ExpectFailure(in + " --out " + Temp + "/x.obj --plane 1,2,3", 2, "needs 9");
+  ExpectFailure(in + " --out " + Temp + "/x.obj --plane 0,0,0,1,0,0,0,x,0", 2, "not a finite number");
+  ExpectFailure(in + " --out " + Temp + "/x.obj --s-range 0", 2, "needs 2");
+  ExpectFailure(in + " --out " + Temp + "/x.obj --seams sometimes", 2, "split or none");
+  ExpectFailure(in + " --out " + Temp + "/x.obj --plane auto --plane bbox", 2, "only one");
+  ExpectFailure(in + " --out " + Temp + "/x.obj --plane", 2, "needs a value");
+}
+
+TEST(TxkMapFailures, ReportsUnreadableInputAndFailedMappingsWithStatus1)
+{
+  const std::string out = " --out \"" + Temp + "/x.obj\"";
+  ExpectFailure("--in \"" + Temp + "/does-not-exist.ply\"" + out, 1, "cannot open");
+  {
+    std::ofstream fake(Temp + "/not-a-mesh.ply");
+    fake << "this is not a PLY file\n";
+  }
+  ExpectFailure("--in \"" + Temp + "/not-a-mesh.ply\"" + out, 1, "not a PLY file");
+  {
+    std::ofstream fake(Temp + "/not-a-mesh.vtp");
+    fake << "<VTKFile broken";
+  }
+  ExpectFailure("--in \"" + Temp + "/not-a-mesh.vtp\"" + out, 1, "not-a-mesh.vtp");
+  ExpectFailure("--in \"" + Models + "/PLY/Wuson.ply\"" + out + " --plane 0,0,0,1,0,0,2,0,0", 1,
+    "colinear");
+  ExpectFailure("--in \"" + Models + "/PLY/Wuson.ply\"" + out + " --t-range 3,3", 1, "TRange");
+  ExpectFailure("--in \"" + Models + "/PLY/Wuson.ply\" --out \"" + Temp + "/no/such/dir/x.obj\"", 1,
+    "cannot write");
+}
+
+TEST(TxkMap, HelpDocumentsTheOptions)
+{
+  ASSERT_EQ(RunTxkMap("--help", "help.log"), 0);
+  const std::string help = ReadLog("help.log");
+  for (const char* word : { "--plane auto", "--plane bbox", "--cylinder", "--sphere", "--seams",
+         "--poles", "--s-range", "--t-range", ".stl", ".ply" })
+  {
+    EXPECT_NE(help.find(word), std::string::npos) << word;
+  }
+}
+
+} // namespace

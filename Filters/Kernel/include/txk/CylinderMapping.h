@@ -1,0 +1,76 @@
+// The lecture's cylinder parameterization (x,y,z) = (r cos(theta), r sin(theta), z) with
+// (u,v) = (theta/2pi, z/h), and its partial cover (u,v) = (A(theta-theta0)/2pi, B(z-z0)/h),
+// inverted: a point maps to the (u,v) of its angle about and height along the axis.
+#ifndef txk_CylinderMapping_h
+#define txk_CylinderMapping_h
+
+#include "txk/MappingFrame.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <optional>
+
+namespace txk
+{
+
+struct CylinderFrame
+{
+  glm::dvec3 Base{ 0, 0, 0 };      // point on the axis where z = 0
+  glm::dvec3 Axis{ 0, 0, 1 };      // direction of the axis (any length > 0)
+  glm::dvec3 Reference{ 1, 0, 0 }; // direction of theta = 0 (its part perpendicular to Axis)
+};
+
+// u = A*(theta - Theta0)/(2*pi) with (theta - Theta0) wrapped into [0, 2*pi);
+// v = B*(z - Z0)/Height. Angles in radians. Requires A > 0, B != 0, Height > 0.
+struct CylinderCover
+{
+  double A = 1, Theta0 = 0, B = 1, Z0 = 0, Height = 1;
+};
+
+class CylinderMapping
+{
+public:
+  // Returns the mapping, or nothing with the reason in *error.
+  static std::optional<CylinderMapping> Create(
+    const CylinderFrame& frame, const CylinderCover& cover, FrameError* error = nullptr);
+
+  // (u, v) of point p. u is in [0, A). On the axis theta is undefined: u is then 0
+  // (theta taken as Theta0), v is still exact.
+  glm::dvec2 Map(const glm::dvec3& p) const;
+
+  // Same, and the analytic Jacobian rows du/dp and dv/dp (either pointer may be null).
+  // On the axis du/dp is returned as 0 (it is unbounded there).
+  glm::dvec2 Map(const glm::dvec3& p, glm::dvec3* gradU, glm::dvec3* gradV) const;
+
+  // True when theta is undefined at p (see AxisFrame::IsOnAxis).
+  bool IsOnAxis(const glm::dvec3& p) const { return this->Frame.IsOnAxis(p); }
+
+  // Relative tolerance of the IsOnAxis test (and of the matching special case in Map), see
+  // AxisFrame::IsOnAxis. Raise it to about 16 * FLT_EPSILON for points stored as float.
+  void SetOnAxisTolerance(double relative) { this->Frame.OnAxisTolerance = relative; }
+  double GetOnAxisTolerance() const { return this->Frame.OnAxisTolerance; }
+
+  // u advance over one full turn (= A).
+  double UPeriod() const { return this->Cover.A; }
+
+  glm::dvec3 UnitAxis() const { return this->Frame.Axis; }
+  glm::dvec3 Base() const { return this->Frame.Origin; }
+  // Unit direction of theta = 0, perpendicular to the axis.
+  glm::dvec3 UnitReference() const { return this->Frame.E1; }
+
+  // p relative to the frame: (along the reference, along Axis x reference, along the axis).
+  glm::dvec3 Local(const glm::dvec3& p) const { return this->Frame.Local(p); }
+
+  const CylinderCover& GetCover() const { return this->Cover; }
+
+private:
+  CylinderMapping() = default;
+
+  AxisFrame Frame;
+  CylinderCover Cover;
+};
+
+} // namespace txk
+
+#endif

@@ -1,0 +1,75 @@
+// A mip-map pyramid over a TextureImage, built lazily and safely from several threads.
+//
+// Level 0 is the image itself; level k+1 halves level k (floor) on each side that is larger
+// than 1, down to 1x1, so there are 1 + floor(log2(max(width, height))) levels.
+//
+// Downsampling rule, applied separately along x and along y (the 2D weights are the products):
+//  - even side w = 2m: parent i is the mean of children 2i and 2i+1 (so for even sizes a parent
+//    is the average of its 4 children);
+//  - odd side w = 2m+1 (m >= 1): parent i (0 <= i < m) averages children 2i, 2i+1, 2i+2 with the
+//    weights (m-i)/(2m+1), m/(2m+1), (i+1)/(2m+1). This 3-tap polyphase box gives every child the
+//    same total weight m/(2m+1), so the level's mean is exactly the child level's mean (up to
+//    float rounding; the sums are done in double);
+//  - a side of 1 stays 1 (copied).
+//
+// Level(k) builds level k (and the coarser-than-0 levels below it that it needs) the first time
+// it is asked for, once, under std::call_once; later calls are one atomic load. Levels are never
+// rebuilt or freed, so references stay valid for the pyramid's lifetime.
+#ifndef txk_MipPyramid_h
+#define txk_MipPyramid_h
+
+#include "txk/TextureImage.h"
+
+#include <atomic>
+#include <cstddef>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+namespace txk
+{
+
+// 1 + floor(log2(max(width, height))) for sides >= 1.
+int MipLevelCount(int width, int height);
+
+class MipPyramid
+{
+public:
+  explicit MipPyramid(TextureImage level0);
+  MipPyramid(const MipPyramid&) = delete;
+  MipPyramid& operator=(const MipPyramid&) = delete;
+  MipPyramid(MipPyramid&&) = default; // not while other threads use the source
+  MipPyramid& operator=(MipPyramid&&) = default;
+
+  int NumberOfLevels() const { return this->LevelCount; }
+  // Size of level k (k is clamped to [0, NumberOfLevels()-1]); builds nothing.
+  int LevelWidth(int k) const;
+  int LevelHeight(int k) const;
+
+  // Level k, clamped to [0, NumberOfLevels()-1]; built on first use.
+  const TextureImage& Level(int k) const
+  {
+    k = k < 0 ? 0 : (k >= this->LevelCount ? this->LevelCount - 1 : k);
+    if (!this->Built[k].load(std::memory_order_acquire))
+    {
+      this->BuildLevel(k);
+    }
+    return *this->Levels[k];
+  }
+
+  // Levels built so far (level 0 always counts) and their memory in bytes.
+  int NumberOfLevelsBuilt() const;
+  std::size_t MemoryBytes() const;
+
+private:
+  void BuildLevel(int k) const;
+
+  int LevelCount = 0;
+  mutable std::vector<std::unique_ptr<TextureImage>> Levels;
+  std::unique_ptr<std::once_flag[]> Once;
+  std::unique_ptr<std::atomic<bool>[]> Built;
+};
+
+} // namespace txk
+
+#endif

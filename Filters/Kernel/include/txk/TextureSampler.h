@@ -1,0 +1,87 @@
+// Texture lookups: every filter method of the lecture, plus anisotropic, EWA and exact area.
+//
+// Coordinates: texel i of a side of n texels covers u in [i/n, (i+1)/n) with its centre at
+// (i + 0.5)/n. Coordinates stay in double until they are split into an integer texel index and a
+// fraction, then wrapped (see WrapMode.h), so u = ±1e7 samples exactly the texel a small u does.
+// Filter arithmetic is in float (EWA and Area weights in double where sums need it).
+//
+// Methods (L = levels, lod = LevelOfDetail with the options' rule and bias):
+//  Point                    the texel containing uv on level 0 (footprint ignored)
+//  Bilinear                 lerp of lerps of the 4 level-0 texels whose centres surround uv
+//  MipNearestLevelPoint     Point on level round(lod)                       (lecture option 1)
+//  MipBothLevelsPoint       Point on levels floor(lod) and floor(lod)+1, lerp by frac(lod)  (2)
+//  MipNearestLevelBilinear  Bilinear on level round(lod)                    (3)
+//  Trilinear                Bilinear on both adjacent levels, lerp by frac(lod)  (4)
+//  Anisotropic              N = min(ceil(Major/Minor), MaxAnisotropy) trilinear probes with equal
+//                           weights, spaced evenly over the major axis (probe i at offset
+//                           ((i+0.5)/N - 0.5)·Major along it, Major
+//                           being the pixel's length along that axis), all at the LOD of
+//                           max(Minor, Major/MaxAnisotropy) + bias: when the anisotropy is
+//                           clamped the probes get wider instead of the footprint shorter.
+//  EWA                      Heckbert's elliptical weighted average over the footprint ellipse with
+//                           a Gaussian weight exp(-2 r²) (r = 1 on the ellipse), shifted to reach 0
+//                           at the r = 1 cut-off so that weights are continuous, renormalised by
+//                           the sum of the weights. The minor semi-axis is widened to at least
+//                           Major/MaxAnisotropy; the level is log2(minor semi-axis) + bias (where the
+//                           minor semi-axis spans 1-2 texels) blended with the next coarser one by
+//                           the fraction; on each level both semi-axes are widened to >= 1 texel
+//                           so that magnification stays smooth with no holes. On the 1x1 level
+//                           the ellipse is capped at 8 texels (only the Border mode can tell).
+//  Area                     the reference: the exact coverage-weighted average of the level-0
+//                           texels under the footprint parallelogram (centre uv, edges dUVdx, dUVdy),
+//                           by clipping it against every texel square it touches, with the wrap
+//                           modes applied to the texel indices. A footprint of area below 1e-10
+//                           texel² gives Bilinear. A footprint touching more than AreaMaxTexels
+//                           texels is integrated on the finest mip level where it touches fewer.
+//
+// Bad input: NaN or infinite uv gives the border colour. Footprints follow Footprint.h (NaN
+// components count as 0; infinite footprints, and those too large for the ellipse math, give the
+// coarsest level, i.e. the texture's average, filtered with the method's in-level filter). The
+// Point and Bilinear methods ignore the footprint. The output is never NaN unless texels are.
+#ifndef txk_TextureSampler_h
+#define txk_TextureSampler_h
+
+#include "txk/Footprint.h"
+#include "txk/MipPyramid.h"
+#include "txk/WrapMode.h"
+
+#include <glm/vec2.hpp>
+
+namespace txk
+{
+
+enum class FilterMethod
+{
+  Point,
+  Bilinear,
+  MipNearestLevelPoint,    // lecture option 1
+  MipBothLevelsPoint,      // option 2: point sample both adjacent levels, lerp
+  MipNearestLevelBilinear, // option 3
+  Trilinear,               // option 4
+  Anisotropic,             // several trilinear probes along the major axis (Feline-style)
+  EWA,                     // Heckbert's elliptical weighted average, Gaussian weights
+  Area,                    // exact box-weighted average of the texels under the footprint
+};
+
+struct SampleOptions
+{
+  FilterMethod Method = FilterMethod::Trilinear;
+  WrapMode WrapU = WrapMode::Repeat;
+  WrapMode WrapV = WrapMode::Repeat;
+  float Border[4] = { 0, 0, 0, 0 };
+  LodRule Rule = LodRule::LectureMaxAxis; // for the isotropic mip methods
+  double LodBias = 0;                     // added to every method's LOD (not Point/Bilinear/Area)
+  int MaxAnisotropy = 16;                 // clamped to [1, 64]
+};
+
+// Area integrates at most this many texels of one level per lookup.
+constexpr double AreaMaxTexels = 4194304.0;
+
+// Writes pyramid.Level(0).Channels() floats to out. Thread-safe; allocates nothing once the
+// levels it needs are built.
+void Sample(const MipPyramid& pyramid, const SampleOptions& options, const glm::dvec2& uv,
+  const Footprint& footprint, float* out);
+
+} // namespace txk
+
+#endif

@@ -1,0 +1,135 @@
+#include "txk/BoxMapping.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace txk
+{
+
+namespace
+{
+bool IsFinite(const glm::dvec3& v)
+{
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// Unit vector without overflow or underflow for lengths like 1e-300 or 1e300.
+glm::dvec3 SafeNormalize(const glm::dvec3& v)
+{
+  const double m = std::max({ std::abs(v.x), std::abs(v.y), std::abs(v.z) });
+  const glm::dvec3 s = v / m;
+  return s / glm::length(s);
+}
+
+struct FaceAxes
+{
+  int Axis;    // 0, 1, 2
+  double Sign; // +1 or -1: which side of the box
+  int T1;      // local axis along a, with its sign
+  double S1;
+  int T2; // local axis along b, with its sign
+  double S2;
+};
+
+// See the table in BoxMapping.h.
+constexpr FaceAxes Faces[6] = {
+  { 0, +1, 1, +1, 2, +1 }, // +X
+  { 0, -1, 1, -1, 2, +1 }, // -X
+  { 1, +1, 0, -1, 2, +1 }, // +Y
+  { 1, -1, 0, +1, 2, +1 }, // -Y
+  { 2, +1, 0, +1, 1, +1 }, // +Z
+  { 2, -1, 0, +1, 1, -1 }, // -Z
+};
+} // namespace
+
+std::optional<BoxMapping> BoxMapping::Create(const BoxFrame& frame, std::string* error)
+{
+  auto fail = [error](const char* why) -> std::optional<BoxMapping> {
+    if (error)
+    {
+      *error = why;
+    }
+    return std::nullopt;
+  };
+  if (!IsFinite(frame.Center) || !IsFinite(frame.AxisX) || !IsFinite(frame.AxisY) ||
+    !IsFinite(frame.Size))
+  {
+    return fail("the box centre, an axis or the size has a NaN or infinite component");
+  }
+  if (frame.AxisX == glm::dvec3(0.0) || frame.AxisY == glm::dvec3(0.0))
+  {
+    return fail("a box axis has zero length");
+  }
+  if (!(frame.Size.x > 0.0) || !(frame.Size.y > 0.0) || !(frame.Size.z > 0.0))
+  {
+    return fail("the box size must be positive along every axis");
+  }
+  const glm::dvec3 x = SafeNormalize(frame.AxisX);
+  const glm::dvec3 yDirection = SafeNormalize(frame.AxisY);
+  const glm::dvec3 yPerpendicular = yDirection - glm::dot(yDirection, x) * x;
+  if (!(glm::length(yPerpendicular) > 1e-12))
+  {
+    return fail("the box's Y axis is parallel to its X axis");
+  }
+  BoxMapping m;
+  m.Origin = frame.Center;
+  m.Axes[0] = x;
+  m.Axes[1] = glm::normalize(yPerpendicular);
+  m.Axes[2] = glm::cross(m.Axes[0], m.Axes[1]);
+  m.Half = 0.5 * frame.Size;
+  if (error)
+  {
+    error->clear();
+  }
+  return m;
+}
+
+glm::dvec3 BoxMapping::Local(const glm::dvec3& p) const
+{
+  const glm::dvec3 d = p - this->Origin;
+  return { glm::dot(d, this->Axes[0]), glm::dot(d, this->Axes[1]), glm::dot(d, this->Axes[2]) };
+}
+
+glm::dvec3 BoxMapping::World(const glm::dvec3& q) const
+{
+  return this->Origin + q.x * this->Axes[0] + q.y * this->Axes[1] + q.z * this->Axes[2];
+}
+
+BoxFace BoxMapping::FaceOf(const glm::dvec3& p) const
+{
+  const glm::dvec3 q = this->Local(p);
+  int best = 0;
+  double bestRatio = -1.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double ratio = std::abs(q[k]) / this->Half[k];
+    if (ratio > bestRatio)
+    {
+      bestRatio = ratio;
+      best = k;
+    }
+  }
+  return static_cast<BoxFace>(2 * best + (q[best] < 0.0 ? 1 : 0));
+}
+
+glm::dvec2 BoxMapping::Map(const glm::dvec3& p, BoxFace face) const
+{
+  const glm::dvec3 q = this->Local(p);
+  const int index = static_cast<int>(face);
+  const FaceAxes& f = Faces[index];
+  const double a = std::clamp(0.5 * (f.S1 * q[f.T1] / this->Half[f.T1] + 1.0), 0.0, 1.0);
+  const double b = std::clamp(0.5 * (f.S2 * q[f.T2] / this->Half[f.T2] + 1.0), 0.0, 1.0);
+  const int column = index / 2;
+  const int row = index % 2;
+  return { (column + a) / 3.0, (row + b) / 2.0 };
+}
+
+glm::dvec3 BoxMapping::Normal(BoxFace face) const
+{
+  const FaceAxes& f = Faces[static_cast<int>(face)];
+  return f.Sign * this->Axes[f.Axis];
+}
+
+} // namespace txk

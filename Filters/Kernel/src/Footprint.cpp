@@ -1,0 +1,122 @@
+#include "txk/Footprint.h"
+
+#include "txk/MipPyramid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace txk
+{
+
+namespace
+{
+double ZeroIfNaN(double x)
+{
+  return std::isnan(x) ? 0.0 : x;
+}
+} // namespace
+
+Footprint SanitizeFootprint(const Footprint& footprint)
+{
+  Footprint f;
+  f.dUVdx = { ZeroIfNaN(footprint.dUVdx.x), ZeroIfNaN(footprint.dUVdx.y) };
+  f.dUVdy = { ZeroIfNaN(footprint.dUVdy.x), ZeroIfNaN(footprint.dUVdy.y) };
+  return f;
+}
+
+void TexelEdges(const Footprint& footprint, int width, int height, glm::dvec2& ex, glm::dvec2& ey)
+{
+  ex = { footprint.dUVdx.x * width, footprint.dUVdx.y * height };
+  ey = { footprint.dUVdy.x * width, footprint.dUVdy.y * height };
+}
+
+bool FootprintAxes::Finite() const
+{
+  return std::isfinite(this->Major) && std::isfinite(this->Minor) &&
+    std::isfinite(this->MajorDirection.x) && std::isfinite(this->MajorDirection.y);
+}
+
+FootprintAxes EllipseAxes(const glm::dvec2& ex, const glm::dvec2& ey)
+{
+  FootprintAxes axes;
+  // The ellipse {J p : |p| = 1} has the semi-axes sqrt(eigenvalues of M = J Jᵀ).
+  const double m00 = ex.x * ex.x + ey.x * ey.x;
+  const double m01 = ex.x * ex.y + ey.x * ey.y;
+  const double m11 = ex.y * ex.y + ey.y * ey.y;
+  const double half = 0.5 * (m00 - m11);
+  const double root = std::sqrt(half * half + m01 * m01);
+  const double large = 0.5 * (m00 + m11) + root;
+  if (!std::isfinite(large) || !std::isfinite(root))
+  {
+    axes.Major = axes.Minor = std::numeric_limits<double>::infinity();
+    return axes;
+  }
+  axes.Major = std::sqrt(large);
+  // The small eigenvalue from det(M) = det(J)², which has no cancellation.
+  const double det = std::abs(ex.x * ey.y - ex.y * ey.x);
+  axes.Minor = axes.Major > 0.0 ? std::min(det / axes.Major, axes.Major) : 0.0;
+  // Eigenvector of the large eigenvalue; (half + root, m01) is never (0, 0) unless M is a
+  // multiple of the identity, where any direction will do.
+  if (half >= 0.0)
+  {
+    const glm::dvec2 v{ half + root, m01 };
+    const double n = std::sqrt(v.x * v.x + v.y * v.y);
+    axes.MajorDirection = n > 0.0 ? v / n : glm::dvec2{ 1.0, 0.0 };
+  }
+  else
+  {
+    const glm::dvec2 v{ m01, root - half };
+    const double n = std::sqrt(v.x * v.x + v.y * v.y);
+    axes.MajorDirection = n > 0.0 ? v / n : glm::dvec2{ 0.0, 1.0 };
+  }
+  return axes;
+}
+
+FootprintAxes EllipseAxes(const Footprint& footprint, int width, int height)
+{
+  glm::dvec2 ex, ey;
+  TexelEdges(SanitizeFootprint(footprint), width, height, ex, ey);
+  return EllipseAxes(ex, ey);
+}
+
+double FootprintWidth(const Footprint& footprint, int width, int height, LodRule rule)
+{
+  glm::dvec2 ex, ey;
+  TexelEdges(SanitizeFootprint(footprint), width, height, ex, ey);
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  if (!std::isfinite(ex.x) || !std::isfinite(ex.y) || !std::isfinite(ey.x) || !std::isfinite(ey.y))
+  {
+    return inf;
+  }
+  double d = 0.0;
+  switch (rule)
+  {
+    case LodRule::LectureMaxAxis:
+      // Plain sqrt: overflow to inf means the coarsest level anyway.
+      d = std::sqrt(std::max(ex.x * ex.x + ex.y * ex.y, ey.x * ey.x + ey.y * ey.y));
+      break;
+    case LodRule::MajorAxis:
+      d = EllipseAxes(ex, ey).Major;
+      break;
+    case LodRule::AreaRoot:
+      d = std::sqrt(std::abs(ex.x * ey.y - ex.y * ey.x));
+      break;
+  }
+  return std::isnan(d) ? inf : d; // inf·0 style overflow counts as infinite
+}
+
+double LevelOfDetail(
+  const Footprint& footprint, int width, int height, LodRule rule, double bias)
+{
+  const double coarsest = MipLevelCount(width, height) - 1;
+  const double d = FootprintWidth(footprint, width, height, rule);
+  double lod = std::log2(d) + (std::isfinite(bias) ? bias : 0.0); // log2(0) = -inf
+  if (std::isnan(lod))
+  {
+    lod = 0.0; // only from an infinite bias meeting an infinite d; bias is sanitized above
+  }
+  return std::clamp(lod, 0.0, coarsest);
+}
+
+} // namespace txk

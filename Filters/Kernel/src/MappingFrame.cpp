@@ -1,0 +1,125 @@
+#include "txk/MappingFrame.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace txk
+{
+
+namespace
+{
+constexpr double TwoPi = 6.283185307179586476925286766559;
+
+bool IsFinite(const glm::dvec3& v)
+{
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+double MaxAbs(const glm::dvec3& v)
+{
+  return std::max({ std::abs(v.x), std::abs(v.y), std::abs(v.z) });
+}
+
+// Unit vector along v without overflow or underflow for any finite, non-zero v.
+glm::dvec3 SafeNormalize(const glm::dvec3& v)
+{
+  const glm::dvec3 scaled = v / MaxAbs(v);
+  return scaled / glm::length(scaled);
+}
+} // namespace
+
+std::string Describe(FrameError error)
+{
+  switch (error)
+  {
+    case FrameError::None:
+      return "no error";
+    case FrameError::NotFinite:
+      return "the origin, axis or reference direction has a NaN or infinite component";
+    case FrameError::ZeroAxis:
+      return "the axis has zero length";
+    case FrameError::ReferenceAlongAxis:
+      return "the reference direction is zero or parallel to the axis";
+    case FrameError::BadCover:
+      return "the cover is invalid (A must be > 0, B non-zero, Height > 0, all finite)";
+  }
+  return "unknown error";
+}
+
+double WrapAngle(double angle)
+{
+  double wrapped = std::fmod(angle, TwoPi);
+  if (wrapped < 0.0)
+  {
+    wrapped += TwoPi;
+  }
+  // -tiny + 2pi rounds to 2pi: that is the start of the next turn.
+  return wrapped < TwoPi ? wrapped : 0.0;
+}
+
+std::optional<AxisFrame> AxisFrame::Create(const glm::dvec3& origin, const glm::dvec3& axis,
+  const glm::dvec3& reference, FrameError* error)
+{
+  auto fail = [error](FrameError why) -> std::optional<AxisFrame> {
+    if (error)
+    {
+      *error = why;
+    }
+    return std::nullopt;
+  };
+  if (!IsFinite(origin) || !IsFinite(axis) || !IsFinite(reference))
+  {
+    return fail(FrameError::NotFinite);
+  }
+  if (!(MaxAbs(axis) > 0.0))
+  {
+    return fail(FrameError::ZeroAxis);
+  }
+  if (!(MaxAbs(reference) > 0.0))
+  {
+    return fail(FrameError::ReferenceAlongAxis);
+  }
+  AxisFrame frame;
+  frame.Origin = origin;
+  frame.Axis = SafeNormalize(axis);
+  const glm::dvec3 ref = SafeNormalize(reference);
+  glm::dvec3 perp = ref - glm::dot(ref, frame.Axis) * frame.Axis;
+  if (!(glm::length(perp) > ParallelTolerance))
+  {
+    return fail(FrameError::ReferenceAlongAxis);
+  }
+  // A second Gram-Schmidt pass removes the rounding left by the first for nearly parallel input.
+  perp = SafeNormalize(perp);
+  perp = SafeNormalize(perp - glm::dot(perp, frame.Axis) * frame.Axis);
+  frame.E1 = perp;
+  frame.E2 = glm::cross(frame.Axis, frame.E1);
+  if (error)
+  {
+    *error = FrameError::None;
+  }
+  return frame;
+}
+
+glm::dvec3 AxisFrame::Local(const glm::dvec3& p) const
+{
+  const glm::dvec3 d = p - this->Origin;
+  return { glm::dot(d, this->E1), glm::dot(d, this->E2), glm::dot(d, this->Axis) };
+}
+
+bool AxisFrame::IsOnAxisLocal(const glm::dvec3& p, const glm::dvec3& local) const
+{
+  // p - Origin carries an absolute rounding error proportional to |p| + |Origin|, so
+  // "on the axis" can only be decided up to that size.
+  const double scale = MaxAbs(p) + MaxAbs(this->Origin);
+  const double distance = std::hypot(local.x, local.y);
+  return distance <= this->OnAxisTolerance * scale;
+}
+
+bool AxisFrame::IsOnAxis(const glm::dvec3& p) const
+{
+  return this->IsOnAxisLocal(p, this->Local(p));
+}
+
+} // namespace txk

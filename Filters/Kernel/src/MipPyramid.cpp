@@ -1,0 +1,164 @@
+#include "txk/MipPyramid.h"
+
+#include <algorithm>
+
+namespace txk
+{
+
+int MipLevelCount(int width, int height)
+{
+  int side = std::max(width, height);
+  int levels = 1;
+  while (side > 1)
+  {
+    side /= 2;
+    ++levels;
+  }
+  return levels;
+}
+
+namespace
+{
+int Halve(int side)
+{
+  return side > 1 ? side / 2 : 1;
+}
+
+// The taps of one parent along one axis: up to 3 children with their weights (see MipPyramid.h).
+struct Taps
+{
+  int First = 0;
+  int Count = 0;
+  double Weight[3] = { 0, 0, 0 };
+};
+
+std::vector<Taps> AxisTaps(int childSide)
+{
+  const int parentSide = Halve(childSide);
+  std::vector<Taps> taps(parentSide);
+  for (int i = 0; i < parentSide; ++i)
+  {
+    Taps& t = taps[i];
+    if (childSide == 1)
+    {
+      t = { 0, 1, { 1.0, 0, 0 } };
+    }
+    else if (childSide % 2 == 0)
+    {
+      t = { 2 * i, 2, { 0.5, 0.5, 0 } };
+    }
+    else
+    {
+      const double m = childSide / 2;
+      const double n = childSide;
+      t = { 2 * i, 3, { (m - i) / n, m / n, (i + 1) / n } };
+    }
+  }
+  return taps;
+}
+
+TextureImage Downsample(const TextureImage& child)
+{
+  const int c = child.Channels();
+  TextureImage parent(Halve(child.Width()), Halve(child.Height()), c);
+  const std::vector<Taps> tx = AxisTaps(child.Width());
+  const std::vector<Taps> ty = AxisTaps(child.Height());
+  for (int j = 0; j < parent.Height(); ++j)
+  {
+    const Taps& yt = ty[j];
+    for (int i = 0; i < parent.Width(); ++i)
+    {
+      const Taps& xt = tx[i];
+      double sum[4] = { 0, 0, 0, 0 };
+      for (int b = 0; b < yt.Count; ++b)
+      {
+        for (int a = 0; a < xt.Count; ++a)
+        {
+          const double w = yt.Weight[b] * xt.Weight[a];
+          const float* texel = child.Texel(xt.First + a, yt.First + b);
+          for (int ch = 0; ch < c; ++ch)
+          {
+            sum[ch] += w * texel[ch];
+          }
+        }
+      }
+      float* out = parent.Texel(i, j);
+      for (int ch = 0; ch < c; ++ch)
+      {
+        out[ch] = static_cast<float>(sum[ch]);
+      }
+    }
+  }
+  return parent;
+}
+} // namespace
+
+MipPyramid::MipPyramid(TextureImage level0)
+{
+  this->LevelCount = MipLevelCount(level0.Width(), level0.Height());
+  this->Levels.resize(this->LevelCount);
+  this->Once.reset(new std::once_flag[this->LevelCount]);
+  this->Built.reset(new std::atomic<bool>[this->LevelCount]);
+  for (int k = 0; k < this->LevelCount; ++k)
+  {
+    this->Built[k].store(false, std::memory_order_relaxed);
+  }
+  this->Levels[0] = std::make_unique<TextureImage>(std::move(level0));
+  this->Built[0].store(true, std::memory_order_release);
+}
+
+int MipPyramid::LevelWidth(int k) const
+{
+  k = std::clamp(k, 0, this->LevelCount - 1);
+  int side = this->Levels[0]->Width();
+  for (int i = 0; i < k; ++i)
+  {
+    side = Halve(side);
+  }
+  return side;
+}
+
+int MipPyramid::LevelHeight(int k) const
+{
+  k = std::clamp(k, 0, this->LevelCount - 1);
+  int side = this->Levels[0]->Height();
+  for (int i = 0; i < k; ++i)
+  {
+    side = Halve(side);
+  }
+  return side;
+}
+
+void MipPyramid::BuildLevel(int k) const
+{
+  std::call_once(this->Once[k], [this, k] {
+    const TextureImage& child = this->Level(k - 1); // builds the finer levels first
+    this->Levels[k] = std::make_unique<TextureImage>(Downsample(child));
+    this->Built[k].store(true, std::memory_order_release);
+  });
+}
+
+int MipPyramid::NumberOfLevelsBuilt() const
+{
+  int built = 0;
+  for (int k = 0; k < this->LevelCount; ++k)
+  {
+    built += this->Built[k].load(std::memory_order_acquire) ? 1 : 0;
+  }
+  return built;
+}
+
+std::size_t MipPyramid::MemoryBytes() const
+{
+  std::size_t bytes = 0;
+  for (int k = 0; k < this->LevelCount; ++k)
+  {
+    if (this->Built[k].load(std::memory_order_acquire))
+    {
+      bytes += this->Levels[k]->MemoryBytes();
+    }
+  }
+  return bytes;
+}
+
+} // namespace txk

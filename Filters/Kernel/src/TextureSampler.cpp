@@ -1,0 +1,799 @@
+#include "txk/TextureSampler.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace txk
+{
+
+namespace
+{
+// Texel coordinates are clamped to ±2^62 before conversion to int64: far beyond any precision a
+// double keeps in its fraction, and index + 1 or 2n cannot overflow.
+constexpr double CoordinateLimit = 4.611686018427388e18;
+
+// Splits a texel coordinate into floor (int64) and fraction in [0, 1).
+inline std::int64_t SplitCoordinate(double x, double& fraction)
+{
+  x = std::min(std::max(x, -CoordinateLimit), CoordinateLimit);
+  const double f = std::floor(x);
+  fraction = x - f;
+  return static_cast<std::int64_t>(f);
+}
+
+// One pyramid level as the lookups see it.
+struct Level
+{
+  const float* Data;
+  std::int64_t Width;
+  std::int64_t Height;
+  double DWidth;
+  double DHeight;
+  std::int64_t MaskX; // Width - 1 for power-of-two widths (wrapping is a bit mask), else -1
+  std::int64_t MaskY;
+};
+
+std::int64_t PowerOfTwoMask(std::int64_t n)
+{
+  return (n & (n - 1)) == 0 ? n - 1 : -1;
+}
+
+Level ViewOf(const TextureImage& image)
+{
+  return { image.Data(), image.Width(), image.Height(), static_cast<double>(image.Width()),
+    static_cast<double>(image.Height()), PowerOfTwoMask(image.Width()),
+    PowerOfTwoMask(image.Height()) };
+}
+
+// WrapTexel without the 64-bit division for the power-of-two sides of Repeat and Mirror (the
+// common case of out-of-range indices, e.g. a repeating texture seen far away).
+inline std::int64_t WrapFast(std::int64_t i, std::int64_t n, std::int64_t mask, WrapMode mode)
+{
+  if (static_cast<std::uint64_t>(i) < static_cast<std::uint64_t>(n))
+  {
+    return i;
+  }
+  if (mask >= 0)
+  {
+    if (mode == WrapMode::Repeat)
+    {
+      return i & mask; // two's complement: also right for negative i
+    }
+    if (mode == WrapMode::Mirror)
+    {
+      const std::int64_t r = i & (2 * mask + 1);
+      return r < n ? r : 2 * n - 1 - r;
+    }
+  }
+  return WrapTexel(i, n, mode);
+}
+
+// The wrapped indices of i and i + 1 (one division at most).
+inline void WrapPair(std::int64_t i, std::int64_t n, std::int64_t mask, WrapMode mode,
+  std::int64_t& a, std::int64_t& b)
+{
+  a = WrapFast(i, n, mask, mode);
+  if (mode == WrapMode::Repeat && a >= 0)
+  {
+    b = a + 1 == n ? 0 : a + 1;
+  }
+  else
+  {
+    b = WrapFast(i + 1, n, mask, mode);
+  }
+}
+
+// The per-call constants every lookup needs.
+struct Context
+{
+  const MipPyramid* Pyramid;
+  WrapMode WrapU;
+  WrapMode WrapV;
+  const float* Border;
+  int Levels;
+
+  Level At(int k) const { return ViewOf(this->Pyramid->Level(k)); }
+};
+
+// Texel (x, y) after wrapping, or the border colour.
+template <int C>
+inline const float* Fetch(const Context& ctx, const Level& level, std::int64_t x, std::int64_t y)
+{
+  x = WrapFast(x, level.Width, level.MaskX, ctx.WrapU);
+  y = WrapFast(y, level.Height, level.MaskY, ctx.WrapV);
+  if ((x | y) < 0)
+  {
+    return ctx.Border;
+  }
+  return level.Data + (y * level.Width + x) * C;
+}
+
+template <int C>
+inline void Accumulate(float* acc, const float* texel, float weight)
+{
+  for (int ch = 0; ch < C; ++ch)
+  {
+    acc[ch] += weight * texel[ch];
+  }
+}
+
+// acc += weight · (texel containing uv).
+template <int C>
+inline void PointAdd(const Context& ctx, const Level& level, const glm::dvec2& uv, float weight,
+  float* acc)
+{
+  double fx, fy;
+  const std::int64_t x = SplitCoordinate(uv.x * level.DWidth, fx);
+  const std::int64_t y = SplitCoordinate(uv.y * level.DHeight, fy);
+  Accumulate<C>(acc, Fetch<C>(ctx, level, x, y), weight);
+}
+
+// acc += weight · (the lecture's lerp of lerps around the texel centres).
+template <int C>
+inline void BilinearAdd(const Context& ctx, const Level& level, const glm::dvec2& uv,
+  float weight, float* acc)
+{
+  double fxd, fyd;
+  const std::int64_t x0 = SplitCoordinate(uv.x * level.DWidth - 0.5, fxd);
+  const std::int64_t y0 = SplitCoordinate(uv.y * level.DHeight - 0.5, fyd);
+  const float fx = static_cast<float>(fxd);
+  const float fy = static_cast<float>(fyd);
+  // Wrap each of the two columns and rows once (not once per tap).
+  std::int64_t xa, xb, ya, yb;
+  WrapPair(x0, level.Width, level.MaskX, ctx.WrapU, xa, xb);
+  WrapPair(y0, level.Height, level.MaskY, ctx.WrapV, ya, yb);
+  const std::int64_t rowA = ya * level.Width;
+  const std::int64_t rowB = yb * level.Width;
+  const float* t00 = (xa | ya) < 0 ? ctx.Border : level.Data + (rowA + xa) * C;
+  const float* t10 = (xb | ya) < 0 ? ctx.Border : level.Data + (rowA + xb) * C;
+  const float* t01 = (xa | yb) < 0 ? ctx.Border : level.Data + (rowB + xa) * C;
+  const float* t11 = (xb | yb) < 0 ? ctx.Border : level.Data + (rowB + xb) * C;
+  for (int ch = 0; ch < C; ++ch)
+  {
+    const float bottom = t00[ch] + fx * (t10[ch] - t00[ch]);
+    const float top = t01[ch] + fx * (t11[ch] - t01[ch]);
+    acc[ch] += weight * (bottom + fy * (top - bottom));
+  }
+}
+
+// The adjacent levels of a (clamped) LOD and the weight of the coarser one.
+struct LevelPair
+{
+  int Fine;
+  int Coarse;
+  float T;
+};
+
+LevelPair PairFor(double lod, int levels)
+{
+  const double k = std::floor(lod);
+  LevelPair pair;
+  pair.Fine = static_cast<int>(k);
+  pair.Coarse = std::min(pair.Fine + 1, levels - 1);
+  pair.T = static_cast<float>(lod - k);
+  if (pair.Coarse == pair.Fine || !(pair.T > 0.0f))
+  {
+    pair.Coarse = pair.Fine; // an integer LOD touches (and builds) one level only
+    pair.T = 0.0f;
+  }
+  return pair;
+}
+
+int NearestLevel(double lod)
+{
+  return static_cast<int>(std::floor(lod + 0.5));
+}
+
+double SafeBias(double bias)
+{
+  return std::isfinite(bias) ? bias : 0.0;
+}
+
+// Trilinear (or its one-level form) at a given LOD into acc with a weight.
+template <int C>
+inline void TrilinearAdd(const Context& ctx, const Level& fine, const Level& coarse,
+  const LevelPair& pair, const glm::dvec2& uv, float weight, float* acc)
+{
+  BilinearAdd<C>(ctx, fine, uv, weight * (1.0f - pair.T), acc);
+  if (pair.T > 0.0f)
+  {
+    BilinearAdd<C>(ctx, coarse, uv, weight * pair.T, acc);
+  }
+}
+
+// ---- Anisotropic ----
+template <int C>
+void AnisotropicAdd(const Context& ctx, const SampleOptions& options, const glm::dvec2& uv,
+  const Footprint& footprint, float* acc)
+{
+  const Level base = ctx.At(0);
+  const FootprintAxes axes =
+    EllipseAxes(footprint, static_cast<int>(base.Width), static_cast<int>(base.Height));
+  if (!axes.Finite())
+  {
+    BilinearAdd<C>(ctx, ctx.At(ctx.Levels - 1), uv, 1.0f, acc);
+    return;
+  }
+  const int maxAniso = std::clamp(options.MaxAnisotropy, 1, 64);
+  int probes = 1;
+  if (axes.Minor * maxAniso <= axes.Major)
+  {
+    probes = axes.Major > 0.0 ? maxAniso : 1;
+  }
+  else
+  {
+    probes = std::max(1, static_cast<int>(std::ceil(axes.Major / axes.Minor)));
+  }
+  const double width = std::max(axes.Minor, axes.Major / maxAniso);
+  const double lod =
+    std::clamp(std::log2(width) + SafeBias(options.LodBias), 0.0, double(ctx.Levels - 1));
+  const LevelPair pair = PairFor(lod, ctx.Levels);
+  const Level fine = ctx.At(pair.Fine);
+  const Level coarse = ctx.At(pair.Coarse);
+  // Probe spacing in uv: Major texels along the axis, split into `probes` equal parts.
+  const double spacing = axes.Major / probes;
+  const glm::dvec2 step{ axes.MajorDirection.x * spacing / base.DWidth,
+    axes.MajorDirection.y * spacing / base.DHeight };
+  const glm::dvec2 first = uv - step * (0.5 * (probes - 1));
+  const float weight = 1.0f / static_cast<float>(probes);
+  for (int i = 0; i < probes; ++i)
+  {
+    TrilinearAdd<C>(ctx, fine, coarse, pair, first + step * static_cast<double>(i), weight, acc);
+  }
+}
+
+// ---- EWA ----
+constexpr int GaussianTableSize = 1024;
+constexpr double GaussianAlpha = 2.0;
+
+// exp(-α r²) - exp(-α) for r² in [0, 1], sampled at r² = i / GaussianTableSize, plus a guard.
+const std::array<float, GaussianTableSize + 2>& GaussianTable()
+{
+  static const std::array<float, GaussianTableSize + 2> table = [] {
+    std::array<float, GaussianTableSize + 2> t{};
+    const double floor = std::exp(-GaussianAlpha);
+    for (int i = 0; i <= GaussianTableSize; ++i)
+    {
+      const double r2 = static_cast<double>(i) / GaussianTableSize;
+      t[i] = static_cast<float>(std::exp(-GaussianAlpha * r2) - floor);
+    }
+    t[GaussianTableSize + 1] = 0.0f;
+    return t;
+  }();
+  return table;
+}
+
+inline float GaussianWeight(const float* table, double r2)
+{
+  const double x = r2 * GaussianTableSize;
+  const int i = static_cast<int>(x);
+  const float f = static_cast<float>(x - i);
+  return table[i] + f * (table[i + 1] - table[i]);
+}
+
+// Normalised EWA over one level; the ellipse is given by its covariance in level-0 texels.
+// Returns false if no texel got weight (cannot happen with semi-axes >= 1, kept as a guard).
+template <int C>
+bool EWALevel(const Context& ctx, int k, const glm::dvec2& uv, double c00, double c01,
+  double c11, float* out)
+{
+  const Level base = ctx.At(0);
+  const Level level = ctx.At(k);
+  const bool coarsest = level.Width == 1 && level.Height == 1;
+  if (coarsest && ctx.WrapU != WrapMode::Border && ctx.WrapV != WrapMode::Border)
+  {
+    std::copy(level.Data, level.Data + C, out); // every texel the ellipse can touch is this one
+    return true;
+  }
+  // The covariance in this level's texels.
+  const double sx = level.DWidth / base.DWidth;
+  const double sy = level.DHeight / base.DHeight;
+  c00 *= sx * sx;
+  c01 *= sx * sy;
+  c11 *= sy * sy;
+  // Widen to >= 1 texel per semi-axis (no holes when magnifying) and bound the work (only the
+  // coarsest level can get large ellipses: elsewhere the LOD keeps them to a few texels).
+  const double maxVariance = coarsest ? 64.0 : 262144.0;
+  const double half = 0.5 * (c00 - c11);
+  const double root = std::sqrt(half * half + c01 * c01);
+  const double mean = 0.5 * (c00 + c11);
+  const double l1 = std::clamp(mean + root, 1.0, maxVariance);
+  const double l2 = std::clamp(mean - root, 1.0, maxVariance);
+  glm::dvec2 v1 = half >= 0.0 ? glm::dvec2{ half + root, c01 } : glm::dvec2{ c01, root - half };
+  const double n1 = std::sqrt(v1.x * v1.x + v1.y * v1.y);
+  v1 = n1 > 0.0 ? v1 / n1 : glm::dvec2{ 1.0, 0.0 };
+  const glm::dvec2 v2{ -v1.y, v1.x };
+  // Covariance after widening (for the row extent) and its inverse, the quadratic form r².
+  const double e11 = l1 * v1.y * v1.y + l2 * v2.y * v2.y;
+  const double qa = v1.x * v1.x / l1 + v2.x * v2.x / l2;
+  const double qb = v1.x * v1.y / l1 + v2.x * v2.y / l2;
+  const double qc = v1.y * v1.y / l1 + v2.y * v2.y / l2;
+  // Centre relative to the integer texel base (texel centres at integer local coordinates).
+  double fx, fy;
+  const std::int64_t bx = SplitCoordinate(uv.x * level.DWidth - 0.5, fx);
+  const std::int64_t by = SplitCoordinate(uv.y * level.DHeight - 0.5, fy);
+  const double extentY = std::sqrt(e11);
+  const float* table = GaussianTable().data();
+  double sum[C] = {};
+  double weightSum = 0.0;
+  const int rowFirst = static_cast<int>(std::ceil(fy - extentY));
+  const int rowLast = static_cast<int>(std::floor(fy + extentY));
+  for (int j = rowFirst; j <= rowLast; ++j)
+  {
+    const double dy = j - fy;
+    // qa dx² + 2 qb dy dx + (qc dy² - 1) <= 0
+    const double b = qb * dy;
+    const double disc = b * b - qa * (qc * dy * dy - 1.0);
+    if (!(disc > 0.0))
+    {
+      continue;
+    }
+    const double s = std::sqrt(disc);
+    const int colFirst = static_cast<int>(std::ceil(fx + (-b - s) / qa));
+    const int colLast = static_cast<int>(std::floor(fx + (-b + s) / qa));
+    const std::int64_t y = WrapFast(by + j, level.Height, level.MaskY, ctx.WrapV);
+    for (int i = colFirst; i <= colLast; ++i)
+    {
+      const double dx = i - fx;
+      const double r2 = qa * dx * dx + 2.0 * b * dx + qc * dy * dy;
+      if (!(r2 < 1.0))
+      {
+        continue;
+      }
+      const float w = GaussianWeight(table, r2);
+      const std::int64_t x = WrapFast(bx + i, level.Width, level.MaskX, ctx.WrapU);
+      const float* texel =
+        (x | y) < 0 ? ctx.Border : level.Data + (y * level.Width + x) * C;
+      for (int ch = 0; ch < C; ++ch)
+      {
+        sum[ch] += static_cast<double>(w) * texel[ch];
+      }
+      weightSum += w;
+    }
+  }
+  if (!(weightSum > 0.0))
+  {
+    return false;
+  }
+  for (int ch = 0; ch < C; ++ch)
+  {
+    out[ch] = static_cast<float>(sum[ch] / weightSum);
+  }
+  return true;
+}
+
+template <int C>
+void EWAAdd(const Context& ctx, const SampleOptions& options, const glm::dvec2& uv,
+  const Footprint& footprint, float* acc)
+{
+  const Level base = ctx.At(0);
+  const FootprintAxes axes =
+    EllipseAxes(footprint, static_cast<int>(base.Width), static_cast<int>(base.Height));
+  if (!axes.Finite() || axes.Major > 1e150)
+  {
+    BilinearAdd<C>(ctx, ctx.At(ctx.Levels - 1), uv, 1.0f, acc);
+    return;
+  }
+  const int maxAniso = std::clamp(options.MaxAnisotropy, 1, 64);
+  const double major = axes.Major;
+  const double minor = std::max(axes.Minor, major / maxAniso);
+  const double lod =
+    std::clamp(std::log2(minor) + SafeBias(options.LodBias), 0.0, double(ctx.Levels - 1));
+  const LevelPair pair = PairFor(lod, ctx.Levels);
+  // Covariance of the ellipse in level-0 texels: major² e1 e1ᵀ + minor² e2 e2ᵀ.
+  const glm::dvec2 e1 = axes.MajorDirection;
+  const glm::dvec2 e2{ -e1.y, e1.x };
+  const double a2 = major * major;
+  const double b2 = minor * minor;
+  const double c00 = a2 * e1.x * e1.x + b2 * e2.x * e2.x;
+  const double c01 = a2 * e1.x * e1.y + b2 * e2.x * e2.y;
+  const double c11 = a2 * e1.y * e1.y + b2 * e2.y * e2.y;
+  float fine[C];
+  if (!EWALevel<C>(ctx, pair.Fine, uv, c00, c01, c11, fine))
+  {
+    BilinearAdd<C>(ctx, ctx.At(pair.Fine), uv, 1.0f, acc);
+    return;
+  }
+  float coarse[C];
+  if (pair.T > 0.0f && EWALevel<C>(ctx, pair.Coarse, uv, c00, c01, c11, coarse))
+  {
+    for (int ch = 0; ch < C; ++ch)
+    {
+      acc[ch] += fine[ch] + pair.T * (coarse[ch] - fine[ch]);
+    }
+    return;
+  }
+  Accumulate<C>(acc, fine, 1.0f);
+}
+
+// ---- Area ----
+struct Polygon
+{
+  static constexpr int Capacity = 12;
+  double X[Capacity];
+  double Y[Capacity];
+  int Count = 0;
+};
+
+// Sutherland-Hodgman against one axis-aligned half-plane: keeps sign·(coord - bound) <= 0.
+template <bool AlongX>
+void ClipHalfPlane(const Polygon& in, double bound, double sign, Polygon& out)
+{
+  out.Count = 0;
+  if (in.Count == 0)
+  {
+    return;
+  }
+  int prev = in.Count - 1;
+  double prevSide = sign * ((AlongX ? in.X[prev] : in.Y[prev]) - bound);
+  for (int i = 0; i < in.Count; ++i)
+  {
+    const double side = sign * ((AlongX ? in.X[i] : in.Y[i]) - bound);
+    if ((side <= 0.0) != (prevSide <= 0.0))
+    {
+      const double t = prevSide / (prevSide - side);
+      double x = in.X[prev] + t * (in.X[i] - in.X[prev]);
+      double y = in.Y[prev] + t * (in.Y[i] - in.Y[prev]);
+      (AlongX ? x : y) = bound; // exact on the clip line
+      out.X[out.Count] = x;
+      out.Y[out.Count] = y;
+      ++out.Count;
+    }
+    if (side <= 0.0)
+    {
+      out.X[out.Count] = in.X[i];
+      out.Y[out.Count] = in.Y[i];
+      ++out.Count;
+    }
+    prev = i;
+    prevSide = side;
+  }
+}
+
+double PolygonArea(const Polygon& p)
+{
+  double twice = 0.0;
+  for (int i = 0, j = p.Count - 1; i < p.Count; j = i++)
+  {
+    twice += p.X[j] * p.Y[i] - p.X[i] * p.Y[j];
+  }
+  return 0.5 * std::abs(twice);
+}
+
+// The footprint parallelogram around local centre (cx, cy) with edges ex, ey.
+Polygon Parallelogram(double cx, double cy, const glm::dvec2& ex, const glm::dvec2& ey)
+{
+  Polygon p;
+  const double hx[4] = { -0.5, 0.5, 0.5, -0.5 };
+  const double hy[4] = { -0.5, -0.5, 0.5, 0.5 };
+  for (int i = 0; i < 4; ++i)
+  {
+    p.X[i] = cx + hx[i] * ex.x + hy[i] * ey.x;
+    p.Y[i] = cy + hx[i] * ex.y + hy[i] * ey.y;
+  }
+  p.Count = 4;
+  return p;
+}
+
+// The x interval where the horizontal line at height y crosses a convex polygon; false if it
+// does not.
+bool Chord(const Polygon& p, double y, double& lo, double& hi)
+{
+  lo = std::numeric_limits<double>::infinity();
+  hi = -lo;
+  for (int i = 0, j = p.Count - 1; i < p.Count; j = i++)
+  {
+    const double y0 = p.Y[j], y1 = p.Y[i];
+    if ((y0 <= y && y <= y1) || (y1 <= y && y <= y0))
+    {
+      double x;
+      if (y0 == y1)
+      {
+        lo = std::min({ lo, p.X[i], p.X[j] });
+        hi = std::max({ hi, p.X[i], p.X[j] });
+        continue;
+      }
+      x = p.X[j] + (y - y0) / (y1 - y0) * (p.X[i] - p.X[j]);
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+  }
+  return lo <= hi;
+}
+
+// Exact coverage-weighted texel average on one level (edges in this level's texels).
+template <int C>
+void AreaLevel(const Context& ctx, const Level& level, const glm::dvec2& uv,
+  const glm::dvec2& ex, const glm::dvec2& ey, float* out)
+{
+  // Texel i covers [i, i+1] in local coordinates relative to the centre's texel.
+  double fx, fy;
+  const std::int64_t bx = SplitCoordinate(uv.x * level.DWidth, fx);
+  const std::int64_t by = SplitCoordinate(uv.y * level.DHeight, fy);
+  const Polygon shape = Parallelogram(fx, fy, ex, ey);
+  const bool single = level.Width == 1 && level.Height == 1;
+  if (single)
+  {
+    // One texel: only Border axes tell cells apart, so the integral is one clip.
+    Polygon a = shape, b;
+    if (ctx.WrapU == WrapMode::Border)
+    {
+      ClipHalfPlane<true>(a, static_cast<double>(-bx), -1.0, b);
+      ClipHalfPlane<true>(b, static_cast<double>(1 - bx), 1.0, a);
+    }
+    if (ctx.WrapV == WrapMode::Border)
+    {
+      ClipHalfPlane<false>(a, static_cast<double>(-by), -1.0, b);
+      ClipHalfPlane<false>(b, static_cast<double>(1 - by), 1.0, a);
+    }
+    const double total = PolygonArea(shape);
+    const double inside = std::min(PolygonArea(a), total);
+    const double w = total > 0.0 ? inside / total : 1.0;
+    for (int ch = 0; ch < C; ++ch)
+    {
+      out[ch] = static_cast<float>(w * level.Data[ch] + (1.0 - w) * ctx.Border[ch]);
+    }
+    return;
+  }
+  double minY = shape.Y[0], maxY = shape.Y[0];
+  for (int i = 1; i < 4; ++i)
+  {
+    minY = std::min(minY, shape.Y[i]);
+    maxY = std::max(maxY, shape.Y[i]);
+  }
+  double sum[C] = {};
+  double weightSum = 0.0;
+  const std::int64_t rowFirst = static_cast<std::int64_t>(std::floor(minY));
+  const std::int64_t rowEnd = static_cast<std::int64_t>(std::ceil(maxY));
+  Polygon strip, tmp, left;
+  for (std::int64_t j = rowFirst; j < rowEnd; ++j)
+  {
+    ClipHalfPlane<false>(shape, static_cast<double>(j), -1.0, tmp);
+    ClipHalfPlane<false>(tmp, static_cast<double>(j + 1), 1.0, strip);
+    if (strip.Count < 3)
+    {
+      continue;
+    }
+    const double rowArea = PolygonArea(strip);
+    if (!(rowArea > 0.0))
+    {
+      continue;
+    }
+    double minX = strip.X[0], maxX = strip.X[0];
+    for (int i = 1; i < strip.Count; ++i)
+    {
+      minX = std::min(minX, strip.X[i]);
+      maxX = std::max(maxX, strip.X[i]);
+    }
+    const std::int64_t y = WrapFast(by + j, level.Height, level.MaskY, ctx.WrapV);
+    const std::int64_t colFirst = static_cast<std::int64_t>(std::floor(minX));
+    const std::int64_t colEnd = static_cast<std::int64_t>(std::ceil(maxX));
+    // Cells the shape covers completely (weight exactly 1) need no clipping: they lie between
+    // the largest left end and the smallest right end of the shape's chords at y = j and j + 1
+    // (the left boundary of a convex shape is convex, the right one concave).
+    std::int64_t fullFirst = colEnd, fullEnd = colEnd;
+    double lo0, hi0, lo1, hi1;
+    if (Chord(shape, static_cast<double>(j), lo0, hi0) &&
+      Chord(shape, static_cast<double>(j + 1), lo1, hi1))
+    {
+      const std::int64_t a = static_cast<std::int64_t>(std::ceil(std::max(lo0, lo1)));
+      const std::int64_t b = static_cast<std::int64_t>(std::floor(std::min(hi0, hi1)));
+      if (a < b)
+      {
+        fullFirst = std::max(a, colFirst);
+        fullEnd = std::min(b, colEnd);
+      }
+    }
+    // Cell i gets A(i+1) - A(i), A(t) = area of the strip left of x = t.
+    double areaBefore = 0.0;
+    for (std::int64_t i = colFirst; i < colEnd; ++i)
+    {
+      if (i == fullFirst && fullFirst < fullEnd)
+      {
+        // areaBefore is A(fullFirst) already: the previous cell's A(i+1), or 0 at colFirst.
+        for (; i < fullEnd; ++i)
+        {
+          const std::int64_t x = WrapFast(bx + i, level.Width, level.MaskX, ctx.WrapU);
+          const float* texel =
+            (x | y) < 0 ? ctx.Border : level.Data + (y * level.Width + x) * C;
+          for (int ch = 0; ch < C; ++ch)
+          {
+            sum[ch] += texel[ch];
+          }
+        }
+        weightSum += static_cast<double>(fullEnd - fullFirst);
+        areaBefore += static_cast<double>(fullEnd - fullFirst);
+        --i; // the for loop's ++i moves on to fullEnd
+        continue;
+      }
+      double areaAfter = rowArea;
+      if (static_cast<double>(i + 1) < maxX)
+      {
+        ClipHalfPlane<true>(strip, static_cast<double>(i + 1), 1.0, left);
+        areaAfter = std::min(PolygonArea(left), rowArea);
+      }
+      const double w = areaAfter - areaBefore;
+      areaBefore = areaAfter;
+      if (!(w > 0.0))
+      {
+        continue;
+      }
+      const std::int64_t x = WrapFast(bx + i, level.Width, level.MaskX, ctx.WrapU);
+      const float* texel =
+        (x | y) < 0 ? ctx.Border : level.Data + (y * level.Width + x) * C;
+      for (int ch = 0; ch < C; ++ch)
+      {
+        sum[ch] += w * texel[ch];
+      }
+      weightSum += w;
+    }
+  }
+  if (!(weightSum > 0.0))
+  {
+    float zero[C] = {};
+    BilinearAdd<C>(ctx, level, uv, 1.0f, zero);
+    std::copy(zero, zero + C, out);
+    return;
+  }
+  for (int ch = 0; ch < C; ++ch)
+  {
+    out[ch] = static_cast<float>(sum[ch] / weightSum);
+  }
+}
+
+template <int C>
+void AreaAdd(const Context& ctx, const glm::dvec2& uv, const Footprint& footprint, float* acc)
+{
+  const Level base = ctx.At(0);
+  glm::dvec2 ex, ey;
+  TexelEdges(footprint, static_cast<int>(base.Width), static_cast<int>(base.Height), ex, ey);
+  const double det = std::abs(ex.x * ey.y - ex.y * ey.x);
+  const double perimeter = std::abs(ex.x) + std::abs(ex.y) + std::abs(ey.x) + std::abs(ey.y);
+  if (!std::isfinite(det) || !std::isfinite(perimeter))
+  {
+    BilinearAdd<C>(ctx, ctx.At(ctx.Levels - 1), uv, 1.0f, acc);
+    return;
+  }
+  if (!(det >= 1e-10))
+  {
+    BilinearAdd<C>(ctx, base, uv, 1.0f, acc);
+    return;
+  }
+  // The finest level where the cells touched (about area + perimeter) stay within the budget.
+  int k = 0;
+  double scale = 1.0;
+  while (k + 1 < ctx.Levels && det * scale * scale + 2.0 * perimeter * scale + 4.0 > AreaMaxTexels)
+  {
+    ++k;
+    scale *= 0.5;
+  }
+  const Level level = k == 0 ? base : ctx.At(k);
+  const double sx = level.DWidth / base.DWidth;
+  const double sy = level.DHeight / base.DHeight;
+  float value[C];
+  AreaLevel<C>(ctx, level, uv, { ex.x * sx, ex.y * sy }, { ey.x * sx, ey.y * sy }, value);
+  Accumulate<C>(acc, value, 1.0f);
+}
+
+// ---- dispatch ----
+
+// LevelOfDetail (Footprint.h) for the level-0 size, without its per-call overheads.
+double IsotropicLod(const Context& ctx, const SampleOptions& options, const Footprint& raw)
+{
+  const TextureImage& image = ctx.Pyramid->Level(0);
+  if (options.Rule != LodRule::LectureMaxAxis)
+  {
+    return LevelOfDetail(raw, image.Width(), image.Height(), options.Rule, options.LodBias);
+  }
+  const double w = image.Width();
+  const double h = image.Height();
+  // NaN components count as 0 (see Footprint.h).
+  const double ux = std::isnan(raw.dUVdx.x) ? 0.0 : raw.dUVdx.x * w;
+  const double vx = std::isnan(raw.dUVdx.y) ? 0.0 : raw.dUVdx.y * h;
+  const double uy = std::isnan(raw.dUVdy.x) ? 0.0 : raw.dUVdy.x * w;
+  const double vy = std::isnan(raw.dUVdy.y) ? 0.0 : raw.dUVdy.y * h;
+  double d2 = std::max(ux * ux + vx * vx, uy * uy + vy * vy);
+  if (std::isnan(d2))
+  {
+    d2 = std::numeric_limits<double>::infinity(); // inf - inf style: an infinite footprint
+  }
+  // log2(d) = log2(d²)/2; log2(0) = -inf, clamped to level 0.
+  const double lod = 0.5 * std::log2(d2) + SafeBias(options.LodBias);
+  return std::clamp(lod, 0.0, static_cast<double>(ctx.Levels - 1));
+}
+
+template <int C>
+void SampleChannels(const Context& ctx, const SampleOptions& options, const glm::dvec2& uv,
+  const Footprint& rawFootprint, float* out)
+{
+  float acc[C] = {};
+  switch (options.Method)
+  {
+    case FilterMethod::Point:
+      PointAdd<C>(ctx, ctx.At(0), uv, 1.0f, acc);
+      break;
+    case FilterMethod::Bilinear:
+      BilinearAdd<C>(ctx, ctx.At(0), uv, 1.0f, acc);
+      break;
+    case FilterMethod::MipNearestLevelPoint:
+    case FilterMethod::MipBothLevelsPoint:
+    case FilterMethod::MipNearestLevelBilinear:
+    case FilterMethod::Trilinear:
+    {
+      const double lod = IsotropicLod(ctx, options, rawFootprint);
+      if (options.Method == FilterMethod::MipNearestLevelPoint)
+      {
+        PointAdd<C>(ctx, ctx.At(NearestLevel(lod)), uv, 1.0f, acc);
+      }
+      else if (options.Method == FilterMethod::MipNearestLevelBilinear)
+      {
+        BilinearAdd<C>(ctx, ctx.At(NearestLevel(lod)), uv, 1.0f, acc);
+      }
+      else
+      {
+        const LevelPair pair = PairFor(lod, ctx.Levels);
+        const Level fine = ctx.At(pair.Fine);
+        if (options.Method == FilterMethod::Trilinear)
+        {
+          TrilinearAdd<C>(ctx, fine, ctx.At(pair.Coarse), pair, uv, 1.0f, acc);
+        }
+        else
+        {
+          PointAdd<C>(ctx, fine, uv, 1.0f - pair.T, acc);
+          if (pair.T > 0.0f)
+          {
+            PointAdd<C>(ctx, ctx.At(pair.Coarse), uv, pair.T, acc);
+          }
+        }
+      }
+      break;
+    }
+    case FilterMethod::Anisotropic:
+      AnisotropicAdd<C>(ctx, options, uv, SanitizeFootprint(rawFootprint), acc);
+      break;
+    case FilterMethod::EWA:
+      EWAAdd<C>(ctx, options, uv, SanitizeFootprint(rawFootprint), acc);
+      break;
+    case FilterMethod::Area:
+      AreaAdd<C>(ctx, uv, SanitizeFootprint(rawFootprint), acc);
+      break;
+  }
+  for (int ch = 0; ch < C; ++ch)
+  {
+    out[ch] = acc[ch];
+  }
+}
+} // namespace
+
+void Sample(const MipPyramid& pyramid, const SampleOptions& options, const glm::dvec2& uv,
+  const Footprint& footprint, float* out)
+{
+  const int channels = pyramid.Level(0).Channels();
+  if (!std::isfinite(uv.x) || !std::isfinite(uv.y))
+  {
+    std::copy(options.Border, options.Border + channels, out);
+    return;
+  }
+  const Context ctx{ &pyramid, options.WrapU, options.WrapV, options.Border,
+    pyramid.NumberOfLevels() };
+  switch (channels)
+  {
+    case 1:
+      SampleChannels<1>(ctx, options, uv, footprint, out);
+      break;
+    case 2:
+      SampleChannels<2>(ctx, options, uv, footprint, out);
+      break;
+    case 3:
+      SampleChannels<3>(ctx, options, uv, footprint, out);
+      break;
+    default:
+      SampleChannels<4>(ctx, options, uv, footprint, out);
+      break;
+  }
+}
+
+} // namespace txk

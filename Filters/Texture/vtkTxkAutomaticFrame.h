@@ -1,0 +1,52 @@
+// Automatic frames for the texture mappings: the principal axes, extents and bounds of a dataset.
+// Private to Texkit::FiltersTexture (not wrapped); the moments come from the kernel's txk/FrameFit.h.
+#ifndef vtkTxkAutomaticFrame_h
+#define vtkTxkAutomaticFrame_h
+
+class vtkDataSet;
+
+namespace vtkTxk
+{
+
+struct AutomaticFrame
+{
+  // The frame's centre (see CenterRule).
+  double Center[3] = { 0.0, 0.0, 0.0 };
+  // Rows: unit principal axes, right-handed, ordered by Extent, largest first (axes whose extents
+  // agree to 1e-9 keep the order of their variances). Axes the data leave undetermined (a line, a
+  // single point) are completed from the world axes.
+  double Axes[3][3] = { { 1.0, 0.0, 0.0 }, { 0.0, 1.0, 0.0 }, { 0.0, 0.0, 1.0 } };
+  // Size of all the points' projections along each axis: max - min of dot(p - Center, Axes[k]).
+  double Extent[3] = { 0.0, 0.0, 0.0 };
+  // Centre and bounds (xmin, xmax, ymin, ymax, zmin, zmax) of the world-axis-aligned box of all points.
+  double BoundsCenter[3] = { 0.0, 0.0, 0.0 };
+  double Bounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+  // True when the points span a plane or more, so that Axes come from the data; false for no
+  // points, coincident or colinear points, or non-finite coordinates.
+  bool Valid = false;
+
+  // The range behind Extent: AxisRange[k] = { min, max } of dot(p - Center, Axes[k]).
+  double AxisRange[3][2] = { { 0.0, 0.0 }, { 0.0, 0.0 }, { 0.0, 0.0 } };
+  // Weighted variance along each axis (area- or point-weighted, as the moments were).
+  double Variance[3] = { 0.0, 0.0, 0.0 };
+  // How many axes the data determine (0 to 3).
+  int Rank = 0;
+  // True when the moments were area-weighted over 2D cells, false when point-weighted.
+  bool AreaWeighted = false;
+};
+
+enum class CenterRule
+{
+  BoundingBox,         // centre of the box spanned by the points along Axes (the oriented box)
+  AreaWeightedCentroid // the centroid of the moments (area-weighted when the dataset has 2D cells)
+};
+
+// Area-weighted moments over the dataset's 2D cells when it has any (polygons fan-triangulated with
+// signed areas, pixels, triangle strips, higher-order cells through their triangulation),
+// point-weighted over all points otherwise, or when every 2D cell has zero area. Extents and bounds
+// always cover all points. Threads accumulate with vtkSMPTools and reduce with +=.
+AutomaticFrame ComputeAutomaticFrame(vtkDataSet* input, CenterRule rule);
+
+} // namespace vtkTxk
+
+#endif

@@ -1,0 +1,173 @@
+// Private pieces shared by the filters whose mapping turns about an axis (cylinder, sphere):
+// evaluating a kernel mapping at every point into the output arrays, and the seam/pole step.
+#ifndef vtkTxkAxisMapping_h
+#define vtkTxkAxisMapping_h
+
+#include "vtkArrayDispatch.h"
+#include "vtkDataArrayRange.h"
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace vtkTxk
+{
+
+/// What a mapping gives at one point.
+struct PointTexture
+{
+  glm::dvec2 UV{ 0.0 };
+  glm::dvec3 GradU{ 0.0 }, GradV{ 0.0 }; // only filled when gradients are asked for
+  glm::dvec3 Local{ 0.0 };               // position in the mapping's frame
+  bool Pole = false;                     // theta is undefined here
+};
+
+/// Which optional arrays to produce, and how to store them.
+struct AxisMappingRequest
+{
+  bool DoublePrecision = false;
+  bool Jacobian = false;          // 6 components: du/dx du/dy du/dz dv/dx dv/dy dv/dz
+  bool ObjectCoordinates = false; // 3 components: PointTexture::Local
+};
+
+/// The arrays produced (optional ones are null when not requested) and one pole flag per point.
+struct AxisMappingArrays
+{
+  vtkSmartPointer<vtkDataArray> TCoords, Jacobian, ObjectCoordinates;
+  std::vector<unsigned char> IsPole;
+};
+
+/// Calls fn(id, p) for every point of input, in parallel. Explicit points are read through a
+/// typed range; implicit ones (vtkImageData, vtkRectilinearGrid) through GetPoint.
+template <typename Fn>
+void ForEachPoint(vtkDataSet* input, const Fn& fn)
+{
+  vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);
+  vtkDataArray* points =
+    pointSet && pointSet->GetPoints() ? pointSet->GetPoints()->GetData() : nullptr;
+  auto typed = [&fn](auto* array) {
+    vtkSMPTools::For(0, array->GetNumberOfTuples(), [&](vtkIdType begin, vtkIdType end) {
+      vtkIdType id = begin;
+      for (const auto p : vtk::DataArrayTupleRange<3>(array, begin, end))
+      {
+        fn(id++, glm::dvec3(p[0], p[1], p[2]));
+      }
+    });
+  };
+  if (points && vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::Reals>::Execute(points, typed))
+  {
+    return;
+  }
+  if (input->GetNumberOfPoints() == 0)
+  {
+    return;
+  }
+  double first[3];
+  input->GetPoint(0, first); // implicit grids build their point cache lazily: not inside threads
+  vtkSMPTools::For(0, input->GetNumberOfPoints(), [&](vtkIdType begin, vtkIdType end) {
+    double p[3];
+    for (vtkIdType id = begin; id < end; ++id)
+    {
+      input->GetPoint(id, p);
+      fn(id, glm::dvec3(p[0], p[1], p[2]));
+    }
+  });
+}
+
+namespace detail
+{
+template <typename ValueT, typename Evaluate>
+void FillArrays(vtkDataSet* input, const Evaluate& evaluate, const AxisMappingRequest& request,
+  AxisMappingArrays& result)
+{
+  const vtkIdType n = input->GetNumberOfPoints();
+  auto make = [n](int components) {
+    // vtkFloatArray / vtkDoubleArray rather than the bare template: what VTK and ParaView expect.
+    using ArrayT = std::conditional_t<std::is_same_v<ValueT, float>, vtkFloatArray, vtkDoubleArray>;
+    auto array = vtkSmartPointer<ArrayT>::New();
+    array->SetNumberOfComponents(components);
+    array->SetNumberOfTuples(n);
+    return array;
+  };
+  auto tcoords = make(2);
+  auto jacobian = request.Jacobian ? make(6) : nullptr;
+  auto object = request.ObjectCoordinates ? make(3) : nullptr;
+  ValueT* tc = tcoords->GetPointer(0);
+  ValueT* jac = jacobian ? jacobian->GetPointer(0) : nullptr;
+  ValueT* obj = object ? object->GetPointer(0) : nullptr;
+  result.IsPole.assign(static_cast<std::size_t>(n), 0);
+  unsigned char* pole = result.IsPole.data();
+  const bool gradients = request.Jacobian;
+  ForEachPoint(input, [&](vtkIdType id, const glm::dvec3& p) {
+    PointTexture t;
+    evaluate(p, gradients, t);
+    tc[2 * id] = static_cast<ValueT>(t.UV.x);
+    tc[2 * id + 1] = static_cast<ValueT>(t.UV.y);
+    pole[id] = t.Pole ? 1 : 0;
+    if (jac)
+    {
+      ValueT* row = jac + 6 * id;
+      for (int k = 0; k < 3; ++k)
+      {
+        row[k] = static_cast<ValueT>(t.GradU[k]);
+        row[3 + k] = static_cast<ValueT>(t.GradV[k]);
+      }
+    }
+    if (obj)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        obj[3 * id + k] = static_cast<ValueT>(t.Local[k]);
+      }
+    }
+  });
+  result.TCoords = tcoords;
+  result.Jacobian = jacobian;
+  result.ObjectCoordinates = object;
+}
+} // namespace detail
+
+/// Evaluates evaluate(const glm::dvec3& p, bool wantGradients, PointTexture& out) at every point.
+template <typename Evaluate>
+AxisMappingArrays MapAllPoints(
+  vtkDataSet* input, const Evaluate& evaluate, const AxisMappingRequest& request)
+{
+  AxisMappingArrays result;
+  if (request.DoublePrecision)
+  {
+    detail::FillArrays<double>(input, evaluate, request, result);
+  }
+  else
+  {
+    detail::FillArrays<float>(input, evaluate, request, result);
+  }
+  return result;
+}
+
+/// Relative tolerance for "on the axis" that suits how the input stores its points: a few
+/// roundings of float for float points, of double otherwise.
+double OnAxisToleranceFor(vtkDataSet* input);
+
+/// Shallow-copies input into output (a deep copy when the seam step will edit the topology),
+/// attaches the arrays, and when splitSeams is set and output is a vtkPolyData or
+/// vtkUnstructuredGrid, splits seams (and poles with splitPoles). Returns false with the reason in
+/// *error when splitting fails; output is then left for the caller to empty.
+bool AttachAndSplit(vtkDataSet* input, vtkDataSet* output, const AxisMappingArrays& arrays,
+  const char* tcoordsName, double uPeriod, bool splitSeams, bool splitPoles, std::string* error);
+
+/// Whether AttachAndSplit can split seams on this kind of dataset.
+bool CanSplitSeams(vtkDataSet* data);
+
+} // namespace vtkTxk
+
+#endif

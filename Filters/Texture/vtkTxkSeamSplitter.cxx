@@ -1,0 +1,431 @@
+#include "vtkTxkSeamSplitter.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include "txk/SeamSplit.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <sstream>
+
+namespace
+{
+
+// Cells as 64-bit offsets + connectivity: borrowed from a 64-bit vtkCellArray (no copy), or owned.
+struct CellLists
+{
+  std::vector<txk::SeamIndex> OwnedOffsets{ 0 };
+  std::vector<txk::SeamIndex> OwnedConnectivity;
+  const txk::SeamIndex* Offsets = nullptr;
+  const txk::SeamIndex* Connectivity = nullptr;
+  txk::SeamIndex NumberOfCells = 0;
+  vtkTypeInt64Array* BorrowedOffsets = nullptr; // reusable as the output's offsets when set
+
+  void Borrow(vtkCellArray* cells)
+  {
+    this->NumberOfCells = cells->GetNumberOfCells();
+    if (cells->IsStorage64Bit())
+    {
+      this->BorrowedOffsets = cells->GetOffsetsArray64();
+      this->Offsets = this->BorrowedOffsets->GetPointer(0);
+      this->Connectivity = cells->GetConnectivityArray64()->GetPointer(0);
+      return;
+    }
+    const vtkTypeInt32* offsets = cells->GetOffsetsArray32()->GetPointer(0);
+    const vtkTypeInt32* connectivity = cells->GetConnectivityArray32()->GetPointer(0);
+    this->OwnedOffsets.assign(offsets, offsets + this->NumberOfCells + 1);
+    this->OwnedConnectivity.assign(connectivity, connectivity + offsets[this->NumberOfCells]);
+    this->PointAtOwned();
+  }
+
+  void PointAtOwned()
+  {
+    this->BorrowedOffsets = nullptr;
+    this->Offsets = this->OwnedOffsets.data();
+    this->Connectivity = this->OwnedConnectivity.data();
+    this->NumberOfCells = static_cast<txk::SeamIndex>(this->OwnedOffsets.size()) - 1;
+  }
+
+  // Makes the lists owned (copying borrowed ones) so cells can be appended.
+  void Own()
+  {
+    if (this->BorrowedOffsets)
+    {
+      this->OwnedOffsets.assign(this->Offsets, this->Offsets + this->NumberOfCells + 1);
+      this->OwnedConnectivity.assign(
+        this->Connectivity, this->Connectivity + this->Offsets[this->NumberOfCells]);
+      this->PointAtOwned();
+    }
+  }
+};
+
+// Appends the triangles of every strip to `lists` (strip order; odd triangles reversed so all keep
+// the strip's orientation) and records the strip each triangle comes from.
+void AppendStripTriangles(
+  vtkCellArray* strips, CellLists& lists, std::vector<vtkIdType>& stripOfTriangle)
+{
+  CellLists stripLists;
+  stripLists.Borrow(strips);
+  lists.Own();
+  for (txk::SeamIndex strip = 0; strip < stripLists.NumberOfCells; ++strip)
+  {
+    const txk::SeamIndex* p = stripLists.Connectivity + stripLists.Offsets[strip];
+    const txk::SeamIndex n = stripLists.Offsets[strip + 1] - stripLists.Offsets[strip];
+    for (txk::SeamIndex k = 0; k + 2 < n; ++k)
+    {
+      const bool odd = (k % 2) != 0;
+      lists.OwnedConnectivity.push_back(odd ? p[k + 1] : p[k]);
+      lists.OwnedConnectivity.push_back(odd ? p[k] : p[k + 1]);
+      lists.OwnedConnectivity.push_back(p[k + 2]);
+      lists.OwnedOffsets.push_back(static_cast<txk::SeamIndex>(lists.OwnedConnectivity.size()));
+      stripOfTriangle.push_back(strip);
+    }
+  }
+  lists.PointAtOwned();
+}
+
+// Reads (u, v) of every point as doubles.
+struct GatherUV
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* tcoords, double* uv) const
+  {
+    vtkSMPTools::For(0, tcoords->GetNumberOfTuples(), [&](vtkIdType begin, vtkIdType end) {
+      vtkIdType id = begin;
+      for (const auto t : vtk::DataArrayTupleRange(tcoords, begin, end))
+      {
+        uv[2 * id] = static_cast<double>(t[0]);
+        uv[2 * id + 1] = static_cast<double>(t[1]);
+        ++id;
+      }
+    });
+  }
+};
+
+// A new array like `array` holding its first `keep` tuples, then copies of its tuples `appended`.
+vtkSmartPointer<vtkAbstractArray> Extended(vtkAbstractArray* array, vtkIdType keep, vtkIdList* appended)
+{
+  auto out = vtkSmartPointer<vtkAbstractArray>::Take(array->NewInstance());
+  out->SetNumberOfComponents(array->GetNumberOfComponents());
+  out->SetName(array->GetName());
+  out->CopyComponentNames(array);
+  if (array->HasInformation())
+  {
+    out->CopyInformation(array->GetInformation(), 1);
+  }
+  out->SetNumberOfTuples(keep + appended->GetNumberOfIds());
+  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
+  if (data && data->HasStandardMemoryLayout() && data->GetDataType() != VTK_BIT && keep > 0)
+  {
+    // Plain values in one block: copy the kept part in parallel (a large fresh array costs
+    // mostly page faults, which then spread over the threads).
+    const std::size_t tupleBytes =
+      static_cast<std::size_t>(data->GetNumberOfComponents()) * data->GetDataTypeSize();
+    const auto* from = static_cast<const unsigned char*>(data->GetVoidPointer(0));
+    auto* to = static_cast<unsigned char*>(out->GetVoidPointer(0));
+    vtkSMPTools::For(0, keep, [&](vtkIdType begin, vtkIdType end) {
+      std::memcpy(to + begin * tupleBytes, from + begin * tupleBytes, (end - begin) * tupleBytes);
+    });
+  }
+  else
+  {
+    out->InsertTuples(0, keep, 0, array);
+  }
+  out->InsertTuplesStartingAt(keep, appended, array);
+  return out;
+}
+
+// Replaces every array of `attributes` with its Extended version, keeping the active attributes.
+void ExtendAttributes(vtkDataSetAttributes* attributes, vtkIdType keep, vtkIdList* appended)
+{
+  vtkSmartPointer<vtkDataSetAttributes> extended =
+    vtkSmartPointer<vtkDataSetAttributes>::Take(attributes->NewInstance());
+  const int numArrays = attributes->GetNumberOfArrays();
+  std::vector<int> newIndex(numArrays, -1);
+  for (int i = 0; i < numArrays; ++i)
+  {
+    newIndex[i] = extended->AddArray(Extended(attributes->GetAbstractArray(i), keep, appended));
+  }
+  for (int type = 0; type < vtkDataSetAttributes::NUM_ATTRIBUTES; ++type)
+  {
+    vtkAbstractArray* active = attributes->GetAbstractAttribute(type);
+    for (int i = 0; active && i < numArrays; ++i)
+    {
+      if (attributes->GetAbstractArray(i) == active)
+      {
+        extended->SetActiveAttribute(newIndex[i], type);
+      }
+    }
+  }
+  attributes->ShallowCopy(extended);
+}
+
+vtkSmartPointer<vtkCellArray> MakeCells(const CellLists& lists, vtkTypeInt64Array* connectivity)
+{
+  vtkSmartPointer<vtkTypeInt64Array> offsets = lists.BorrowedOffsets; // unchanged: share them
+  if (!offsets)
+  {
+    offsets = vtkSmartPointer<vtkTypeInt64Array>::New();
+    offsets->SetNumberOfValues(lists.NumberOfCells + 1);
+    std::copy(lists.Offsets, lists.Offsets + lists.NumberOfCells + 1, offsets->GetPointer(0));
+  }
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, connectivity);
+  return cells;
+}
+
+// Points and curves carry no area to smear a texture over: they are left as they are.
+bool IsBelowTwoDimensions(unsigned char type)
+{
+  switch (type)
+  {
+    case VTK_EMPTY_CELL:
+    case VTK_VERTEX:
+    case VTK_POLY_VERTEX:
+    case VTK_LINE:
+    case VTK_POLY_LINE:
+    case VTK_QUADRATIC_EDGE:
+    case VTK_CUBIC_LINE:
+    case VTK_PARAMETRIC_CURVE:
+    case VTK_HIGHER_ORDER_EDGE:
+    case VTK_LAGRANGE_CURVE:
+    case VTK_BEZIER_CURVE:
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The polyhedron face streams renumbered like the cells' point lists (nullptr when there are none).
+vtkSmartPointer<vtkIdTypeArray> RenumberFaces(
+  vtkUnstructuredGrid* grid, const CellLists& lists, const txk::SeamIndex* newConnectivity)
+{
+  vtkIdTypeArray* faces = grid->GetFaces();
+  vtkIdTypeArray* locations = grid->GetFaceLocations();
+  if (!faces || !locations)
+  {
+    return nullptr;
+  }
+  auto renumbered = vtkSmartPointer<vtkIdTypeArray>::New();
+  renumbered->DeepCopy(faces);
+  for (txk::SeamIndex cell = 0; cell < lists.NumberOfCells; ++cell)
+  {
+    const vtkIdType location = locations->GetValue(cell);
+    const txk::SeamIndex first = lists.Offsets[cell];
+    const txk::SeamIndex last = lists.Offsets[cell + 1];
+    if (location < 0 ||
+      std::equal(lists.Connectivity + first, lists.Connectivity + last, newConnectivity + first))
+    {
+      continue;
+    }
+    vtkIdType* stream = renumbered->GetPointer(location);
+    const vtkIdType numFaces = *stream++;
+    for (vtkIdType face = 0; face < numFaces; ++face)
+    {
+      const vtkIdType numFacePoints = *stream++;
+      for (vtkIdType j = 0; j < numFacePoints; ++j, ++stream)
+      {
+        const txk::SeamIndex* found =
+          std::find(lists.Connectivity + first, lists.Connectivity + last, *stream);
+        if (found != lists.Connectivity + last)
+        {
+          *stream = newConnectivity[found - lists.Connectivity];
+        }
+      }
+    }
+  }
+  return renumbered;
+}
+
+bool Fail(std::string* error, const std::string& message)
+{
+  if (error)
+  {
+    *error = message;
+  }
+  return false;
+}
+} // namespace
+
+namespace vtkTxk
+{
+bool SplitSeamsAndPoles(vtkPointSet* mesh, const std::vector<unsigned char>& isPole,
+  const SeamOptions& options, std::string* error)
+{
+  vtkPolyData* polyData = vtkPolyData::SafeDownCast(mesh);
+  vtkUnstructuredGrid* grid = vtkUnstructuredGrid::SafeDownCast(mesh);
+  if (!polyData && !grid)
+  {
+    return Fail(error,
+      std::string("seam splitting needs a vtkPolyData or a vtkUnstructuredGrid, not ") +
+        (mesh ? mesh->GetClassName() : "nothing"));
+  }
+  const vtkIdType numPoints = mesh->GetNumberOfPoints();
+  if (numPoints == 0)
+  {
+    return true;
+  }
+  vtkDataArray* tcoords = mesh->GetPointData()->GetTCoords();
+  if (!tcoords || tcoords->GetNumberOfComponents() < 2 || tcoords->GetNumberOfTuples() != numPoints)
+  {
+    return Fail(error, "seam splitting needs active point TCoords with 2 components for every point");
+  }
+  if (!isPole.empty() && static_cast<vtkIdType>(isPole.size()) != numPoints)
+  {
+    std::ostringstream text;
+    text << "seam splitting got " << isPole.size() << " pole flags for " << numPoints << " points";
+    return Fail(error, text.str());
+  }
+
+  // The kernel reads (u, v) pairs as doubles: borrow a matching array, convert any other.
+  std::vector<double> uvStorage;
+  const double* uv = nullptr;
+  vtkDoubleArray* doubleTCoords = vtkDoubleArray::SafeDownCast(tcoords);
+  if (doubleTCoords && doubleTCoords->GetNumberOfComponents() == 2)
+  {
+    uv = doubleTCoords->GetPointer(0);
+  }
+  else
+  {
+    uvStorage.resize(2 * static_cast<std::size_t>(numPoints));
+    GatherUV gather;
+    if (!vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::Reals>::Execute(
+          tcoords, gather, uvStorage.data()))
+    {
+      gather(tcoords, uvStorage.data()); // integer or unusual arrays, through the generic API
+    }
+    uv = uvStorage.data();
+  }
+
+  // The cells to split, as one list.
+  CellLists lists;
+  std::vector<vtkIdType> stripOfTriangle;
+  std::vector<unsigned char> keepCell;
+  vtkCellArray* strips = polyData ? polyData->GetStrips() : nullptr;
+  const bool hasStrips = strips && strips->GetNumberOfCells() > 0;
+  if (polyData)
+  {
+    lists.Borrow(polyData->GetPolys());
+    if (hasStrips)
+    {
+      AppendStripTriangles(strips, lists, stripOfTriangle);
+    }
+  }
+  else
+  {
+    if (!grid->GetCells())
+    {
+      return true;
+    }
+    lists.Borrow(grid->GetCells());
+    const unsigned char* types = grid->GetCellTypesArray()->GetPointer(0);
+    keepCell.resize(static_cast<std::size_t>(lists.NumberOfCells));
+    vtkSMPTools::For(0, lists.NumberOfCells, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType cell = begin; cell < end; ++cell)
+      {
+        keepCell[cell] = IsBelowTwoDimensions(types[cell]) ? 1 : 0;
+      }
+    });
+  }
+
+  txk::SeamMesh kernelMesh;
+  kernelMesh.UV = uv;
+  kernelMesh.NumberOfPoints = numPoints;
+  kernelMesh.Offsets = lists.Offsets;
+  kernelMesh.NumberOfCells = lists.NumberOfCells;
+  kernelMesh.Connectivity = lists.Connectivity;
+  kernelMesh.IsPole = isPole.empty() ? nullptr : isPole.data();
+  kernelMesh.KeepCell = keepCell.empty() ? nullptr : keepCell.data();
+  txk::SeamSplitOptions kernelOptions;
+  kernelOptions.UPeriod = options.UPeriod;
+  kernelOptions.SplitPoles = options.SplitPoles;
+  kernelOptions.Parallel = [](txk::SeamIndex count,
+                             const std::function<void(txk::SeamIndex, txk::SeamIndex)>& body) {
+    vtkSMPTools::For(0, count, [&body](vtkIdType begin, vtkIdType end) { body(begin, end); });
+  };
+  vtkNew<vtkTypeInt64Array> connectivity; // filled by the kernel, so without a second copy
+  connectivity->SetNumberOfValues(lists.NumberOfCells > 0 ? lists.Offsets[lists.NumberOfCells] : 0);
+  txk::SeamSplitFailure failure;
+  const auto split =
+    txk::SplitSeamsAndPoles(kernelMesh, kernelOptions, connectivity->GetPointer(0), &failure);
+  if (!split)
+  {
+    return Fail(error, "cannot split the texture seams: " + txk::Describe(failure));
+  }
+  const auto numCopies = static_cast<vtkIdType>(split->SourcePoints.size());
+  if (numCopies == 0)
+  {
+    return true; // nothing straddles a seam or touches a pole: the mesh stays as it is
+  }
+
+  // Copies: positions and every point array from their source points, then their new uv.
+  vtkNew<vtkIdList> sources;
+  sources->SetNumberOfIds(numCopies);
+  std::copy(split->SourcePoints.begin(), split->SourcePoints.end(), sources->GetPointer(0));
+  vtkNew<vtkPoints> points;
+  points->SetData(
+    vtkDataArray::SafeDownCast(Extended(mesh->GetPoints()->GetData(), numPoints, sources)));
+  ExtendAttributes(mesh->GetPointData(), numPoints, sources);
+  vtkDataArray* newTCoords = mesh->GetPointData()->GetTCoords();
+  for (vtkIdType copy = 0; copy < numCopies; ++copy)
+  {
+    newTCoords->SetComponent(numPoints + copy, 0, split->UV[2 * copy]);
+    newTCoords->SetComponent(numPoints + copy, 1, split->UV[2 * copy + 1]);
+  }
+  mesh->SetPoints(points);
+
+  vtkSmartPointer<vtkCellArray> cells = MakeCells(lists, connectivity);
+  if (polyData)
+  {
+    if (hasStrips)
+    {
+      // Cells are numbered verts, lines, polys, strips: the strip triangles take the strips' place.
+      const vtkIdType firstStrip = polyData->GetNumberOfVerts() + polyData->GetNumberOfLines() +
+        polyData->GetPolys()->GetNumberOfCells();
+      vtkNew<vtkIdList> stripCells;
+      stripCells->SetNumberOfIds(static_cast<vtkIdType>(stripOfTriangle.size()));
+      for (std::size_t t = 0; t < stripOfTriangle.size(); ++t)
+      {
+        stripCells->SetId(static_cast<vtkIdType>(t), firstStrip + stripOfTriangle[t]);
+      }
+      ExtendAttributes(polyData->GetCellData(), firstStrip, stripCells);
+      polyData->SetStrips(vtkNew<vtkCellArray>());
+    }
+    polyData->SetPolys(cells);
+    polyData->DeleteCells(); // cell map and links refer to the old cells
+  }
+  else
+  {
+    vtkSmartPointer<vtkIdTypeArray> faces = RenumberFaces(grid, lists, connectivity->GetPointer(0));
+    vtkSmartPointer<vtkUnsignedCharArray> types = grid->GetCellTypesArray();
+    vtkSmartPointer<vtkIdTypeArray> locations = grid->GetFaceLocations();
+    if (faces)
+    {
+      grid->SetCells(types, cells, locations, faces);
+    }
+    else
+    {
+      grid->SetCells(types, cells);
+    }
+  }
+  return true;
+}
+}

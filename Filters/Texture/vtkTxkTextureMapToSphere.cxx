@@ -1,0 +1,148 @@
+#include "vtkTxkTextureMapToSphere.h"
+
+#include "vtkTxkArrayChecks.h"
+#include "vtkTxkAutomaticFrame.h"
+#include "vtkTxkAxisMapping.h"
+
+#include "vtkDataSet.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+
+#include "txk/SphereMapping.h"
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkTxkTextureMapToSphere);
+
+namespace
+{
+constexpr double DegreesToRadians = 3.1415926535897932384626433832795 / 180.0;
+
+glm::dvec3 Vec(const double v[3])
+{
+  return { v[0], v[1], v[2] };
+}
+} // namespace
+
+vtkTxkTextureMapToSphere::vtkTxkTextureMapToSphere()
+  : Center{ 0.0, 0.0, 0.0 }
+  , PolarAxis{ 0.0, 0.0, 1.0 }
+  , ReferenceDirection{ 1.0, 0.0, 0.0 }
+{
+  this->SetTCoordsArrayName("TCoords");
+}
+
+vtkTxkTextureMapToSphere::~vtkTxkTextureMapToSphere()
+{
+  this->SetTCoordsArrayName(nullptr);
+}
+
+int vtkTxkTextureMapToSphere::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkDataSet* output = vtkDataSet::GetData(outputVector);
+  if (!input || !output)
+  {
+    vtkErrorMacro("Input and output must be vtkDataSets.");
+    return 0;
+  }
+  output->Initialize(); // every early return below leaves an empty output
+
+  if (input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The input has no points: there is nothing to texture.");
+    return 1;
+  }
+  if (vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input))
+  {
+    const vtkIdType bad = vtkTxk::FindFirstNonFiniteTuple(pointSet->GetPoints()->GetData());
+    if (bad >= 0)
+    {
+      double p[3];
+      pointSet->GetPoint(bad, p);
+      vtkErrorMacro("Input point " << bad << " is not finite (" << p[0] << ", " << p[1] << ", "
+                                   << p[2] << "): no texture coordinates are computed.");
+      return 1;
+    }
+  }
+
+  txk::SphereFrame frame{ Vec(this->Center), Vec(this->PolarAxis), Vec(this->ReferenceDirection) };
+  const txk::SphereCover cover{ this->A, this->Theta0 * DegreesToRadians, this->B,
+    this->Phi0 * DegreesToRadians };
+  if (this->AutomaticCenter != OFF)
+  {
+    const vtkTxk::AutomaticFrame fit = vtkTxk::ComputeAutomaticFrame(input,
+      this->AutomaticCenter == BOUNDING_BOX ? vtkTxk::CenterRule::BoundingBox
+                                            : vtkTxk::CenterRule::AreaWeightedCentroid);
+    // Only the centre is used, and a centre exists for any non-empty input.
+    frame.Center = this->AutomaticCenter == BOUNDING_BOX ? Vec(fit.BoundsCenter) : Vec(fit.Center);
+  }
+
+  txk::FrameError frameError = txk::FrameError::None;
+  auto mapping = txk::SphereMapping::Create(frame, cover, &frameError);
+  if (!mapping)
+  {
+    std::ostringstream what;
+    what << "Center " << frame.Center.x << ' ' << frame.Center.y << ' ' << frame.Center.z
+         << ", PolarAxis " << frame.PolarAxis.x << ' ' << frame.PolarAxis.y << ' '
+         << frame.PolarAxis.z << ", ReferenceDirection " << frame.Reference.x << ' '
+         << frame.Reference.y << ' ' << frame.Reference.z << ", A " << cover.A << ", B " << cover.B;
+    vtkErrorMacro("Invalid sphere: " << txk::Describe(frameError) << " (" << what.str() << ").");
+    return 1;
+  }
+  mapping->SetOnAxisTolerance(vtkTxk::OnAxisToleranceFor(input));
+
+  vtkTxk::AxisMappingRequest request;
+  request.DoublePrecision = this->OutputPrecision == DOUBLE_PRECISION;
+  request.Jacobian = this->ComputeJacobian;
+  request.ObjectCoordinates = this->ComputeObjectCoordinates;
+  const txk::SphereMapping& m = *mapping;
+  const auto arrays = vtkTxk::MapAllPoints(
+    input,
+    [&m](const glm::dvec3& p, bool gradients, vtkTxk::PointTexture& t) {
+      t.UV = gradients ? m.Map(p, &t.GradU, &t.GradV) : m.Map(p);
+      t.Local = m.Local(p);
+      t.Pole = m.IsAtPole(p);
+    },
+    request);
+
+  std::string error;
+  if (!vtkTxk::AttachAndSplit(input, output, arrays, this->TCoordsArrayName, m.UPeriod(),
+        this->SeamMode == SPLIT_SEAM, this->PoleMode == SPLIT_POLES, &error))
+  {
+    output->Initialize();
+    vtkErrorMacro("Splitting the texture seam failed: " << error);
+    return 1;
+  }
+  return 1;
+}
+
+void vtkTxkTextureMapToSphere::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* const centerModes[] = { "OFF", "BOUNDING_BOX", "AREA_WEIGHTED_CENTROID" };
+  os << indent << "Center: " << this->Center[0] << ' ' << this->Center[1] << ' ' << this->Center[2]
+     << '\n';
+  os << indent << "PolarAxis: " << this->PolarAxis[0] << ' ' << this->PolarAxis[1] << ' '
+     << this->PolarAxis[2] << '\n';
+  os << indent << "ReferenceDirection: " << this->ReferenceDirection[0] << ' '
+     << this->ReferenceDirection[1] << ' ' << this->ReferenceDirection[2] << '\n';
+  os << indent << "A: " << this->A << '\n';
+  os << indent << "Theta0 (degrees): " << this->Theta0 << '\n';
+  os << indent << "B: " << this->B << '\n';
+  os << indent << "Phi0 (degrees): " << this->Phi0 << '\n';
+  os << indent << "AutomaticCenter: " << centerModes[this->AutomaticCenter] << '\n';
+  os << indent << "SeamMode: " << (this->SeamMode == SPLIT_SEAM ? "SPLIT_SEAM" : "NO_SPLIT") << '\n';
+  os << indent << "PoleMode: " << (this->PoleMode == SPLIT_POLES ? "SPLIT_POLES" : "KEEP_POLES")
+     << '\n';
+  os << indent << "ComputeJacobian: " << this->ComputeJacobian << '\n';
+  os << indent << "ComputeObjectCoordinates: " << this->ComputeObjectCoordinates << '\n';
+  os << indent << "TCoordsArrayName: " << (this->TCoordsArrayName ? this->TCoordsArrayName : "(none)")
+     << '\n';
+  os << indent << "OutputPrecision: "
+     << (this->OutputPrecision == DOUBLE_PRECISION ? "double" : "float") << '\n';
+}

@@ -1,0 +1,473 @@
+#include "vtkTxkTwoStageTextureMap.h"
+
+#include "vtkTxkArrayChecks.h"
+#include "vtkTxkAutomaticFrame.h"
+#include "vtkTxkAxisMapping.h"
+
+#include "vtkDataSet.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "txk/IntermediateSurface.h"
+#include "txk/MappingFrame.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <type_traits>
+
+vtkStandardNewMacro(vtkTxkTwoStageTextureMap);
+
+namespace
+{
+
+glm::dvec3 Vec(const double v[3])
+{
+  return { v[0], v[1], v[2] };
+}
+
+const char* ShapeName(int shape)
+{
+  switch (shape)
+  {
+    case vtkTxkTwoStageTextureMap::PLANE:
+      return "plane";
+    case vtkTxkTwoStageTextureMap::CYLINDER:
+      return "cylinder";
+    case vtkTxkTwoStageTextureMap::SPHERE:
+      return "sphere";
+    default:
+      return "box";
+  }
+}
+
+// Where the intermediate surface sits, in the filter's own terms (see the class documentation).
+struct Placement
+{
+  glm::dvec3 Center{ 0.0 };
+  glm::dvec3 Axis{ 0.0, 0.0, 1.0 };
+  glm::dvec3 Reference{ 1.0, 0.0, 0.0 };
+  double Radius = 1.0;
+  double Height = 1.0;
+  glm::dvec3 Size{ 1.0 };
+
+  std::string Describe() const
+  {
+    std::ostringstream s;
+    s << "Center " << Center.x << ' ' << Center.y << ' ' << Center.z << ", Axis " << Axis.x << ' '
+      << Axis.y << ' ' << Axis.z << ", ReferenceDirection " << Reference.x << ' ' << Reference.y
+      << ' ' << Reference.z << ", Radius " << Radius << ", Height " << Height << ", Size " << Size.x
+      << ' ' << Size.y << ' ' << Size.z;
+    return s.str();
+  }
+};
+
+bool IsPositiveFinite(double value)
+{
+  return value > 0.0 && std::isfinite(value);
+}
+
+std::optional<txk::IntermediateSurface> BuildSurface(
+  int shape, const Placement& place, double onAxisTolerance, std::string* error)
+{
+  txk::FrameError frameError = txk::FrameError::None;
+  const auto frame = txk::AxisFrame::Create(place.Center, place.Axis, place.Reference, &frameError);
+  if (!frame)
+  {
+    *error = txk::Describe(frameError);
+    return std::nullopt;
+  }
+  switch (shape)
+  {
+    case vtkTxkTwoStageTextureMap::PLANE:
+    {
+      if (!IsPositiveFinite(place.Size.x) || !IsPositiveFinite(place.Size.y))
+      {
+        *error = "the plane's Size[0] and Size[1] must be positive and finite";
+        return std::nullopt;
+      }
+      const glm::dvec3 i = place.Size.x * frame->E1;
+      const glm::dvec3 j = place.Size.y * frame->E2;
+      txk::PlaneFrameError planeError = txk::PlaneFrameError::None;
+      const auto plane = txk::PlaneMapping::Create(place.Center - 0.5 * (i + j), i, j, &planeError);
+      if (!plane)
+      {
+        *error = txk::Describe(planeError);
+        return std::nullopt;
+      }
+      return txk::IntermediateSurface::FromPlane(*plane);
+    }
+    case vtkTxkTwoStageTextureMap::CYLINDER:
+    {
+      if (!IsPositiveFinite(place.Height))
+      {
+        *error = "the cylinder's Height must be positive and finite";
+        return std::nullopt;
+      }
+      txk::CylinderFrame cylinderFrame{ place.Center - 0.5 * place.Height * frame->Axis, frame->Axis,
+        frame->E1 };
+      txk::CylinderCover cover;
+      cover.Height = place.Height;
+      auto cylinder = txk::CylinderMapping::Create(cylinderFrame, cover, &frameError);
+      if (!cylinder)
+      {
+        *error = txk::Describe(frameError);
+        return std::nullopt;
+      }
+      cylinder->SetOnAxisTolerance(onAxisTolerance);
+      return txk::IntermediateSurface::FromCylinder(*cylinder, place.Radius, error);
+    }
+    case vtkTxkTwoStageTextureMap::SPHERE:
+    {
+      txk::SphereFrame sphereFrame{ place.Center, frame->Axis, frame->E1 };
+      auto sphere = txk::SphereMapping::Create(sphereFrame, txk::SphereCover{}, &frameError);
+      if (!sphere)
+      {
+        *error = txk::Describe(frameError);
+        return std::nullopt;
+      }
+      sphere->SetOnAxisTolerance(onAxisTolerance);
+      return txk::IntermediateSurface::FromSphere(*sphere, place.Radius, error);
+    }
+    default:
+    {
+      txk::BoxFrame boxFrame{ place.Center, frame->E1, frame->E2, place.Size };
+      const auto box = txk::BoxMapping::Create(boxFrame, error);
+      if (!box)
+      {
+        return std::nullopt;
+      }
+      return txk::IntermediateSurface::FromBox(*box);
+    }
+  }
+}
+
+// Largest distance of the input's points from the line (or, with no axis, the point) through
+// center; in parallel.
+double FarthestDistance(vtkDataSet* input, const glm::dvec3& center, const glm::dvec3* axis)
+{
+  vtkSMPThreadLocal<double> local(0.0);
+  vtkTxk::ForEachPoint(input, [&](vtkIdType, const glm::dvec3& p) {
+    glm::dvec3 d = p - center;
+    if (axis)
+    {
+      d -= glm::dot(d, *axis) * *axis;
+    }
+    double& farthest = local.Local();
+    farthest = std::max(farthest, glm::length(d));
+  });
+  double result = 0.0;
+  for (double d : local)
+  {
+    result = std::max(result, d);
+  }
+  // A relative sliver more, so that the farthest points stay inside despite rounding and rays
+  // cast outward from them still meet the surface.
+  return result * (1.0 + 1e-9);
+}
+
+// The intermediate surface fitted around the input (see the class documentation).
+Placement FitPlacement(vtkDataSet* input, const vtkTxk::AutomaticFrame& fit, int shape)
+{
+  std::array<glm::dvec3, 3> axes;
+  std::array<double, 3> mid, extent;
+  for (int k = 0; k < 3; ++k)
+  {
+    axes[k] = glm::normalize(Vec(fit.Axes[k]));
+    mid[k] = 0.5 * (fit.AxisRange[k][0] + fit.AxisRange[k][1]);
+    extent[k] = fit.AxisRange[k][1] - fit.AxisRange[k][0];
+  }
+  // Flat inputs have a zero extent: keep the sizes valid with a sliver of the largest extent.
+  const double minimum = std::max(1e-6 * extent[0], 1e-300);
+  for (double& e : extent)
+  {
+    e = std::max(e, minimum);
+  }
+  const glm::dvec3 center = Vec(fit.Center);
+  Placement place;
+  if (shape == vtkTxkTwoStageTextureMap::CYLINDER || shape == vtkTxkTwoStageTextureMap::SPHERE)
+  {
+    // The axis whose extent stands apart: the long axis of a tall shape, the normal of a flat one.
+    const int axisIndex = (extent[0] - extent[1] >= extent[1] - extent[2]) ? 0 : 2;
+    const int referenceIndex = axisIndex == 0 ? 1 : 0;
+    place.Axis = axes[axisIndex];
+    place.Reference = axes[referenceIndex];
+    if (shape == vtkTxkTwoStageTextureMap::CYLINDER)
+    {
+      place.Center = center + mid[axisIndex] * place.Axis;
+      place.Height = extent[axisIndex];
+      place.Radius = FarthestDistance(input, center, &place.Axis);
+    }
+    else
+    {
+      place.Center = center;
+      place.Radius = FarthestDistance(input, center, nullptr);
+    }
+    if (!(place.Radius > minimum))
+    {
+      place.Radius = extent[0]; // every point on the axis (or at the centre): any radius works
+    }
+    return place;
+  }
+  // Plane and box: X along the largest extent, Z (the plane's normal) along the smallest.
+  place.Center = center + mid[0] * axes[0] + mid[1] * axes[1] + mid[2] * axes[2];
+  place.Axis = axes[2];
+  place.Reference = axes[0];
+  place.Size = { extent[0], extent[1], extent[2] };
+  return place;
+}
+
+} // namespace
+
+vtkTxkTwoStageTextureMap::vtkTxkTwoStageTextureMap()
+  : Center{ 0.0, 0.0, 0.0 }
+  , Axis{ 0.0, 0.0, 1.0 }
+  , ReferenceDirection{ 1.0, 0.0, 0.0 }
+  , Size{ 1.0, 1.0, 1.0 }
+  , ViewPoint{ 0.0, 0.0, 10.0 }
+{
+  this->SetTCoordsArrayName("TCoords");
+}
+
+vtkTxkTwoStageTextureMap::~vtkTxkTwoStageTextureMap()
+{
+  this->SetTCoordsArrayName(nullptr);
+}
+
+int vtkTxkTwoStageTextureMap::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkDataSet* output = vtkDataSet::GetData(outputVector);
+  if (!input || !output)
+  {
+    vtkErrorMacro("Input and output must be vtkDataSets.");
+    return 0;
+  }
+  output->Initialize(); // every early return below leaves an empty output
+
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  if (numPoints == 0)
+  {
+    vtkErrorMacro("The input has no points: there is nothing to texture.");
+    return 1;
+  }
+  if (vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input))
+  {
+    const vtkIdType bad = vtkTxk::FindFirstNonFiniteTuple(pointSet->GetPoints()->GetData());
+    if (bad >= 0)
+    {
+      double p[3];
+      pointSet->GetPoint(bad, p);
+      vtkErrorMacro("Input point " << bad << " is not finite (" << p[0] << ", " << p[1] << ", "
+                                   << p[2] << "): no texture coordinates are computed.");
+      return 1;
+    }
+  }
+  if (this->Projection == REFLECTED_RAY &&
+    !(std::isfinite(this->ViewPoint[0]) && std::isfinite(this->ViewPoint[1]) &&
+      std::isfinite(this->ViewPoint[2])))
+  {
+    vtkErrorMacro("The ViewPoint has a NaN or infinite component.");
+    return 1;
+  }
+
+  // Normals, for the projections that cast along or reflect about them.
+  const bool needNormals = this->Projection == OBJECT_NORMAL || this->Projection == REFLECTED_RAY;
+  vtkSmartPointer<vtkDataArray> normals = input->GetPointData()->GetNormals();
+  bool normalsComputed = false;
+  if (needNormals && !normals)
+  {
+    vtkPolyData* polyData = vtkPolyData::SafeDownCast(input);
+    if (!polyData)
+    {
+      vtkErrorMacro("Projection " << (this->Projection == OBJECT_NORMAL ? "OBJECT_NORMAL" : "REFLECTED_RAY")
+                                  << " needs point normals, and this " << input->GetClassName()
+                                  << " has none: add them (e.g. with a normals filter) or use "
+                                     "INTERMEDIATE_NORMAL or CENTROID_RAY.");
+      return 1;
+    }
+    vtkNew<vtkPolyData> copy;
+    copy->ShallowCopy(polyData);
+    vtkNew<vtkPolyDataNormals> normalsFilter;
+    normalsFilter->SetInputData(copy);
+    normalsFilter->SplittingOff(); // keep every point as it is: the output shares the input's points
+    normalsFilter->ComputePointNormalsOn();
+    normalsFilter->ComputeCellNormalsOff();
+    normalsFilter->Update();
+    normals = normalsFilter->GetOutput()->GetPointData()->GetNormals();
+    if (!normals || normals->GetNumberOfTuples() != numPoints)
+    {
+      vtkErrorMacro("Projection " << (this->Projection == OBJECT_NORMAL ? "OBJECT_NORMAL" : "REFLECTED_RAY")
+                                  << " needs point normals, and none can be computed for this "
+                                     "polydata (it has no polygons).");
+      return 1;
+    }
+    normalsComputed = true;
+  }
+  if (needNormals)
+  {
+    if (normals->GetNumberOfComponents() != 3 || normals->GetNumberOfTuples() != numPoints)
+    {
+      vtkErrorMacro("The point normals must have 3 components and one tuple per point.");
+      return 1;
+    }
+    const vtkIdType bad = vtkTxk::FindFirstNonFiniteTuple(normals);
+    if (bad >= 0)
+    {
+      vtkErrorMacro("Normal " << bad << " is not finite: no texture coordinates are computed.");
+      return 1;
+    }
+  }
+
+  // The object's centre, and the intermediate surface's placement.
+  Placement place;
+  place.Center = Vec(this->Center);
+  place.Axis = Vec(this->Axis);
+  place.Reference = Vec(this->ReferenceDirection);
+  place.Radius = this->Radius;
+  place.Height = this->Height;
+  place.Size = Vec(this->Size);
+  glm::dvec3 centroid(0.0);
+  if (this->AutomaticPlacement || this->Projection == CENTROID_RAY)
+  {
+    const vtkTxk::AutomaticFrame fit = vtkTxk::ComputeAutomaticFrame(input,
+      this->CentroidMode == BOUNDING_BOX ? vtkTxk::CenterRule::BoundingBox
+                                         : vtkTxk::CenterRule::AreaWeightedCentroid);
+    if (this->AutomaticPlacement && !fit.Valid)
+    {
+      vtkErrorMacro("No automatic placement fits the input (its points are coincident or "
+                    "colinear): set AutomaticPlacement off and place the "
+                    << ShapeName(this->IntermediateSurface) << " by hand.");
+      return 1;
+    }
+    centroid = Vec(fit.Center); // also meaningful for colinear points
+    if (this->AutomaticPlacement)
+    {
+      place = FitPlacement(input, fit, this->IntermediateSurface);
+    }
+  }
+
+  std::string error;
+  const auto surface =
+    BuildSurface(this->IntermediateSurface, place, vtkTxk::OnAxisToleranceFor(input), &error);
+  if (!surface)
+  {
+    vtkErrorMacro("Invalid intermediate " << ShapeName(this->IntermediateSurface) << ": " << error
+                                          << " (" << place.Describe() << ").");
+    return 1;
+  }
+  const txk::TwoStageProjector projector(*surface,
+    static_cast<txk::TwoStageProjection>(this->Projection), centroid, Vec(this->ViewPoint));
+
+  // Both stages at every point.
+  vtkSmartPointer<vtkDataArray> tcoords;
+  if (this->OutputPrecision == DOUBLE_PRECISION)
+  {
+    tcoords = vtkSmartPointer<vtkDoubleArray>::New();
+  }
+  else
+  {
+    tcoords = vtkSmartPointer<vtkFloatArray>::New();
+  }
+  tcoords->SetNumberOfComponents(2);
+  tcoords->SetNumberOfTuples(numPoints);
+  vtkNew<vtkUnsignedCharArray> missed;
+  missed->SetName("TwoStageMiss");
+  missed->SetNumberOfComponents(1);
+  missed->SetNumberOfTuples(numPoints);
+  vtkTxk::AxisMappingArrays arrays;
+  arrays.IsPole.assign(static_cast<std::size_t>(numPoints), 0);
+  unsigned char* pole = arrays.IsPole.data();
+  unsigned char* miss = missed->GetPointer(0);
+  auto fill = [&](auto* uv) {
+    vtkDataArray* n = needNormals ? normals.Get() : nullptr;
+    vtkTxk::ForEachPoint(input, [&](vtkIdType id, const glm::dvec3& p) {
+      double normal[3] = { 0.0, 0.0, 0.0 };
+      if (n)
+      {
+        n->GetTuple(id, normal);
+      }
+      const txk::ProjectedPoint r = projector.Project(p, Vec(normal));
+      using ValueT = std::remove_pointer_t<decltype(uv)>;
+      uv[2 * id] = static_cast<ValueT>(r.UV.x);
+      uv[2 * id + 1] = static_cast<ValueT>(r.UV.y);
+      miss[id] = r.Missed ? 1 : 0;
+      pole[id] = r.Pole ? 1 : 0;
+    });
+  };
+  if (auto* d = vtkDoubleArray::SafeDownCast(tcoords))
+  {
+    fill(d->GetPointer(0));
+  }
+  else
+  {
+    fill(vtkFloatArray::SafeDownCast(tcoords)->GetPointer(0));
+  }
+  arrays.TCoords = tcoords;
+
+  // Extra point arrays go on a shallow copy first, so that seam copies carry them too.
+  vtkSmartPointer<vtkDataSet> withArrays = vtkSmartPointer<vtkDataSet>::Take(input->NewInstance());
+  withArrays->ShallowCopy(input);
+  withArrays->GetPointData()->AddArray(missed);
+  if (normalsComputed)
+  {
+    normals->SetName("Normals");
+    withArrays->GetPointData()->SetNormals(normals);
+  }
+  const bool periodic = this->IntermediateSurface == CYLINDER || this->IntermediateSurface == SPHERE;
+  if (!vtkTxk::AttachAndSplit(withArrays, output, arrays, this->TCoordsArrayName,
+        surface->UPeriod(), periodic && this->SeamMode == SPLIT_SEAM,
+        this->PoleMode == SPLIT_POLES, &error))
+  {
+    output->Initialize();
+    vtkErrorMacro("Splitting the texture seam failed: " << error);
+    return 1;
+  }
+  return 1;
+}
+
+void vtkTxkTwoStageTextureMap::PrintSelf(ostream& os, vtkIndent indent)
+{
+  static const char* const projections[] = { "OBJECT_NORMAL", "INTERMEDIATE_NORMAL", "CENTROID_RAY",
+    "REFLECTED_RAY" };
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "IntermediateSurface: " << ShapeName(this->IntermediateSurface) << '\n';
+  os << indent << "Projection: " << projections[this->Projection] << '\n';
+  os << indent << "Center: " << this->Center[0] << ' ' << this->Center[1] << ' ' << this->Center[2]
+     << '\n';
+  os << indent << "Axis: " << this->Axis[0] << ' ' << this->Axis[1] << ' ' << this->Axis[2] << '\n';
+  os << indent << "ReferenceDirection: " << this->ReferenceDirection[0] << ' '
+     << this->ReferenceDirection[1] << ' ' << this->ReferenceDirection[2] << '\n';
+  os << indent << "Radius: " << this->Radius << '\n';
+  os << indent << "Height: " << this->Height << '\n';
+  os << indent << "Size: " << this->Size[0] << ' ' << this->Size[1] << ' ' << this->Size[2] << '\n';
+  os << indent << "AutomaticPlacement: " << (this->AutomaticPlacement ? "on" : "off") << '\n';
+  os << indent << "CentroidMode: "
+     << (this->CentroidMode == BOUNDING_BOX ? "BOUNDING_BOX" : "AREA_WEIGHTED_CENTROID") << '\n';
+  os << indent << "ViewPoint: " << this->ViewPoint[0] << ' ' << this->ViewPoint[1] << ' '
+     << this->ViewPoint[2] << '\n';
+  os << indent << "SeamMode: " << (this->SeamMode == SPLIT_SEAM ? "SPLIT_SEAM" : "NO_SPLIT") << '\n';
+  os << indent << "PoleMode: " << (this->PoleMode == SPLIT_POLES ? "SPLIT_POLES" : "KEEP_POLES")
+     << '\n';
+  os << indent << "TCoordsArrayName: " << (this->TCoordsArrayName ? this->TCoordsArrayName : "(none)")
+     << '\n';
+  os << indent << "OutputPrecision: " << (this->OutputPrecision == DOUBLE_PRECISION ? "double" : "float")
+     << '\n';
+}

@@ -1,0 +1,235 @@
+/**
+ * @class   vtkTxkTwoStageTextureMap
+ * @brief   two-stage texture mapping (Bier & Sloan 1986) through an intermediate surface
+ *
+ * Stage one puts the texture on a simple intermediate surface with its canonical mapping;
+ * stage two carries every object point to a point of that surface and gives it that point's
+ * (u, v).
+ *
+ * IntermediateSurface, all placed by Center, Axis, ReferenceDirection and the sizes; with the unit
+ * frame X = ReferenceDirection made perpendicular to Axis, Y = Axis x X, Z = Axis:
+ *   PLANE    the plane through Center with normal Axis; the rectangle Center ± Size[0]/2 X
+ *            ± Size[1]/2 Y holds the texture once (u along X, v along Y, (0,0) at its corner).
+ *   CYLINDER radius Radius about the axis line through Center; u = theta/2pi from X
+ *            (right-handed about Axis), v = 0 at Center - Height/2 Axis, 1 at Center + Height/2 Axis.
+ *            The cylinder is open and unbounded along its axis.
+ *   SPHERE   radius Radius about Center, polar axis Axis: u = theta/2pi, v = phi/pi.
+ *   BOX      centred at Center, edges Size along X, Y, Z; the six faces share [0,1]² as a 3x2
+ *            atlas (bottom row +X +Y +Z, top row -X -Y -Z, each face seen from outside, +Z up on
+ *            the side faces; see txk/BoxMapping.h).
+ *
+ * Projection, how a point p with object normal n reaches the intermediate surface:
+ *   OBJECT_NORMAL       the line through p along n (the nearer hit of both directions);
+ *   INTERMEDIATE_NORMAL the surface point whose own normal passes through p (the orthogonal,
+ *                       radial or central projection; for the box the nearest face point);
+ *   CENTROID_RAY        the ray from the object's centroid through p (for a closed surface around
+ *                       the centroid, its exit point);
+ *   REFLECTED_RAY       the view ray from ViewPoint to p reflected about n and cast from p (an
+ *                       environment map).
+ * A ray that misses (or cannot be cast: zero normal, p at the centroid or the view point) falls
+ * back to INTERMEDIATE_NORMAL and the point is flagged 1 in the unsigned-char point array
+ * "TwoStageMiss" (0 elsewhere), so coordinates are never NaN.
+ *
+ * Normals: OBJECT_NORMAL and REFLECTED_RAY use the input's point normals; a vtkPolyData without
+ * them gets them from vtkPolyDataNormals (no splitting, so the points stay the same) and they are
+ * passed to the output. Other datasets without normals are refused.
+ *
+ * AutomaticPlacement (default on) fits the intermediate surface around the input instead of
+ * Center/Axis/ReferenceDirection/Radius/Height/Size: the frame's axes are the input's principal
+ * axes; a cylinder or sphere takes as Axis the one whose extent stands apart (the long axis of a
+ * tall object), its centre from CentroidMode and the radius reaching the farthest point (plus
+ * 1e-9 of it, so rounding leaves no point outside); a box
+ * encloses the input's extents along the principal axes (X the largest, Z the smallest); a plane
+ * is normal to the smallest extent and spans the other two. CentroidMode (BOUNDING_BOX centre or
+ * AREA_WEIGHTED_CENTROID, the default) also gives the centroid of CENTROID_RAY.
+ *
+ * Seams: for CYLINDER and SPHERE, SeamMode SPLIT_SEAM (default) duplicates the points of cells
+ * straddling u = 0/1 and PoleMode SPLIT_POLES gives each cell its own copy of a sphere pole, as
+ * in vtkTxkTextureMapToCylinder (vtkPolyData and vtkUnstructuredGrid only). The box atlas is not
+ * split: cells straddling two faces interpolate between their cells of the atlas.
+ *
+ * Bad input (no points, a NaN or infinite point or normal, an invalid frame or size, missing
+ * normals on a non-polydata input) gives one error message and an empty output.
+ */
+#ifndef vtkTxkTwoStageTextureMap_h
+#define vtkTxkTwoStageTextureMap_h
+
+#include "vtkDataSetAlgorithm.h"
+#include "vtkTxkFiltersTextureModule.h"
+
+class VTKTXKFILTERSTEXTURE_EXPORT vtkTxkTwoStageTextureMap : public vtkDataSetAlgorithm
+{
+public:
+  static vtkTxkTwoStageTextureMap* New();
+  vtkTypeMacro(vtkTxkTwoStageTextureMap, vtkDataSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum IntermediateSurfaces
+  {
+    PLANE = 0,
+    CYLINDER = 1,
+    SPHERE = 2,
+    BOX = 3
+  };
+
+  ///@{
+  /// The intermediate surface (default CYLINDER).
+  vtkSetClampMacro(IntermediateSurface, int, PLANE, BOX);
+  vtkGetMacro(IntermediateSurface, int);
+  void SetIntermediateSurfaceToPlane() { this->SetIntermediateSurface(PLANE); }
+  void SetIntermediateSurfaceToCylinder() { this->SetIntermediateSurface(CYLINDER); }
+  void SetIntermediateSurfaceToSphere() { this->SetIntermediateSurface(SPHERE); }
+  void SetIntermediateSurfaceToBox() { this->SetIntermediateSurface(BOX); }
+  ///@}
+
+  enum Projections
+  {
+    OBJECT_NORMAL = 0,
+    INTERMEDIATE_NORMAL = 1,
+    CENTROID_RAY = 2,
+    REFLECTED_RAY = 3
+  };
+
+  ///@{
+  /// How object points reach the intermediate surface (default INTERMEDIATE_NORMAL).
+  vtkSetClampMacro(Projection, int, OBJECT_NORMAL, REFLECTED_RAY);
+  vtkGetMacro(Projection, int);
+  ///@}
+
+  ///@{
+  /// Centre of the intermediate surface (default 0,0,0). Ignored with AutomaticPlacement.
+  vtkSetVector3Macro(Center, double);
+  vtkGetVector3Macro(Center, double);
+  ///@}
+
+  ///@{
+  /// Cylinder axis, sphere polar axis, plane normal, box Z (default 0,0,1). Ignored with
+  /// AutomaticPlacement.
+  vtkSetVector3Macro(Axis, double);
+  vtkGetVector3Macro(Axis, double);
+  ///@}
+
+  ///@{
+  /// Direction of theta = 0, of the plane's u and the box's X; its part perpendicular to Axis is
+  /// used (default 1,0,0). Ignored with AutomaticPlacement.
+  vtkSetVector3Macro(ReferenceDirection, double);
+  vtkGetVector3Macro(ReferenceDirection, double);
+  ///@}
+
+  ///@{
+  /// Radius of the cylinder or sphere, > 0 (default 1). Ignored with AutomaticPlacement.
+  vtkSetMacro(Radius, double);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  ///@{
+  /// Length along the cylinder's axis that v = 0..1 spans, > 0 (default 1). Ignored with
+  /// AutomaticPlacement.
+  vtkSetMacro(Height, double);
+  vtkGetMacro(Height, double);
+  ///@}
+
+  ///@{
+  /// Box edge lengths along X, Y, Z; the plane uses Size[0] x Size[1] (default 1,1,1; > 0).
+  /// Ignored with AutomaticPlacement.
+  vtkSetVector3Macro(Size, double);
+  vtkGetVector3Macro(Size, double);
+  ///@}
+
+  ///@{
+  /// Fit the intermediate surface around the input (default on).
+  vtkSetMacro(AutomaticPlacement, bool);
+  vtkGetMacro(AutomaticPlacement, bool);
+  vtkBooleanMacro(AutomaticPlacement, bool);
+  ///@}
+
+  enum CentroidModes
+  {
+    BOUNDING_BOX = 0,
+    AREA_WEIGHTED_CENTROID = 1
+  };
+
+  ///@{
+  /// The object's centre: of its bounding box or its area-weighted centroid (default).
+  vtkSetClampMacro(CentroidMode, int, BOUNDING_BOX, AREA_WEIGHTED_CENTROID);
+  vtkGetMacro(CentroidMode, int);
+  ///@}
+
+  ///@{
+  /// The eye for REFLECTED_RAY (default 0,0,10).
+  vtkSetVector3Macro(ViewPoint, double);
+  vtkGetVector3Macro(ViewPoint, double);
+  ///@}
+
+  enum SeamModes
+  {
+    SPLIT_SEAM = 0,
+    NO_SPLIT = 1
+  };
+
+  ///@{
+  /// SPLIT_SEAM (default) duplicates points along the cylinder's or sphere's seam; NO_SPLIT leaves
+  /// the topology as is.
+  vtkSetClampMacro(SeamMode, int, SPLIT_SEAM, NO_SPLIT);
+  vtkGetMacro(SeamMode, int);
+  ///@}
+
+  enum PoleModes
+  {
+    SPLIT_POLES = 0,
+    KEEP_POLES = 1
+  };
+
+  ///@{
+  /// With SPLIT_SEAM: SPLIT_POLES (default) gives each cell its own copy of points mapped to a
+  /// sphere pole; KEEP_POLES shares them.
+  vtkSetClampMacro(PoleMode, int, SPLIT_POLES, KEEP_POLES);
+  vtkGetMacro(PoleMode, int);
+  ///@}
+
+  ///@{
+  /// Name of the output texture-coordinate array (default "TCoords").
+  vtkSetStringMacro(TCoordsArrayName);
+  vtkGetStringMacro(TCoordsArrayName);
+  ///@}
+
+  enum Precision
+  {
+    SINGLE_PRECISION = 0,
+    DOUBLE_PRECISION = 1
+  };
+
+  ///@{
+  /// Storage of the texture coordinates: SINGLE_PRECISION (float, default) or DOUBLE_PRECISION.
+  vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
+  vtkGetMacro(OutputPrecision, int);
+  ///@}
+
+protected:
+  vtkTxkTwoStageTextureMap();
+  ~vtkTxkTwoStageTextureMap() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int IntermediateSurface = CYLINDER;
+  int Projection = INTERMEDIATE_NORMAL;
+  double Center[3];
+  double Axis[3];
+  double ReferenceDirection[3];
+  double Radius = 1.0;
+  double Height = 1.0;
+  double Size[3];
+  bool AutomaticPlacement = true;
+  int CentroidMode = AREA_WEIGHTED_CENTROID;
+  double ViewPoint[3];
+  int SeamMode = SPLIT_SEAM;
+  int PoleMode = SPLIT_POLES;
+  char* TCoordsArrayName = nullptr;
+  int OutputPrecision = SINGLE_PRECISION;
+
+private:
+  vtkTxkTwoStageTextureMap(const vtkTxkTwoStageTextureMap&) = delete;
+  void operator=(const vtkTxkTwoStageTextureMap&) = delete;
+};
+
+#endif
