@@ -418,9 +418,9 @@
       <IntVectorProperty name="SeamMode" command="SetSeamMode" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Split Seam"/>
-          <Entry value="1" text="No Split (VTK-compatible)"/>
+          <Entry value="1" text="No Split"/>
         </EnumerationDomain>
-        <Documentation>Duplicate the points along the seam, or keep the input's topology.</Documentation>
+        <Documentation>Duplicate the points along the seam (Split Seam), or keep the input's topology and one coordinate per point as VTK's own texture maps do (No Split).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="PoleMode" command="SetPoleMode" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -509,9 +509,9 @@
       <IntVectorProperty name="SeamMode" command="SetSeamMode" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Split Seam"/>
-          <Entry value="1" text="No Split (VTK-compatible)"/>
+          <Entry value="1" text="No Split"/>
         </EnumerationDomain>
-        <Documentation>Duplicate the points along the seam, or keep the input's topology.</Documentation>
+        <Documentation>Duplicate the points along the seam (Split Seam), or keep the input's topology and one coordinate per point as VTK's own texture maps do (No Split).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="PoleMode" command="SetPoleMode" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

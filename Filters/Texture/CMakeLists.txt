@@ -1,5 +1,7 @@
 vtk_module_add_module(Texkit::FiltersTexture
   CLASSES
+    vtkTxkTextureMapFilter
+    vtkTxkSeamedTextureMapFilter
     vtkTxkTextureMapToPlane
     vtkTxkTextureMapToCylinder
     vtkTxkTextureMapToSphere

@@ -1,6 +1,5 @@
 #include "vtkTxkTextureMapToCylinder.h"
 
-#include "vtkTxkArrayChecks.h"
 #include "vtkTxkAutomaticFrame.h"
 #include "vtkTxkAxisMapping.h"
 
@@ -37,12 +36,10 @@ vtkTxkTextureMapToCylinder::vtkTxkTextureMapToCylinder()
   , Axis{ 0.0, 0.0, 1.0 }
   , ReferenceDirection{ 1.0, 0.0, 0.0 }
 {
-  this->SetTCoordsArrayName("TCoords");
 }
 
 vtkTxkTextureMapToCylinder::~vtkTxkTextureMapToCylinder()
 {
-  this->SetTCoordsArrayName(nullptr);
 }
 
 int vtkTxkTextureMapToCylinder::RequestData(
@@ -57,24 +54,10 @@ int vtkTxkTextureMapToCylinder::RequestData(
   }
   output->Initialize(); // every early return below leaves an empty output
 
-  if (input->GetNumberOfPoints() == 0)
+  if (!this->ValidateInput(input))
   {
-    vtkErrorMacro("The input has no points: there is nothing to texture.");
     return 1;
   }
-  if (vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input))
-  {
-    const vtkIdType bad = vtkTxk::FindFirstNonFiniteTuple(pointSet->GetPoints()->GetData());
-    if (bad >= 0)
-    {
-      double p[3];
-      pointSet->GetPoint(bad, p);
-      vtkErrorMacro("Input point " << bad << " is not finite (" << p[0] << ", " << p[1] << ", "
-                                   << p[2] << "): no texture coordinates are computed.");
-      return 1;
-    }
-  }
-
   txk::CylinderFrame frame{ Vec(this->Base), Vec(this->Axis), Vec(this->ReferenceDirection) };
   txk::CylinderCover cover{ this->A, this->Theta0 * DegreesToRadians, this->B, this->Z0,
     this->Height };
@@ -142,7 +125,7 @@ int vtkTxkTextureMapToCylinder::RequestData(
     request);
 
   std::string error;
-  if (!vtkTxk::AttachAndSplit(input, output, arrays, this->TCoordsArrayName, m.UPeriod(),
+  if (!vtkTxk::AttachAndSplit(input, output, arrays, this->GetTCoordsArrayNameOrDefault(), m.UPeriod(),
         this->SeamMode == SPLIT_SEAM, this->PoleMode == SPLIT_POLES, &error))
   {
     output->Initialize();
@@ -165,13 +148,6 @@ void vtkTxkTextureMapToCylinder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "B: " << this->B << '\n';
   os << indent << "Z0: " << this->Z0 << '\n';
   os << indent << "AutomaticFrame: " << this->AutomaticFrame << '\n';
-  os << indent << "SeamMode: " << (this->SeamMode == SPLIT_SEAM ? "SPLIT_SEAM" : "NO_SPLIT") << '\n';
-  os << indent << "PoleMode: " << (this->PoleMode == SPLIT_POLES ? "SPLIT_POLES" : "KEEP_POLES")
-     << '\n';
   os << indent << "ComputeJacobian: " << this->ComputeJacobian << '\n';
   os << indent << "ComputeObjectCoordinates: " << this->ComputeObjectCoordinates << '\n';
-  os << indent << "TCoordsArrayName: " << (this->TCoordsArrayName ? this->TCoordsArrayName : "(none)")
-     << '\n';
-  os << indent << "OutputPrecision: "
-     << (this->OutputPrecision == DOUBLE_PRECISION ? "double" : "float") << '\n';
 }

@@ -36,14 +36,14 @@
 #ifndef vtkTxkTextureMapToCylinder_h
 #define vtkTxkTextureMapToCylinder_h
 
-#include "vtkDataSetAlgorithm.h"
+#include "vtkTxkSeamedTextureMapFilter.h"
 #include "vtkTxkFiltersTextureModule.h"
 
-class VTKTXKFILTERSTEXTURE_EXPORT vtkTxkTextureMapToCylinder : public vtkDataSetAlgorithm
+class VTKTXKFILTERSTEXTURE_EXPORT vtkTxkTextureMapToCylinder : public vtkTxkSeamedTextureMapFilter
 {
 public:
   static vtkTxkTextureMapToCylinder* New();
-  vtkTypeMacro(vtkTxkTextureMapToCylinder, vtkDataSetAlgorithm);
+  vtkTypeMacro(vtkTxkTextureMapToCylinder, vtkTxkSeamedTextureMapFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -102,31 +102,6 @@ public:
   vtkBooleanMacro(AutomaticFrame, bool);
   ///@}
 
-  enum SeamModes
-  {
-    SPLIT_SEAM = 0,
-    NO_SPLIT = 1
-  };
-
-  ///@{
-  /// SPLIT_SEAM (default) duplicates points along the seam; NO_SPLIT leaves the topology as is.
-  vtkSetClampMacro(SeamMode, int, SPLIT_SEAM, NO_SPLIT);
-  vtkGetMacro(SeamMode, int);
-  ///@}
-
-  enum PoleModes
-  {
-    SPLIT_POLES = 0,
-    KEEP_POLES = 1
-  };
-
-  ///@{
-  /// With SPLIT_SEAM: SPLIT_POLES (default) gives each cell its own copy of the points on the
-  /// axis; KEEP_POLES shares them.
-  vtkSetClampMacro(PoleMode, int, SPLIT_POLES, KEEP_POLES);
-  vtkGetMacro(PoleMode, int);
-  ///@}
-
   ///@{
   /// Add the "TCoordsJacobian" point array (default off).
   vtkSetMacro(ComputeJacobian, bool);
@@ -139,24 +114,6 @@ public:
   vtkSetMacro(ComputeObjectCoordinates, bool);
   vtkGetMacro(ComputeObjectCoordinates, bool);
   vtkBooleanMacro(ComputeObjectCoordinates, bool);
-  ///@}
-
-  ///@{
-  /// Name of the output texture-coordinate array (default "TCoords").
-  vtkSetStringMacro(TCoordsArrayName);
-  vtkGetStringMacro(TCoordsArrayName);
-  ///@}
-
-  enum Precision
-  {
-    SINGLE_PRECISION = 0,
-    DOUBLE_PRECISION = 1
-  };
-
-  ///@{
-  /// Storage of the output arrays: SINGLE_PRECISION (float, default) or DOUBLE_PRECISION.
-  vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
-  vtkGetMacro(OutputPrecision, int);
   ///@}
 
 protected:
@@ -174,12 +131,8 @@ protected:
   double B = 1.0;
   double Z0 = 0.0;
   bool AutomaticFrame = true;
-  int SeamMode = SPLIT_SEAM;
-  int PoleMode = SPLIT_POLES;
   bool ComputeJacobian = false;
   bool ComputeObjectCoordinates = false;
-  char* TCoordsArrayName = nullptr;
-  int OutputPrecision = SINGLE_PRECISION;
 
 private:
   vtkTxkTextureMapToCylinder(const vtkTxkTextureMapToCylinder&) = delete;

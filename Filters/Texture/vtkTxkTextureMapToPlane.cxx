@@ -1,6 +1,5 @@
 #include "vtkTxkTextureMapToPlane.h"
 
-#include "vtkTxkArrayChecks.h"
 #include "vtkTxkAutomaticFrame.h"
 #include "vtkTxkAxisMapping.h"
 
@@ -120,12 +119,10 @@ vtkTxkTextureMapToPlane::vtkTxkTextureMapToPlane()
   , AxisI{ 1.0, 0.0, 0.0 }
   , AxisJ{ 0.0, 1.0, 0.0 }
 {
-  this->SetTCoordsArrayName("TCoords");
 }
 
 vtkTxkTextureMapToPlane::~vtkTxkTextureMapToPlane()
 {
-  this->SetTCoordsArrayName(nullptr);
 }
 
 int vtkTxkTextureMapToPlane::RequestData(
@@ -141,9 +138,8 @@ int vtkTxkTextureMapToPlane::RequestData(
   output->Initialize(); // every early return below leaves an empty output
 
   const vtkIdType numPoints = input->GetNumberOfPoints();
-  if (numPoints == 0)
+  if (!this->ValidateInput(input))
   {
-    vtkErrorMacro("The input has no points: there is nothing to texture.");
     return 1;
   }
   for (const char* name : { "SRange", "TRange" })
@@ -153,18 +149,6 @@ int vtkTxkTextureMapToPlane::RequestData(
     {
       vtkErrorMacro("Invalid " << name << " (" << r[0] << ", " << r[1]
                                << "): the two values must be finite and different.");
-      return 1;
-    }
-  }
-  if (vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input))
-  {
-    const vtkIdType bad = vtkTxk::FindFirstNonFiniteTuple(pointSet->GetPoints()->GetData());
-    if (bad >= 0)
-    {
-      double p[3];
-      pointSet->GetPoint(bad, p);
-      vtkErrorMacro("Input point " << bad << " is not finite (" << p[0] << ", " << p[1] << ", " << p[2]
-                                   << "): no texture coordinates are computed.");
       return 1;
     }
   }
@@ -224,7 +208,7 @@ int vtkTxkTextureMapToPlane::RequestData(
     MapPoints(input, array.Get(), *mapping);
     tcoords = array;
   }
-  tcoords->SetName(this->TCoordsArrayName ? this->TCoordsArrayName : "TCoords");
+  tcoords->SetName(this->GetTCoordsArrayNameOrDefault());
   output->GetPointData()->SetTCoords(tcoords);
   if (this->ComputeJacobian || this->ComputeObjectCoordinates)
   {
@@ -324,10 +308,6 @@ void vtkTxkTextureMapToPlane::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Origin: " << this->Origin[0] << ' ' << this->Origin[1] << ' ' << this->Origin[2] << '\n';
   os << indent << "AxisI: " << this->AxisI[0] << ' ' << this->AxisI[1] << ' ' << this->AxisI[2] << '\n';
   os << indent << "AxisJ: " << this->AxisJ[0] << ' ' << this->AxisJ[1] << ' ' << this->AxisJ[2] << '\n';
-  os << indent << "TCoordsArrayName: " << (this->TCoordsArrayName ? this->TCoordsArrayName : "(none)")
-     << '\n';
-  os << indent << "OutputPrecision: " << (this->OutputPrecision == DOUBLE_PRECISION ? "double" : "float")
-     << '\n';
   static const char* const modeNames[] = { "EXPLICIT", "LEAST_SQUARES", "BOUNDING_BOX" };
   os << indent << "PlaneMode: " << modeNames[this->PlaneMode] << '\n';
   os << indent << "ComputeJacobian: " << this->ComputeJacobian << '\n';

@@ -38,14 +38,14 @@
 #ifndef vtkTxkTextureMapToPlane_h
 #define vtkTxkTextureMapToPlane_h
 
-#include "vtkDataSetAlgorithm.h"
+#include "vtkTxkTextureMapFilter.h"
 #include "vtkTxkFiltersTextureModule.h"
 
-class VTKTXKFILTERSTEXTURE_EXPORT vtkTxkTextureMapToPlane : public vtkDataSetAlgorithm
+class VTKTXKFILTERSTEXTURE_EXPORT vtkTxkTextureMapToPlane : public vtkTxkTextureMapFilter
 {
 public:
   static vtkTxkTextureMapToPlane* New();
-  vtkTypeMacro(vtkTxkTextureMapToPlane, vtkDataSetAlgorithm);
+  vtkTypeMacro(vtkTxkTextureMapToPlane, vtkTxkTextureMapFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -104,24 +104,6 @@ public:
   ///@}
 
   ///@{
-  /// Name of the output texture-coordinate array (default "TCoords").
-  vtkSetStringMacro(TCoordsArrayName);
-  vtkGetStringMacro(TCoordsArrayName);
-  ///@}
-
-  enum Precision
-  {
-    SINGLE_PRECISION = 0,
-    DOUBLE_PRECISION = 1
-  };
-
-  ///@{
-  /// Storage of the texture coordinates: SINGLE_PRECISION (float, default) or DOUBLE_PRECISION.
-  vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
-  vtkGetMacro(OutputPrecision, int);
-  ///@}
-
-  ///@{
   /// Add the "TCoordsJacobian" point array (default off).
   vtkSetMacro(ComputeJacobian, bool);
   vtkGetMacro(ComputeJacobian, bool);
@@ -144,8 +126,6 @@ protected:
   double Origin[3];
   double AxisI[3];
   double AxisJ[3];
-  char* TCoordsArrayName = nullptr;
-  int OutputPrecision = SINGLE_PRECISION;
   bool ComputeJacobian = false;
   bool ComputeObjectCoordinates = false;
   int PlaneMode = EXPLICIT;

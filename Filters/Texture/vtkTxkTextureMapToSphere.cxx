@@ -1,6 +1,5 @@
 #include "vtkTxkTextureMapToSphere.h"
 
-#include "vtkTxkArrayChecks.h"
 #include "vtkTxkAutomaticFrame.h"
 #include "vtkTxkAxisMapping.h"
 
@@ -32,12 +31,10 @@ vtkTxkTextureMapToSphere::vtkTxkTextureMapToSphere()
   , PolarAxis{ 0.0, 0.0, 1.0 }
   , ReferenceDirection{ 1.0, 0.0, 0.0 }
 {
-  this->SetTCoordsArrayName("TCoords");
 }
 
 vtkTxkTextureMapToSphere::~vtkTxkTextureMapToSphere()
 {
-  this->SetTCoordsArrayName(nullptr);
 }
 
 int vtkTxkTextureMapToSphere::RequestData(
@@ -52,24 +49,10 @@ int vtkTxkTextureMapToSphere::RequestData(
   }
   output->Initialize(); // every early return below leaves an empty output
 
-  if (input->GetNumberOfPoints() == 0)
+  if (!this->ValidateInput(input))
   {
-    vtkErrorMacro("The input has no points: there is nothing to texture.");
     return 1;
   }
-  if (vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input))
-  {
-    const vtkIdType bad = vtkTxk::FindFirstNonFiniteTuple(pointSet->GetPoints()->GetData());
-    if (bad >= 0)
-    {
-      double p[3];
-      pointSet->GetPoint(bad, p);
-      vtkErrorMacro("Input point " << bad << " is not finite (" << p[0] << ", " << p[1] << ", "
-                                   << p[2] << "): no texture coordinates are computed.");
-      return 1;
-    }
-  }
-
   txk::SphereFrame frame{ Vec(this->Center), Vec(this->PolarAxis), Vec(this->ReferenceDirection) };
   const txk::SphereCover cover{ this->A, this->Theta0 * DegreesToRadians, this->B,
     this->Phi0 * DegreesToRadians };
@@ -111,7 +94,7 @@ int vtkTxkTextureMapToSphere::RequestData(
     request);
 
   std::string error;
-  if (!vtkTxk::AttachAndSplit(input, output, arrays, this->TCoordsArrayName, m.UPeriod(),
+  if (!vtkTxk::AttachAndSplit(input, output, arrays, this->GetTCoordsArrayNameOrDefault(), m.UPeriod(),
         this->SeamMode == SPLIT_SEAM, this->PoleMode == SPLIT_POLES, &error))
   {
     output->Initialize();
@@ -136,13 +119,6 @@ void vtkTxkTextureMapToSphere::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "B: " << this->B << '\n';
   os << indent << "Phi0 (degrees): " << this->Phi0 << '\n';
   os << indent << "AutomaticCenter: " << centerModes[this->AutomaticCenter] << '\n';
-  os << indent << "SeamMode: " << (this->SeamMode == SPLIT_SEAM ? "SPLIT_SEAM" : "NO_SPLIT") << '\n';
-  os << indent << "PoleMode: " << (this->PoleMode == SPLIT_POLES ? "SPLIT_POLES" : "KEEP_POLES")
-     << '\n';
   os << indent << "ComputeJacobian: " << this->ComputeJacobian << '\n';
   os << indent << "ComputeObjectCoordinates: " << this->ComputeObjectCoordinates << '\n';
-  os << indent << "TCoordsArrayName: " << (this->TCoordsArrayName ? this->TCoordsArrayName : "(none)")
-     << '\n';
-  os << indent << "OutputPrecision: "
-     << (this->OutputPrecision == DOUBLE_PRECISION ? "double" : "float") << '\n';
 }

@@ -37,14 +37,14 @@
 #ifndef vtkTxkTextureMapToSphere_h
 #define vtkTxkTextureMapToSphere_h
 
-#include "vtkDataSetAlgorithm.h"
+#include "vtkTxkSeamedTextureMapFilter.h"
 #include "vtkTxkFiltersTextureModule.h"
 
-class VTKTXKFILTERSTEXTURE_EXPORT vtkTxkTextureMapToSphere : public vtkDataSetAlgorithm
+class VTKTXKFILTERSTEXTURE_EXPORT vtkTxkTextureMapToSphere : public vtkTxkSeamedTextureMapFilter
 {
 public:
   static vtkTxkTextureMapToSphere* New();
-  vtkTypeMacro(vtkTxkTextureMapToSphere, vtkDataSetAlgorithm);
+  vtkTypeMacro(vtkTxkTextureMapToSphere, vtkTxkSeamedTextureMapFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -102,31 +102,6 @@ public:
   vtkGetMacro(AutomaticCenter, int);
   ///@}
 
-  enum SeamModes
-  {
-    SPLIT_SEAM = 0,
-    NO_SPLIT = 1
-  };
-
-  ///@{
-  /// SPLIT_SEAM (default) duplicates points along the seam; NO_SPLIT leaves the topology as is.
-  vtkSetClampMacro(SeamMode, int, SPLIT_SEAM, NO_SPLIT);
-  vtkGetMacro(SeamMode, int);
-  ///@}
-
-  enum PoleModes
-  {
-    SPLIT_POLES = 0,
-    KEEP_POLES = 1
-  };
-
-  ///@{
-  /// With SPLIT_SEAM: SPLIT_POLES (default) gives each cell its own copy of a pole point;
-  /// KEEP_POLES shares them.
-  vtkSetClampMacro(PoleMode, int, SPLIT_POLES, KEEP_POLES);
-  vtkGetMacro(PoleMode, int);
-  ///@}
-
   ///@{
   /// Add the "TCoordsJacobian" point array (default off).
   vtkSetMacro(ComputeJacobian, bool);
@@ -139,24 +114,6 @@ public:
   vtkSetMacro(ComputeObjectCoordinates, bool);
   vtkGetMacro(ComputeObjectCoordinates, bool);
   vtkBooleanMacro(ComputeObjectCoordinates, bool);
-  ///@}
-
-  ///@{
-  /// Name of the output texture-coordinate array (default "TCoords").
-  vtkSetStringMacro(TCoordsArrayName);
-  vtkGetStringMacro(TCoordsArrayName);
-  ///@}
-
-  enum Precision
-  {
-    SINGLE_PRECISION = 0,
-    DOUBLE_PRECISION = 1
-  };
-
-  ///@{
-  /// Storage of the output arrays: SINGLE_PRECISION (float, default) or DOUBLE_PRECISION.
-  vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
-  vtkGetMacro(OutputPrecision, int);
   ///@}
 
 protected:
@@ -173,12 +130,8 @@ protected:
   double B = 1.0;
   double Phi0 = 0.0;
   int AutomaticCenter = AREA_WEIGHTED_CENTROID;
-  int SeamMode = SPLIT_SEAM;
-  int PoleMode = SPLIT_POLES;
   bool ComputeJacobian = false;
   bool ComputeObjectCoordinates = false;
-  char* TCoordsArrayName = nullptr;
-  int OutputPrecision = SINGLE_PRECISION;
 
 private:
   vtkTxkTextureMapToSphere(const vtkTxkTextureMapToSphere&) = delete;

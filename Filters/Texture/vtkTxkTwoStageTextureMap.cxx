@@ -242,12 +242,10 @@ vtkTxkTwoStageTextureMap::vtkTxkTwoStageTextureMap()
   , Size{ 1.0, 1.0, 1.0 }
   , ViewPoint{ 0.0, 0.0, 10.0 }
 {
-  this->SetTCoordsArrayName("TCoords");
 }
 
 vtkTxkTwoStageTextureMap::~vtkTxkTwoStageTextureMap()
 {
-  this->SetTCoordsArrayName(nullptr);
 }
 
 int vtkTxkTwoStageTextureMap::RequestData(
@@ -263,22 +261,9 @@ int vtkTxkTwoStageTextureMap::RequestData(
   output->Initialize(); // every early return below leaves an empty output
 
   const vtkIdType numPoints = input->GetNumberOfPoints();
-  if (numPoints == 0)
+  if (!this->ValidateInput(input))
   {
-    vtkErrorMacro("The input has no points: there is nothing to texture.");
     return 1;
-  }
-  if (vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input))
-  {
-    const vtkIdType bad = vtkTxk::FindFirstNonFiniteTuple(pointSet->GetPoints()->GetData());
-    if (bad >= 0)
-    {
-      double p[3];
-      pointSet->GetPoint(bad, p);
-      vtkErrorMacro("Input point " << bad << " is not finite (" << p[0] << ", " << p[1] << ", "
-                                   << p[2] << "): no texture coordinates are computed.");
-      return 1;
-    }
   }
   if (this->Projection == REFLECTED_RAY &&
     !(std::isfinite(this->ViewPoint[0]) && std::isfinite(this->ViewPoint[1]) &&
@@ -432,7 +417,7 @@ int vtkTxkTwoStageTextureMap::RequestData(
     withArrays->GetPointData()->SetNormals(normals);
   }
   const bool periodic = this->IntermediateSurface == CYLINDER || this->IntermediateSurface == SPHERE;
-  if (!vtkTxk::AttachAndSplit(withArrays, output, arrays, this->TCoordsArrayName,
+  if (!vtkTxk::AttachAndSplit(withArrays, output, arrays, this->GetTCoordsArrayNameOrDefault(),
         surface->UPeriod(), periodic && this->SeamMode == SPLIT_SEAM,
         this->PoleMode == SPLIT_POLES, &error))
   {
@@ -463,11 +448,4 @@ void vtkTxkTwoStageTextureMap::PrintSelf(ostream& os, vtkIndent indent)
      << (this->CentroidMode == BOUNDING_BOX ? "BOUNDING_BOX" : "AREA_WEIGHTED_CENTROID") << '\n';
   os << indent << "ViewPoint: " << this->ViewPoint[0] << ' ' << this->ViewPoint[1] << ' '
      << this->ViewPoint[2] << '\n';
-  os << indent << "SeamMode: " << (this->SeamMode == SPLIT_SEAM ? "SPLIT_SEAM" : "NO_SPLIT") << '\n';
-  os << indent << "PoleMode: " << (this->PoleMode == SPLIT_POLES ? "SPLIT_POLES" : "KEEP_POLES")
-     << '\n';
-  os << indent << "TCoordsArrayName: " << (this->TCoordsArrayName ? this->TCoordsArrayName : "(none)")
-     << '\n';
-  os << indent << "OutputPrecision: " << (this->OutputPrecision == DOUBLE_PRECISION ? "double" : "float")
-     << '\n';
 }

@@ -54,14 +54,14 @@
 #ifndef vtkTxkTwoStageTextureMap_h
 #define vtkTxkTwoStageTextureMap_h
 
-#include "vtkDataSetAlgorithm.h"
+#include "vtkTxkSeamedTextureMapFilter.h"
 #include "vtkTxkFiltersTextureModule.h"
 
-class VTKTXKFILTERSTEXTURE_EXPORT vtkTxkTwoStageTextureMap : public vtkDataSetAlgorithm
+class VTKTXKFILTERSTEXTURE_EXPORT vtkTxkTwoStageTextureMap : public vtkTxkSeamedTextureMapFilter
 {
 public:
   static vtkTxkTwoStageTextureMap* New();
-  vtkTypeMacro(vtkTxkTwoStageTextureMap, vtkDataSetAlgorithm);
+  vtkTypeMacro(vtkTxkTwoStageTextureMap, vtkTxkSeamedTextureMapFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum IntermediateSurfaces
@@ -161,50 +161,6 @@ public:
   vtkGetVector3Macro(ViewPoint, double);
   ///@}
 
-  enum SeamModes
-  {
-    SPLIT_SEAM = 0,
-    NO_SPLIT = 1
-  };
-
-  ///@{
-  /// SPLIT_SEAM (default) duplicates points along the cylinder's or sphere's seam; NO_SPLIT leaves
-  /// the topology as is.
-  vtkSetClampMacro(SeamMode, int, SPLIT_SEAM, NO_SPLIT);
-  vtkGetMacro(SeamMode, int);
-  ///@}
-
-  enum PoleModes
-  {
-    SPLIT_POLES = 0,
-    KEEP_POLES = 1
-  };
-
-  ///@{
-  /// With SPLIT_SEAM: SPLIT_POLES (default) gives each cell its own copy of points mapped to a
-  /// sphere pole; KEEP_POLES shares them.
-  vtkSetClampMacro(PoleMode, int, SPLIT_POLES, KEEP_POLES);
-  vtkGetMacro(PoleMode, int);
-  ///@}
-
-  ///@{
-  /// Name of the output texture-coordinate array (default "TCoords").
-  vtkSetStringMacro(TCoordsArrayName);
-  vtkGetStringMacro(TCoordsArrayName);
-  ///@}
-
-  enum Precision
-  {
-    SINGLE_PRECISION = 0,
-    DOUBLE_PRECISION = 1
-  };
-
-  ///@{
-  /// Storage of the texture coordinates: SINGLE_PRECISION (float, default) or DOUBLE_PRECISION.
-  vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
-  vtkGetMacro(OutputPrecision, int);
-  ///@}
-
 protected:
   vtkTxkTwoStageTextureMap();
   ~vtkTxkTwoStageTextureMap() override;
@@ -222,10 +178,6 @@ protected:
   bool AutomaticPlacement = true;
   int CentroidMode = AREA_WEIGHTED_CENTROID;
   double ViewPoint[3];
-  int SeamMode = SPLIT_SEAM;
-  int PoleMode = SPLIT_POLES;
-  char* TCoordsArrayName = nullptr;
-  int OutputPrecision = SINGLE_PRECISION;
 
 private:
   vtkTxkTwoStageTextureMap(const vtkTxkTwoStageTextureMap&) = delete;

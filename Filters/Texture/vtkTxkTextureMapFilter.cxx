@@ -1,0 +1,54 @@
+#include "vtkTxkTextureMapFilter.h"
+
+#include "vtkTxkArrayChecks.h"
+
+#include "vtkDataSet.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+
+vtkTxkTextureMapFilter::vtkTxkTextureMapFilter()
+{
+  this->SetTCoordsArrayName("TCoords");
+}
+
+vtkTxkTextureMapFilter::~vtkTxkTextureMapFilter()
+{
+  this->SetTCoordsArrayName(nullptr);
+}
+
+bool vtkTxkTextureMapFilter::ValidateInput(vtkDataSet* input)
+{
+  if (input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The input has no points: there is nothing to texture.");
+    return false;
+  }
+  vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);
+  if (pointSet && pointSet->GetPoints())
+  {
+    const vtkIdType bad = vtkTxk::FindFirstNonFiniteTuple(pointSet->GetPoints()->GetData());
+    if (bad >= 0)
+    {
+      double p[3];
+      pointSet->GetPoint(bad, p);
+      vtkErrorMacro("Input point " << bad << " is not finite (" << p[0] << ", " << p[1] << ", " << p[2]
+                                   << "): no texture coordinates are computed.");
+      return false;
+    }
+  }
+  return true;
+}
+
+const char* vtkTxkTextureMapFilter::GetTCoordsArrayNameOrDefault() const
+{
+  return this->TCoordsArrayName && *this->TCoordsArrayName ? this->TCoordsArrayName : "TCoords";
+}
+
+void vtkTxkTextureMapFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TCoordsArrayName: " << (this->TCoordsArrayName ? this->TCoordsArrayName : "(none)")
+     << '\n';
+  os << indent << "OutputPrecision: " << (this->OutputPrecision == DOUBLE_PRECISION ? "double" : "float")
+     << '\n';
+}

@@ -1,0 +1,58 @@
+/**
+ * @class   vtkTxkTextureMapFilter
+ * @brief   what every Texkit texture-coordinate filter has: the output array and its precision
+ *
+ * Subclasses compute 2-component texture coordinates for the points of any vtkDataSet and store
+ * them as the active texture coordinates under TCoordsArrayName, as float or double
+ * (OutputPrecision). ValidateInput() gives the checks they all share: an input without points
+ * or with a NaN or infinite point gets one error message and, from the subclass, an empty output.
+ */
+#ifndef vtkTxkTextureMapFilter_h
+#define vtkTxkTextureMapFilter_h
+
+#include "vtkDataSetAlgorithm.h"
+#include "vtkTxkFiltersTextureModule.h"
+
+class VTKTXKFILTERSTEXTURE_EXPORT vtkTxkTextureMapFilter : public vtkDataSetAlgorithm
+{
+public:
+  vtkTypeMacro(vtkTxkTextureMapFilter, vtkDataSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Name of the output texture-coordinate array (default "TCoords").
+  vtkSetStringMacro(TCoordsArrayName);
+  vtkGetStringMacro(TCoordsArrayName);
+  ///@}
+
+  enum Precision
+  {
+    SINGLE_PRECISION = 0,
+    DOUBLE_PRECISION = 1
+  };
+
+  ///@{
+  /// Storage of the output arrays: SINGLE_PRECISION (float, default) or DOUBLE_PRECISION.
+  vtkSetClampMacro(OutputPrecision, int, SINGLE_PRECISION, DOUBLE_PRECISION);
+  vtkGetMacro(OutputPrecision, int);
+  ///@}
+
+protected:
+  vtkTxkTextureMapFilter();
+  ~vtkTxkTextureMapFilter() override;
+
+  /// False, after one error message, when the input has no points or a non-finite point.
+  bool ValidateInput(vtkDataSet* input);
+
+  /// TCoordsArrayName, or "TCoords" when it was set to nothing.
+  const char* GetTCoordsArrayNameOrDefault() const;
+
+  char* TCoordsArrayName = nullptr;
+  int OutputPrecision = SINGLE_PRECISION;
+
+private:
+  vtkTxkTextureMapFilter(const vtkTxkTextureMapFilter&) = delete;
+  void operator=(const vtkTxkTextureMapFilter&) = delete;
+};
+
+#endif
