@@ -18,6 +18,10 @@ if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
   add_test(NAME python.paraview-plugin
     COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkPlugin.py" "$<TARGET_FILE:Texkit>")
   set_tests_properties(python.paraview-plugin PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
+  add_test(NAME python.paraview-plugin-mappings
+    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkPluginMappings.py" "$<TARGET_FILE:Texkit>")
+  set_tests_properties(python.paraview-plugin-mappings PROPERTIES LABELS python
+    ENVIRONMENT "${_texkit_python_env}")
 endif ()
 
 # The README's pvpython example, run as written (it renders, so it needs the X server ctest runs under).

@@ -63,6 +63,21 @@ gram = np.array([[i @ i, i @ j], [i @ j, j @ j]])
 expected = np.linalg.solve(gram, np.stack([(points - o) @ i, (points - o) @ j])).T
 check(np.abs(tcoords - expected).max() < 1e-6, "u, v equal the plane formula")
 
+# --- the sphere map from Python: u = theta/2pi around +z from +x, v = phi/pi from +z ---
+smap = txk.vtkTxkTextureMapToSphere()
+smap.SetInputConnection(sphere.GetOutputPort())
+smap.SetAutomaticCenter(txk.vtkTxkTextureMapToSphere.OFF)
+smap.SetSeamMode(txk.vtkTxkTextureMapToSphere.NO_SPLIT)
+smap.Update()
+points = vtk_to_numpy(smap.GetOutput().GetPoints().GetData()).astype(float)
+uv = vtk_to_numpy(smap.GetOutput().GetPointData().GetTCoords())
+theta = np.mod(np.arctan2(points[:, 1], points[:, 0]), 2 * np.pi)
+phi = np.arctan2(np.hypot(points[:, 0], points[:, 1]), points[:, 2])
+off_axis = np.hypot(points[:, 0], points[:, 1]) > 1e-6
+du = np.abs(uv[off_axis, 0] - theta[off_axis] / (2 * np.pi))
+check(np.minimum(du, 1 - du).max() < 1e-6 and np.abs(uv[:, 1] - phi / np.pi).max() < 1e-6,
+      "sphere map equals (theta/2pi, phi/pi)")
+
 # --- bad input from Python: one error message, an empty output, no crash ---
 bad = txk.vtkTxkTextureMapToPlane()
 bad.SetInputConnection(sphere.GetOutputPort())
