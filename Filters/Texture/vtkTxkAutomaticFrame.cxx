@@ -1,7 +1,10 @@
 #include "vtkTxkAutomaticFrame.h"
 
+#include "vtkArrayDispatch.h"
+#include "vtkCellArray.h"
 #include "vtkCellType.h"
 #include "vtkCellTypes.h"
+#include "vtkDataArrayRange.h"
 #include "vtkDataSet.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
@@ -12,6 +15,10 @@
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
+#include "vtkTypeInt32Array.h"
+#include "vtkTypeInt64Array.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
 
 #include "txk/FrameFit.h"
 
@@ -56,6 +63,8 @@ bool HasSurfaceCells(vtkDataSet* input)
   return false;
 }
 
+// ---- Generic path: any vtkDataSet, through its virtual cell and point API ----
+
 // Area-weighted moments of the 2D cells, one accumulator per thread.
 struct SurfaceMoments
 {
@@ -96,37 +105,47 @@ struct SurfaceMoments
         {
           corners[k] = PointOf(this->Input, ids->GetId(k));
         }
-        if (type == VTK_PIXEL && corners.size() == 4)
-        {
-          std::swap(corners[2], corners[3]); // pixel order 0,1,3,2 walks around the square
-        }
-        if (type == VTK_TRIANGLE_STRIP)
-        {
-          for (std::size_t k = 0; k + 2 < corners.size(); ++k)
-          {
-            acc.AddTriangle(corners[k], corners[k + 1], corners[k + 2]);
-          }
-        }
-        else
-        {
-          acc.AddPolygon(corners.data(), corners.size());
-        }
+        AddLinearCell(acc, type, corners);
         continue;
       }
-      // Any other 2D cell (quadratic, Lagrange, ...) through its own linear triangulation.
-      vtkGenericCell* cell = this->Cell.Local();
-      this->Input->GetCell(cellId, cell);
-      vtkPoints* points = this->TrianglePoints.Local();
-      cell->Triangulate(0, this->TriangleIds.Local(), points);
-      for (vtkIdType k = 0; k + 2 < points->GetNumberOfPoints(); k += 3)
+      AddByTriangulation(acc, cellId);
+    }
+  }
+
+  static void AddLinearCell(txk::MomentAccumulator& acc, int type, std::vector<glm::dvec3>& corners)
+  {
+    if (type == VTK_PIXEL && corners.size() == 4)
+    {
+      std::swap(corners[2], corners[3]); // pixel order 0,1,3,2 walks around the square
+    }
+    if (type == VTK_TRIANGLE_STRIP)
+    {
+      for (std::size_t k = 0; k + 2 < corners.size(); ++k)
       {
-        double a[3], b[3], c[3];
-        points->GetPoint(k, a);
-        points->GetPoint(k + 1, b);
-        points->GetPoint(k + 2, c);
-        acc.AddTriangle({ a[0], a[1], a[2] }, { b[0], b[1], b[2] }, { c[0], c[1], c[2] });
+        acc.AddTriangle(corners[k], corners[k + 1], corners[k + 2]);
       }
     }
+    else
+    {
+      acc.AddPolygon(corners.data(), corners.size());
+    }
+  }
+
+  // Any other 2D cell (quadratic, Lagrange, ...) through its own linear triangulation.
+  void AddByTriangulation(txk::MomentAccumulator& acc, vtkIdType cellId)
+  {
+    vtkGenericCell* cell = this->Cell.Local();
+    this->Input->GetCell(cellId, cell);
+    vtkPoints* points = this->TrianglePoints.Local();
+    cell->Triangulate(0, this->TriangleIds.Local(), points);
+    for (vtkIdType k = 0; k + 2 < points->GetNumberOfPoints(); k += 3)
+    {
+      double a[3], b[3], c[3];
+      points->GetPoint(k, a);
+      points->GetPoint(k + 1, b);
+      points->GetPoint(k + 2, c);
+      acc.AddTriangle({ a[0], a[1], a[2] }, { b[0], b[1], b[2] }, { c[0], c[1], c[2] });
+    }
   }
 
   void Reduce()
@@ -138,67 +157,170 @@ struct SurfaceMoments
   }
 };
 
-// Point-weighted moments of all points.
-struct PointMoments
+// Calls add(acc, p) for every point, in parallel, one accumulator per thread; returns their sum.
+// Explicit points are read through a typed range, implicit ones through GetPoint.
+template <typename Accumulator, typename Add>
+Accumulator AccumulatePoints(vtkDataSet* input, const Accumulator& empty, const Add& add)
 {
-  vtkDataSet* Input;
-  vtkSMPThreadLocal<txk::MomentAccumulator> Local;
-  txk::MomentAccumulator Result;
+  vtkSMPThreadLocal<Accumulator> local(empty);
+  auto* pointSet = vtkPointSet::SafeDownCast(input);
+  vtkDataArray* points =
+    pointSet && pointSet->GetPoints() ? pointSet->GetPoints()->GetData() : nullptr;
+  auto typed = [&](auto* array) {
+    vtkSMPTools::For(0, array->GetNumberOfTuples(), [&](vtkIdType begin, vtkIdType end) {
+      Accumulator& acc = local.Local();
+      for (const auto p : vtk::DataArrayTupleRange<3>(array, begin, end))
+      {
+        add(acc, glm::dvec3(p[0], p[1], p[2]));
+      }
+    });
+  };
+  if (!points || !vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::Reals>::Execute(points, typed))
+  {
+    vtkSMPTools::For(0, input->GetNumberOfPoints(), [&](vtkIdType begin, vtkIdType end) {
+      Accumulator& acc = local.Local();
+      for (vtkIdType id = begin; id < end; ++id)
+      {
+        add(acc, PointOf(input, id));
+      }
+    });
+  }
+  Accumulator result = empty;
+  for (const Accumulator& acc : local)
+  {
+    result += acc;
+  }
+  return result;
+}
 
-  explicit PointMoments(vtkDataSet* input)
-    : Input(input)
-  {
-  }
-  void Initialize() {}
-  void operator()(vtkIdType begin, vtkIdType end)
-  {
-    txk::MomentAccumulator& acc = this->Local.Local();
-    for (vtkIdType id = begin; id < end; ++id)
-    {
-      acc.AddPoint(PointOf(this->Input, id));
-    }
-  }
-  void Reduce()
-  {
-    for (const txk::MomentAccumulator& acc : this->Local)
-    {
-      this->Result += acc;
-    }
-  }
+// ---- Fast path: vtkPolyData and vtkUnstructuredGrid, straight from their arrays ----
+
+// The offsets and connectivity of a vtkCellArray, whichever integer width it stores.
+template <typename IndexT>
+struct CellLists
+{
+  const IndexT* Offsets;
+  const IndexT* Connectivity;
+  vtkIdType NumberOfCells;
 };
 
-// Ranges of all points along the principal axes.
-struct PointRanges
+// Area-weighted moments of explicit cells: the polygons (and triangle strips) of a vtkPolyData,
+// or the 2D cells of a vtkUnstructuredGrid (Types set). Points are read through a typed range and
+// cells straight from the offsets and connectivity: no virtual call per cell or point. The same
+// per-cell moments as SurfaceMoments, in the same cell order.
+template <typename PointArrayT, typename IndexT>
+txk::MomentAccumulator ExplicitSurfaceMoments(vtkDataSet* input, PointArrayT* pointArray,
+  const CellLists<IndexT>& cells, const unsigned char* types, bool strips,
+  const txk::MomentAccumulator& start)
 {
-  vtkDataSet* Input;
-  txk::AxisRangeAccumulator Exemplar;
-  vtkSMPThreadLocal<txk::AxisRangeAccumulator> Local;
-  txk::AxisRangeAccumulator Result;
+  const auto points = vtk::DataArrayTupleRange<3>(pointArray);
+  vtkSMPThreadLocal<txk::MomentAccumulator> local;
+  vtkSMPThreadLocal<std::vector<glm::dvec3>> localCorners;
+  // Only cells that need vtkGenericCell (higher order ones) use the generic machinery.
+  SurfaceMoments generic(input);
+  vtkSMPTools::For(0, cells.NumberOfCells, [&](vtkIdType begin, vtkIdType end) {
+    txk::MomentAccumulator& acc = local.Local();
+    std::vector<glm::dvec3>& corners = localCorners.Local();
+    auto point = [&points](IndexT id) {
+      const auto p = points[id];
+      return glm::dvec3(p[0], p[1], p[2]);
+    };
+    for (vtkIdType cell = begin; cell < end; ++cell)
+    {
+      const IndexT first = cells.Offsets[cell];
+      const IndexT size = cells.Offsets[cell + 1] - first;
+      const IndexT* ids = cells.Connectivity + first;
+      int type = strips ? VTK_TRIANGLE_STRIP : VTK_POLYGON;
+      if (types)
+      {
+        type = types[cell];
+        if (vtkCellTypes::GetDimension(static_cast<unsigned char>(type)) != 2)
+        {
+          continue;
+        }
+        if (!(type == VTK_TRIANGLE || type == VTK_QUAD || type == VTK_POLYGON ||
+              type == VTK_PIXEL || type == VTK_TRIANGLE_STRIP))
+        {
+          generic.AddByTriangulation(acc, cell);
+          continue;
+        }
+      }
+      if (size == 3 && type != VTK_TRIANGLE_STRIP)
+      {
+        acc.AddTriangle(point(ids[0]), point(ids[1]), point(ids[2]));
+        continue;
+      }
+      corners.resize(static_cast<std::size_t>(size));
+      for (IndexT k = 0; k < size; ++k)
+      {
+        corners[k] = point(ids[k]);
+      }
+      SurfaceMoments::AddLinearCell(acc, type, corners);
+    }
+  });
+  txk::MomentAccumulator result = start;
+  for (const txk::MomentAccumulator& acc : local)
+  {
+    result += acc;
+  }
+  return result;
+}
 
-  PointRanges(vtkDataSet* input, const txk::AxisRangeAccumulator& exemplar)
-    : Input(input)
-    , Exemplar(exemplar)
-    , Local(exemplar)
-    , Result(exemplar)
+template <typename PointArrayT>
+txk::MomentAccumulator CellArrayMoments(vtkDataSet* input, PointArrayT* points, vtkCellArray* cells,
+  const unsigned char* types, bool strips, const txk::MomentAccumulator& start)
+{
+  if (!cells || cells->GetNumberOfCells() == 0)
   {
+    return start;
   }
-  void Initialize() {}
-  void operator()(vtkIdType begin, vtkIdType end)
+  if (cells->IsStorage64Bit())
   {
-    txk::AxisRangeAccumulator& acc = this->Local.Local();
-    for (vtkIdType id = begin; id < end; ++id)
+    const CellLists<vtkTypeInt64> lists{ cells->GetOffsetsArray64()->GetPointer(0),
+      cells->GetConnectivityArray64()->GetPointer(0), cells->GetNumberOfCells() };
+    return ExplicitSurfaceMoments(input, points, lists, types, strips, start);
+  }
+  const CellLists<vtkTypeInt32> lists{ cells->GetOffsetsArray32()->GetPointer(0),
+    cells->GetConnectivityArray32()->GetPointer(0), cells->GetNumberOfCells() };
+  return ExplicitSurfaceMoments(input, points, lists, types, strips, start);
+}
+
+// The area-weighted moments by the fast path; false when input is not an explicit mesh with
+// float or double points (the caller then takes the generic path).
+bool FastSurfaceMoments(vtkDataSet* input, txk::MomentAccumulator* moments)
+{
+  auto* polyData = vtkPolyData::SafeDownCast(input);
+  auto* grid = vtkUnstructuredGrid::SafeDownCast(input);
+  auto* pointSet = vtkPointSet::SafeDownCast(input);
+  if ((!polyData && !grid) || !pointSet->GetPoints())
+  {
+    return false;
+  }
+  if (grid && (!grid->GetCells() || !grid->GetCellTypesArray()))
+  {
+    return false;
+  }
+  auto worker = [&](auto* points) {
+    if (polyData)
     {
-      acc.Add(PointOf(this->Input, id));
+      // vtkPolyData numbers its cells verts, lines, polys, strips: the 2D ones come in this order.
+      *moments = CellArrayMoments(input, points, polyData->GetPolys(), nullptr, false, *moments);
+      *moments = CellArrayMoments(input, points, polyData->GetStrips(), nullptr, true, *moments);
     }
-  }
-  void Reduce()
-  {
-    for (const txk::AxisRangeAccumulator& acc : this->Local)
+    else
     {
-      this->Result += acc;
+      if (grid->GetNumberOfCells() > 0)
+      {
+        vtkNew<vtkGenericCell> warmUp; // higher-order cells go through GetCell in the threads
+        grid->GetCell(0, warmUp);
+      }
+      *moments = CellArrayMoments(input, points, grid->GetCells(),
+        grid->GetCellTypesArray()->GetPointer(0), false, *moments);
     }
-  }
-};
+  };
+  return vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::Reals>::Execute(
+    pointSet->GetPoints()->GetData(), worker);
+}
 
 bool AllFinite(const double* values, int count)
 {
@@ -239,27 +361,29 @@ AutomaticFrame ComputeAutomaticFrame(vtkDataSet* input, CenterRule rule)
   txk::MomentAccumulator moments;
   if (HasSurfaceCells(input))
   {
-    vtkNew<vtkGenericCell> warmUp;
-    input->GetCell(0, warmUp);
-    input->GetCellType(0);
-    SurfaceMoments surface(input);
-    vtkSMPTools::For(0, input->GetNumberOfCells(), surface);
-    moments = surface.Result;
+    if (!FastSurfaceMoments(input, &moments))
+    {
+      vtkNew<vtkGenericCell> warmUp;
+      input->GetCell(0, warmUp);
+      input->GetCellType(0);
+      SurfaceMoments surface(input);
+      vtkSMPTools::For(0, input->GetNumberOfCells(), surface);
+      moments = surface.Result;
+    }
     frame.AreaWeighted = moments.Weight() > 0.0;
   }
   if (!frame.AreaWeighted)
   {
-    PointMoments points(input);
-    vtkSMPTools::For(0, numPoints, points);
-    moments = points.Result;
+    moments = AccumulatePoints(input, txk::MomentAccumulator(),
+      [](txk::MomentAccumulator& acc, const glm::dvec3& p) { acc.AddPoint(p); });
   }
 
   const txk::PrincipalFrame principal = moments.Principal();
   const glm::dvec3 centroid = principal.Center;
-  PointRanges ranges(input,
-    txk::AxisRangeAccumulator(centroid, principal.Axes[0], principal.Axes[1], principal.Axes[2]));
-  vtkSMPTools::For(0, numPoints, ranges);
-  const glm::dvec3 low = ranges.Result.Lowest(), high = ranges.Result.Highest();
+  const txk::AxisRangeAccumulator ranges = AccumulatePoints(input,
+    txk::AxisRangeAccumulator(centroid, principal.Axes[0], principal.Axes[1], principal.Axes[2]),
+    [](txk::AxisRangeAccumulator& acc, const glm::dvec3& p) { acc.Add(p); });
+  const glm::dvec3 low = ranges.Lowest(), high = ranges.Highest();
 
   // Order the axes by extent; the sort is stable, so near-equal extents keep the variance order.
   int order[3] = { 0, 1, 2 };

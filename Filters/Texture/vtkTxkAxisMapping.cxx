@@ -11,6 +11,39 @@
 namespace vtkTxk
 {
 
+namespace
+{
+template <typename Mapping>
+AxisMappingArrays MapWithEvaluate(
+  vtkDataSet* input, const Mapping& mapping, const AxisMappingRequest& request)
+{
+  return MapAllPoints(
+    input,
+    [&mapping](const glm::dvec3& p, bool gradients, PointTexture& t) {
+      txk::AxisMappedPoint r;
+      mapping.Evaluate(p, gradients, r);
+      t.UV = r.UV;
+      t.GradU = r.GradU;
+      t.GradV = r.GradV;
+      t.Local = r.Local;
+      t.Pole = r.OnAxis;
+    },
+    request);
+}
+} // namespace
+
+AxisMappingArrays MapAllPoints(
+  vtkDataSet* input, const txk::CylinderMapping& mapping, const AxisMappingRequest& request)
+{
+  return MapWithEvaluate(input, mapping, request);
+}
+
+AxisMappingArrays MapAllPoints(
+  vtkDataSet* input, const txk::SphereMapping& mapping, const AxisMappingRequest& request)
+{
+  return MapWithEvaluate(input, mapping, request);
+}
+
 double OnAxisToleranceFor(vtkDataSet* input)
 {
   vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);
@@ -30,14 +63,9 @@ bool AttachAndSplit(vtkDataSet* input, vtkDataSet* output, const AxisMappingArra
   const char* tcoordsName, double uPeriod, bool splitSeams, bool splitPoles, std::string* error)
 {
   const bool split = splitSeams && CanSplitSeams(input);
-  if (split)
-  {
-    output->DeepCopy(input); // the split rewrites cells and appends points: never the input's
-  }
-  else
-  {
-    output->ShallowCopy(input);
-  }
+  // A shallow copy even when splitting: SplitSeamsAndPoles replaces the points, point arrays and
+  // cells it changes by new ones (built once, copies appended) and never writes into shared ones.
+  output->ShallowCopy(input);
   vtkPointData* pd = output->GetPointData();
   arrays.TCoords->SetName(tcoordsName ? tcoordsName : "TCoords");
   pd->SetTCoords(arrays.TCoords);

@@ -13,6 +13,9 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
+#include "txk/CylinderMapping.h"
+#include "txk/SphereMapping.h"
+
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -86,6 +89,42 @@ void ForEachPoint(vtkDataSet* input, const Fn& fn)
 
 namespace detail
 {
+// The output arrays of one MapAllPoints call (optional ones null), written point by point.
+template <typename ValueT>
+struct PointTextureStore
+{
+  ValueT* TCoords = nullptr;
+  ValueT* Jacobian = nullptr;
+  ValueT* Object = nullptr;
+  unsigned char* Pole = nullptr;
+
+  void operator()(vtkIdType id, const PointTexture& t) const
+  {
+    ValueT* uv = this->TCoords + 2 * id;
+    uv[0] = static_cast<ValueT>(t.UV.x);
+    uv[1] = static_cast<ValueT>(t.UV.y);
+    if (this->Jacobian)
+    {
+      ValueT* row = this->Jacobian + 6 * id;
+      for (int k = 0; k < 3; ++k)
+      {
+        row[k] = static_cast<ValueT>(t.GradU[k]);
+        row[3 + k] = static_cast<ValueT>(t.GradV[k]);
+      }
+    }
+    if (this->Object)
+    {
+      ValueT* local = this->Object + 3 * id;
+      for (int k = 0; k < 3; ++k)
+      {
+        local[k] = static_cast<ValueT>(t.Local[k]);
+      }
+    }
+    // Last: a byte store may alias anything, so the compiler reloads what follows it.
+    this->Pole[id] = t.Pole ? 1 : 0;
+  }
+};
+
 template <typename ValueT, typename Evaluate>
 void FillArrays(vtkDataSet* input, const Evaluate& evaluate, const AxisMappingRequest& request,
   AxisMappingArrays& result)
@@ -102,34 +141,18 @@ void FillArrays(vtkDataSet* input, const Evaluate& evaluate, const AxisMappingRe
   auto tcoords = make(2);
   auto jacobian = request.Jacobian ? make(6) : nullptr;
   auto object = request.ObjectCoordinates ? make(3) : nullptr;
-  ValueT* tc = tcoords->GetPointer(0);
-  ValueT* jac = jacobian ? jacobian->GetPointer(0) : nullptr;
-  ValueT* obj = object ? object->GetPointer(0) : nullptr;
-  result.IsPole.assign(static_cast<std::size_t>(n), 0);
-  unsigned char* pole = result.IsPole.data();
+  // Every entry is written below: no need to clear the flags first.
+  result.IsPole.resize(static_cast<std::size_t>(n));
+  PointTextureStore<ValueT> store;
+  store.TCoords = tcoords->GetPointer(0);
+  store.Jacobian = jacobian ? jacobian->GetPointer(0) : nullptr;
+  store.Object = object ? object->GetPointer(0) : nullptr;
+  store.Pole = result.IsPole.data();
   const bool gradients = request.Jacobian;
-  ForEachPoint(input, [&](vtkIdType id, const glm::dvec3& p) {
+  ForEachPoint(input, [&evaluate, store, gradients](vtkIdType id, const glm::dvec3& p) {
     PointTexture t;
     evaluate(p, gradients, t);
-    tc[2 * id] = static_cast<ValueT>(t.UV.x);
-    tc[2 * id + 1] = static_cast<ValueT>(t.UV.y);
-    pole[id] = t.Pole ? 1 : 0;
-    if (jac)
-    {
-      ValueT* row = jac + 6 * id;
-      for (int k = 0; k < 3; ++k)
-      {
-        row[k] = static_cast<ValueT>(t.GradU[k]);
-        row[3 + k] = static_cast<ValueT>(t.GradV[k]);
-      }
-    }
-    if (obj)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        obj[3 * id + k] = static_cast<ValueT>(t.Local[k]);
-      }
-    }
+    store(id, t);
   });
   result.TCoords = tcoords;
   result.Jacobian = jacobian;
@@ -154,13 +177,22 @@ AxisMappingArrays MapAllPoints(
   return result;
 }
 
+/// The same for a cylinder or sphere mapping, through its combined per-point Evaluate (uv,
+/// gradients, local coordinates and pole flag from one computation of the frame coordinates).
+/// Prefer these to a lambda calling Map, Local and IsOnAxis separately.
+AxisMappingArrays MapAllPoints(
+  vtkDataSet* input, const txk::CylinderMapping& mapping, const AxisMappingRequest& request);
+AxisMappingArrays MapAllPoints(
+  vtkDataSet* input, const txk::SphereMapping& mapping, const AxisMappingRequest& request);
+
 /// Relative tolerance for "on the axis" that suits how the input stores its points: a few
 /// roundings of float for float points, of double otherwise.
 double OnAxisToleranceFor(vtkDataSet* input);
 
-/// Shallow-copies input into output (a deep copy when the seam step will edit the topology),
-/// attaches the arrays, and when splitSeams is set and output is a vtkPolyData or
-/// vtkUnstructuredGrid, splits seams (and poles with splitPoles). Returns false with the reason in
+/// Shallow-copies input into output, attaches the arrays, and when splitSeams is set and output is
+/// a vtkPolyData or vtkUnstructuredGrid, splits seams (and poles with splitPoles): the split builds
+/// the output's points, point data and cells once, with the copies appended, and never writes
+/// into anything the input owns. Returns false with the reason in
 /// *error when splitting fails; output is then left for the caller to empty.
 bool AttachAndSplit(vtkDataSet* input, vtkDataSet* output, const AxisMappingArrays& arrays,
   const char* tcoordsName, double uPeriod, bool splitSeams, bool splitPoles, std::string* error);

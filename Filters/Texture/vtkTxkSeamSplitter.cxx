@@ -6,6 +6,7 @@
 #include "vtkCellType.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
@@ -24,6 +25,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <sstream>
 
 namespace
@@ -192,6 +194,23 @@ vtkSmartPointer<vtkCellArray> MakeCells(const CellLists& lists, vtkTypeInt64Arra
   return cells;
 }
 
+// The same with 32-bit offsets (converted) around 32-bit connectivity.
+vtkSmartPointer<vtkCellArray> MakeCells32(const CellLists& lists, vtkTypeInt32Array* connectivity)
+{
+  auto offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
+  offsets->SetNumberOfValues(lists.NumberOfCells + 1);
+  vtkTypeInt32* out = offsets->GetPointer(0);
+  vtkSMPTools::For(0, lists.NumberOfCells + 1, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      out[i] = static_cast<vtkTypeInt32>(lists.Offsets[i]);
+    }
+  });
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, connectivity);
+  return cells;
+}
+
 // Points and curves carry no area to smear a texture over: they are left as they are.
 bool IsBelowTwoDimensions(unsigned char type)
 {
@@ -295,13 +314,19 @@ bool SplitSeamsAndPoles(vtkPointSet* mesh, const std::vector<unsigned char>& isP
     return Fail(error, text.str());
   }
 
-  // The kernel reads (u, v) pairs as doubles: borrow a matching array, convert any other.
+  // The kernel reads (u, v) pairs as doubles or floats: borrow a matching array, convert any other.
   std::vector<double> uvStorage;
   const double* uv = nullptr;
+  const float* uvFloat = nullptr;
   vtkDoubleArray* doubleTCoords = vtkDoubleArray::SafeDownCast(tcoords);
+  vtkFloatArray* floatTCoords = vtkFloatArray::SafeDownCast(tcoords);
   if (doubleTCoords && doubleTCoords->GetNumberOfComponents() == 2)
   {
     uv = doubleTCoords->GetPointer(0);
+  }
+  else if (floatTCoords && floatTCoords->GetNumberOfComponents() == 2)
+  {
+    uvFloat = floatTCoords->GetPointer(0);
   }
   else
   {
@@ -348,6 +373,7 @@ bool SplitSeamsAndPoles(vtkPointSet* mesh, const std::vector<unsigned char>& isP
 
   txk::SeamMesh kernelMesh;
   kernelMesh.UV = uv;
+  kernelMesh.UVFloat = uvFloat;
   kernelMesh.NumberOfPoints = numPoints;
   kernelMesh.Offsets = lists.Offsets;
   kernelMesh.NumberOfCells = lists.NumberOfCells;
@@ -361,11 +387,28 @@ bool SplitSeamsAndPoles(vtkPointSet* mesh, const std::vector<unsigned char>& isP
                              const std::function<void(txk::SeamIndex, txk::SeamIndex)>& body) {
     vtkSMPTools::For(0, count, [&body](vtkIdType begin, vtkIdType end) { body(begin, end); });
   };
-  vtkNew<vtkTypeInt64Array> connectivity; // filled by the kernel, so without a second copy
-  connectivity->SetNumberOfValues(lists.NumberOfCells > 0 ? lists.Offsets[lists.NumberOfCells] : 0);
+  // The new connectivity is filled by the kernel, so without a second copy. A vtkPolyData gets
+  // 32-bit cells when every index fits (at most one copy per connectivity entry): half the fresh
+  // memory to write, which is what the split costs most. Unstructured grids keep 64 bits (their
+  // polyhedron faces are renumbered from it).
+  const txk::SeamIndex connectivitySize =
+    lists.NumberOfCells > 0 ? lists.Offsets[lists.NumberOfCells] : 0;
+  const bool narrow = polyData && numPoints + connectivitySize <= VTK_TYPE_INT32_MAX;
+  vtkNew<vtkTypeInt64Array> connectivity;
+  vtkNew<vtkTypeInt32Array> connectivity32;
   txk::SeamSplitFailure failure;
-  const auto split =
-    txk::SplitSeamsAndPoles(kernelMesh, kernelOptions, connectivity->GetPointer(0), &failure);
+  std::optional<txk::SeamSplitResult> split;
+  if (narrow)
+  {
+    connectivity32->SetNumberOfValues(connectivitySize);
+    split =
+      txk::SplitSeamsAndPoles(kernelMesh, kernelOptions, connectivity32->GetPointer(0), &failure);
+  }
+  else
+  {
+    connectivity->SetNumberOfValues(connectivitySize);
+    split = txk::SplitSeamsAndPoles(kernelMesh, kernelOptions, connectivity->GetPointer(0), &failure);
+  }
   if (!split)
   {
     return Fail(error, "cannot split the texture seams: " + txk::Describe(failure));
@@ -392,7 +435,8 @@ bool SplitSeamsAndPoles(vtkPointSet* mesh, const std::vector<unsigned char>& isP
   }
   mesh->SetPoints(points);
 
-  vtkSmartPointer<vtkCellArray> cells = MakeCells(lists, connectivity);
+  vtkSmartPointer<vtkCellArray> cells =
+    narrow ? MakeCells32(lists, connectivity32) : MakeCells(lists, connectivity);
   if (polyData)
   {
     if (hasStrips)

@@ -27,3 +27,5 @@ texkit_add_vtk_gtest(TestTxkTwoStageTextureMap
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkApplyTexture
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
+texkit_add_vtk_gtest(TestTxkMappingFastPaths
+  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)

@@ -10,8 +10,6 @@ namespace txk
 
 namespace
 {
-constexpr double TwoPi = 6.283185307179586476925286766559;
-
 bool IsFinite(const glm::dvec3& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
@@ -46,17 +44,6 @@ std::string Describe(FrameError error)
       return "the cover is invalid (A must be > 0, B non-zero, Height > 0, all finite)";
   }
   return "unknown error";
-}
-
-double WrapAngle(double angle)
-{
-  double wrapped = std::fmod(angle, TwoPi);
-  if (wrapped < 0.0)
-  {
-    wrapped += TwoPi;
-  }
-  // -tiny + 2pi rounds to 2pi: that is the start of the next turn.
-  return wrapped < TwoPi ? wrapped : 0.0;
 }
 
 std::optional<AxisFrame> AxisFrame::Create(const glm::dvec3& origin, const glm::dvec3& axis,
@@ -100,26 +87,6 @@ std::optional<AxisFrame> AxisFrame::Create(const glm::dvec3& origin, const glm::
     *error = FrameError::None;
   }
   return frame;
-}
-
-glm::dvec3 AxisFrame::Local(const glm::dvec3& p) const
-{
-  const glm::dvec3 d = p - this->Origin;
-  return { glm::dot(d, this->E1), glm::dot(d, this->E2), glm::dot(d, this->Axis) };
-}
-
-bool AxisFrame::IsOnAxisLocal(const glm::dvec3& p, const glm::dvec3& local) const
-{
-  // p - Origin carries an absolute rounding error proportional to |p| + |Origin|, so
-  // "on the axis" can only be decided up to that size.
-  const double scale = MaxAbs(p) + MaxAbs(this->Origin);
-  const double distance = std::hypot(local.x, local.y);
-  return distance <= this->OnAxisTolerance * scale;
-}
-
-bool AxisFrame::IsOnAxis(const glm::dvec3& p) const
-{
-  return this->IsOnAxisLocal(p, this->Local(p));
 }
 
 } // namespace txk

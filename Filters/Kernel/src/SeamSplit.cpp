@@ -110,8 +110,11 @@ std::optional<SeamSplitResult> SplitSeamsAndPoles(
   return result;
 }
 
-std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
-  const SeamSplitOptions& options, SeamIndex* connectivityOut, SeamSplitFailure* failure)
+namespace
+{
+template <typename UVT, typename OutT>
+std::optional<SeamSplitResult> Split(const SeamMesh& mesh, const UVT* uv,
+  const SeamSplitOptions& options, OutT* connectivityOut, SeamSplitFailure* failure)
 {
   auto fail = [failure](SeamSplitError error, SeamIndex cell = -1, SeamIndex point = -1)
     -> std::optional<SeamSplitResult> {
@@ -137,17 +140,22 @@ std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
   {
     return fail(SeamSplitError::BadOffsets, 0);
   }
-  if (connectivitySize > 0 && (!mesh.Connectivity || !mesh.UV || !connectivityOut))
+  if (connectivitySize > 0 && (!mesh.Connectivity || !uv || !connectivityOut))
   {
     return fail(SeamSplitError::BadOffsets);
   }
 
-  const double* uv = mesh.UV;
   const SeamIndex* offsets = mesh.Offsets;
   const SeamIndex* connectivity = mesh.Connectivity;
   const unsigned char* isPole = mesh.IsPole;
   const bool splitPoles = options.SplitPoles && isPole;
   const double halfPeriod = 0.5 * period;
+  // Every connectivity entry gets at most one copy, so this bounds the largest new point index.
+  if (static_cast<long double>(numPoints) + connectivitySize >
+    static_cast<long double>(std::numeric_limits<OutT>::max()))
+  {
+    return fail(SeamSplitError::PointOutOfRange);
+  }
 
   // Pass 1 (parallel over cells): validate, and find the cells that need rewriting. Each chunk
   // keeps its own list, so nothing is shared while cells are visited.
@@ -159,6 +167,15 @@ std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
     std::vector<SpecialCell> specials;
     std::vector<double> scratch; // u values of a straddling cell; grows once, reused
     SeamSplitFailure chunkFailure;
+    // The chunk's cells are copied as one block (one memcpy, not one call per cell); the special
+    // cells are rewritten in pass 3. Inconsistent offsets are reported by the loop below.
+    const SeamIndex chunkFirst = offsets[begin];
+    const SeamIndex chunkLast = offsets[end];
+    if (0 <= chunkFirst && chunkFirst <= chunkLast && chunkLast <= connectivitySize)
+    {
+      std::transform(connectivity + chunkFirst, connectivity + chunkLast,
+        connectivityOut + chunkFirst, [](SeamIndex id) { return static_cast<OutT>(id); });
+    }
     for (SeamIndex cell = begin; cell < end && chunkFailure.Error == SeamSplitError::None; ++cell)
     {
       const SeamIndex first = offsets[cell];
@@ -168,7 +185,6 @@ std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
         chunkFailure = { SeamSplitError::BadOffsets, cell, -1 };
         break;
       }
-      std::copy(connectivity + first, connectivity + last, connectivityOut + first);
       double uMin = std::numeric_limits<double>::infinity();
       double uMax = -uMin;
       SeamIndex poles = 0;
@@ -182,7 +198,7 @@ std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
           break;
         }
         const double u = uv[2 * id];
-        if (!std::isfinite(u) || !std::isfinite(uv[2 * id + 1]))
+        if (!std::isfinite(u) || !std::isfinite(static_cast<double>(uv[2 * id + 1])))
         {
           chunkFailure = { SeamSplitError::NotFinite, cell, id };
           break;
@@ -282,7 +298,7 @@ std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
   {
     const SeamIndex id = seamSources[s];
     result.SourcePoints[s] = id;
-    result.UV[2 * s] = uv[2 * id] + period;
+    result.UV[2 * s] = static_cast<double>(uv[2 * id]) + period;
     result.UV[2 * s + 1] = uv[2 * id + 1];
   }
 
@@ -308,7 +324,7 @@ std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
           if (u < special.ShiftBelow)
           {
             const auto copy = std::lower_bound(seamSources.begin(), seamSources.end(), id);
-            connectivityOut[k] = numPoints + (copy - seamSources.begin());
+            connectivityOut[k] = static_cast<OutT>(numPoints + (copy - seamSources.begin()));
             uSum += u + period;
           }
           else
@@ -328,7 +344,7 @@ std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
           const SeamIndex id = connectivity[k];
           if (isPole[id])
           {
-            connectivityOut[k] = numPoints + pole;
+            connectivityOut[k] = static_cast<OutT>(numPoints + pole);
             result.SourcePoints[pole] = id;
             result.UV[2 * pole] = uMean;
             result.UV[2 * pole + 1] = uv[2 * id + 1];
@@ -342,6 +358,27 @@ std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
     *failure = SeamSplitFailure{};
   }
   return result;
+}
+} // namespace
+
+std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
+  const SeamSplitOptions& options, SeamIndex* connectivityOut, SeamSplitFailure* failure)
+{
+  if (!mesh.UV && mesh.UVFloat)
+  {
+    return Split(mesh, mesh.UVFloat, options, connectivityOut, failure);
+  }
+  return Split(mesh, mesh.UV, options, connectivityOut, failure);
+}
+
+std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
+  const SeamSplitOptions& options, std::int32_t* connectivityOut, SeamSplitFailure* failure)
+{
+  if (!mesh.UV && mesh.UVFloat)
+  {
+    return Split(mesh, mesh.UVFloat, options, connectivityOut, failure);
+  }
+  return Split(mesh, mesh.UV, options, connectivityOut, failure);
 }
 
 } // namespace txk

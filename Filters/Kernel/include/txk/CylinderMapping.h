@@ -37,11 +37,21 @@ public:
 
   // (u, v) of point p. u is in [0, A). On the axis theta is undefined: u is then 0
   // (theta taken as Theta0), v is still exact.
-  glm::dvec2 Map(const glm::dvec3& p) const;
+  glm::dvec2 Map(const glm::dvec3& p) const
+  {
+    AxisMappedPoint result;
+    this->Evaluate(p, false, result);
+    return result.UV;
+  }
 
   // Same, and the analytic Jacobian rows du/dp and dv/dp (either pointer may be null).
   // On the axis du/dp is returned as 0 (it is unbounded there).
   glm::dvec2 Map(const glm::dvec3& p, glm::dvec3* gradU, glm::dvec3* gradV) const;
+
+  // Map (with both Jacobian rows when withGradients), Local and IsOnAxis of p in one go: what a
+  // filter needs per point, with the frame coordinates computed once. Same values as the
+  // separate calls. Inline: it is the per-point hot path.
+  void Evaluate(const glm::dvec3& p, bool withGradients, AxisMappedPoint& out) const;
 
   // True when theta is undefined at p (see AxisFrame::IsOnAxis).
   bool IsOnAxis(const glm::dvec3& p) const { return this->Frame.IsOnAxis(p); }
@@ -69,7 +79,56 @@ private:
 
   AxisFrame Frame;
   CylinderCover Cover;
+  double VScale = 1.0; // B / Height
 };
+
+inline glm::dvec2 CylinderMapping::Map(
+  const glm::dvec3& p, glm::dvec3* gradU, glm::dvec3* gradV) const
+{
+  AxisMappedPoint result;
+  this->Evaluate(p, gradU || gradV, result);
+  if (gradU)
+  {
+    *gradU = result.GradU;
+  }
+  if (gradV)
+  {
+    *gradV = result.GradV;
+  }
+  return result.UV;
+}
+
+inline void CylinderMapping::Evaluate(
+  const glm::dvec3& p, bool withGradients, AxisMappedPoint& out) const
+{
+  const glm::dvec3 local = this->Frame.Local(p);
+  const CylinderCover& c = this->Cover;
+  out.Local = local;
+  out.UV.y = this->VScale * (local.z - c.Z0);
+  out.OnAxis = this->Frame.IsOnAxisLocal(p, local);
+  if (withGradients)
+  {
+    out.GradV = this->VScale * this->Frame.Axis;
+  }
+  if (out.OnAxis)
+  {
+    out.UV.x = 0.0;
+    if (withGradients)
+    {
+      out.GradU = glm::dvec3(0.0);
+    }
+    return;
+  }
+  out.UV.x = c.A * WrapAngle(std::atan2(local.y, local.x) - c.Theta0) / detail::TwoPi;
+  if (withGradients)
+  {
+    // d(theta)/dp = (x E2 - y E1) / (x^2 + y^2); scaled first so the square cannot overflow.
+    const double scale = std::max(std::abs(local.x), std::abs(local.y));
+    const double x = local.x / scale, y = local.y / scale;
+    const double rho2 = (x * x + y * y) * scale;
+    out.GradU = (c.A / detail::TwoPi) * ((x / rho2) * this->Frame.E2 - (y / rho2) * this->Frame.E1);
+  }
+}
 
 } // namespace txk
 

@@ -3,8 +3,12 @@
 #ifndef txk_MappingFrame_h
 #define txk_MappingFrame_h
 
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -42,7 +46,12 @@ struct AxisFrame
 
   // Coordinates of p in the frame: (along E1, along E2, along Axis), origin subtracted first
   // so that meshes far from the world origin keep their precision.
-  glm::dvec3 Local(const glm::dvec3& p) const;
+  // Inline (like IsOnAxisLocal): the mappings call them once per point.
+  glm::dvec3 Local(const glm::dvec3& p) const
+  {
+    const glm::dvec3 d = p - this->Origin;
+    return { glm::dot(d, this->E1), glm::dot(d, this->E2), glm::dot(d, this->Axis) };
+  }
 
   // True when p lies on the axis line up to rounding: its distance from the axis is at most
   // OnAxisTolerance times the magnitude of the coordinates involved (|p| + |Origin|, max norm).
@@ -50,12 +59,69 @@ struct AxisFrame
   // raise it (see SetOnAxisTolerance of the mappings).
   static constexpr double DefaultOnAxisTolerance = 16.0 * 2.220446049250313e-16;
   double OnAxisTolerance = DefaultOnAxisTolerance;
-  bool IsOnAxis(const glm::dvec3& p) const;
-  bool IsOnAxisLocal(const glm::dvec3& p, const glm::dvec3& local) const;
+  bool IsOnAxis(const glm::dvec3& p) const { return this->IsOnAxisLocal(p, this->Local(p)); }
+  // The same test for local = Local(p), when the caller has it already.
+  bool IsOnAxisLocal(const glm::dvec3& p, const glm::dvec3& local) const
+  {
+    // p - Origin carries an absolute rounding error proportional to |p| + |Origin|, so
+    // "on the axis" can only be decided up to that size.
+    const double scale = std::max({ std::abs(p.x), std::abs(p.y), std::abs(p.z) }) +
+      std::max({ std::abs(this->Origin.x), std::abs(this->Origin.y), std::abs(this->Origin.z) });
+    const double limit = this->OnAxisTolerance * scale;
+    // hypot(x, y) >= max(|x|, |y|): nearly every point is decided by these two comparisons, and
+    // the few left (and NaN) get the exact test, so the answer is the one hypot alone gives.
+    if (std::abs(local.x) > limit || std::abs(local.y) > limit)
+    {
+      return false;
+    }
+    return std::hypot(local.x, local.y) <= limit;
+  }
 };
 
+// Everything a cylinder or sphere mapping gives at one point, from one evaluation (see their
+// Evaluate): the frame coordinates are computed once for all of it.
+struct AxisMappedPoint
+{
+  glm::dvec2 UV{ 0.0 };
+  glm::dvec3 GradU{ 0.0 }, GradV{ 0.0 }; // Jacobian rows; only written when asked for
+  glm::dvec3 Local{ 0.0 };               // AxisFrame::Local(p)
+  bool OnAxis = false;                   // theta is undefined at p (IsOnAxis / IsAtPole)
+};
+
+namespace detail
+{
+constexpr double TwoPi = 6.283185307179586476925286766559;
+constexpr double Pi = 3.1415926535897932384626433832795;
+
+// sqrt(x^2 + y^2) without overflow or underflow. The plain formula where the squares are safe
+// (it is several times cheaper than std::hypot and within an ulp of it), std::hypot elsewhere.
+inline double Hypot(double x, double y)
+{
+  const double largest = std::max(std::abs(x), std::abs(y));
+  if (largest > 0x1p-450 && largest < 0x1p450)
+  {
+    return std::sqrt(x * x + y * y);
+  }
+  return std::hypot(x, y);
+}
+} // namespace detail
+
 // Angle wrapped into [0, 2*pi); never returns 2*pi itself.
-double WrapAngle(double angle);
+inline double WrapAngle(double angle)
+{
+  // Within one turn std::fmod returns its argument exactly, so these shortcuts give its result.
+  if (angle >= 0.0 && angle < detail::TwoPi)
+  {
+    return angle;
+  }
+  double wrapped = angle > -detail::TwoPi && angle < 0.0 ? angle : std::fmod(angle, detail::TwoPi);
+  if (wrapped < 0.0)
+  {
+    wrapped += detail::TwoPi;
+  }
+  // -tiny + 2pi rounds to 2pi: that is the start of the next turn.
+  return wrapped < detail::TwoPi ? wrapped : 0.0;
+}
 
 } // namespace txk
 

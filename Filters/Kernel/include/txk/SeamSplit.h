@@ -44,6 +44,9 @@ using ParallelFor = std::function<void(
 struct SeamMesh
 {
   const double* UV = nullptr; // 2 values (u, v) per point
+  // The same as floats, read when UV is null (single-precision texture coordinates need no
+  // conversion buffer; each value is widened to double as it is read).
+  const float* UVFloat = nullptr;
   SeamIndex NumberOfPoints = 0;
   const SeamIndex* Offsets = nullptr; // NumberOfCells + 1 entries from 0 to the connectivity size
   SeamIndex NumberOfCells = 0;
@@ -101,6 +104,12 @@ std::optional<SeamSplitResult> SplitSeamsAndPoles(
 // pass, so a large fresh buffer is first written by several threads at once.
 std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
   const SeamSplitOptions& options, SeamIndex* connectivityOut, SeamSplitFailure* failure = nullptr);
+
+// The same with 32-bit output indices (half the memory, for VTK's 32-bit cell arrays). Fails with
+// PointOutOfRange when NumberOfPoints + Offsets[NumberOfCells] does not fit in 32 bits.
+std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
+  const SeamSplitOptions& options, std::int32_t* connectivityOut,
+  SeamSplitFailure* failure = nullptr);
 
 } // namespace txk
 
