@@ -7,6 +7,7 @@ file(MAKE_DIRECTORY "${TEXKIT_TEST_TEMP_DIR}")
 
 add_subdirectory(Cxx)
 add_subdirectory(Rendering)
+add_subdirectory(Benchmarks)
 if (TEXKIT_WRAP_PYTHON)
   add_subdirectory(Python)
 endif ()

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace txk
@@ -16,12 +17,16 @@ namespace
 constexpr double CoordinateLimit = 4.611686018427388e18;
 
 // Splits a texel coordinate into floor (int64) and fraction in [0, 1).
+// The floor is an int64 conversion and a correction: std::floor is a library call on plain
+// x86-64, and lookups do two of these per bilinear tap. Exact: below 2^53 the conversion
+// truncates exactly, above it every double is an integer.
 inline std::int64_t SplitCoordinate(double x, double& fraction)
 {
   x = std::min(std::max(x, -CoordinateLimit), CoordinateLimit);
-  const double f = std::floor(x);
-  fraction = x - f;
-  return static_cast<std::int64_t>(f);
+  std::int64_t i = static_cast<std::int64_t>(x);
+  i -= static_cast<double>(i) > x ? 1 : 0;
+  fraction = x - static_cast<double>(i);
+  return i;
 }
 
 // One pyramid level as the lookups see it.
@@ -132,13 +137,14 @@ inline void PointAdd(const Context& ctx, const Level& level, const glm::dvec2& u
 }
 
 // acc += weight · (the lecture's lerp of lerps around the texel centres).
+// Same, at texel-space coordinates (tx, ty) = uv · size - 0.5 (texel centres at integers).
 template <int C>
-inline void BilinearAdd(const Context& ctx, const Level& level, const glm::dvec2& uv,
+inline void BilinearAtTexel(const Context& ctx, const Level& level, double tx, double ty,
   float weight, float* acc)
 {
   double fxd, fyd;
-  const std::int64_t x0 = SplitCoordinate(uv.x * level.DWidth - 0.5, fxd);
-  const std::int64_t y0 = SplitCoordinate(uv.y * level.DHeight - 0.5, fyd);
+  const std::int64_t x0 = SplitCoordinate(tx, fxd);
+  const std::int64_t y0 = SplitCoordinate(ty, fyd);
   const float fx = static_cast<float>(fxd);
   const float fy = static_cast<float>(fyd);
   // Wrap each of the two columns and rows once (not once per tap).
@@ -159,6 +165,27 @@ inline void BilinearAdd(const Context& ctx, const Level& level, const glm::dvec2
   }
 }
 
+template <int C>
+inline void BilinearAdd(const Context& ctx, const Level& level, const glm::dvec2& uv,
+  float weight, float* acc)
+{
+  BilinearAtTexel<C>(ctx, level, uv.x * level.DWidth - 0.5, uv.y * level.DHeight - 0.5, weight, acc);
+}
+
+// acc += weight · Σ bilinear at first + i·step (uv), i < count: the anisotropic probes on one
+// level, stepping in texel space.
+template <int C>
+inline void BilinearLineAdd(const Context& ctx, const Level& level, const glm::dvec2& first,
+  const glm::dvec2& step, int count, float weight, float* acc)
+{
+  const double x0 = first.x * level.DWidth - 0.5, y0 = first.y * level.DHeight - 0.5;
+  const double dx = step.x * level.DWidth, dy = step.y * level.DHeight;
+  for (int i = 0; i < count; ++i)
+  {
+    BilinearAtTexel<C>(ctx, level, x0 + i * dx, y0 + i * dy, weight, acc);
+  }
+}
+
 // The adjacent levels of a (clamped) LOD and the weight of the coarser one.
 struct LevelPair
 {
@@ -169,7 +196,7 @@ struct LevelPair
 
 LevelPair PairFor(double lod, int levels)
 {
-  const double k = std::floor(lod);
+  const double k = static_cast<double>(static_cast<int>(lod)); // lod >= 0: floor
   LevelPair pair;
   pair.Fine = static_cast<int>(k);
   pair.Coarse = std::min(pair.Fine + 1, levels - 1);
@@ -184,12 +211,39 @@ LevelPair PairFor(double lod, int levels)
 
 int NearestLevel(double lod)
 {
-  return static_cast<int>(std::floor(lod + 0.5));
+  return static_cast<int>(lod + 0.5); // lod >= 0: round half up
 }
 
 double SafeBias(double bias)
 {
   return std::isfinite(bias) ? bias : 0.0;
+}
+
+// log2(x) for finite x > 0 to about 1e-8 (exact at powers of two), without the library call:
+// x = 2^e · m with m in [√½, √2), log2(m) = 2/ln2 · atanh(t), t = (m-1)/(m+1), |t| < 0.172.
+// Anything else goes to std::log2 (0 -> -inf, inf -> inf, subnormals).
+inline double FastLog2(double x)
+{
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+  if (biased == 0 || biased == 0x7ff || (bits >> 63) != 0)
+  {
+    return std::log2(x);
+  }
+  int e = biased - 1023;
+  bits = (bits & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL; // m in [1, 2)
+  double m;
+  std::memcpy(&m, &bits, sizeof m);
+  if (m > 1.4142135623730951)
+  {
+    m *= 0.5;
+    ++e;
+  }
+  const double t = (m - 1.0) / (m + 1.0);
+  const double t2 = t * t;
+  const double series = t * (2.0 + t2 * (2.0 / 3 + t2 * (2.0 / 5 + t2 * (2.0 / 7 + t2 * (2.0 / 9)))));
+  return e + series * 1.4426950408889634; // ln(m) · 1/ln2
 }
 
 // Trilinear (or its one-level form) at a given LOD into acc with a weight.
@@ -229,7 +283,7 @@ void AnisotropicAdd(const Context& ctx, const SampleOptions& options, const glm:
   }
   const double width = std::max(axes.Minor, axes.Major / maxAniso);
   const double lod =
-    std::clamp(std::log2(width) + SafeBias(options.LodBias), 0.0, double(ctx.Levels - 1));
+    std::clamp(FastLog2(width) + SafeBias(options.LodBias), 0.0, double(ctx.Levels - 1));
   const LevelPair pair = PairFor(lod, ctx.Levels);
   const Level fine = ctx.At(pair.Fine);
   const Level coarse = ctx.At(pair.Coarse);
@@ -239,9 +293,11 @@ void AnisotropicAdd(const Context& ctx, const SampleOptions& options, const glm:
     axes.MajorDirection.y * spacing / base.DHeight };
   const glm::dvec2 first = uv - step * (0.5 * (probes - 1));
   const float weight = 1.0f / static_cast<float>(probes);
-  for (int i = 0; i < probes; ++i)
+  // Level by level (the same as trilinear per probe, with better locality).
+  BilinearLineAdd<C>(ctx, fine, first, step, probes, weight * (1.0f - pair.T), acc);
+  if (pair.T > 0.0f)
   {
-    TrilinearAdd<C>(ctx, fine, coarse, pair, first + step * static_cast<double>(i), weight, acc);
+    BilinearLineAdd<C>(ctx, coarse, first, step, probes, weight * pair.T, acc);
   }
 }
 
@@ -701,7 +757,7 @@ double IsotropicLod(const Context& ctx, const SampleOptions& options, const Foot
     d2 = std::numeric_limits<double>::infinity(); // inf - inf style: an infinite footprint
   }
   // log2(d) = log2(d²)/2; log2(0) = -inf, clamped to level 0.
-  const double lod = 0.5 * std::log2(d2) + SafeBias(options.LodBias);
+  const double lod = 0.5 * FastLog2(d2) + SafeBias(options.LodBias);
   return std::clamp(lod, 0.0, static_cast<double>(ctx.Levels - 1));
 }
 
