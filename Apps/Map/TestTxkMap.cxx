@@ -282,8 +282,11 @@ TEST(TxkMap, CylinderAndSphereCoordinatesSurviveOBJAndPLY)
 
 void ExpectFailure(const std::string& arguments, int status, const std::string& wordInMessage)
 {
-  const int got = RunTxkMap(arguments, "failure.log");
-  const std::string log = ReadLog("failure.log");
+  // One log per test: ctest runs the failure tests in parallel.
+  const std::string logName =
+    std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".log";
+  const int got = RunTxkMap(arguments, logName);
+  const std::string log = ReadLog(logName);
   EXPECT_EQ(got, status) << arguments << '\n' << log;
   EXPECT_NE(log.find(wordInMessage), std::string::npos) << arguments << '\n' << log;
 }
@@ -306,7 +309,7 @@ TEST(TxkMapFailures, ReportsBadOptionsWithStatus2)
 
 TEST(TxkMapFailures, ReportsUnreadableInputAndFailedMappingsWithStatus1)
 {
-  const std::string out = " --out \"" + Temp + "/x.obj\"";
+  const std::string out = " --out \"" + Temp + "/unreadable-input.obj\"";
   ExpectFailure("--in \"" + Temp + "/does-not-exist.ply\"" + out, 1, "cannot open");
   {
     std::ofstream fake(Temp + "/not-a-mesh.ply");
