@@ -18,7 +18,9 @@
 #include "vtkCellArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkFloatArray.h"
 #include "vtkPLYReader.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
@@ -66,9 +68,8 @@ vtkSmartPointer<vtkPolyData> LoadWuson(std::string* error)
   return mesh;
 }
 
-// A texture through Texkit's reader, sampled by the GL driver with nearest texels only: the scene
-// tests texture coordinates, and nearest sampling of the same coordinates is the same on any driver.
-vtkSmartPointer<vtkTexture> LoadTexture(const std::string& path, std::string* error)
+// An image through Texkit's reader, or nullptr with a message.
+vtkSmartPointer<vtkImageData> ReadImage(const std::string& path, std::string* error)
 {
   vtkNew<vtkTxkImageReader> reader;
   reader->SetFileName(path.c_str());
@@ -78,8 +79,21 @@ vtkSmartPointer<vtkTexture> LoadTexture(const std::string& path, std::string* er
     *error = "texture " + path + " could not be read";
     return nullptr;
   }
+  vtkSmartPointer<vtkImageData> image = reader->GetOutput();
+  return image;
+}
+
+// A texture through Texkit's reader, sampled by the GL driver with nearest texels only: the scene
+// tests texture coordinates, and nearest sampling of the same coordinates is the same on any driver.
+vtkSmartPointer<vtkTexture> LoadTexture(const std::string& path, std::string* error)
+{
+  auto image = ReadImage(path, error);
+  if (!image)
+  {
+    return nullptr;
+  }
   auto texture = vtkSmartPointer<vtkTexture>::New();
-  texture->SetInputData(reader->GetOutput());
+  texture->SetInputData(image);
   texture->InterpolateOff();
   texture->MipmapOff();
   texture->RepeatOn();
@@ -113,14 +127,8 @@ void AddTexturedMesh(vtkRenderWindow* window, vtkPolyData* mesh, vtkTexture* tex
 
 // Texture coordinates from a plane: the side (z, y) of the mesh's bounding box holds the texture once,
 // so the flank shows the grid undistorted and the surfaces seen edge-on show it stretched.
-bool PlaneMapWusonGrid(vtkRenderWindow* window, const std::string& dataDirectory, std::string* error)
+vtkSmartPointer<vtkPolyData> MapOnceOntoFlank(vtkPolyData* mesh)
 {
-  auto mesh = LoadWuson(error);
-  auto texture = mesh ? LoadTexture(dataDirectory + "/Textures/uv-grid.png", error) : nullptr;
-  if (!texture)
-  {
-    return false;
-  }
   double b[6];
   mesh->GetBounds(b);
   vtkNew<vtkTxkTextureMapToPlane> map;
@@ -129,7 +137,19 @@ bool PlaneMapWusonGrid(vtkRenderWindow* window, const std::string& dataDirectory
   map->SetAxisI(0.0, 0.0, b[5] - b[4]);
   map->SetAxisJ(0.0, b[3] - b[2], 0.0);
   map->Update();
-  AddTexturedMesh(window, map->GetPolyDataOutput(), texture, 70.0, 15.0);
+  vtkSmartPointer<vtkPolyData> mapped = map->GetPolyDataOutput();
+  return mapped;
+}
+
+bool PlaneMapWusonGrid(vtkRenderWindow* window, const std::string& dataDirectory, std::string* error)
+{
+  auto mesh = LoadWuson(error);
+  auto texture = mesh ? LoadTexture(dataDirectory + "/Textures/uv-grid.png", error) : nullptr;
+  if (!texture)
+  {
+    return false;
+  }
+  AddTexturedMesh(window, MapOnceOntoFlank(mesh), texture, 70.0, 15.0);
   return true;
 }
 
@@ -346,6 +366,15 @@ bool TwoStageWusonObjectNormal(vtkRenderWindow* window, const std::string& dataD
     vtkTxkTwoStageTextureMap::OBJECT_NORMAL, 70.0, 15.0);
 }
 
+// Box around the Wuson, reached along its own normals (a cube map onto the 3x2 atlas): each cell
+// takes one face's tile, so the UV grid's colours change cleanly where the body turns past a box
+// edge, without strips smeared across the atlas.
+bool TwoStageWusonBox(vtkRenderWindow* window, const std::string& dataDirectory, std::string* error)
+{
+  return TwoStageWuson(window, dataDirectory, error, vtkTxkTwoStageTextureMap::BOX,
+    vtkTxkTwoStageTextureMap::INTERMEDIATE_NORMAL, 70.0, 15.0);
+}
+
 // Cylinder around the long axis, reached along its own (radial) normals: the plain cylinder map.
 bool TwoStageWusonIntermediateNormal(
   vtkRenderWindow* window, const std::string& dataDirectory, std::string* error)
@@ -477,36 +506,10 @@ bool CheckerEWA(vtkRenderWindow* w, const std::string&, std::string*)
   return GrazingCheckerboard(w, vtkTxkApplyTexture::EWA);
 }
 
-// A photograph of wood on the Wuson, plane-mapped with short, skewed axes so that it repeats many
-// times and the flanks seen at grazing angles shrink it strongly; anisotropic filtering, Lambert
-// shading from the mesh normals, the camera of the plane-map scenes.
-bool WusonPhotoAnisotropic(vtkRenderWindow* window, const std::string&, std::string* error)
+// The camera VTK would choose for the mesh in the plane-map scenes (azimuth 70, elevation 15, zoom
+// 1.4), handed to a software renderer of the scene's size.
+void AimLikeThePlaneMapScenes(vtkTxkTextureRenderer* renderer, vtkPolyData* mesh)
 {
-  auto mesh = LoadWuson(error);
-  if (!mesh)
-  {
-    return false;
-  }
-  const std::string path = std::string(TEXKIT_ASSIMP_MODELS) + "/OBJ/wal67ar_small.jpg";
-  vtkNew<vtkTxkImageReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  if (reader->GetOutput()->GetNumberOfPoints() == 0)
-  {
-    *error = "texture " + path + " could not be read";
-    return false;
-  }
-  double b[6];
-  mesh->GetBounds(b);
-  const double dx = b[1] - b[0], dy = b[3] - b[2], dz = b[5] - b[4];
-  vtkNew<vtkTxkTextureMapToPlane> map;
-  map->SetInputData(mesh);
-  map->SetOrigin(b[0], b[2], b[4]);
-  map->SetAxisI(0.05 * dx, 0.0, 0.25 * dz);
-  map->SetAxisJ(0.0, 0.25 * dy, 0.0);
-  map->Update();
-
-  // The camera VTK would choose for this mesh (as in the plane-map scenes), handed to the renderer.
   vtkNew<vtkPolyDataMapper> probeMapper;
   probeMapper->SetInputData(mesh);
   vtkNew<vtkActor> probe;
@@ -519,21 +522,160 @@ bool WusonPhotoAnisotropic(vtkRenderWindow* window, const std::string&, std::str
   view->ResetCamera();
   view->GetActiveCamera()->Zoom(1.4);
   vtkCamera* camera = view->GetActiveCamera();
-
-  vtkNew<vtkTxkTextureRenderer> renderer;
-  renderer->SetInputConnection(map->GetOutputPort());
-  renderer->SetTextureConnection(reader->GetOutputPort());
   renderer->SetOutputSize(SceneWidth, SceneHeight);
   renderer->SetCameraPosition(camera->GetPosition());
   renderer->SetCameraFocalPoint(camera->GetFocalPoint());
   renderer->SetCameraViewUp(camera->GetViewUp());
   renderer->SetViewAngle(camera->GetViewAngle());
+}
+
+// A photograph of wood on the Wuson, plane-mapped with short, skewed axes so that it repeats many
+// times and the flanks seen at grazing angles shrink it strongly; anisotropic filtering, Lambert
+// shading from the mesh normals, the camera of the plane-map scenes.
+bool WusonPhotoAnisotropic(vtkRenderWindow* window, const std::string&, std::string* error)
+{
+  auto mesh = LoadWuson(error);
+  auto photo =
+    mesh ? ReadImage(std::string(TEXKIT_ASSIMP_MODELS) + "/OBJ/wal67ar_small.jpg", error) : nullptr;
+  if (!photo)
+  {
+    return false;
+  }
+  double b[6];
+  mesh->GetBounds(b);
+  const double dx = b[1] - b[0], dy = b[3] - b[2], dz = b[5] - b[4];
+  vtkNew<vtkTxkTextureMapToPlane> map;
+  map->SetInputData(mesh);
+  map->SetOrigin(b[0], b[2], b[4]);
+  map->SetAxisI(0.05 * dx, 0.0, 0.25 * dz);
+  map->SetAxisJ(0.0, 0.25 * dy, 0.0);
+  map->Update();
+
+  vtkNew<vtkTxkTextureRenderer> renderer;
+  renderer->SetInputConnection(map->GetOutputPort());
+  renderer->SetTextureData(photo);
+  AimLikeThePlaneMapScenes(renderer, mesh);
   renderer->SetShading(vtkTxkTextureRenderer::LAMBERT);
   renderer->SetBackground(0.02, 0.022, 0.03, 1.0);
   renderer->SetFilterMethod(vtkTxkApplyTexture::ANISOTROPIC);
   renderer->Update();
   ShowPicture(window, renderer->GetOutput());
   return true;
+}
+
+// ---- wrap and application modes, filtered by Texkit (vtkTxkTextureRenderer, software rendered) ----
+
+// A square of the plane y = 0, 3 x 3 world units around the origin, whose uv covers [-1, 2]^2 (the
+// texture once in the middle, v growing away from the camera): the eight squares around the middle
+// one show what the wrap mode does outside [0, 1].
+vtkSmartPointer<vtkPolyData> WrapTestSquare()
+{
+  auto square = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkFloatArray> uv;
+  uv->SetName("UV");
+  uv->SetNumberOfComponents(2);
+  const double corners[4][2] = { { -1.5, 1.5 }, { 1.5, 1.5 }, { 1.5, -1.5 }, { -1.5, -1.5 } };
+  for (const auto& c : corners)
+  {
+    points->InsertNextPoint(c[0], 0.0, c[1]);
+    uv->InsertNextTuple2(c[0] + 0.5, 0.5 - c[1]);
+  }
+  const vtkIdType ids[4] = { 0, 1, 2, 3 };
+  vtkNew<vtkCellArray> polys;
+  polys->InsertNextCell(4, ids);
+  square->SetPoints(points);
+  square->SetPolys(polys);
+  square->GetPointData()->SetTCoords(uv);
+  return square;
+}
+
+// The UV grid (its four corners differ) on the wrap test square seen obliquely from in front,
+// anisotropic filtering; the border colour is white, a colour the grid does not have.
+bool WrapScene(vtkRenderWindow* window, const std::string& dataDirectory, std::string* error, int wrap)
+{
+  auto grid = ReadImage(dataDirectory + "/Textures/uv-grid.png", error);
+  if (!grid)
+  {
+    return false;
+  }
+  vtkNew<vtkTxkTextureRenderer> renderer;
+  renderer->SetInputData(WrapTestSquare());
+  renderer->SetTextureData(grid);
+  renderer->SetOutputSize(SceneWidth, SceneHeight);
+  renderer->SetCameraPosition(0.0, 2.6, 3.2);
+  renderer->SetCameraFocalPoint(0.0, 0.0, -0.15);
+  renderer->SetCameraViewUp(0.0, 1.0, 0.0);
+  renderer->SetViewAngle(45.0);
+  renderer->SetShading(vtkTxkTextureRenderer::NO_SHADING);
+  renderer->SetBackground(0.30, 0.45, 0.75, 1.0);
+  renderer->SetFilterMethod(vtkTxkApplyTexture::ANISOTROPIC);
+  renderer->SetWrapU(wrap);
+  renderer->SetWrapV(wrap);
+  renderer->SetBorderColor(1.0, 1.0, 1.0, 1.0);
+  renderer->Update();
+  ShowPicture(window, renderer->GetOutput());
+  return true;
+}
+
+bool WrapClamp(vtkRenderWindow* w, const std::string& d, std::string* e)
+{
+  return WrapScene(w, d, e, vtkTxkApplyTexture::CLAMP);
+}
+bool WrapRepeat(vtkRenderWindow* w, const std::string& d, std::string* e)
+{
+  return WrapScene(w, d, e, vtkTxkApplyTexture::REPEAT);
+}
+bool WrapMirror(vtkRenderWindow* w, const std::string& d, std::string* e)
+{
+  return WrapScene(w, d, e, vtkTxkApplyTexture::MIRROR);
+}
+bool WrapBorder(vtkRenderWindow* w, const std::string& d, std::string* e)
+{
+  return WrapScene(w, d, e, vtkTxkApplyTexture::BORDER);
+}
+
+// The UV grid once on the Wuson's flank (as plane-map-wuson-grid), applied to an orange surface lit
+// by Lambert shading, with the given application mode; BLEND's colour is a sky blue. Anisotropic
+// filtering, the camera of the plane-map scenes.
+bool ApplicationScene(vtkRenderWindow* window, const std::string& dataDirectory, std::string* error, int mode)
+{
+  auto mesh = LoadWuson(error);
+  auto grid = mesh ? ReadImage(dataDirectory + "/Textures/uv-grid.png", error) : nullptr;
+  if (!grid)
+  {
+    return false;
+  }
+  vtkNew<vtkTxkTextureRenderer> renderer;
+  renderer->SetInputData(MapOnceOntoFlank(mesh));
+  renderer->SetTextureData(grid);
+  AimLikeThePlaneMapScenes(renderer, mesh);
+  renderer->SetShading(vtkTxkTextureRenderer::LAMBERT);
+  renderer->SetBackground(0.02, 0.022, 0.03, 1.0);
+  renderer->SetFilterMethod(vtkTxkApplyTexture::ANISOTROPIC);
+  renderer->SetApplicationMode(mode);
+  renderer->SetSurfaceColor(0.85, 0.30, 0.05, 1.0);
+  renderer->SetBlendColor(0.15, 0.55, 1.0);
+  renderer->Update();
+  ShowPicture(window, renderer->GetOutput());
+  return true;
+}
+
+bool ApplyDecal(vtkRenderWindow* w, const std::string& d, std::string* e)
+{
+  return ApplicationScene(w, d, e, vtkTxkApplyTexture::DECAL);
+}
+bool ApplyModulate(vtkRenderWindow* w, const std::string& d, std::string* e)
+{
+  return ApplicationScene(w, d, e, vtkTxkApplyTexture::MODULATE);
+}
+bool ApplyBlend(vtkRenderWindow* w, const std::string& d, std::string* e)
+{
+  return ApplicationScene(w, d, e, vtkTxkApplyTexture::BLEND);
+}
+bool ApplyAdd(vtkRenderWindow* w, const std::string& d, std::string* e)
+{
+  return ApplicationScene(w, d, e, vtkTxkApplyTexture::ADD);
 }
 
 } // namespace
@@ -562,6 +704,9 @@ const std::vector<Scene>& AllScenes()
     { "two-stage-wuson-reflected-ray",
       "Two-stage map: sphere intermediate reached by reflected view rays (environment map)",
       &TwoStageWusonReflectedRay },
+    { "two-stage-wuson-box",
+      "Two-stage map: box intermediate, each cell on one face tile of the 3x2 atlas",
+      &TwoStageWusonBox },
     { "texture-checker-point", "Grazing checkerboard, point sampling: moire and crawling squares",
       &CheckerPoint },
     { "texture-checker-bilinear", "Grazing checkerboard, bilinear: smooth edges, the same aliasing far away",
@@ -576,6 +721,20 @@ const std::vector<Scene>& AllScenes()
     { "texture-checker-ewa", "Grazing checkerboard, EWA (elliptical Gaussian)", &CheckerEWA },
     { "texture-wuson-photo", "A repeating photograph on the Wuson, anisotropic filtering, software rendered",
       &WusonPhotoAnisotropic },
+    { "texture-wrap-clamp", "UV grid over uv [-1, 2]^2, clamp: the edge texels stretch outwards",
+      &WrapClamp },
+    { "texture-wrap-repeat", "UV grid over uv [-1, 2]^2, repeat: nine identical copies", &WrapRepeat },
+    { "texture-wrap-mirror", "UV grid over uv [-1, 2]^2, mirror: the neighbours are reflections",
+      &WrapMirror },
+    { "texture-wrap-border", "UV grid over uv [-1, 2]^2, border: white outside the middle copy",
+      &WrapBorder },
+    { "texture-apply-decal", "UV grid decal on a lit orange Wuson: the RGB texture replaces colour and light",
+      &ApplyDecal },
+    { "texture-apply-modulate", "UV grid modulating a lit orange Wuson: texel times shaded colour",
+      &ApplyModulate },
+    { "texture-apply-blend", "UV grid blending a lit orange Wuson towards sky blue where the texel is bright",
+      &ApplyBlend },
+    { "texture-apply-add", "UV grid added to a lit orange Wuson, clamped at 1", &ApplyAdd },
   };
   return scenes;
 }

@@ -161,7 +161,8 @@
           <Entry value="1" text="No Split"/>
         </EnumerationDomain>
         <Documentation>Duplicate points along the cylinder's or sphere's seam so no cell wraps round
-          the texture (polydata and unstructured grids).</Documentation>
+          the texture, and for the box, points of cells straddling two faces so that every cell
+          stays in one tile of the atlas (polydata and unstructured grids).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="PoleMode" command="SetPoleMode" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -301,6 +302,12 @@
         </EnumerationDomain>
         <Documentation>How the texture's values are read; Automatic follows the reader's IsSRGB flag.</Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="PyramidFileName" command="SetPyramidFileName" number_of_elements="1"
+                            default_values="" panel_visibility="advanced">
+        <FileListDomain name="files"/>
+        <Documentation>A mip-mapped .tx or OpenEXR file (maketx, oiiotool -otex) whose stored levels are
+          used instead of a pyramid built from the Texture input (empty: build it).</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="OutputEncoding" command="SetOutputEncoding" number_of_elements="1"
                          default_values="0">
         <EnumerationDomain name="enum">

@@ -1,6 +1,7 @@
 # txk: Texkit's VTK-free kernel library (C++17, GLM). Small value types and pure functions.
 add_library(txkKernel
   src/BoxMapping.cpp
+  src/ChartSplit.cpp
   src/CylinderMapping.cpp
   src/Footprint.cpp
   src/FrameFit.cpp

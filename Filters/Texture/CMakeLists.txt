@@ -14,6 +14,7 @@ vtk_module_add_module(Texkit::FiltersTexture
     vtkTxkTextureImageConversion.h
     vtkTxkTextureSampling.h
     vtkTxkSeamSplitter.h
+    vtkTxkPointDuplicator.h
     vtkTxkAutomaticFrame.h
   SOURCES
     vtkTxkArrayChecks.cxx
@@ -21,5 +22,6 @@ vtk_module_add_module(Texkit::FiltersTexture
     vtkTxkTextureImageConversion.cxx
     vtkTxkTextureSampling.cxx
     vtkTxkSeamSplitter.cxx
+    vtkTxkPointDuplicator.cxx
     vtkTxkAutomaticFrame.cxx)
 vtk_module_link(Texkit::FiltersTexture PRIVATE Texkit::Kernel)

@@ -273,6 +273,7 @@ vtkTxkApplyTexture::~vtkTxkApplyTexture()
 {
   delete this->TextureCache;
   this->SetSurfaceColorArrayName(nullptr);
+  this->SetPyramidFileName(nullptr);
   this->SetDUVDXArrayName(nullptr);
   this->SetDUVDYArrayName(nullptr);
   this->SetJacobianArrayName(nullptr);
@@ -358,14 +359,17 @@ int vtkTxkApplyTexture::RequestData(
                                               << " components; 2 or 3 are needed.");
     return 1;
   }
-  if (!image)
+  const bool fromFile = this->PyramidFileName && *this->PyramidFileName;
+  if (!image && !fromFile)
   {
-    vtkErrorMacro("No texture: connect a vtkImageData to input port 1 (SetTextureConnection).");
+    vtkErrorMacro("No texture: connect a vtkImageData to input port 1 (SetTextureConnection) or "
+                  "set PyramidFileName.");
     return 1;
   }
   const auto space = static_cast<vtkTxk::TextureColorSpace>(this->TextureColorSpace);
   std::string textureError;
-  const auto pyramid = this->TextureCache->Pyramids.Get(image, space, &textureError);
+  const auto pyramid =
+    this->TextureCache->Pyramids.Get(image, this->PyramidFileName, space, &textureError);
   if (!pyramid)
   {
     vtkErrorMacro("Bad texture: " << textureError << ".");
@@ -574,7 +578,8 @@ int vtkTxkApplyTexture::RequestData(
   {
     output->GetPointData()->AddArray(result);
   }
-  vtkTxk::ReportPyramid(output->GetFieldData(), *pyramid);
+  vtkTxk::ReportPyramid(
+    output->GetFieldData(), *pyramid, this->TextureCache->Pyramids.GetFileName());
   return 1;
 }
 
@@ -596,6 +601,7 @@ void vtkTxkApplyTexture::PrintSelf(ostream& os, vtkIndent indent)
      << this->SurfaceColor[2] << ' ' << this->SurfaceColor[3] << '\n';
   os << indent << "SurfaceColorArrayName: " << ArrayName(this->SurfaceColorArrayName) << '\n';
   os << indent << "TextureColorSpace: " << this->TextureColorSpace << '\n';
+  os << indent << "PyramidFileName: " << ArrayName(this->PyramidFileName) << '\n';
   os << indent << "OutputEncoding: " << (this->OutputEncoding == SRGB_8BIT ? "sRGB 8-bit" : "linear float")
      << '\n';
   os << indent << "FootprintSource: " << this->FootprintSource << '\n';

@@ -30,12 +30,18 @@
  * Cell samples use the mean of their points' footprints.
  *
  * The texture's mip pyramid is made once and kept while the image is unchanged (same object, same
- * MTime, same colour space); its levels are built when first sampled. The output's field data
- * reports "TextureLevels", "TextureLevelsBuilt" and "TextureMemoryBytes".
+ * MTime, same colour space); its levels are built when first sampled. When PyramidFileName is set,
+ * the pyramid is instead the one stored in that mip-mapped file (a tiled .tx or OpenEXR file from
+ * OpenImageIO's maketx or oiiotool -otex), read level by level with vtkTxkImageReader (colour
+ * space from its "oiio:ColorSpace" as the reader decides, unless TextureColorSpace says otherwise),
+ * and input port 1 is not used. The output's field data reports "TextureLevels",
+ * "TextureLevelsBuilt", "TextureMemoryBytes" and "TexturePyramidSource" ("built" or "file", with
+ * "TexturePyramidFile").
  *
  * Texture coordinates that are NaN give the border colour. Missing texture coordinates or texture,
- * arrays of the wrong size, a texture that is not a 2D image of finite values, or a non-positive
- * SampleSpacing with the Jacobian give one error message and an empty output.
+ * arrays of the wrong size, a texture that is not a 2D image of finite values, a pyramid file that
+ * is missing, not mip-mapped or whose level sizes do not halve, or a non-positive SampleSpacing with
+ * the Jacobian give one error message and an empty output.
  */
 #ifndef vtkTxkApplyTexture_h
 #define vtkTxkApplyTexture_h
@@ -193,6 +199,13 @@ public:
   ///@}
 
   ///@{
+  /// A mip-mapped file whose stored levels are the texture's pyramid instead of one built from the
+  /// image on port 1 (default empty: build it).
+  vtkSetStringMacro(PyramidFileName);
+  vtkGetStringMacro(PyramidFileName);
+  ///@}
+
+  ///@{
   /// Storage of the output array: LINEAR_FLOAT (default) or SRGB_8BIT.
   vtkSetClampMacro(OutputEncoding, int, LINEAR_FLOAT, SRGB_8BIT);
   vtkGetMacro(OutputEncoding, int);
@@ -266,6 +279,7 @@ protected:
   double SurfaceColor[4] = { 1.0, 1.0, 1.0, 1.0 };
   char* SurfaceColorArrayName = nullptr;
   int TextureColorSpace = AUTOMATIC;
+  char* PyramidFileName = nullptr;
   int OutputEncoding = LINEAR_FLOAT;
   int FootprintSource = FOOTPRINT_NONE;
   char* DUVDXArrayName = nullptr;

@@ -1,5 +1,6 @@
 #include "vtkTxkTextureRenderer.h"
 
+#include "vtkTxkApplyTexture.h"
 #include "vtkTxkTextureImageConversion.h"
 #include "vtkTxkTextureSampling.h"
 
@@ -187,6 +188,7 @@ vtkTxkTextureRenderer::vtkTxkTextureRenderer()
 vtkTxkTextureRenderer::~vtkTxkTextureRenderer()
 {
   delete this->TextureCache;
+  this->SetPyramidFileName(nullptr);
   this->SetTCoordsArrayName(nullptr);
 }
 
@@ -257,9 +259,10 @@ int vtkTxkTextureRenderer::RequestData(
   }
   output->Initialize(); // every early return below leaves an empty output
 
-  if (!image)
+  if (!image && !(this->PyramidFileName && *this->PyramidFileName))
   {
-    vtkErrorMacro("No texture: connect a vtkImageData to input port 1 (SetTextureConnection).");
+    vtkErrorMacro("No texture: connect a vtkImageData to input port 1 (SetTextureConnection) or "
+                  "set PyramidFileName.");
     return 1;
   }
   const bool plane = this->GeometryMode == INFINITE_PLANE;
@@ -289,7 +292,8 @@ int vtkTxkTextureRenderer::RequestData(
 
   const auto space = static_cast<vtkTxk::TextureColorSpace>(this->TextureColorSpace);
   std::string textureError;
-  const auto pyramid = this->TextureCache->Pyramids.Get(image, space, &textureError);
+  const auto pyramid =
+    this->TextureCache->Pyramids.Get(image, this->PyramidFileName, space, &textureError);
   if (!pyramid)
   {
     vtkErrorMacro("Bad texture: " << textureError << ".");
@@ -408,6 +412,14 @@ int vtkTxkTextureRenderer::RequestData(
   const double tile = this->PlaneTileSize;
   const int shading = this->Shading;
   const double ambient = this->Ambient;
+  const bool apply = this->ApplicationMode != vtkTxkApplyTexture::APPLY_NONE;
+  const auto mode =
+    static_cast<txk::ApplicationMode>(std::max(0, this->ApplicationMode - vtkTxkApplyTexture::DECAL));
+  const float surfaceColor[4] = { static_cast<float>(this->SurfaceColor[0]),
+    static_cast<float>(this->SurfaceColor[1]), static_cast<float>(this->SurfaceColor[2]),
+    static_cast<float>(this->SurfaceColor[3]) };
+  const float blendColor[3] = { static_cast<float>(this->BlendColor[0]),
+    static_cast<float>(this->BlendColor[1]), static_cast<float>(this->BlendColor[2]) };
 
   vtkSMPTools::For(0, numPixels, [&](vtkIdType begin, vtkIdType end) {
     float texel[4], rgba[4];
@@ -474,8 +486,23 @@ int vtkTxkTextureRenderer::RequestData(
           const double lambert = std::abs(glm::dot(normal, glm::normalize(ray)));
           shade = static_cast<float>(ambient + (1.0 - ambient) * lambert);
         }
-        const float surface[4] = { shade, shade, shade, 1.0f };
-        txk::ApplyTexture(txk::ApplicationMode::Modulate, surface, texel, channels, nullptr, rgba);
+        if (apply)
+        {
+          // The lit surface is the fragment colour the texture environment starts from.
+          const float surface[4] = { shade * surfaceColor[0], shade * surfaceColor[1],
+            shade * surfaceColor[2], surfaceColor[3] };
+          txk::ApplyTexture(mode, surface, texel, channels, blendColor, rgba);
+        }
+        else
+        {
+          // The filtered texel itself, as an RGBA colour.
+          const bool grey = channels <= 2;
+          for (int c = 0; c < 3; ++c)
+          {
+            rgba[c] = texel[grey ? 0 : c];
+          }
+          rgba[3] = channels == 2 || channels == 4 ? texel[channels - 1] : 1.0f;
+        }
       }
       else
       {
@@ -499,7 +526,8 @@ int vtkTxkTextureRenderer::RequestData(
   output->SetOrigin(0, 0, 0);
   output->SetSpacing(1, 1, 1);
   output->GetPointData()->SetScalars(pixels);
-  vtkTxk::ReportPyramid(output->GetFieldData(), *pyramid);
+  vtkTxk::ReportPyramid(
+    output->GetFieldData(), *pyramid, this->TextureCache->Pyramids.GetFileName());
   return 1;
 }
 
@@ -528,6 +556,12 @@ void vtkTxkTextureRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxAnisotropy: " << this->MaxAnisotropy << '\n';
   os << indent << "LodRule: " << this->LodRule << '\n';
   os << indent << "TextureColorSpace: " << this->TextureColorSpace << '\n';
+  os << indent << "ApplicationMode: " << this->ApplicationMode << '\n';
+  os << indent << "SurfaceColor: " << this->SurfaceColor[0] << ' ' << this->SurfaceColor[1] << ' '
+     << this->SurfaceColor[2] << ' ' << this->SurfaceColor[3] << '\n';
+  os << indent << "BlendColor: " << this->BlendColor[0] << ' ' << this->BlendColor[1] << ' '
+     << this->BlendColor[2] << '\n';
+  os << indent << "PyramidFileName: " << (this->PyramidFileName ? this->PyramidFileName : "") << '\n';
   os << indent << "TCoordsArrayName: " << (this->TCoordsArrayName ? this->TCoordsArrayName : "") << '\n';
   os << indent << "OutputEncoding: " << (this->OutputEncoding == 1 ? "sRGB 8-bit" : "linear float")
      << '\n';

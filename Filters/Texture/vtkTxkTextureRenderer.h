@@ -18,13 +18,19 @@
  *   intersected analytically and the derivatives come from ray differentials. Input port 0 is not
  *   needed. Rays that miss (the sky) get the background.
  *
- * Input port 1 is the texture (vtkImageData as vtkTxkApplyTexture takes it). Shading multiplies the
- * texel (MODULATE): NO_SHADING, FLAT (face normals) or LAMBERT (point normals when the mesh has
- * them), lit by a two-sided light at the camera with Ambient. OutputEncoding SRGB_8BIT (default)
- * gives unsigned char for display, LINEAR_FLOAT float linear values. Background is linear RGBA.
+ * Input port 1 is the texture (vtkImageData as vtkTxkApplyTexture takes it), or PyramidFileName
+ * names a mip-mapped file whose stored levels are used as they are (as in vtkTxkApplyTexture).
  *
- * Bad input (no texture or a bad one, a mesh without texture coordinates in MESH mode, a degenerate
- * camera) gives one error message and an empty output.
+ * The surface is SurfaceColor (linear RGBA, default white) lit by Shading: NO_SHADING, FLAT (face
+ * normals) or LAMBERT (point normals when the mesh has them), a two-sided light at the camera with
+ * Ambient; the lit colour is the fragment colour the texel is applied to with ApplicationMode, the
+ * OpenGL texture-environment equations numbered as in vtkTxkApplyTexture (default MODULATE; DECAL,
+ * BLEND with BlendColor, ADD; APPLY_NONE shows the filtered texel unlit). OutputEncoding SRGB_8BIT
+ * (default) gives unsigned char for display, LINEAR_FLOAT float linear values. Background is linear
+ * RGBA.
+ *
+ * Bad input (no texture or a bad one, a bad pyramid file, a mesh without texture coordinates in
+ * MESH mode, a degenerate camera) gives one error message and an empty output.
  */
 #ifndef vtkTxkTextureRenderer_h
 #define vtkTxkTextureRenderer_h
@@ -121,6 +127,25 @@ public:
   ///@}
 
   ///@{
+  /// How the texel meets the lit surface colour, numbered as vtkTxkApplyTexture::ApplicationModes
+  /// (default 2, MODULATE), the surface colour (linear RGBA, default 1 1 1 1) and the constant
+  /// colour of BLEND (default 1 1 1).
+  vtkSetClampMacro(ApplicationMode, int, 0, 4);
+  vtkGetMacro(ApplicationMode, int);
+  vtkSetVector4Macro(SurfaceColor, double);
+  vtkGetVector4Macro(SurfaceColor, double);
+  vtkSetVector3Macro(BlendColor, double);
+  vtkGetVector3Macro(BlendColor, double);
+  ///@}
+
+  ///@{
+  /// A mip-mapped file whose stored levels are the texture's pyramid (default empty: build it from
+  /// the image on port 1).
+  vtkSetStringMacro(PyramidFileName);
+  vtkGetStringMacro(PyramidFileName);
+  ///@}
+
+  ///@{
   /// MESH: the texture-coordinate point array (default empty: the active TCoords).
   vtkSetStringMacro(TCoordsArrayName);
   vtkGetStringMacro(TCoordsArrayName);
@@ -162,6 +187,10 @@ protected:
   int MaxAnisotropy = 16;
   int LodRule = 0;
   int TextureColorSpace = 0;
+  int ApplicationMode = 2;
+  double SurfaceColor[4] = { 1.0, 1.0, 1.0, 1.0 };
+  double BlendColor[3] = { 1.0, 1.0, 1.0 };
+  char* PyramidFileName = nullptr;
   char* TCoordsArrayName = nullptr;
   int OutputEncoding = 1;
 

@@ -3,6 +3,7 @@
 #include "vtkTxkArrayChecks.h"
 #include "vtkTxkAutomaticFrame.h"
 #include "vtkTxkAxisMapping.h"
+#include "vtkTxkPointDuplicator.h"
 
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
@@ -17,9 +18,11 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "txk/ChartSplit.h"
 #include "txk/IntermediateSurface.h"
 #include "txk/MappingFrame.h"
 
@@ -27,10 +30,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <optional>
 #include <sstream>
 #include <type_traits>
+#include <vector>
 
 vtkStandardNewMacro(vtkTxkTwoStageTextureMap);
 
@@ -233,6 +238,86 @@ Placement FitPlacement(vtkDataSet* input, const vtkTxk::AutomaticFrame& fit, int
   return place;
 }
 
+// Gives every cell of the mesh one face of the box atlas (see the class documentation): a cell
+// whose points project onto different faces takes the face of the mean of its projected points;
+// its points from other faces get a copy with their coordinates in that face's chart
+// (txk::SplitCharts does the topology). planar[id]: the point reached the box along the box's
+// normal (INTERMEDIATE_NORMAL, or a ray that missed), so its copy is the orthogonal projection onto
+// the face's plane; otherwise the ray's surface point is unfolded into that plane.
+bool SplitBoxFaces(vtkPointSet* mesh, const txk::BoxMapping& box,
+  const std::vector<std::uint8_t>& faceOfPoint, const std::vector<glm::dvec3>& surfacePoint,
+  const std::vector<unsigned char>& planar, std::string* error)
+{
+  static_assert(std::is_same_v<vtkIdType, txk::SeamIndex>, "the kernel reads VTK ids directly");
+  vtkTxk::DuplicableCells cells;
+  if (!vtkTxk::GatherDuplicableCells(mesh, cells, error))
+  {
+    return false;
+  }
+  txk::ChartMesh chartMesh;
+  chartMesh.NumberOfPoints = mesh->GetNumberOfPoints();
+  chartMesh.ChartOfPoint = faceOfPoint.data();
+  chartMesh.Offsets = cells.Offsets.data();
+  chartMesh.NumberOfCells = cells.NumberOfCells();
+  chartMesh.Connectivity = cells.Connectivity.data();
+  chartMesh.KeepCell = cells.KeepCell.empty() ? nullptr : cells.KeepCell.data();
+  txk::ChartSplitOptions options;
+  options.NumberOfCharts = 6;
+  // The face of the cell's centre on the box, not a vote of its points: a cube's face whose
+  // corners all lie on edges (and so count for the neighbouring faces) still gets its own tile.
+  options.ChooseChart = [&](txk::SeamIndex cell) {
+    glm::dvec3 sum(0.0);
+    for (vtkIdType k = cells.Offsets[cell]; k < cells.Offsets[cell + 1]; ++k)
+    {
+      sum += surfacePoint[cells.Connectivity[k]];
+    }
+    const auto count = static_cast<double>(cells.Offsets[cell + 1] - cells.Offsets[cell]);
+    return static_cast<std::uint8_t>(box.FaceOf(sum / count));
+  };
+  options.Parallel = [](txk::SeamIndex count,
+                       const std::function<void(txk::SeamIndex, txk::SeamIndex)>& body) {
+    vtkSMPTools::For(0, count, [&body](vtkIdType begin, vtkIdType end) { body(begin, end); });
+  };
+  txk::ChartSplitFailure failure;
+  const auto split = txk::SplitCharts(chartMesh, options, &failure);
+  if (!split)
+  {
+    *error = "cannot give the cells one box face each: " + txk::Describe(failure);
+    return false;
+  }
+  const auto numCopies = static_cast<vtkIdType>(split->SourcePoints.size());
+  if (numCopies == 0)
+  {
+    return true; // every cell lies on one face: the mesh stays as it is
+  }
+  const vtkIdType numPoints = mesh->GetNumberOfPoints();
+  vtkTxk::AppendPointCopies(mesh, split->SourcePoints);
+  vtkDataArray* tcoords = mesh->GetPointData()->GetTCoords();
+  vtkSMPTools::For(0, numCopies, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType copy = begin; copy < end; ++copy)
+    {
+      const vtkIdType source = split->SourcePoints[copy];
+      const auto face = static_cast<txk::BoxFace>(split->CopyChart[copy]);
+      glm::dvec2 uv;
+      if (planar[source])
+      {
+        double p[3];
+        mesh->GetPoints()->GetPoint(source, p);
+        uv = box.MapUnclamped(Vec(p), face);
+      }
+      else
+      {
+        uv = box.MapUnfolded(
+          surfacePoint[source], static_cast<txk::BoxFace>(faceOfPoint[source]), face);
+      }
+      tcoords->SetComponent(numPoints + copy, 0, uv.x);
+      tcoords->SetComponent(numPoints + copy, 1, uv.y);
+    }
+  });
+  vtkTxk::ReplaceCells(mesh, cells, split->Connectivity);
+  return true;
+}
+
 } // namespace
 
 vtkTxkTwoStageTextureMap::vtkTxkTwoStageTextureMap()
@@ -381,6 +466,12 @@ int vtkTxkTwoStageTextureMap::RequestData(
   arrays.IsPole.assign(static_cast<std::size_t>(numPoints), 0);
   unsigned char* pole = arrays.IsPole.data();
   unsigned char* miss = missed->GetPointer(0);
+  // The box split needs each point's face and surface point.
+  const bool splitBox = this->IntermediateSurface == BOX && this->SeamMode == SPLIT_SEAM &&
+    vtkTxk::CanSplitSeams(input);
+  std::vector<std::uint8_t> faceOfPoint(splitBox ? static_cast<std::size_t>(numPoints) : 0);
+  std::vector<glm::dvec3> surfacePoint(faceOfPoint.size());
+  std::vector<unsigned char> planar(faceOfPoint.size());
   auto fill = [&](auto* uv) {
     vtkDataArray* n = needNormals ? normals.Get() : nullptr;
     vtkTxk::ForEachPoint(input, [&](vtkIdType id, const glm::dvec3& p) {
@@ -395,6 +486,12 @@ int vtkTxkTwoStageTextureMap::RequestData(
       uv[2 * id + 1] = static_cast<ValueT>(r.UV.y);
       miss[id] = r.Missed ? 1 : 0;
       pole[id] = r.Pole ? 1 : 0;
+      if (splitBox)
+      {
+        faceOfPoint[id] = static_cast<std::uint8_t>(r.Hit.Face);
+        surfacePoint[id] = r.Hit.Point;
+        planar[id] = (r.Missed || this->Projection == INTERMEDIATE_NORMAL) ? 1 : 0;
+      }
     });
   };
   if (auto* d = vtkDoubleArray::SafeDownCast(tcoords))
@@ -423,6 +520,14 @@ int vtkTxkTwoStageTextureMap::RequestData(
   {
     output->Initialize();
     vtkErrorMacro("Splitting the texture seam failed: " << error);
+    return 1;
+  }
+  if (splitBox &&
+    !SplitBoxFaces(vtkPointSet::SafeDownCast(output), *surface->Box(), faceOfPoint, surfacePoint,
+      planar, &error))
+  {
+    output->Initialize();
+    vtkErrorMacro("Splitting the box faces failed: " << error);
     return 1;
   }
   return 1;

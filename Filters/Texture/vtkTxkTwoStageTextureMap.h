@@ -45,8 +45,21 @@
  *
  * Seams: for CYLINDER and SPHERE, SeamMode SPLIT_SEAM (default) duplicates the points of cells
  * straddling u = 0/1 and PoleMode SPLIT_POLES gives each cell its own copy of a sphere pole, as
- * in vtkTxkTextureMapToCylinder (vtkPolyData and vtkUnstructuredGrid only). The box atlas is not
- * split: cells straddling two faces interpolate between their cells of the atlas.
+ * in vtkTxkTextureMapToCylinder (vtkPolyData and vtkUnstructuredGrid only).
+ * For BOX, SPLIT_SEAM keeps every cell inside one tile of the atlas: a cell whose points project
+ * onto different faces is given the face of the mean of its projected points, and each of its
+ * points from another face is replaced by a copy (same position, every point array copied; shared
+ * by all neighbouring cells given the same face, so the mesh stays connected within each tile)
+ * whose (u, v) are the point's coordinates in that face's chart, past the tile's edge by no more
+ * than the part of the cell that lies over it:
+ *   INTERMEDIATE_NORMAL (and points whose ray missed) extend the face's planar parameterization
+ *     over its whole plane: the copy gets the orthogonal projection of the object point onto it;
+ *   the ray projections unfold the box: the projected point on the neighbouring face is turned
+ *     about the shared edge into the face's plane (on the opposite face, which shares no edge, it
+ *     is projected orthogonally).
+ * A cube mesh whose corners lie on the box's edges thus gets each face of the cube on its own
+ * tile. Polydata triangle strips are then output as triangles (polygons, with their strip's cell
+ * data); vertices, lines and 0D/1D cells are never split. NO_SPLIT keeps one (u, v) per point.
  *
  * Bad input (no points, a NaN or infinite point or normal, an invalid frame or size, missing
  * normals on a non-polydata input) gives one error message and an empty output.

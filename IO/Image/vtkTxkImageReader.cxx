@@ -126,6 +126,7 @@ int vtkTxkImageReader::RequestInformation(
   this->ColorSpace.clear();
   this->FileFormat.clear();
   this->NumberOfFileChannels = 0;
+  this->NumberOfMipLevels = 0;
   this->IsSRGB = 0;
 
   // An empty extent makes RequestData produce an empty image when the header cannot be read.
@@ -150,6 +151,19 @@ int vtkTxkImageReader::RequestInformation(
     vtkErrorMacro("Cannot read '" << this->FileName
                                   << "' as an image: " << OIIO::geterror());
     this->SetErrorCode(vtkErrorCode::UnrecognizedFileTypeError);
+    return 1;
+  }
+  while (in->seek_subimage(0, this->NumberOfMipLevels))
+  {
+    ++this->NumberOfMipLevels;
+  }
+  in->geterror(); // seeking past the last level leaves a message behind
+  if (this->MipLevel >= this->NumberOfMipLevels || !in->seek_subimage(0, this->MipLevel))
+  {
+    vtkErrorMacro("'" << this->FileName << "' has " << this->NumberOfMipLevels << " mip level"
+                      << (this->NumberOfMipLevels == 1 ? "" : "s") << "; level " << this->MipLevel
+                      << " was asked for.");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
     return 1;
   }
   const OIIO::ImageSpec& spec = in->spec();
@@ -212,7 +226,7 @@ int vtkTxkImageReader::RequestData(
     const OIIO::stride_t rowBytes = pixelBytes * this->Dimensions[0];
     const OIIO::stride_t sliceBytes = rowBytes * this->Dimensions[1];
     char* lastRow = static_cast<char*>(scalars->GetVoidPointer(0)) + rowBytes * (this->Dimensions[1] - 1);
-    ok = in->read_image(0, 0, 0, this->NumberOfComponents, FileTypeFor(this->ScalarType), lastRow,
+    ok = in->read_image(0, this->MipLevel, 0, this->NumberOfComponents, FileTypeFor(this->ScalarType), lastRow,
       pixelBytes, -rowBytes, sliceBytes);
     if (!ok || in->has_error())
     {
@@ -248,4 +262,6 @@ void vtkTxkImageReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ColorSpace: " << this->ColorSpace << '\n';
   os << indent << "IsSRGB: " << this->IsSRGB << '\n';
   os << indent << "NumberOfFileChannels: " << this->NumberOfFileChannels << '\n';
+  os << indent << "MipLevel: " << this->MipLevel << '\n';
+  os << indent << "NumberOfMipLevels: " << this->NumberOfMipLevels << '\n';
 }

@@ -14,8 +14,14 @@
  * the values are sRGB-encoded (to be linearised before filtering), and the
  * output's field data carries both as the arrays "ColorSpace" and "IsSRGB".
  *
- * A missing, unreadable, truncated or corrupt file gives one error message,
- * an error code (vtkErrorCode) and an empty output.
+ * Mip-mapped files (tiled TIFF .tx files and OpenEXR written by OpenImageIO's
+ * maketx or oiiotool -otex) hold several resolutions of the image: MipLevel
+ * chooses the one read (default 0, the full resolution) and
+ * GetNumberOfMipLevels() tells how many there are (1 for a plain image).
+ *
+ * A missing, unreadable, truncated or corrupt file, or a MipLevel the file does
+ * not have, gives one error message, an error code (vtkErrorCode) and an empty
+ * output.
  */
 #ifndef vtkTxkImageReader_h
 #define vtkTxkImageReader_h
@@ -37,6 +43,15 @@ public:
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
   ///@}
+
+  ///@{
+  /// The mip level read from a mip-mapped file (default 0: the full resolution).
+  vtkSetClampMacro(MipLevel, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MipLevel, int);
+  ///@}
+
+  /// After an update: the number of mip levels in the file's first subimage (1 for a plain image).
+  vtkGetMacro(NumberOfMipLevels, int);
 
   /// 1 when OpenImageIO can open this file as an image, else 0 (used by ParaView's reader factory).
   int CanReadFile(const char* fileName);
@@ -61,6 +76,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   char* FileName = nullptr;
+  int MipLevel = 0;
 
 private:
   vtkTxkImageReader(const vtkTxkImageReader&) = delete;
@@ -72,6 +88,7 @@ private:
   int ScalarType = 0;
   int NumberOfComponents = 0;
   int NumberOfFileChannels = 0;
+  int NumberOfMipLevels = 0;
   int IsSRGB = 0;
   std::string ColorSpace;
   std::string FileFormat;

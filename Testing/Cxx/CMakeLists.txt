@@ -24,8 +24,10 @@ texkit_add_vtk_gtest(TestTxkImageReader
 texkit_add_vtk_gtest(TestTxkSeamSplitter
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkTwoStageTextureMap
-  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
+  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkApplyTexture
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkMappingFastPaths
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
+texkit_add_vtk_gtest(TestTxkPyramidFile
+  Texkit::FiltersTexture Texkit::IOImage VTK::CommonCore VTK::CommonDataModel OpenImageIO::OpenImageIO)

@@ -20,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -837,6 +838,58 @@ TEST(TxkTextureRenderer, BadInputGivesOneErrorAndAnEmptyPicture)
     renderer->Update();
     EXPECT_EQ(messages.Errors().size(), 1u) << messages.AllErrors();
     EXPECT_EQ(renderer->GetOutput()->GetNumberOfPoints(), 0);
+  }
+}
+
+// The renderer applies the texel to its surface colour with the texture-environment equations,
+// written out here for a constant texture on an unshaded plane.
+TEST(TxkTextureRenderer, ApplicationModesCombineTexelAndSurfaceColour)
+{
+  auto texture = FloatImage(1, 1, 3, [](int, int, int k) { return k == 0 ? 0.2 : (k == 1 ? 0.6 : 0.9); });
+  const double ct[3] = { 0.2, 0.6, 0.9 }, cf[3] = { 0.5, 0.4, 0.3 }, cc[3] = { 1.0, 0.0, 0.5 };
+  struct Case
+  {
+    int Mode;
+    double Expected[3];
+  };
+  const Case cases[] = {
+    { vtkTxkApplyTexture::APPLY_NONE, { ct[0], ct[1], ct[2] } },
+    { vtkTxkApplyTexture::DECAL, { ct[0], ct[1], ct[2] } },
+    { vtkTxkApplyTexture::MODULATE, { cf[0] * ct[0], cf[1] * ct[1], cf[2] * ct[2] } },
+    { vtkTxkApplyTexture::BLEND,
+      { cf[0] * (1 - ct[0]) + cc[0] * ct[0], cf[1] * (1 - ct[1]) + cc[1] * ct[1],
+        cf[2] * (1 - ct[2]) + cc[2] * ct[2] } },
+    { vtkTxkApplyTexture::ADD,
+      { std::min(1.0, cf[0] + ct[0]), std::min(1.0, cf[1] + ct[1]), std::min(1.0, cf[2] + ct[2]) } },
+  };
+  for (const Case& c : cases)
+  {
+    vtkNew<vtkTxkTextureRenderer> renderer;
+    renderer->SetGeometryMode(vtkTxkTextureRenderer::INFINITE_PLANE);
+    renderer->SetTextureData(texture);
+    renderer->SetTextureColorSpace(vtkTxkApplyTexture::LINEAR);
+    renderer->SetOutputSize(4, 4);
+    renderer->SetCameraPosition(0.0, 1.0, 0.0);
+    renderer->SetCameraFocalPoint(0.0, 0.0, 0.0);
+    renderer->SetCameraViewUp(0.0, 0.0, -1.0);
+    renderer->SetShading(vtkTxkTextureRenderer::NO_SHADING);
+    renderer->SetFilterMethod(vtkTxkApplyTexture::BILINEAR);
+    renderer->SetApplicationMode(c.Mode);
+    renderer->SetSurfaceColor(cf[0], cf[1], cf[2], 1.0);
+    renderer->SetBlendColor(cc[0], cc[1], cc[2]);
+    renderer->SetOutputEncoding(0);
+    renderer->Update();
+    vtkDataArray* pixels = renderer->GetOutput()->GetPointData()->GetScalars();
+    ASSERT_TRUE(pixels);
+    ASSERT_EQ(pixels->GetNumberOfTuples(), 16);
+    for (vtkIdType p = 0; p < 16; ++p)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        EXPECT_NEAR(pixels->GetComponent(p, k), c.Expected[k], 1e-6) << "mode " << c.Mode << " channel " << k;
+      }
+      EXPECT_EQ(pixels->GetComponent(p, 3), 1.0);
+    }
   }
 }
 

@@ -6,10 +6,14 @@
 #include "vtkTxkTextureMapToSphere.h"
 #include "vtkTxkTwoStageTextureMap.h"
 
+#include "vtkAppendFilter.h"
 #include "vtkCellArray.h"
+#include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
@@ -17,13 +21,19 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
+#include "vtkStripper.h"
+#include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -547,6 +557,318 @@ TEST(TxkTwoStageTextureMapBadInput, RecoversOnceTheInputIsFixed)
   map->Update();
   EXPECT_TRUE(catcher.Errors().empty()) << catcher.AllErrors();
   EXPECT_GE(map->GetOutput()->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+}
+
+// ---- box atlas: SPLIT_SEAM gives every cell one face tile ----
+
+// The sphere mesh with two extra point arrays to follow through the split: the point's own id and
+// a 3-component float value derived from it.
+vtkSmartPointer<vtkPolyData> WithTrackedArrays(vtkPolyData* mesh)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(mesh);
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName("SourceId");
+  vtkNew<vtkFloatArray> values;
+  values->SetName("Value");
+  values->SetNumberOfComponents(3);
+  for (vtkIdType id = 0; id < mesh->GetNumberOfPoints(); ++id)
+  {
+    ids->InsertNextValue(id);
+    values->InsertNextTuple3(0.5 * id, -1.0 * id, id % 7);
+  }
+  copy->GetPointData()->AddArray(ids);
+  copy->GetPointData()->AddArray(values);
+  return copy;
+}
+
+// With cubeHalf > 0 the box is placed by hand: centred at the origin, edges 2 * cubeHalf.
+vtkSmartPointer<vtkPolyData> BoxMap(
+  vtkDataSet* mesh, int projection, int seamMode, double cubeHalf = 0.0)
+{
+  vtkNew<vtkTxkTwoStageTextureMap> map;
+  map->SetInputData(mesh);
+  map->SetIntermediateSurfaceToBox();
+  if (cubeHalf > 0.0)
+  {
+    map->AutomaticPlacementOff();
+    map->SetSize(2 * cubeHalf, 2 * cubeHalf, 2 * cubeHalf);
+  }
+  map->SetProjection(projection);
+  map->SetSeamMode(seamMode);
+  map->SetOutputPrecision(vtkTxkTwoStageTextureMap::DOUBLE_PRECISION);
+  TxkMessageCatcher catcher;
+  map->Update();
+  EXPECT_TRUE(catcher.Errors().empty()) << catcher.AllErrors();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(vtkPolyData::SafeDownCast(map->GetOutput()));
+  return out;
+}
+
+// The atlas tile (0..5, column * 2 + row as in txk::BoxFace) of the mean uv of a cell, and whether
+// all of the cell's uvs lie in it, allowing `margin` beyond its edges (as a fraction of the tile's
+// width and height).
+struct CellTile
+{
+  int Tile = -1;
+  bool Inside = false;
+  double USpan = 0.0, VSpan = 0.0;
+};
+
+CellTile TileOfCell(vtkPolyData* out, vtkIdType cell, double margin)
+{
+  vtkDataArray* tc = out->GetPointData()->GetTCoords();
+  vtkNew<vtkIdList> ids;
+  out->GetCellPoints(cell, ids);
+  double mean[2] = { 0.0, 0.0 }, lo[2] = { 1e9, 1e9 }, hi[2] = { -1e9, -1e9 };
+  for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+  {
+    for (int c = 0; c < 2; ++c)
+    {
+      const double x = tc->GetComponent(ids->GetId(k), c);
+      mean[c] += x / ids->GetNumberOfIds();
+      lo[c] = std::min(lo[c], x);
+      hi[c] = std::max(hi[c], x);
+    }
+  }
+  CellTile result;
+  const int column = std::clamp(static_cast<int>(std::floor(3.0 * mean[0])), 0, 2);
+  const int row = std::clamp(static_cast<int>(std::floor(2.0 * mean[1])), 0, 1);
+  result.Tile = 2 * column + row;
+  result.Inside = lo[0] >= (column - margin) / 3.0 && hi[0] <= (column + 1 + margin) / 3.0 &&
+    lo[1] >= (row - margin) / 2.0 && hi[1] <= (row + 1 + margin) / 2.0;
+  result.USpan = hi[0] - lo[0];
+  result.VSpan = hi[1] - lo[1];
+  return result;
+}
+
+void ExpectOneTilePerCell(vtkPolyData* in, int projection, double cubeHalf = 0.0)
+{
+  // Points beyond the tile's edge reach at most a quarter of a tile past it (on this sphere the
+  // ray projections reach about 0.17: their cells are large next to the box).
+  const double margin = 0.25;
+  auto unsplit = BoxMap(in, projection, vtkTxkTwoStageTextureMap::NO_SPLIT, cubeHalf);
+  auto split = BoxMap(in, projection, vtkTxkTwoStageTextureMap::SPLIT_SEAM, cubeHalf);
+  const vtkIdType n = in->GetNumberOfPoints();
+  ASSERT_EQ(unsplit->GetNumberOfPoints(), n);
+  ASSERT_EQ(split->GetNumberOfCells(), in->GetNumberOfCells());
+  ASSERT_GT(split->GetNumberOfPoints(), n) << "some cells straddle two faces";
+
+  // Without the split some cells smear across the atlas: the test has something to catch.
+  int smeared = 0;
+  for (vtkIdType c = 0; c < unsplit->GetNumberOfCells(); ++c)
+  {
+    smeared += TileOfCell(unsplit, c, margin).Inside ? 0 : 1;
+  }
+  EXPECT_GT(smeared, 0);
+
+  // With it, every cell lies in one tile and spans at most one tile.
+  for (vtkIdType c = 0; c < split->GetNumberOfCells(); ++c)
+  {
+    const CellTile t = TileOfCell(split, c, margin);
+    EXPECT_TRUE(t.Inside) << "cell " << c << " leaves tile " << t.Tile;
+    EXPECT_LE(t.USpan, 1.0 / 3.0 + 1e-12) << "cell " << c;
+    EXPECT_LE(t.VSpan, 1.0 / 2.0 + 1e-12) << "cell " << c;
+  }
+
+  // The input points keep their positions, uvs and arrays; every appended point is a copy of one
+  // (same position, same arrays) for a tile other than its source's, at most one per tile, and
+  // used by some cell.
+  vtkDataArray* tc = split->GetPointData()->GetTCoords();
+  vtkDataArray* tcUnsplit = unsplit->GetPointData()->GetTCoords();
+  vtkDataArray* sourceIds = split->GetPointData()->GetArray("SourceId");
+  vtkDataArray* values = split->GetPointData()->GetArray("Value");
+  ASSERT_NE(sourceIds, nullptr);
+  ASSERT_NE(values, nullptr);
+  ASSERT_NE(split->GetPointData()->GetArray("TwoStageMiss"), nullptr);
+  ASSERT_EQ(sourceIds->GetNumberOfTuples(), split->GetNumberOfPoints());
+  // The tile of a copy: that of the cells using it, which must all agree (one chart per copy).
+  std::vector<int> tileOfCopy(static_cast<std::size_t>(split->GetNumberOfPoints()), -1);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < split->GetNumberOfCells(); ++c)
+  {
+    const int tile = TileOfCell(split, c, margin).Tile;
+    split->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      const vtkIdType id = ids->GetId(k);
+      if (id >= n && tileOfCopy[id] >= 0)
+      {
+        EXPECT_EQ(tileOfCopy[id], tile) << "copy " << id << " is shared across tiles";
+      }
+      tileOfCopy[id] = tile;
+    }
+  }
+  std::set<std::pair<vtkIdType, int>> copies;
+  for (vtkIdType id = 0; id < split->GetNumberOfPoints(); ++id)
+  {
+    const auto source = static_cast<vtkIdType>(sourceIds->GetComponent(id, 0));
+    ASSERT_GE(source, 0);
+    ASSERT_LT(source, n);
+    double p[3], q[3];
+    split->GetPoint(id, p);
+    in->GetPoint(source, q);
+    EXPECT_EQ(p[0], q[0]);
+    EXPECT_EQ(p[1], q[1]);
+    EXPECT_EQ(p[2], q[2]);
+    EXPECT_EQ(values->GetComponent(id, 0), 0.5f * source);
+    EXPECT_EQ(values->GetComponent(id, 2), source % 7);
+    if (id < n)
+    {
+      EXPECT_EQ(source, id);
+      EXPECT_EQ(tc->GetComponent(id, 0), tcUnsplit->GetComponent(id, 0));
+      EXPECT_EQ(tc->GetComponent(id, 1), tcUnsplit->GetComponent(id, 1));
+      continue;
+    }
+    EXPECT_GE(tileOfCopy[id], 0) << "copy " << id << " is used by no cell";
+    // A copy is only made for a point whose own uv is outside the tile (or on its edge).
+    const int tile = tileOfCopy[id];
+    const double su = 3.0 * tcUnsplit->GetComponent(source, 0) - tile / 2;
+    const double sv = 2.0 * tcUnsplit->GetComponent(source, 1) - tile % 2;
+    EXPECT_FALSE(su > 1e-9 && su < 1 - 1e-9 && sv > 1e-9 && sv < 1 - 1e-9)
+      << "copy " << id << " of a point inside its own tile";
+    EXPECT_TRUE(copies.insert({ source, tileOfCopy[id] }).second)
+      << "two copies of " << source << " in tile " << tileOfCopy[id];
+  }
+}
+
+TEST(TxkTwoStageTextureMapBox, SplitSeamGivesEverySphereCellOneTile)
+{
+  auto mesh = WithTrackedArrays(SphereMesh());
+  for (int projection : { vtkTxkTwoStageTextureMap::INTERMEDIATE_NORMAL,
+         vtkTxkTwoStageTextureMap::CENTROID_RAY, vtkTxkTwoStageTextureMap::OBJECT_NORMAL })
+  {
+    SCOPED_TRACE(projection);
+    ExpectOneTilePerCell(mesh, projection);
+  }
+}
+
+TEST(TxkTwoStageTextureMapBox, CubeFacesWithCornersOnTheEdgesGetTheirOwnTiles)
+{
+  // A closed cube of 8 shared corners and 6 quads, tightly boxed: every corner lies on three
+  // faces and counts for one of them, so each quad mixes faces.
+  vtkNew<vtkPolyData> cube;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (int k = 0; k < 8; ++k)
+  {
+    points->InsertNextPoint(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+  }
+  cube->SetPoints(points);
+  vtkNew<vtkCellArray> quads;
+  const vtkIdType faces[6][4] = { { 1, 3, 7, 5 }, { 0, 4, 6, 2 }, { 2, 6, 7, 3 }, { 0, 1, 5, 4 },
+    { 4, 5, 7, 6 }, { 0, 2, 3, 1 } }; // +X -X +Y -Y +Z -Z, outward
+  for (const auto& face : faces)
+  {
+    quads->InsertNextCell(4, face);
+  }
+  cube->SetPolys(quads);
+  auto mesh = WithTrackedArrays(cube);
+  ExpectOneTilePerCell(mesh, vtkTxkTwoStageTextureMap::INTERMEDIATE_NORMAL, 1.0);
+
+  // Each quad covers its own face's tile exactly: corners at the tile's corners.
+  auto split = BoxMap(mesh, vtkTxkTwoStageTextureMap::INTERMEDIATE_NORMAL,
+    vtkTxkTwoStageTextureMap::SPLIT_SEAM, 1.0);
+  vtkDataArray* tc = split->GetPointData()->GetTCoords();
+  vtkNew<vtkIdList> ids;
+  std::set<int> tiles;
+  for (vtkIdType c = 0; c < 6; ++c)
+  {
+    const CellTile t = TileOfCell(split, c, 1e-9);
+    tiles.insert(t.Tile);
+    EXPECT_NEAR(t.USpan, 1.0 / 3.0, 1e-9) << "face " << c;
+    EXPECT_NEAR(t.VSpan, 1.0 / 2.0, 1e-9) << "face " << c;
+    split->GetCellPoints(c, ids);
+    for (vtkIdType k = 0; k < 4; ++k)
+    {
+      const double a = 3.0 * tc->GetComponent(ids->GetId(k), 0) - t.Tile / 2;
+      const double b = 2.0 * tc->GetComponent(ids->GetId(k), 1) - t.Tile % 2;
+      EXPECT_NEAR(std::min(std::abs(a), std::abs(a - 1.0)), 0.0, 1e-9) << "face " << c;
+      EXPECT_NEAR(std::min(std::abs(b), std::abs(b - 1.0)), 0.0, 1e-9) << "face " << c;
+    }
+  }
+  EXPECT_EQ(tiles.size(), 6u) << "each face of the cube on its own tile";
+  // Every corner needs copies on the two faces it does not count for: 8 * 2.
+  EXPECT_EQ(split->GetNumberOfPoints(), 8 + 16);
+}
+
+TEST(TxkTwoStageTextureMapBox, NoSplitAndOtherSurfacesAreUntouched)
+{
+  auto mesh = SphereMesh();
+  auto unsplit = BoxMap(mesh, vtkTxkTwoStageTextureMap::INTERMEDIATE_NORMAL,
+    vtkTxkTwoStageTextureMap::NO_SPLIT);
+  EXPECT_EQ(unsplit->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+  vtkNew<vtkTxkTwoStageTextureMap> plane;
+  plane->SetInputData(mesh);
+  plane->SetIntermediateSurfaceToPlane();
+  plane->Update();
+  EXPECT_EQ(plane->GetOutput()->GetNumberOfPoints(), mesh->GetNumberOfPoints());
+}
+
+TEST(TxkTwoStageTextureMapBox, TriangleStripsAreSplitAsTriangles)
+{
+  // The sphere as strips: the split output has its triangles as polygons, each in one tile.
+  auto mesh = SphereMesh();
+  vtkNew<vtkTriangleFilter> triangles; // keeps the point order
+  triangles->SetInputData(mesh);
+  vtkNew<vtkStripper> stripper;
+  stripper->SetInputConnection(triangles->GetOutputPort());
+  stripper->Update();
+  vtkPolyData* strips = stripper->GetOutput();
+  ASSERT_GT(strips->GetNumberOfStrips(), 0);
+  auto split = BoxMap(strips, vtkTxkTwoStageTextureMap::INTERMEDIATE_NORMAL,
+    vtkTxkTwoStageTextureMap::SPLIT_SEAM);
+  EXPECT_EQ(split->GetNumberOfStrips(), 0);
+  EXPECT_GT(split->GetNumberOfPolys(), 0);
+  EXPECT_GT(split->GetNumberOfPoints(), strips->GetNumberOfPoints());
+  for (vtkIdType c = 0; c < split->GetNumberOfCells(); ++c)
+  {
+    EXPECT_TRUE(TileOfCell(split, c, 0.25).Inside) << "cell " << c;
+  }
+}
+
+TEST(TxkTwoStageTextureMapBox, UnstructuredGridCellsAreSplitAndLinesKept)
+{
+  vtkNew<vtkAppendFilter> append;
+  append->AddInputData(SphereMesh());
+  append->Update();
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->DeepCopy(append->GetOutput());
+  const vtkIdType line[2] = { 0, grid->GetNumberOfPoints() / 2 }; // pole to equator: two faces
+  const vtkIdType lineCell = grid->InsertNextCell(VTK_LINE, 2, line);
+  vtkNew<vtkTxkTwoStageTextureMap> map;
+  map->SetInputData(grid);
+  map->SetIntermediateSurfaceToBox();
+  TxkMessageCatcher catcher;
+  map->Update();
+  EXPECT_TRUE(catcher.Errors().empty()) << catcher.AllErrors();
+  vtkUnstructuredGrid* out = vtkUnstructuredGrid::SafeDownCast(map->GetOutput());
+  ASSERT_NE(out, nullptr);
+  ASSERT_EQ(out->GetNumberOfCells(), grid->GetNumberOfCells());
+  EXPECT_GT(out->GetNumberOfPoints(), grid->GetNumberOfPoints());
+  vtkNew<vtkIdList> ids;
+  out->GetCellPoints(lineCell, ids);
+  ASSERT_EQ(ids->GetNumberOfIds(), 2);
+  EXPECT_EQ(ids->GetId(0), line[0]);
+  EXPECT_EQ(ids->GetId(1), line[1]);
+  // Every 2D cell in one tile: check through a polydata view of the same points and cells.
+  vtkNew<vtkPolyData> view;
+  view->SetPoints(out->GetPoints());
+  view->GetPointData()->ShallowCopy(out->GetPointData());
+  vtkNew<vtkCellArray> polys;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (out->GetCellType(c) != VTK_LINE)
+    {
+      out->GetCellPoints(c, ids);
+      polys->InsertNextCell(ids);
+    }
+  }
+  view->SetPolys(polys);
+  for (vtkIdType c = 0; c < view->GetNumberOfCells(); ++c)
+  {
+    EXPECT_TRUE(TileOfCell(view, c, 0.25).Inside) << "cell " << c;
+  }
 }
 
 } // namespace

@@ -13,13 +13,17 @@ list(APPEND TEXKIT_IMAGE_SCENES
   texture-checker-point texture-checker-bilinear texture-checker-mip1 texture-checker-mip2
   texture-checker-mip3 texture-checker-mip4 texture-checker-anisotropic texture-checker-ewa
   texture-wuson-photo)
+# Each wrap mode on uv [-1, 2]^2 and each application mode on a lit surface, Texkit's filtering.
+list(APPEND TEXKIT_IMAGE_SCENES
+  texture-wrap-clamp texture-wrap-repeat texture-wrap-mirror texture-wrap-border
+  texture-apply-decal texture-apply-modulate texture-apply-blend texture-apply-add)
 # Cylinder and sphere maps seen across the seam and from above a pole.
 list(APPEND TEXKIT_IMAGE_SCENES
   sphere-map-seam sphere-map-pole cylinder-map-seam cylinder-map-top)
 # Two-stage maps of the Wuson, one per projection.
 list(APPEND TEXKIT_IMAGE_SCENES
   two-stage-wuson-object-normal two-stage-wuson-intermediate-normal two-stage-wuson-centroid-ray
-  two-stage-wuson-reflected-ray)
+  two-stage-wuson-reflected-ray two-stage-wuson-box)
 foreach (scene IN LISTS TEXKIT_IMAGE_SCENES)
   add_test(NAME "image.${scene}"
     COMMAND TestGalleryScene "${scene}"

@@ -1,4 +1,5 @@
 add_executable(txkKernelTests
+  TestChartSplit.cpp
   TestCylinderMapping.cpp
   TestFootprint.cpp
   TestFrameFit.cpp

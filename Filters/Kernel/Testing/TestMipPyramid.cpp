@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <random>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -206,6 +207,89 @@ TEST(MipPyramid, ConcurrentFirstUseGivesIdenticalLevels)
       EXPECT_EQ(got, expected[k]) << "level " << k;
     }
   }
+}
+
+// Equal sizes, channels and texels.
+void ExpectSameImage(const txk::TextureImage& a, const txk::TextureImage& b)
+{
+  ASSERT_EQ(a.Width(), b.Width());
+  ASSERT_EQ(a.Height(), b.Height());
+  ASSERT_EQ(a.Channels(), b.Channels());
+  const std::size_t n = static_cast<std::size_t>(a.Width()) * a.Height() * a.Channels();
+  EXPECT_EQ(std::vector<float>(a.Data(), a.Data() + n), std::vector<float>(b.Data(), b.Data() + n));
+}
+
+TEST(MipPyramid, GivenLevelsAreKeptAndTheRestBuiltFromTheLast)
+{
+  // Level 1 deliberately is not the average of level 0: it must be used as given, and level 2 must
+  // be built from it, not from level 0.
+  const txk::TextureImage level0 = RandomImage(8, 4, 3, 20);
+  const txk::TextureImage level1 = RandomImage(4, 2, 3, 21);
+  std::string error;
+  auto pyramid = txk::MipPyramid::FromLevels({ level0, level1 }, &error);
+  ASSERT_TRUE(pyramid) << error;
+  EXPECT_EQ(pyramid->NumberOfLevels(), 4);
+  EXPECT_EQ(pyramid->NumberOfLevelsBuilt(), 2);
+  EXPECT_EQ(pyramid->MemoryBytes(), (32u + 8u) * 3u * sizeof(float));
+  ExpectSameImage(pyramid->Level(0), level0);
+  ExpectSameImage(pyramid->Level(1), level1);
+  EXPECT_EQ(pyramid->NumberOfLevelsBuilt(), 2);
+  const txk::MipPyramid fromLevel1(level1);
+  ExpectSameImage(pyramid->Level(2), fromLevel1.Level(1));
+  ExpectSameImage(pyramid->Level(3), fromLevel1.Level(2));
+  EXPECT_EQ(pyramid->NumberOfLevelsBuilt(), 4);
+}
+
+TEST(MipPyramid, AFullChainOfGivenLevelsBuildsNothing)
+{
+  // Odd sizes: 5x3 -> 2x1 -> 1x1, the floor halving of the rule.
+  const txk::MipPyramid built(RandomImage(5, 3, 2, 22));
+  std::vector<txk::TextureImage> levels;
+  for (int k = 0; k < built.NumberOfLevels(); ++k)
+  {
+    levels.push_back(built.Level(k));
+  }
+  auto given = txk::MipPyramid::FromLevels(levels);
+  ASSERT_TRUE(given);
+  EXPECT_EQ(given->NumberOfLevels(), 3);
+  EXPECT_EQ(given->NumberOfLevelsBuilt(), 3);
+  EXPECT_EQ(given->MemoryBytes(), built.MemoryBytes());
+  for (int k = 0; k < 3; ++k)
+  {
+    ExpectSameImage(given->Level(k), built.Level(k));
+  }
+  // A 1x1 image is a complete pyramid of one level.
+  auto single = txk::MipPyramid::FromLevels({ RandomImage(1, 1, 4, 23) });
+  ASSERT_TRUE(single);
+  EXPECT_EQ(single->NumberOfLevels(), 1);
+}
+
+TEST(MipPyramid, InconsistentLevelsAreRefused)
+{
+  std::string error;
+  EXPECT_FALSE(txk::MipPyramid::FromLevels({}, &error));
+  EXPECT_NE(error.find("no mip levels"), std::string::npos) << error;
+
+  // Rounding up instead of down (5x3 -> 3x2) is not the documented size.
+  error.clear();
+  EXPECT_FALSE(txk::MipPyramid::FromLevels({ RandomImage(5, 3, 1, 24), RandomImage(3, 2, 1, 25) }, &error));
+  EXPECT_NE(error.find("must be 2 x 1"), std::string::npos) << error;
+
+  // A skipped level.
+  error.clear();
+  EXPECT_FALSE(txk::MipPyramid::FromLevels({ RandomImage(16, 16, 1, 26), RandomImage(4, 4, 1, 27) }, &error));
+  EXPECT_NE(error.find("level 1 is 4 x 4"), std::string::npos) << error;
+
+  // Different channel counts.
+  error.clear();
+  EXPECT_FALSE(txk::MipPyramid::FromLevels({ RandomImage(4, 4, 3, 28), RandomImage(2, 2, 4, 29) }, &error));
+  EXPECT_NE(error.find("channels"), std::string::npos) << error;
+
+  // More levels than there are down to 1x1.
+  error.clear();
+  EXPECT_FALSE(txk::MipPyramid::FromLevels(
+    { RandomImage(2, 1, 1, 30), RandomImage(1, 1, 1, 31), RandomImage(1, 1, 1, 32) }, &error));
+  EXPECT_NE(error.find("has 2"), std::string::npos) << error;
 }
 
 } // namespace

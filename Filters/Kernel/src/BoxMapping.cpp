@@ -114,6 +114,11 @@ BoxFace BoxMapping::FaceOf(const glm::dvec3& p) const
   return static_cast<BoxFace>(2 * best + (q[best] < 0.0 ? 1 : 0));
 }
 
+glm::dvec2 BoxMapping::MapUnclamped(const glm::dvec3& p, BoxFace face) const
+{
+  return this->MapUnfolded(p, face, face);
+}
+
 glm::dvec2 BoxMapping::Map(const glm::dvec3& p, BoxFace face) const
 {
   const glm::dvec3 q = this->Local(p);
@@ -124,6 +129,27 @@ glm::dvec2 BoxMapping::Map(const glm::dvec3& p, BoxFace face) const
   const int column = index / 2;
   const int row = index % 2;
   return { (column + a) / 3.0, (row + b) / 2.0 };
+}
+
+glm::dvec2 BoxMapping::MapUnfolded(const glm::dvec3& point, BoxFace from, BoxFace to) const
+{
+  glm::dvec3 q = this->Local(point);
+  const FaceAxes& target = Faces[static_cast<int>(to)];
+  const FaceAxes& source = Faces[static_cast<int>(from)];
+  if (source.Axis != target.Axis)
+  {
+    // Distance of the point from the shared edge, measured on its own face, becomes the distance
+    // beyond that edge in the target's plane.
+    const int k = target.Axis;
+    const int j = source.Axis;
+    const double distance = std::max(0.0, this->Half[k] - target.Sign * q[k]);
+    q[k] = target.Sign * this->Half[k];
+    q[j] = source.Sign * (this->Half[j] + distance);
+  }
+  const int index = static_cast<int>(to);
+  const double a = 0.5 * (target.S1 * q[target.T1] / this->Half[target.T1] + 1.0);
+  const double b = 0.5 * (target.S2 * q[target.T2] / this->Half[target.T2] + 1.0);
+  return { (index / 2 + a) / 3.0, (index % 2 + b) / 2.0 };
 }
 
 glm::dvec3 BoxMapping::Normal(BoxFace face) const

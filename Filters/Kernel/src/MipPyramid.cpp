@@ -1,6 +1,7 @@
 #include "txk/MipPyramid.h"
 
 #include <algorithm>
+#include <string>
 
 namespace txk
 {
@@ -105,6 +106,61 @@ MipPyramid::MipPyramid(TextureImage level0)
   }
   this->Levels[0] = std::make_unique<TextureImage>(std::move(level0));
   this->Built[0].store(true, std::memory_order_release);
+}
+
+std::optional<MipPyramid> MipPyramid::FromLevels(std::vector<TextureImage> levels, std::string* error)
+{
+  auto fail = [error](const std::string& why) -> std::optional<MipPyramid> {
+    if (error)
+    {
+      *error = why;
+    }
+    return std::nullopt;
+  };
+  if (levels.empty())
+  {
+    return fail("no mip levels were given");
+  }
+  const auto size = [](const TextureImage& image) {
+    return std::to_string(image.Width()) + " x " + std::to_string(image.Height());
+  };
+  const TextureImage& first = levels[0];
+  if (first.Width() < 1 || first.Height() < 1)
+  {
+    return fail("mip level 0 has no texels (" + size(first) + ")");
+  }
+  const int count = MipLevelCount(first.Width(), first.Height());
+  if (static_cast<int>(levels.size()) > count)
+  {
+    return fail(std::to_string(levels.size()) + " mip levels were given; a " + size(first) +
+      " image has " + std::to_string(count));
+  }
+  for (std::size_t k = 1; k < levels.size(); ++k)
+  {
+    const TextureImage& child = levels[k - 1];
+    const TextureImage& parent = levels[k];
+    if (parent.Width() != Halve(child.Width()) || parent.Height() != Halve(child.Height()))
+    {
+      return fail("mip level " + std::to_string(k) + " is " + size(parent) + "; after the " +
+        size(child) + " level " + std::to_string(k - 1) + " it must be " +
+        std::to_string(Halve(child.Width())) + " x " + std::to_string(Halve(child.Height())));
+    }
+    if (parent.Channels() != first.Channels())
+    {
+      return fail("mip level " + std::to_string(k) + " has " + std::to_string(parent.Channels()) +
+        " channels; level 0 has " + std::to_string(first.Channels()));
+    }
+  }
+  const std::size_t given = levels.size();
+  MipPyramid pyramid(std::move(levels[0]));
+  for (std::size_t k = 1; k < given; ++k)
+  {
+    // Mark the given level done so that Level() never builds it.
+    std::call_once(pyramid.Once[k], [] {});
+    pyramid.Levels[k] = std::make_unique<TextureImage>(std::move(levels[k]));
+    pyramid.Built[k].store(true, std::memory_order_release);
+  }
+  return pyramid;
 }
 
 int MipPyramid::LevelWidth(int k) const

@@ -70,6 +70,19 @@ public:
   // Atlas (u, v) of p on the face FaceOf(p).
   glm::dvec2 Map(const glm::dvec3& p) const { return this->Map(p, this->FaceOf(p)); }
 
+  // The same without the clamping: the face's planar parameterization extended over its whole
+  // plane, so a p beyond the face's edges gets (u, v) beyond its cell.
+  glm::dvec2 MapUnclamped(const glm::dvec3& p, BoxFace face) const;
+
+  // Atlas (u, v) of a point of the box's surface lying on face `from`, in the chart of face `to`,
+  // the parameterization of `to` extended beyond its edges by unfolding the box: a point on a face
+  // adjacent to `to` is turned about their shared edge into the plane of `to`, so its (a, b) leave
+  // [0,1]² by its distance from that edge (in units of the edge lengths of `to`) and (u, v) leave
+  // the cell of `to` by as much, on the side of the shared edge. Nothing is clamped; with
+  // from == to this is Map(point, to) for a point on the face. A point on the opposite face (no
+  // shared edge) takes its orthogonal projection onto the plane of `to`, inside the cell.
+  glm::dvec2 MapUnfolded(const glm::dvec3& point, BoxFace from, BoxFace to) const;
+
   // Unit outward normal of a face.
   glm::dvec3 Normal(BoxFace face) const;
 

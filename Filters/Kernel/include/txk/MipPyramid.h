@@ -15,6 +15,11 @@
 // Level(k) builds level k (and the coarser-than-0 levels below it that it needs) the first time
 // it is asked for, once, under std::call_once; later calls are one atomic load. Levels are never
 // rebuilt or freed, so references stay valid for the pyramid's lifetime.
+//
+// FromLevels makes a pyramid whose first levels are given instead of built, e.g. the levels stored
+// in a mip-mapped tiled file (OpenImageIO's maketx, oiiotool -otex). The sizes must follow the rule
+// above (each side halved with floor, a side of 1 stays 1); levels past the given ones are built
+// lazily from the last given one with the rule above.
 #ifndef txk_MipPyramid_h
 #define txk_MipPyramid_h
 
@@ -24,6 +29,8 @@
 #include <cstddef>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace txk
@@ -40,6 +47,12 @@ public:
   MipPyramid& operator=(const MipPyramid&) = delete;
   MipPyramid(MipPyramid&&) = default; // not while other threads use the source
   MipPyramid& operator=(MipPyramid&&) = default;
+
+  // A pyramid whose levels 0 .. levels.size()-1 are the given images. Nothing, with a sentence in
+  // *error, for no levels, a level without texels, more levels than the 1x1 level allows, a level
+  // whose size is not the halved size of the one before, or levels of different channel counts.
+  static std::optional<MipPyramid> FromLevels(
+    std::vector<TextureImage> levels, std::string* error = nullptr);
 
   int NumberOfLevels() const { return this->LevelCount; }
   // Size of level k (k is clamped to [0, NumberOfLevels()-1]); builds nothing.
