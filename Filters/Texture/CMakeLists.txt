@@ -11,6 +11,7 @@ vtk_module_add_module(Texkit::FiltersTexture
   PRIVATE_HEADERS
     vtkTxkArrayChecks.h
     vtkTxkAxisMapping.h
+    vtkTxkLargeArray.h
     vtkTxkTextureImageConversion.h
     vtkTxkTextureSampling.h
     vtkTxkSeamSplitter.h

@@ -86,6 +86,14 @@ bool AttachAndSplit(vtkDataSet* input, vtkDataSet* output, const AxisMappingArra
   SeamOptions options;
   options.UPeriod = uPeriod;
   options.SplitPoles = splitPoles;
+  // The arrays just made for this output are nobody else's: the split may grow them in place.
+  for (vtkDataArray* fresh : { arrays.TCoords.Get(), arrays.Jacobian.Get(), arrays.ObjectCoordinates.Get() })
+  {
+    if (fresh)
+    {
+      options.UnsharedPointArrays.push_back(fresh);
+    }
+  }
   return SplitSeamsAndPoles(vtkPointSet::SafeDownCast(output), arrays.IsPole, options, error);
 }
 

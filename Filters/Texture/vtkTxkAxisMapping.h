@@ -3,6 +3,8 @@
 #ifndef vtkTxkAxisMapping_h
 #define vtkTxkAxisMapping_h
 
+#include "vtkTxkLargeArray.h"
+
 #include "vtkArrayDispatch.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDataSet.h"
@@ -135,7 +137,7 @@ void FillArrays(vtkDataSet* input, const Evaluate& evaluate, const AxisMappingRe
     using ArrayT = std::conditional_t<std::is_same_v<ValueT, float>, vtkFloatArray, vtkDoubleArray>;
     auto array = vtkSmartPointer<ArrayT>::New();
     array->SetNumberOfComponents(components);
-    array->SetNumberOfTuples(n);
+    AllocateLargeArray(array, n); // every value is written below
     return array;
   };
   auto tcoords = make(2);

@@ -1,5 +1,7 @@
 #include "vtkTxkSeamSplitter.h"
 
+#include "vtkTxkLargeArray.h"
+
 #include "vtkArrayDispatch.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -31,15 +33,21 @@
 namespace
 {
 
-// Cells as 64-bit offsets + connectivity: borrowed from a 64-bit vtkCellArray (no copy), or owned.
+// Cells as offsets + connectivity: borrowed from a vtkCellArray in its own 64- or 32-bit storage
+// (no copy: widening a large mesh's cells costs more than the split), or owned as 64-bit lists.
+// Exactly one of Offsets / Offsets32 is set.
 struct CellLists
 {
   std::vector<txk::SeamIndex> OwnedOffsets{ 0 };
   std::vector<txk::SeamIndex> OwnedConnectivity;
   const txk::SeamIndex* Offsets = nullptr;
   const txk::SeamIndex* Connectivity = nullptr;
+  const vtkTypeInt32* Offsets32 = nullptr;
+  const vtkTypeInt32* Connectivity32 = nullptr;
   txk::SeamIndex NumberOfCells = 0;
-  vtkTypeInt64Array* BorrowedOffsets = nullptr; // reusable as the output's offsets when set
+  // Reusable as the output's offsets when set (the split never changes the offsets).
+  vtkTypeInt64Array* BorrowedOffsets = nullptr;
+  vtkTypeInt32Array* BorrowedOffsets32 = nullptr;
 
   void Borrow(vtkCellArray* cells)
   {
@@ -51,22 +59,37 @@ struct CellLists
       this->Connectivity = cells->GetConnectivityArray64()->GetPointer(0);
       return;
     }
-    const vtkTypeInt32* offsets = cells->GetOffsetsArray32()->GetPointer(0);
-    const vtkTypeInt32* connectivity = cells->GetConnectivityArray32()->GetPointer(0);
-    this->OwnedOffsets.assign(offsets, offsets + this->NumberOfCells + 1);
-    this->OwnedConnectivity.assign(connectivity, connectivity + offsets[this->NumberOfCells]);
-    this->PointAtOwned();
+    this->BorrowedOffsets32 = cells->GetOffsetsArray32();
+    this->Offsets32 = this->BorrowedOffsets32->GetPointer(0);
+    this->Connectivity32 = cells->GetConnectivityArray32()->GetPointer(0);
+  }
+
+  txk::SeamIndex ConnectivitySize() const
+  {
+    if (this->NumberOfCells <= 0)
+    {
+      return 0;
+    }
+    return this->Offsets ? this->Offsets[this->NumberOfCells] : this->Offsets32[this->NumberOfCells];
+  }
+
+  txk::SeamIndex Offset(txk::SeamIndex cell) const
+  {
+    return this->Offsets ? this->Offsets[cell] : this->Offsets32[cell];
   }
 
   void PointAtOwned()
   {
     this->BorrowedOffsets = nullptr;
+    this->BorrowedOffsets32 = nullptr;
+    this->Offsets32 = nullptr;
+    this->Connectivity32 = nullptr;
     this->Offsets = this->OwnedOffsets.data();
     this->Connectivity = this->OwnedConnectivity.data();
     this->NumberOfCells = static_cast<txk::SeamIndex>(this->OwnedOffsets.size()) - 1;
   }
 
-  // Makes the lists owned (copying borrowed ones) so cells can be appended.
+  // Makes the lists owned 64-bit ones (copying borrowed ones) so cells can be appended.
   void Own()
   {
     if (this->BorrowedOffsets)
@@ -74,6 +97,22 @@ struct CellLists
       this->OwnedOffsets.assign(this->Offsets, this->Offsets + this->NumberOfCells + 1);
       this->OwnedConnectivity.assign(
         this->Connectivity, this->Connectivity + this->Offsets[this->NumberOfCells]);
+      this->PointAtOwned();
+    }
+    else
+    {
+      this->Widen();
+    }
+  }
+
+  // Makes 32-bit lists 64-bit ones, for the code that reads 64-bit lists only (strips, faces).
+  void Widen()
+  {
+    if (this->Offsets32)
+    {
+      this->OwnedOffsets.assign(this->Offsets32, this->Offsets32 + this->NumberOfCells + 1);
+      this->OwnedConnectivity.assign(
+        this->Connectivity32, this->Connectivity32 + this->Offsets32[this->NumberOfCells]);
       this->PointAtOwned();
     }
   }
@@ -86,6 +125,7 @@ void AppendStripTriangles(
 {
   CellLists stripLists;
   stripLists.Borrow(strips);
+  stripLists.Widen();
   lists.Own();
   for (txk::SeamIndex strip = 0; strip < stripLists.NumberOfCells; ++strip)
   {
@@ -133,8 +173,15 @@ vtkSmartPointer<vtkAbstractArray> Extended(vtkAbstractArray* array, vtkIdType ke
   {
     out->CopyInformation(array->GetInformation(), 1);
   }
-  out->SetNumberOfTuples(keep + appended->GetNumberOfIds());
   vtkDataArray* data = vtkDataArray::SafeDownCast(array);
+  if (vtkDataArray* dataOut = vtkDataArray::SafeDownCast(out))
+  {
+    vtkTxk::AllocateLargeArray(dataOut, keep + appended->GetNumberOfIds());
+  }
+  else
+  {
+    out->SetNumberOfTuples(keep + appended->GetNumberOfIds());
+  }
   if (data && data->HasStandardMemoryLayout() && data->GetDataType() != VTK_BIT && keep > 0)
   {
     // Plain values in one block: copy the kept part in parallel (a large fresh array costs
@@ -155,8 +202,27 @@ vtkSmartPointer<vtkAbstractArray> Extended(vtkAbstractArray* array, vtkIdType ke
   return out;
 }
 
-// Replaces every array of `attributes` with its Extended version, keeping the active attributes.
-void ExtendAttributes(vtkDataSetAttributes* attributes, vtkIdType keep, vtkIdList* appended)
+// `array` itself holding its first `keep` tuples, then copies of its tuples `appended`: for arrays
+// nobody else shares. The growth reallocates (large blocks are remapped, not copied), so only
+// the appended tuples are written.
+vtkSmartPointer<vtkAbstractArray> ExtendedInPlace(
+  vtkAbstractArray* array, vtkIdType keep, vtkIdList* appended)
+{
+  const vtkIdType total = keep + appended->GetNumberOfIds();
+  // Resize keeps the values (SetNumberOfTuples alone would not); it over-allocates, and Squeeze
+  // gives the excess back, again without moving the kept values.
+  array->Resize(total);
+  array->SetNumberOfTuples(total);
+  array->InsertTuplesStartingAt(keep, appended, array); // sources all lie below keep
+  array->Squeeze();
+  array->Modified();
+  return array;
+}
+
+// Replaces every array of `attributes` with its Extended version, keeping the active attributes;
+// the arrays listed in `unshared` are extended in place.
+void ExtendAttributes(vtkDataSetAttributes* attributes, vtkIdType keep, vtkIdList* appended,
+  const std::vector<vtkAbstractArray*>& unshared = {})
 {
   vtkSmartPointer<vtkDataSetAttributes> extended =
     vtkSmartPointer<vtkDataSetAttributes>::Take(attributes->NewInstance());
@@ -164,7 +230,11 @@ void ExtendAttributes(vtkDataSetAttributes* attributes, vtkIdType keep, vtkIdLis
   std::vector<int> newIndex(numArrays, -1);
   for (int i = 0; i < numArrays; ++i)
   {
-    newIndex[i] = extended->AddArray(Extended(attributes->GetAbstractArray(i), keep, appended));
+    vtkAbstractArray* array = attributes->GetAbstractArray(i);
+    const bool inPlace = array->GetNumberOfTuples() == keep &&
+      std::find(unshared.begin(), unshared.end(), array) != unshared.end();
+    newIndex[i] = extended->AddArray(
+      inPlace ? ExtendedInPlace(array, keep, appended) : Extended(array, keep, appended));
   }
   for (int type = 0; type < vtkDataSetAttributes::NUM_ATTRIBUTES; ++type)
   {
@@ -187,25 +257,37 @@ vtkSmartPointer<vtkCellArray> MakeCells(const CellLists& lists, vtkTypeInt64Arra
   {
     offsets = vtkSmartPointer<vtkTypeInt64Array>::New();
     offsets->SetNumberOfValues(lists.NumberOfCells + 1);
-    std::copy(lists.Offsets, lists.Offsets + lists.NumberOfCells + 1, offsets->GetPointer(0));
+    if (lists.Offsets)
+    {
+      std::copy(lists.Offsets, lists.Offsets + lists.NumberOfCells + 1, offsets->GetPointer(0));
+    }
+    else
+    {
+      std::copy(lists.Offsets32, lists.Offsets32 + lists.NumberOfCells + 1, offsets->GetPointer(0));
+    }
   }
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   cells->SetData(offsets, connectivity);
   return cells;
 }
 
-// The same with 32-bit offsets (converted) around 32-bit connectivity.
+// The same with 32-bit offsets (shared with 32-bit input cells, else converted) around 32-bit
+// connectivity.
 vtkSmartPointer<vtkCellArray> MakeCells32(const CellLists& lists, vtkTypeInt32Array* connectivity)
 {
-  auto offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
-  offsets->SetNumberOfValues(lists.NumberOfCells + 1);
-  vtkTypeInt32* out = offsets->GetPointer(0);
-  vtkSMPTools::For(0, lists.NumberOfCells + 1, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      out[i] = static_cast<vtkTypeInt32>(lists.Offsets[i]);
-    }
-  });
+  vtkSmartPointer<vtkTypeInt32Array> offsets = lists.BorrowedOffsets32;
+  if (!offsets)
+  {
+    offsets = vtkSmartPointer<vtkTypeInt32Array>::New();
+    offsets->SetNumberOfValues(lists.NumberOfCells + 1);
+    vtkTypeInt32* out = offsets->GetPointer(0);
+    vtkSMPTools::For(0, lists.NumberOfCells + 1, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        out[i] = static_cast<vtkTypeInt32>(lists.Offset(i));
+      }
+    });
+  }
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   cells->SetData(offsets, connectivity);
   return cells;
@@ -361,6 +443,10 @@ bool SplitSeamsAndPoles(vtkPointSet* mesh, const std::vector<unsigned char>& isP
       return true;
     }
     lists.Borrow(grid->GetCells());
+    if (grid->GetFaces())
+    {
+      lists.Widen(); // RenumberFaces reads 64-bit lists
+    }
     const unsigned char* types = grid->GetCellTypesArray()->GetPointer(0);
     keepCell.resize(static_cast<std::size_t>(lists.NumberOfCells));
     vtkSMPTools::For(0, lists.NumberOfCells, [&](vtkIdType begin, vtkIdType end) {
@@ -378,6 +464,8 @@ bool SplitSeamsAndPoles(vtkPointSet* mesh, const std::vector<unsigned char>& isP
   kernelMesh.Offsets = lists.Offsets;
   kernelMesh.NumberOfCells = lists.NumberOfCells;
   kernelMesh.Connectivity = lists.Connectivity;
+  kernelMesh.Offsets32 = lists.Offsets32;
+  kernelMesh.Connectivity32 = lists.Connectivity32;
   kernelMesh.IsPole = isPole.empty() ? nullptr : isPole.data();
   kernelMesh.KeepCell = keepCell.empty() ? nullptr : keepCell.data();
   txk::SeamSplitOptions kernelOptions;
@@ -387,26 +475,26 @@ bool SplitSeamsAndPoles(vtkPointSet* mesh, const std::vector<unsigned char>& isP
                              const std::function<void(txk::SeamIndex, txk::SeamIndex)>& body) {
     vtkSMPTools::For(0, count, [&body](vtkIdType begin, vtkIdType end) { body(begin, end); });
   };
-  // The new connectivity is filled by the kernel, so without a second copy. A vtkPolyData gets
+  // The new connectivity is filled by the kernel, so without a second copy. The output gets
   // 32-bit cells when every index fits (at most one copy per connectivity entry): half the fresh
-  // memory to write, which is what the split costs most. Unstructured grids keep 64 bits (their
-  // polyhedron faces are renumbered from it).
-  const txk::SeamIndex connectivitySize =
-    lists.NumberOfCells > 0 ? lists.Offsets[lists.NumberOfCells] : 0;
-  const bool narrow = polyData && numPoints + connectivitySize <= VTK_TYPE_INT32_MAX;
+  // memory to write, which is what the split costs most. Unstructured grids with polyhedra keep
+  // 64 bits (their faces are renumbered from it).
+  const txk::SeamIndex connectivitySize = lists.ConnectivitySize();
+  const bool narrow =
+    (polyData || !grid->GetFaces()) && numPoints + connectivitySize <= VTK_TYPE_INT32_MAX;
   vtkNew<vtkTypeInt64Array> connectivity;
   vtkNew<vtkTypeInt32Array> connectivity32;
   txk::SeamSplitFailure failure;
   std::optional<txk::SeamSplitResult> split;
   if (narrow)
   {
-    connectivity32->SetNumberOfValues(connectivitySize);
+    vtkTxk::AllocateLargeArray(connectivity32, connectivitySize);
     split =
       txk::SplitSeamsAndPoles(kernelMesh, kernelOptions, connectivity32->GetPointer(0), &failure);
   }
   else
   {
-    connectivity->SetNumberOfValues(connectivitySize);
+    vtkTxk::AllocateLargeArray(connectivity, connectivitySize);
     split = txk::SplitSeamsAndPoles(kernelMesh, kernelOptions, connectivity->GetPointer(0), &failure);
   }
   if (!split)
@@ -426,7 +514,7 @@ bool SplitSeamsAndPoles(vtkPointSet* mesh, const std::vector<unsigned char>& isP
   vtkNew<vtkPoints> points;
   points->SetData(
     vtkDataArray::SafeDownCast(Extended(mesh->GetPoints()->GetData(), numPoints, sources)));
-  ExtendAttributes(mesh->GetPointData(), numPoints, sources);
+  ExtendAttributes(mesh->GetPointData(), numPoints, sources, options.UnsharedPointArrays);
   vtkDataArray* newTCoords = mesh->GetPointData()->GetTCoords();
   for (vtkIdType copy = 0; copy < numCopies; ++copy)
   {

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+class vtkAbstractArray;
 class vtkPointSet;
 
 namespace vtkTxk
@@ -27,6 +28,9 @@ struct SeamOptions
 {
   double UPeriod = 1.0;
   bool SplitPoles = true;
+  // Point arrays of mesh that nothing else uses (fresh outputs of the caller): they are grown in
+  // place (a realloc, no copy of the kept tuples) instead of being rebuilt like shared arrays.
+  std::vector<vtkAbstractArray*> UnsharedPointArrays;
 };
 
 // mesh: vtkPolyData or vtkUnstructuredGrid whose point data has active TCoords (2 components;

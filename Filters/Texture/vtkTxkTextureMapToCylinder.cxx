@@ -115,14 +115,8 @@ int vtkTxkTextureMapToCylinder::RequestData(
   request.Jacobian = this->ComputeJacobian;
   request.ObjectCoordinates = this->ComputeObjectCoordinates;
   const txk::CylinderMapping& m = *mapping;
-  const auto arrays = vtkTxk::MapAllPoints(
-    input,
-    [&m](const glm::dvec3& p, bool gradients, vtkTxk::PointTexture& t) {
-      t.UV = gradients ? m.Map(p, &t.GradU, &t.GradV) : m.Map(p);
-      t.Local = m.Local(p);
-      t.Pole = m.IsOnAxis(p);
-    },
-    request);
+  // One Evaluate per point: uv, gradients, local coordinates and the pole flag together.
+  const auto arrays = vtkTxk::MapAllPoints(input, m, request);
 
   std::string error;
   if (!vtkTxk::AttachAndSplit(input, output, arrays, this->GetTCoordsArrayNameOrDefault(), m.UPeriod(),

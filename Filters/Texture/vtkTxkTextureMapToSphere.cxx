@@ -84,14 +84,8 @@ int vtkTxkTextureMapToSphere::RequestData(
   request.Jacobian = this->ComputeJacobian;
   request.ObjectCoordinates = this->ComputeObjectCoordinates;
   const txk::SphereMapping& m = *mapping;
-  const auto arrays = vtkTxk::MapAllPoints(
-    input,
-    [&m](const glm::dvec3& p, bool gradients, vtkTxk::PointTexture& t) {
-      t.UV = gradients ? m.Map(p, &t.GradU, &t.GradV) : m.Map(p);
-      t.Local = m.Local(p);
-      t.Pole = m.IsAtPole(p);
-    },
-    request);
+  // One Evaluate per point: uv, gradients, local coordinates and the pole flag together.
+  const auto arrays = vtkTxk::MapAllPoints(input, m, request);
 
   std::string error;
   if (!vtkTxk::AttachAndSplit(input, output, arrays, this->GetTCoordsArrayNameOrDefault(), m.UPeriod(),

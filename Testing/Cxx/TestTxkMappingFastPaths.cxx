@@ -3,8 +3,10 @@
 // the cell arrays, is the same whether the surface comes as polygons, strips or an unstructured grid.
 #include "vtkTxkTextureMapToCylinder.h"
 #include "vtkTxkTextureMapToSphere.h"
+#include "vtkTxkLargeArray.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
@@ -177,4 +179,99 @@ TEST(TxkMappingFastPaths, AutomaticFrameIsTheSameForPolygonsStripsAndGrids)
   }
   EXPECT_NEAR(vMin, 0.0, 1e-5);
   EXPECT_NEAR(vMax, 1.0, 1e-5);
+}
+
+// Large fresh arrays take the huge-page allocation path (vtkTxkLargeArray.h): the values must be
+// the ones the small-array path gives, and the array must behave like any other (grow, free).
+TEST(TxkMappingFastPaths, LargeArraysKeepTheirValuesAndGrow)
+{
+  const vtkIdType tuples = (vtkTxk::LargeArrayBytes / (3 * sizeof(float))) + 1000;
+  vtkNew<vtkFloatArray> large;
+  large->SetNumberOfComponents(3);
+  vtkTxk::AllocateLargeArray(large, tuples);
+  ASSERT_EQ(large->GetNumberOfTuples(), tuples);
+  float* values = large->GetPointer(0);
+  for (vtkIdType i = 0; i < 3 * tuples; ++i)
+  {
+    values[i] = static_cast<float>(i % 1021);
+  }
+  large->Resize(2 * tuples); // what the seam splitter does to grow a fresh array in place
+  large->SetNumberOfTuples(2 * tuples);
+  values = large->GetPointer(0);
+  for (vtkIdType i = 0; i < 3 * tuples; i += 4097)
+  {
+    ASSERT_EQ(values[i], static_cast<float>(i % 1021)) << i;
+  }
+  // Small arrays are plain ones.
+  vtkNew<vtkFloatArray> small;
+  small->SetNumberOfComponents(2);
+  vtkTxk::AllocateLargeArray(small, 10);
+  EXPECT_EQ(small->GetNumberOfTuples(), 10);
+}
+
+// A sphere big enough that TCoords, points and connectivity all take the large-array path, split:
+// the texture coordinates still follow the formula, and no cell wraps.
+TEST(TxkMappingFastPaths, LargeSplitSphereFollowsTheFormula)
+{
+  vtkNew<vtkSphereSource> source;
+  source->SetThetaResolution(800);
+  source->SetPhiResolution(800);
+  source->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  source->Update();
+  vtkPolyData* input = source->GetOutput();
+  ASSERT_GE(input->GetNumberOfPoints() * 2 * sizeof(double), vtkTxk::LargeArrayBytes);
+  vtkNew<vtkTxkTextureMapToSphere> map;
+  map->SetInputData(input);
+  map->SetAutomaticCenter(vtkTxkTextureMapToSphere::OFF);
+  map->SetOutputPrecision(vtkTxkTextureMapToSphere::DOUBLE_PRECISION);
+  map->SetSeamMode(vtkTxkTextureMapToSphere::SPLIT_SEAM);
+  map->Update();
+  vtkPolyData* output = vtkPolyData::SafeDownCast(map->GetOutput());
+  ASSERT_NE(output, nullptr);
+  const vtkIdType n = input->GetNumberOfPoints();
+  ASSERT_GT(output->GetNumberOfPoints(), n);
+  vtkDataArray* tcoords = output->GetPointData()->GetTCoords();
+  ASSERT_EQ(tcoords->GetNumberOfTuples(), output->GetNumberOfPoints());
+  const double pi = std::acos(-1.0);
+  double worst = 0.0;
+  for (vtkIdType id = 0; id < output->GetNumberOfPoints(); ++id)
+  {
+    double p[3];
+    output->GetPoint(id, p);
+    const double rho = std::hypot(p[0], p[1]);
+    if (rho < 1e-9)
+    {
+      continue; // the poles: u is the cell's choice there
+    }
+    double u = std::atan2(p[1], p[0]) / (2.0 * pi);
+    u -= std::floor(u);
+    const double v = std::atan2(rho, p[2]) / pi;
+    // Copies of seam points have u + 1: compare modulo the period.
+    const double du = std::abs(std::remainder(tcoords->GetComponent(id, 0) - u, 1.0));
+    worst = std::max({ worst, du, std::abs(tcoords->GetComponent(id, 1) - v) });
+    if (id < n)
+    {
+      const double* q = input->GetPoint(id);
+      ASSERT_TRUE(p[0] == q[0] && p[1] == q[1] && p[2] == q[2]) << id;
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
+  // No cell spans the seam any more.
+  const vtkIdType* cell = nullptr;
+  vtkIdType size = 0;
+  auto iter = vtk::TakeSmartPointer(output->GetPolys()->NewIterator());
+  double widest = 0.0;
+  for (iter->GoToFirstCell(); !iter->IsDoneWithTraversal(); iter->GoToNextCell())
+  {
+    iter->GetCurrentCell(size, cell);
+    double lo = 1e300, hi = -1e300;
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      const double u = tcoords->GetComponent(cell[k], 0);
+      lo = std::min(lo, u);
+      hi = std::max(hi, u);
+    }
+    widest = std::max(widest, hi - lo);
+  }
+  EXPECT_LT(widest, 0.5);
 }

@@ -1,6 +1,7 @@
 add_executable(txkKernelTests
   TestChartSplit.cpp
   TestCylinderMapping.cpp
+  TestFastMath.cpp
   TestFootprint.cpp
   TestFrameFit.cpp
   TestIntermediateSurface.cpp

@@ -480,4 +480,37 @@ TEST(SeamSplit, RejectsBadInput)
   EXPECT_EQ(failure.Error, txk::SeamSplitError::None);
 }
 
+TEST(SeamSplit, ThirtyTwoBitCellsGiveTheSameSplit)
+{
+  // VTK's 32-bit cell arrays are read in place: the result must not depend on the index width,
+  // and bad 32-bit cells are refused like 64-bit ones.
+  const TestMesh mesh = LatLongGrid(31, 17, 1.0);
+  const std::vector<std::int32_t> offsets32(mesh.Offsets.begin(), mesh.Offsets.end());
+  std::vector<std::int32_t> connectivity32(mesh.Connectivity.begin(), mesh.Connectivity.end());
+  txk::SeamMesh view32 = mesh.View();
+  view32.Offsets = nullptr;
+  view32.Connectivity = nullptr;
+  view32.Offsets32 = offsets32.data();
+  view32.Connectivity32 = connectivity32.data();
+  const auto expected = txk::SplitSeamsAndPoles(mesh.View(), {});
+  const auto got = txk::SplitSeamsAndPoles(view32, {});
+  ASSERT_TRUE(expected.has_value());
+  ASSERT_TRUE(got.has_value());
+  EXPECT_GT(expected->NumberOfSeamCopies, 0);
+  EXPECT_EQ(got->Connectivity, expected->Connectivity);
+  EXPECT_EQ(got->SourcePoints, expected->SourcePoints);
+  EXPECT_EQ(got->UV, expected->UV);
+  // 32-bit in, 32-bit out.
+  std::vector<std::int32_t> out32(mesh.Connectivity.size());
+  const auto narrow = txk::SplitSeamsAndPoles(view32, {}, out32.data());
+  ASSERT_TRUE(narrow.has_value());
+  EXPECT_TRUE(std::equal(out32.begin(), out32.end(), expected->Connectivity.begin()));
+
+  connectivity32[5] = static_cast<std::int32_t>(mesh.NumberOfPoints());
+  txk::SeamSplitFailure failure;
+  EXPECT_FALSE(txk::SplitSeamsAndPoles(view32, {}, &failure).has_value());
+  EXPECT_EQ(failure.Error, txk::SeamSplitError::PointOutOfRange);
+  EXPECT_EQ(failure.Point, mesh.NumberOfPoints());
+}
+
 } // namespace

@@ -99,8 +99,15 @@ std::string Describe(const SeamSplitFailure& failure)
 std::optional<SeamSplitResult> SplitSeamsAndPoles(
   const SeamMesh& mesh, const SeamSplitOptions& options, SeamSplitFailure* failure)
 {
-  const SeamIndex size =
-    mesh.NumberOfCells > 0 && mesh.Offsets ? mesh.Offsets[mesh.NumberOfCells] : 0;
+  SeamIndex size = 0;
+  if (mesh.NumberOfCells > 0 && mesh.Offsets)
+  {
+    size = mesh.Offsets[mesh.NumberOfCells];
+  }
+  else if (mesh.NumberOfCells > 0 && mesh.Offsets32)
+  {
+    size = mesh.Offsets32[mesh.NumberOfCells];
+  }
   std::vector<SeamIndex> connectivity(static_cast<std::size_t>(std::max<SeamIndex>(size, 0)));
   auto result = SplitSeamsAndPoles(mesh, options, connectivity.data(), failure);
   if (result)
@@ -112,9 +119,10 @@ std::optional<SeamSplitResult> SplitSeamsAndPoles(
 
 namespace
 {
-template <typename UVT, typename OutT>
-std::optional<SeamSplitResult> Split(const SeamMesh& mesh, const UVT* uv,
-  const SeamSplitOptions& options, OutT* connectivityOut, SeamSplitFailure* failure)
+template <typename IndexT, typename UVT, typename OutT>
+std::optional<SeamSplitResult> Split(const SeamMesh& mesh, const IndexT* offsets,
+  const IndexT* connectivity, const UVT* uv, const SeamSplitOptions& options, OutT* connectivityOut,
+  SeamSplitFailure* failure)
 {
   auto fail = [failure](SeamSplitError error, SeamIndex cell = -1, SeamIndex point = -1)
     -> std::optional<SeamSplitResult> {
@@ -131,22 +139,20 @@ std::optional<SeamSplitResult> Split(const SeamMesh& mesh, const UVT* uv,
   }
   const SeamIndex numPoints = mesh.NumberOfPoints;
   const SeamIndex numCells = mesh.NumberOfCells;
-  if (numPoints < 0 || numCells < 0 || (numCells > 0 && !mesh.Offsets))
+  if (numPoints < 0 || numCells < 0 || (numCells > 0 && !offsets))
   {
     return fail(SeamSplitError::BadOffsets);
   }
-  const SeamIndex connectivitySize = numCells > 0 ? mesh.Offsets[numCells] : 0;
-  if (numCells > 0 && (mesh.Offsets[0] != 0 || connectivitySize < 0))
+  const SeamIndex connectivitySize = numCells > 0 ? offsets[numCells] : 0;
+  if (numCells > 0 && (offsets[0] != 0 || connectivitySize < 0))
   {
     return fail(SeamSplitError::BadOffsets, 0);
   }
-  if (connectivitySize > 0 && (!mesh.Connectivity || !uv || !connectivityOut))
+  if (connectivitySize > 0 && (!connectivity || !uv || !connectivityOut))
   {
     return fail(SeamSplitError::BadOffsets);
   }
 
-  const SeamIndex* offsets = mesh.Offsets;
-  const SeamIndex* connectivity = mesh.Connectivity;
   const unsigned char* isPole = mesh.IsPole;
   const bool splitPoles = options.SplitPoles && isPole;
   const double halfPeriod = 0.5 * period;
@@ -174,7 +180,7 @@ std::optional<SeamSplitResult> Split(const SeamMesh& mesh, const UVT* uv,
     if (0 <= chunkFirst && chunkFirst <= chunkLast && chunkLast <= connectivitySize)
     {
       std::transform(connectivity + chunkFirst, connectivity + chunkLast,
-        connectivityOut + chunkFirst, [](SeamIndex id) { return static_cast<OutT>(id); });
+        connectivityOut + chunkFirst, [](IndexT id) { return static_cast<OutT>(id); });
     }
     for (SeamIndex cell = begin; cell < end && chunkFailure.Error == SeamSplitError::None; ++cell)
     {
@@ -359,26 +365,36 @@ std::optional<SeamSplitResult> Split(const SeamMesh& mesh, const UVT* uv,
   }
   return result;
 }
+
+// Picks the index and uv types the mesh provides (64-bit indices and double uv when both are set).
+template <typename OutT>
+std::optional<SeamSplitResult> SplitAnyMesh(const SeamMesh& mesh, const SeamSplitOptions& options,
+  OutT* connectivityOut, SeamSplitFailure* failure)
+{
+  const bool floatUV = !mesh.UV && mesh.UVFloat;
+  if (!mesh.Offsets && mesh.Offsets32)
+  {
+    return floatUV ? Split(mesh, mesh.Offsets32, mesh.Connectivity32, mesh.UVFloat, options,
+                       connectivityOut, failure)
+                   : Split(mesh, mesh.Offsets32, mesh.Connectivity32, mesh.UV, options,
+                       connectivityOut, failure);
+  }
+  return floatUV
+    ? Split(mesh, mesh.Offsets, mesh.Connectivity, mesh.UVFloat, options, connectivityOut, failure)
+    : Split(mesh, mesh.Offsets, mesh.Connectivity, mesh.UV, options, connectivityOut, failure);
+}
 } // namespace
 
 std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
   const SeamSplitOptions& options, SeamIndex* connectivityOut, SeamSplitFailure* failure)
 {
-  if (!mesh.UV && mesh.UVFloat)
-  {
-    return Split(mesh, mesh.UVFloat, options, connectivityOut, failure);
-  }
-  return Split(mesh, mesh.UV, options, connectivityOut, failure);
+  return SplitAnyMesh(mesh, options, connectivityOut, failure);
 }
 
 std::optional<SeamSplitResult> SplitSeamsAndPoles(const SeamMesh& mesh,
   const SeamSplitOptions& options, std::int32_t* connectivityOut, SeamSplitFailure* failure)
 {
-  if (!mesh.UV && mesh.UVFloat)
-  {
-    return Split(mesh, mesh.UVFloat, options, connectivityOut, failure);
-  }
-  return Split(mesh, mesh.UV, options, connectivityOut, failure);
+  return SplitAnyMesh(mesh, options, connectivityOut, failure);
 }
 
 } // namespace txk

@@ -4,6 +4,7 @@
 #ifndef txk_CylinderMapping_h
 #define txk_CylinderMapping_h
 
+#include "txk/FastMath.h"
 #include "txk/MappingFrame.h"
 
 #include <glm/vec2.hpp>
@@ -119,7 +120,8 @@ inline void CylinderMapping::Evaluate(
     }
     return;
   }
-  out.UV.x = c.A * WrapAngle(std::atan2(local.y, local.x) - c.Theta0) / detail::TwoPi;
+  // txk::Atan2: inline, within 2 ulp of std::atan2 and equal to it on the axes and signed zeros.
+  out.UV.x = c.A * WrapAngle(Atan2(local.y, local.x) - c.Theta0) / detail::TwoPi;
   if (withGradients)
   {
     // d(theta)/dp = (x E2 - y E1) / (x^2 + y^2); scaled first so the square cannot overflow.

@@ -51,6 +51,10 @@ struct SeamMesh
   const SeamIndex* Offsets = nullptr; // NumberOfCells + 1 entries from 0 to the connectivity size
   SeamIndex NumberOfCells = 0;
   const SeamIndex* Connectivity = nullptr; // Offsets[NumberOfCells] point indices
+  // The same as 32-bit indices, read when Offsets is null (VTK's 32-bit cell arrays are read in
+  // place: no widened copy of a large mesh's cells).
+  const std::int32_t* Offsets32 = nullptr;
+  const std::int32_t* Connectivity32 = nullptr;
   const unsigned char* IsPole = nullptr;   // one flag per point, or null (no poles)
   const unsigned char* KeepCell = nullptr; // one flag per cell (nonzero: leave as is), or null
 };

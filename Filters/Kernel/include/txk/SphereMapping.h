@@ -5,6 +5,7 @@
 #ifndef txk_SphereMapping_h
 #define txk_SphereMapping_h
 
+#include "txk/FastMath.h"
 #include "txk/MappingFrame.h"
 
 #include <glm/vec2.hpp>
@@ -120,10 +121,11 @@ inline void SphereMapping::Evaluate(
   }
   const double rho = detail::Hypot(local.x, local.y);
   // atan2 of the perpendicular distance and the height keeps full relative precision near the
-  // poles, where acos(z/r) loses half the digits.
-  const double phi = std::atan2(rho, local.z);
+  // poles, where acos(z/r) loses half the digits. txk::Atan2: inline, within 2 ulp of
+  // std::atan2 and equal to it on the axes and signed zeros, so seams and poles stay put.
+  const double phi = Atan2(rho, local.z);
   out.UV.y = c.B * (phi - c.Phi0) / Pi;
-  out.UV.x = c.A * WrapAngle(std::atan2(local.y, local.x) - c.Theta0) / TwoPi;
+  out.UV.x = c.A * WrapAngle(Atan2(local.y, local.x) - c.Theta0) / TwoPi;
   if (withGradients)
   {
     // Work in units of the largest local coordinate so squares neither overflow nor underflow.
