@@ -28,6 +28,15 @@
 namespace vtkTxk
 {
 
+/// Angles are degrees in the VTK and ParaView properties, radians in the kernel.
+constexpr double DegreesToRadians = 3.1415926535897932384626433832795 / 180.0;
+
+/// A VTK double[3] property as a kernel vector.
+inline glm::dvec3 ToVec3(const double v[3])
+{
+  return { v[0], v[1], v[2] };
+}
+
 /// What a mapping gives at one point.
 struct PointTexture
 {

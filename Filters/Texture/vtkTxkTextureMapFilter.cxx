@@ -3,6 +3,7 @@
 #include "vtkTxkArrayChecks.h"
 
 #include "vtkDataSet.h"
+#include "vtkInformationVector.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 
@@ -14,6 +15,24 @@ vtkTxkTextureMapFilter::vtkTxkTextureMapFilter()
 vtkTxkTextureMapFilter::~vtkTxkTextureMapFilter()
 {
   this->SetTCoordsArrayName(nullptr);
+}
+
+int vtkTxkTextureMapFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
+  vtkDataSet* output = vtkDataSet::GetData(outputVector);
+  if (!input || !output)
+  {
+    vtkErrorMacro("Input and output must be vtkDataSets.");
+    return 0;
+  }
+  output->Initialize(); // every early return leaves an empty output
+  if (!this->ValidateInput(input))
+  {
+    return 1;
+  }
+  return this->MapTextureCoordinates(input, output);
 }
 
 bool vtkTxkTextureMapFilter::ValidateInput(vtkDataSet* input)

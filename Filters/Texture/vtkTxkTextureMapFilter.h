@@ -4,8 +4,9 @@
  *
  * Subclasses compute 2-component texture coordinates for the points of any vtkDataSet and store
  * them as the active texture coordinates under TCoordsArrayName, as float or double
- * (OutputPrecision). ValidateInput() gives the checks they all share: an input without points
- * or with a NaN or infinite point gets one error message and, from the subclass, an empty output.
+ * (OutputPrecision). RequestData does what they all share: it empties the output, refuses an
+ * input without points or with a NaN or infinite point with one error message, and then calls
+ * the subclass's MapTextureCoordinates, which leaves the output empty on any error of its own.
  */
 #ifndef vtkTxkTextureMapFilter_h
 #define vtkTxkTextureMapFilter_h
@@ -40,6 +41,12 @@ public:
 protected:
   vtkTxkTextureMapFilter();
   ~vtkTxkTextureMapFilter() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// Fills output (empty on entry) from input, whose points exist and are finite. Returns what
+  /// RequestData returns: 1, also after reporting bad parameters with an empty output.
+  virtual int MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output) = 0;
 
   /// False, after one error message, when the input has no points or a non-finite point.
   bool ValidateInput(vtkDataSet* input);

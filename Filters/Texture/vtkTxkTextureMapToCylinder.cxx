@@ -21,15 +21,6 @@
 
 vtkStandardNewMacro(vtkTxkTextureMapToCylinder);
 
-namespace
-{
-constexpr double DegreesToRadians = 3.1415926535897932384626433832795 / 180.0;
-
-glm::dvec3 Vec(const double v[3])
-{
-  return { v[0], v[1], v[2] };
-}
-} // namespace
 
 vtkTxkTextureMapToCylinder::vtkTxkTextureMapToCylinder()
   : Base{ 0.0, 0.0, 0.0 }
@@ -42,24 +33,10 @@ vtkTxkTextureMapToCylinder::~vtkTxkTextureMapToCylinder()
 {
 }
 
-int vtkTxkTextureMapToCylinder::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkTxkTextureMapToCylinder::MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output)
 {
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
-  vtkDataSet* output = vtkDataSet::GetData(outputVector);
-  if (!input || !output)
-  {
-    vtkErrorMacro("Input and output must be vtkDataSets.");
-    return 0;
-  }
-  output->Initialize(); // every early return below leaves an empty output
-
-  if (!this->ValidateInput(input))
-  {
-    return 1;
-  }
-  txk::CylinderFrame frame{ Vec(this->Base), Vec(this->Axis), Vec(this->ReferenceDirection) };
-  txk::CylinderCover cover{ this->A, this->Theta0 * DegreesToRadians, this->B, this->Z0,
+  txk::CylinderFrame frame{ vtkTxk::ToVec3(this->Base), vtkTxk::ToVec3(this->Axis), vtkTxk::ToVec3(this->ReferenceDirection) };
+  txk::CylinderCover cover{ this->A, this->Theta0 * vtkTxk::DegreesToRadians, this->B, this->Z0,
     this->Height };
   if (this->AutomaticFrame)
   {
@@ -80,13 +57,13 @@ int vtkTxkTextureMapToCylinder::RequestData(
     const double l0 = fit.Variance[order[0]], l1 = fit.Variance[order[1]], l2 = fit.Variance[order[2]];
     const int axisIndex = (l0 - l1 >= l1 - l2) ? order[0] : order[2];
     const int referenceIndex = axisIndex == order[0] ? order[1] : order[0];
-    const glm::dvec3 center = Vec(fit.Center);
-    const glm::dvec3 axis = glm::normalize(Vec(fit.Axes[axisIndex]));
+    const glm::dvec3 center = vtkTxk::ToVec3(fit.Center);
+    const glm::dvec3 axis = glm::normalize(vtkTxk::ToVec3(fit.Axes[axisIndex]));
     const double low = fit.AxisRange[axisIndex][0], high = fit.AxisRange[axisIndex][1];
     const double largestExtent = std::max({ fit.Extent[0], fit.Extent[1], fit.Extent[2] });
     frame.Base = center + low * axis;
     frame.Axis = axis;
-    frame.Reference = Vec(fit.Axes[referenceIndex]);
+    frame.Reference = vtkTxk::ToVec3(fit.Axes[referenceIndex]);
     double height = high - low;
     if (!(height > 1e-12 * largestExtent))
     {

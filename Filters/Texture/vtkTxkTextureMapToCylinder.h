@@ -120,7 +120,7 @@ protected:
   vtkTxkTextureMapToCylinder();
   ~vtkTxkTextureMapToCylinder() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output) override;
 
   double Base[3];
   double Axis[3];

@@ -125,23 +125,9 @@ vtkTxkTextureMapToPlane::~vtkTxkTextureMapToPlane()
 {
 }
 
-int vtkTxkTextureMapToPlane::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkTxkTextureMapToPlane::MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output)
 {
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
-  vtkDataSet* output = vtkDataSet::GetData(outputVector);
-  if (!input || !output)
-  {
-    vtkErrorMacro("Input and output must be vtkDataSets.");
-    return 0;
-  }
-  output->Initialize(); // every early return below leaves an empty output
-
   const vtkIdType numPoints = input->GetNumberOfPoints();
-  if (!this->ValidateInput(input))
-  {
-    return 1;
-  }
   for (const char* name : { "SRange", "TRange" })
   {
     const double* r = name[0] == 'S' ? this->SRange : this->TRange;

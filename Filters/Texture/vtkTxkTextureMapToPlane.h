@@ -121,7 +121,7 @@ protected:
   vtkTxkTextureMapToPlane();
   ~vtkTxkTextureMapToPlane() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output) override;
 
   double Origin[3];
   double AxisI[3];

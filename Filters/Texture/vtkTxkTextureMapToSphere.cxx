@@ -16,15 +16,6 @@
 
 vtkStandardNewMacro(vtkTxkTextureMapToSphere);
 
-namespace
-{
-constexpr double DegreesToRadians = 3.1415926535897932384626433832795 / 180.0;
-
-glm::dvec3 Vec(const double v[3])
-{
-  return { v[0], v[1], v[2] };
-}
-} // namespace
 
 vtkTxkTextureMapToSphere::vtkTxkTextureMapToSphere()
   : Center{ 0.0, 0.0, 0.0 }
@@ -37,32 +28,18 @@ vtkTxkTextureMapToSphere::~vtkTxkTextureMapToSphere()
 {
 }
 
-int vtkTxkTextureMapToSphere::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkTxkTextureMapToSphere::MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output)
 {
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
-  vtkDataSet* output = vtkDataSet::GetData(outputVector);
-  if (!input || !output)
-  {
-    vtkErrorMacro("Input and output must be vtkDataSets.");
-    return 0;
-  }
-  output->Initialize(); // every early return below leaves an empty output
-
-  if (!this->ValidateInput(input))
-  {
-    return 1;
-  }
-  txk::SphereFrame frame{ Vec(this->Center), Vec(this->PolarAxis), Vec(this->ReferenceDirection) };
-  const txk::SphereCover cover{ this->A, this->Theta0 * DegreesToRadians, this->B,
-    this->Phi0 * DegreesToRadians };
+  txk::SphereFrame frame{ vtkTxk::ToVec3(this->Center), vtkTxk::ToVec3(this->PolarAxis), vtkTxk::ToVec3(this->ReferenceDirection) };
+  const txk::SphereCover cover{ this->A, this->Theta0 * vtkTxk::DegreesToRadians, this->B,
+    this->Phi0 * vtkTxk::DegreesToRadians };
   if (this->AutomaticCenter != OFF)
   {
     const vtkTxk::AutomaticFrame fit = vtkTxk::ComputeAutomaticFrame(input,
       this->AutomaticCenter == BOUNDING_BOX ? vtkTxk::CenterRule::BoundingBox
                                             : vtkTxk::CenterRule::AreaWeightedCentroid);
     // Only the centre is used, and a centre exists for any non-empty input.
-    frame.Center = this->AutomaticCenter == BOUNDING_BOX ? Vec(fit.BoundsCenter) : Vec(fit.Center);
+    frame.Center = this->AutomaticCenter == BOUNDING_BOX ? vtkTxk::ToVec3(fit.BoundsCenter) : vtkTxk::ToVec3(fit.Center);
   }
 
   txk::FrameError frameError = txk::FrameError::None;

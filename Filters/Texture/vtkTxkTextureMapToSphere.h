@@ -120,7 +120,7 @@ protected:
   vtkTxkTextureMapToSphere();
   ~vtkTxkTextureMapToSphere() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output) override;
 
   double Center[3];
   double PolarAxis[3];

@@ -42,10 +42,6 @@ vtkStandardNewMacro(vtkTxkTwoStageTextureMap);
 namespace
 {
 
-glm::dvec3 Vec(const double v[3])
-{
-  return { v[0], v[1], v[2] };
-}
 
 const char* ShapeName(int shape)
 {
@@ -194,7 +190,7 @@ Placement FitPlacement(vtkDataSet* input, const vtkTxk::AutomaticFrame& fit, int
   std::array<double, 3> mid, extent;
   for (int k = 0; k < 3; ++k)
   {
-    axes[k] = glm::normalize(Vec(fit.Axes[k]));
+    axes[k] = glm::normalize(vtkTxk::ToVec3(fit.Axes[k]));
     mid[k] = 0.5 * (fit.AxisRange[k][0] + fit.AxisRange[k][1]);
     extent[k] = fit.AxisRange[k][1] - fit.AxisRange[k][0];
   }
@@ -204,7 +200,7 @@ Placement FitPlacement(vtkDataSet* input, const vtkTxk::AutomaticFrame& fit, int
   {
     e = std::max(e, minimum);
   }
-  const glm::dvec3 center = Vec(fit.Center);
+  const glm::dvec3 center = vtkTxk::ToVec3(fit.Center);
   Placement place;
   if (shape == vtkTxkTwoStageTextureMap::CYLINDER || shape == vtkTxkTwoStageTextureMap::SPHERE)
   {
@@ -303,7 +299,7 @@ bool SplitBoxFaces(vtkPointSet* mesh, const txk::BoxMapping& box,
       {
         double p[3];
         mesh->GetPoints()->GetPoint(source, p);
-        uv = box.MapUnclamped(Vec(p), face);
+        uv = box.MapUnclamped(vtkTxk::ToVec3(p), face);
       }
       else
       {
@@ -333,23 +329,9 @@ vtkTxkTwoStageTextureMap::~vtkTxkTwoStageTextureMap()
 {
 }
 
-int vtkTxkTwoStageTextureMap::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output)
 {
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0]);
-  vtkDataSet* output = vtkDataSet::GetData(outputVector);
-  if (!input || !output)
-  {
-    vtkErrorMacro("Input and output must be vtkDataSets.");
-    return 0;
-  }
-  output->Initialize(); // every early return below leaves an empty output
-
   const vtkIdType numPoints = input->GetNumberOfPoints();
-  if (!this->ValidateInput(input))
-  {
-    return 1;
-  }
   if (this->Projection == REFLECTED_RAY &&
     !(std::isfinite(this->ViewPoint[0]) && std::isfinite(this->ViewPoint[1]) &&
       std::isfinite(this->ViewPoint[2])))
@@ -408,12 +390,12 @@ int vtkTxkTwoStageTextureMap::RequestData(
 
   // The object's centre, and the intermediate surface's placement.
   Placement place;
-  place.Center = Vec(this->Center);
-  place.Axis = Vec(this->Axis);
-  place.Reference = Vec(this->ReferenceDirection);
+  place.Center = vtkTxk::ToVec3(this->Center);
+  place.Axis = vtkTxk::ToVec3(this->Axis);
+  place.Reference = vtkTxk::ToVec3(this->ReferenceDirection);
   place.Radius = this->Radius;
   place.Height = this->Height;
-  place.Size = Vec(this->Size);
+  place.Size = vtkTxk::ToVec3(this->Size);
   glm::dvec3 centroid(0.0);
   if (this->AutomaticPlacement || this->Projection == CENTROID_RAY)
   {
@@ -427,7 +409,7 @@ int vtkTxkTwoStageTextureMap::RequestData(
                     << ShapeName(this->IntermediateSurface) << " by hand.");
       return 1;
     }
-    centroid = Vec(fit.Center); // also meaningful for colinear points
+    centroid = vtkTxk::ToVec3(fit.Center); // also meaningful for colinear points
     if (this->AutomaticPlacement)
     {
       place = FitPlacement(input, fit, this->IntermediateSurface);
@@ -444,7 +426,7 @@ int vtkTxkTwoStageTextureMap::RequestData(
     return 1;
   }
   const txk::TwoStageProjector projector(*surface,
-    static_cast<txk::TwoStageProjection>(this->Projection), centroid, Vec(this->ViewPoint));
+    static_cast<txk::TwoStageProjection>(this->Projection), centroid, vtkTxk::ToVec3(this->ViewPoint));
 
   // Both stages at every point.
   vtkSmartPointer<vtkDataArray> tcoords;
@@ -480,7 +462,7 @@ int vtkTxkTwoStageTextureMap::RequestData(
       {
         n->GetTuple(id, normal);
       }
-      const txk::ProjectedPoint r = projector.Project(p, Vec(normal));
+      const txk::ProjectedPoint r = projector.Project(p, vtkTxk::ToVec3(normal));
       using ValueT = std::remove_pointer_t<decltype(uv)>;
       uv[2 * id] = static_cast<ValueT>(r.UV.x);
       uv[2 * id + 1] = static_cast<ValueT>(r.UV.y);

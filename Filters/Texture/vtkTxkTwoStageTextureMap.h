@@ -178,7 +178,7 @@ protected:
   vtkTxkTwoStageTextureMap();
   ~vtkTxkTwoStageTextureMap() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output) override;
 
   int IntermediateSurface = CYLINDER;
   int Projection = INTERMEDIATE_NORMAL;
