@@ -29,6 +29,6 @@ if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
   add_test(NAME python.readme-example
     COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_SOURCE_DIR}/Apps/Examples/Python/plane_map.py"
       "$<TARGET_FILE:Texkit>" "${TEXKIT_TEST_TEMP_DIR}/readme-example.png")
-  set_tests_properties(python.readme-example PROPERTIES LABELS python
+  set_tests_properties(python.readme-example PROPERTIES LABELS python RESOURCE_LOCK texkit-x-display
     PASS_REGULAR_EXPRESSION "u in \\[0.000, 1.000\\]")
 endif ()

@@ -30,5 +30,7 @@ foreach (scene IN LISTS TEXKIT_IMAGE_SCENES)
       -D "${CMAKE_SOURCE_DIR}/Data"
       -V "${CMAKE_SOURCE_DIR}/Data/Baseline/${scene}.png"
       -T "${TEXKIT_TEST_TEMP_DIR}")
-  set_tests_properties("image.${scene}" PROPERTIES LABELS image)
+  # One process at a time on the X server: ParaView's pvpython aborts with "bad X server
+  # connection" when it opens its window while another test renders (seen under Xvfb).
+  set_tests_properties("image.${scene}" PROPERTIES LABELS image RESOURCE_LOCK texkit-x-display)
 endforeach ()
