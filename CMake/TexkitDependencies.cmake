@@ -52,10 +52,12 @@ endif ()
 
 set(TEXKIT_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc CommonSystem CommonTransforms
-  FiltersCore FiltersGeneral FiltersGeometry FiltersSources
+  FiltersCore FiltersExtraction FiltersGeneral FiltersGeometry FiltersHybrid FiltersModeling
+  FiltersParallel FiltersSources
   IOCore IOGeometry IOImage IOLegacy IOPLY IOXML
-  ImagingCore
-  InteractionStyle RenderingCore RenderingOpenGL2 RenderingFreeType
+  ImagingCore ImagingGeneral ImagingHybrid ImagingSources
+  ParallelCore
+  InteractionStyle RenderingCore RenderingOpenGL2 RenderingFreeType RenderingVolume RenderingVolumeOpenGL2
   TestingRendering)
 find_package(VTK 9.1 QUIET COMPONENTS ${TEXKIT_VTK_COMPONENTS})
 if (NOT VTK_FOUND)

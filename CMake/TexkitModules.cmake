@@ -1,13 +1,14 @@
 # Scans and builds Texkit's VTK modules, wraps them for Python as the package 'txk',
 # and builds the ParaView plugin around them.
 
-set(TEXKIT_MODULE_FILES
-  "${CMAKE_SOURCE_DIR}/Filters/Texture/vtk.module"
-  "${CMAKE_SOURCE_DIR}/IO/Image/vtk.module")
+# Every folder Filters/<Name> and IO/<Name> with a vtk.module file is one module, built by default.
+file(GLOB TEXKIT_MODULE_FILES CONFIGURE_DEPENDS
+  "${CMAKE_SOURCE_DIR}/Filters/*/vtk.module"
+  "${CMAKE_SOURCE_DIR}/IO/*/vtk.module")
 
 vtk_module_scan(
   MODULE_FILES      ${TEXKIT_MODULE_FILES}
-  REQUEST_MODULES   Texkit::FiltersTexture Texkit::IOImage
+  WANT_BY_DEFAULT   ON
   PROVIDES_MODULES  TEXKIT_MODULES
   ENABLE_TESTS      OFF)
 

@@ -680,9 +680,9 @@ bool ApplyAdd(vtkRenderWindow* w, const std::string& d, std::string* e)
 
 } // namespace
 
-const std::vector<Scene>& AllScenes()
+std::vector<Scene> SurfaceScenes()
 {
-  static const std::vector<Scene> scenes = {
+  return {
     { "plane-map-wuson-grid", "Plane map: the side of the bounding box carries a UV grid once",
       &PlaneMapWusonGrid },
     { "plane-map-wuson-wood", "Plane map with skewed, non-orthogonal axes and a repeating wood photograph",
@@ -736,6 +736,19 @@ const std::vector<Scene>& AllScenes()
       &ApplyBlend },
     { "texture-apply-add", "UV grid added to a lit orange Wuson, clamped at 1", &ApplyAdd },
   };
+}
+
+const std::vector<Scene>& AllScenes()
+{
+  // One list per topic, each in its own file (TxkGallery<Topic>Scenes.cxx), in gallery order.
+  static const std::vector<Scene> scenes = []() {
+    std::vector<Scene> all;
+    for (const auto& topic : { SurfaceScenes() })
+    {
+      all.insert(all.end(), topic.begin(), topic.end());
+    }
+    return all;
+  }();
   return scenes;
 }
 

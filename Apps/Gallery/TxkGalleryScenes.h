@@ -19,6 +19,9 @@ struct Scene
   bool (*Build)(vtkRenderWindow* window, const std::string& dataDirectory, std::string* error);
 };
 
+// The scenes of each topic (surface maps and 2D textures here; one file per topic).
+std::vector<Scene> SurfaceScenes();
+
 // Every scene, in gallery order.
 const std::vector<Scene>& AllScenes();
 
