@@ -158,12 +158,14 @@ public:
   {
     LOD_LECTURE_MAX_AXIS = 0, // max(|ex|, |ey|), as OpenGL
     LOD_MAJOR_AXIS = 1,       // the footprint ellipse's major axis
-    LOD_AREA_ROOT = 2         // sqrt(|det J|)
+    LOD_AREA_ROOT = 2,        // sqrt(|det J|)
+    LOD_LECTURE_WIDTH_BLEND = 3, // the lecture's d, levels lerped linearly in d
+    LOD_AXIS_WIDTH_BLEND = 4  // largest |derivative component|, lerped linearly in d (as OIIO)
   };
 
   ///@{
   /// The level-of-detail rule (default LOD_LECTURE_MAX_AXIS).
-  vtkSetClampMacro(LodRule, int, LOD_LECTURE_MAX_AXIS, LOD_AREA_ROOT);
+  vtkSetClampMacro(LodRule, int, LOD_LECTURE_MAX_AXIS, LOD_AXIS_WIDTH_BLEND);
   vtkGetMacro(LodRule, int);
   ///@}
 
@@ -265,6 +267,8 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// A non-dataset input gets an empty output, so the executive names its wrong type.
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int FilterMethod = TRILINEAR;

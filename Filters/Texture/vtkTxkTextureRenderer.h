@@ -120,7 +120,7 @@ public:
   vtkGetMacro(LodBias, double);
   vtkSetClampMacro(MaxAnisotropy, int, 1, 1024);
   vtkGetMacro(MaxAnisotropy, int);
-  vtkSetClampMacro(LodRule, int, 0, 2);
+  vtkSetClampMacro(LodRule, int, 0, 4);
   vtkGetMacro(LodRule, int);
   vtkSetClampMacro(TextureColorSpace, int, 0, 3);
   vtkGetMacro(TextureColorSpace, int);

@@ -20,14 +20,22 @@
 //  c  photo: a 512² crop of a real photograph (Mirror), rotated 30° and tilted so that the bottom
 //     is magnified and the top minified about 30×.
 // References (computed once per scene, cached): "area" = Texkit's FilterMethod::Area, the exact
-// box average of the pixel's footprint parallelogram; "gauss" = 20x20 stratified samples over a
-// 2x2-pixel neighbourhood through the exact perspective mapping, weighted by exp(-2 r²) (r = 1 one
-// pixel from the centre: the footprint ellipse EWA uses), each sample the exact box average over
+// box average of the pixel's footprint parallelogram; "gauss" = 20x20 stratified samples over the
+// disc of radius 3σ around the pixel centre through the exact perspective mapping, weighted by a
+// Gaussian of σ = 1/√12 pixel (GaussSigmaPixels: the variance of the one-pixel box, so both
+// references have the same width and differ only in shape), each sample the exact box average over
 // its stratum's footprint (so even strongly minified strata do not alias).
 // Columns: ns per lookup on one thread in scanline order and in random order (medians), millions
 // of lookups per second with --threads std::threads over interleaved rows, PSNR (peak 1) and max
 // |error| against both references, and the texture memory (Texkit: the built pyramid; OIIO: the
 // float texels of all MIP levels of the .exr it reads).
+// Rows: every method; the trilinear and one-level methods also with the LOD rules of Footprint.h
+// ("lecture-d" is the lecture's d = max(|ex|, |ey|); "axis-blend" is LodRule::AxisWidthBlend, the
+// most accurate one here; on the anisotropic rows it blends the probes' levels linearly in
+// width; "gauss-probes" is ProbeWeighting::Gaussian, the probe weighting that matches the
+// Gaussian reference). The target lines compare each OIIO mode with Texkit's most accurate
+// variant of it, under each reference.
+// The whole-picture comparison with VTK's vtkTexture is TxkRendererBenchmark.cxx.
 // Timings are never asserted; the bench-smoke test only checks that a tiny run works.
 #include "txk/Footprint.h"
 #include "txk/MipPyramid.h"
@@ -80,6 +88,7 @@ struct Options
   int Repeat = 5;
   int Threads = std::max(1u, std::thread::hardware_concurrency());
   std::string Scenes = "a,b,c";
+  std::string Methods; // comma-separated substrings of "engine method"; empty: all
   std::string Photo = DefaultPhoto;
   std::string Temp = "txk-texture-benchmark";
   std::string Csv, Plot, Montage;
@@ -228,11 +237,19 @@ void ComputeAreaReference(Scene& s, int threads)
   });
 }
 
+// The Gaussian reference's standard deviation, in pixels: the Gaussian with the variance of the
+// one-pixel box the "area" reference integrates (1/12 per axis, σ = 1/√12 px), so that the two
+// references filter pixels of the same size and differ only in the kernel's shape (a wider
+// Gaussian would reward blur, whatever the method's shape). Truncated at GaussRadiusSigmas·σ.
+constexpr double GaussSigmaPixels = 0.28867513459481287;
+constexpr double GaussRadiusSigmas = 3.0; // the weight there is e^-4.5 = 1.1 % of the centre's
+
 void ComputeGaussReference(Scene& s, int threads)
 {
   const int n = s.Camera.Size, c = s.Channels;
-  constexpr int Strata = 20; // over [-1, 1]²: 314 of the 400 fall inside the r < 1 disc
-  const double cell = 2.0 / Strata;
+  constexpr int Strata = 20; // over [-R, R]²: 314 of the 400 fall inside the r < R disc
+  constexpr double Radius = GaussRadiusSigmas * GaussSigmaPixels;
+  const double cell = 2.0 * Radius / Strata;
   s.GaussRef.assign(static_cast<std::size_t>(n) * n * c, 0.0f);
   txk::SampleOptions o;
   o.Method = txk::FilterMethod::Area;
@@ -259,9 +276,10 @@ void ComputeGaussReference(Scene& s, int threads)
       for (int sy = 0; sy < Strata; ++sy)
         for (int sx = 0; sx < Strata; ++sx)
         {
-          const double ox = -1 + (sx + jitter(rng)) * cell, oy = -1 + (sy + jitter(rng)) * cell;
+          const double ox = -Radius + (sx + jitter(rng)) * cell;
+          const double oy = -Radius + (sy + jitter(rng)) * cell;
           const double r2 = ox * ox + oy * oy;
-          if (r2 >= 1.0)
+          if (r2 >= Radius * Radius)
             continue;
           glm::dvec2 uv;
           txk::Footprint fp;
@@ -278,7 +296,7 @@ void ComputeGaussReference(Scene& s, int threads)
             ++k;
           float v[4];
           txk::Sample(*coarse[k], o, uv, fp, v);
-          const double w = std::exp(-2.0 * r2);
+          const double w = std::exp(-r2 / (2.0 * GaussSigmaPixels * GaussSigmaPixels));
           for (int ch = 0; ch < c; ++ch)
             sum[ch] += w * v[ch];
           weights += w;
@@ -375,12 +393,20 @@ std::vector<Method> AllMethods()
   txkMethod("mip1 nearest-level point", F::MipNearestLevelPoint, "");
   txkMethod("mip2 both-levels point", F::MipBothLevelsPoint, "");
   txkMethod("mip3 nearest-level bilinear", F::MipNearestLevelBilinear, "one-level");
+  txkMethod("mip3 axis-blend", F::MipNearestLevelBilinear, "one-level", R::AxisWidthBlend);
   txkMethod("mip4 trilinear lecture-d", F::Trilinear, "trilinear", R::LectureMaxAxis);
+  txkMethod("trilinear width-blend", F::Trilinear, "trilinear", R::LectureWidthBlend);
+  txkMethod("trilinear axis-blend", F::Trilinear, "trilinear", R::AxisWidthBlend);
   txkMethod("trilinear major-axis", F::Trilinear, "trilinear", R::MajorAxis);
   txkMethod("trilinear area-root", F::Trilinear, "trilinear", R::AreaRoot);
   txkMethod("anisotropic 4", F::Anisotropic, "", R::LectureMaxAxis, 4);
   txkMethod("anisotropic 8", F::Anisotropic, "", R::LectureMaxAxis, 8);
   txkMethod("anisotropic 16", F::Anisotropic, "anisotropic", R::LectureMaxAxis, 16);
+  txkMethod("anisotropic 16 axis-blend", F::Anisotropic, "anisotropic", R::AxisWidthBlend, 16);
+  txkMethod("anisotropic 16 gauss-probes", F::Anisotropic, "anisotropic", R::LectureMaxAxis, 16);
+  m.back().Txk.ProbeWeights = txk::ProbeWeighting::Gaussian;
+  txkMethod("anisotropic 16 gauss-probes axis-blend", F::Anisotropic, "anisotropic", R::AxisWidthBlend, 16);
+  m.back().Txk.ProbeWeights = txk::ProbeWeighting::Gaussian;
   txkMethod("ewa 16", F::EWA, "", R::LectureMaxAxis, 16);
   auto oiio = [&](const char* name, OIIO::TextureOpt::MipMode mip, OIIO::TextureOpt::InterpMode interp) {
     Method x;
@@ -630,7 +656,7 @@ const char* Target(bool met)
 int Usage(const char* argv0)
 {
   std::cerr << "usage: " << argv0
-            << " [--size N] [--repeat R] [--threads T] [--scenes a,b,c] [--photo FILE] [--temp DIR]"
+            << " [--size N] [--repeat R] [--threads T] [--scenes a,b,c] [--methods SUBSTR,...] [--photo FILE] [--temp DIR]"
                " [--csv FILE] [--plot FILE.png] [--montage FILE.png]\n";
   return 2;
 }
@@ -653,6 +679,8 @@ int main(int argc, char** argv)
       opt.Threads = std::max(1, std::atoi(v.c_str()));
     else if (a == "--scenes")
       opt.Scenes = v;
+    else if (a == "--methods")
+      opt.Methods = v;
     else if (a == "--photo")
       opt.Photo = v;
     else if (a == "--temp")
@@ -740,9 +768,9 @@ int main(int argc, char** argv)
     std::shuffle(s->Random.begin(), s->Random.end(), std::mt19937(42));
     // References, cached by scene and size (delete the folder after changing the kernel's Area).
     const std::size_t count = std::size_t(n) * n * s->Channels;
-    const std::string tag = "ref-" + key + "-" + std::to_string(n) + "-v1";
-    const std::string areaFile = (fs::path(opt.Temp) / (tag + "-area.f32")).string();
-    const std::string gaussFile = (fs::path(opt.Temp) / (tag + "-gauss.f32")).string();
+    const std::string tag = "ref-" + key + "-" + std::to_string(n);
+    const std::string areaFile = (fs::path(opt.Temp) / (tag + "-v1-area.f32")).string();
+    const std::string gaussFile = (fs::path(opt.Temp) / (tag + "-v2-gauss.f32")).string(); // v2: σ = 1/√12
     const auto start = Clock::now();
     if (!LoadCache(areaFile, s->AreaRef, count))
     {
@@ -764,7 +792,15 @@ int main(int argc, char** argv)
   ts->attribute("autotile", 0);
 
   std::vector<Result> results;
-  const std::vector<Method> methods = AllMethods();
+  std::vector<Method> methods;
+  for (const Method& m : AllMethods())
+  {
+    bool wanted = opt.Methods.empty();
+    for (const std::string& part : Split(opt.Methods))
+      wanted = wanted || (m.Engine + " " + m.Name).find(part) != std::string::npos;
+    if (wanted)
+      methods.push_back(m);
+  }
   for (auto& sp : scenes)
   {
     Scene& s = *sp;

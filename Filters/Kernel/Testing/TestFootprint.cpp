@@ -57,10 +57,13 @@ TEST(Footprint, ZeroInfiniteAndNaNDerivatives)
 {
   const int w = 64, h = 64; // 7 levels
   const txk::LodRule rules[] = { txk::LodRule::LectureMaxAxis, txk::LodRule::MajorAxis,
-    txk::LodRule::AreaRoot };
+    txk::LodRule::AreaRoot, txk::LodRule::LectureWidthBlend, txk::LodRule::AxisWidthBlend };
   for (txk::LodRule rule : rules)
   {
     EXPECT_EQ(txk::LevelOfDetail(Make(0, 0, 0, 0), w, h, rule, 0.0), 0.0);
+    // A bias so large that 2^bias overflows moves neither a zero nor an infinite footprint.
+    EXPECT_EQ(txk::LevelOfDetail(Make(0, 0, 0, 0), w, h, rule, 5000.0), 0.0);
+    EXPECT_EQ(txk::LevelOfDetail(Make(inf, 0, 0, inf), w, h, rule, -5000.0), 6.0);
     EXPECT_EQ(txk::LevelOfDetail(Make(inf, 0, 0, inf), w, h, rule, 0.0), 6.0);
     EXPECT_EQ(txk::LevelOfDetail(Make(-inf, -inf, -inf, -inf), w, h, rule, 0.0), 6.0);
     EXPECT_EQ(txk::LevelOfDetail(Make(nan, nan, nan, nan), w, h, rule, 0.0), 0.0);
@@ -87,6 +90,48 @@ TEST(Footprint, ZeroInfiniteAndNaNDerivatives)
         EXPECT_FALSE(std::isnan(axes.Minor));
       }
     }
+  }
+}
+
+TEST(Footprint, WidthBlendRulesAreLinearInTheWidth)
+{
+  using txk::LodRule;
+  // 64x32 texture, dx = 6 texels along u, dy = 2 texels along v: d = 6 = 1.5·2^2.
+  const auto f = Make(6.0 / 64, 0.0, 0.0, 2.0 / 32);
+  EXPECT_DOUBLE_EQ(txk::LevelOfDetail(f, 64, 32, LodRule::LectureWidthBlend, 0.0), 2.5);
+  EXPECT_DOUBLE_EQ(txk::LevelOfDetail(f, 64, 32, LodRule::AxisWidthBlend, 0.0), 2.5);
+  EXPECT_DOUBLE_EQ(txk::LevelOfDetail(f, 64, 32, LodRule::LectureMaxAxis, 0.0), std::log2(6.0));
+  // A bias of b scales d by 2^b: whole steps keep the fraction.
+  EXPECT_DOUBLE_EQ(txk::LevelOfDetail(f, 64, 32, LodRule::LectureWidthBlend, 1.0), 3.5);
+  EXPECT_DOUBLE_EQ(txk::LevelOfDetail(f, 64, 32, LodRule::AxisWidthBlend, -2.0), 0.5);
+  // Half a step: d = 6·√2 = 8.49 = 1.06·2^3.
+  EXPECT_NEAR(txk::LevelOfDetail(f, 64, 32, LodRule::AxisWidthBlend, 0.5),
+    3.0 + (6.0 * std::sqrt(2.0) / 8.0 - 1.0), 1e-15);
+  // Rotated by 45°: the lecture's d is the edge length 3·√2, the axis rule's the component 3.
+  const auto r = Make(3.0 / 64, 3.0 / 32, -1.0 / 64, 1.0 / 32);
+  EXPECT_DOUBLE_EQ(txk::FootprintWidth(r, 64, 32, LodRule::LectureWidthBlend), std::sqrt(18.0));
+  EXPECT_DOUBLE_EQ(txk::FootprintWidth(r, 64, 32, LodRule::AxisWidthBlend), 3.0);
+  EXPECT_DOUBLE_EQ(txk::LevelOfDetail(r, 64, 32, LodRule::AxisWidthBlend, 0.0), 1.5);
+  EXPECT_NEAR(txk::LevelOfDetail(r, 64, 32, LodRule::LectureWidthBlend, 0.0),
+    2.0 + (std::sqrt(18.0) / 4.0 - 1.0), 1e-15);
+  // Powers of two give the lecture's integer LODs; in between the LOD is never above log2(d),
+  // and the axis rule's d lies in [d/√2, d].
+  for (int k = 0; k <= 6; ++k)
+  {
+    const auto p = Make(std::ldexp(1.0, k) / 64, 0.0, 0.0, 0.0);
+    EXPECT_DOUBLE_EQ(txk::LevelOfDetail(p, 64, 64, LodRule::LectureWidthBlend, 0.0), k);
+    EXPECT_DOUBLE_EQ(txk::LevelOfDetail(p, 64, 64, LodRule::AxisWidthBlend, 0.0), k);
+  }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> uni(-0.3, 0.3);
+  for (int i = 0; i < 500; ++i)
+  {
+    const auto p = Make(uni(rng), uni(rng), uni(rng), uni(rng));
+    const double d = txk::FootprintWidth(p, 128, 64, LodRule::LectureMaxAxis);
+    EXPECT_LE(txk::LevelOfDetail(p, 128, 64, LodRule::LectureWidthBlend, 0.0),
+      txk::LevelOfDetail(p, 128, 64, LodRule::LectureMaxAxis, 0.0) + 1e-12);
+    EXPECT_LE(txk::FootprintWidth(p, 128, 64, LodRule::AxisWidthBlend), d * (1 + 1e-12));
+    EXPECT_GE(txk::FootprintWidth(p, 128, 64, LodRule::AxisWidthBlend), d / std::sqrt(2.0) * (1 - 1e-12));
   }
 }
 

@@ -223,6 +223,68 @@ TEST(TextureSampler, MipMethodsFollowTheirLevels)
     bil0[0]);
 }
 
+TEST(TextureSampler, WidthBlendRulesLerpTheLevelsLinearlyInTheWidth)
+{
+  const txk::MipPyramid p(Random(32, 32, 3, 8));
+  const glm::dvec2 uv{ 0.2913, 0.7705 };
+  auto at = [&](int k, FilterMethod m) {
+    const txk::MipPyramid level(txk::TextureImage(p.Level(k)));
+    return Sample(level, Options(m), uv);
+  };
+  const Value bil1 = at(1, FilterMethod::Bilinear), bil2 = at(2, FilterMethod::Bilinear);
+  // d = 2.5 texels = 1.25·2^1: levels 1 and 2, weight 0.25 on level 2 (log2 would give 0.32).
+  const auto lecture = Fp(2.5 / 32, 0, 0, 2.5 / 32);
+  // Rotated by 45° with components of 2.5 texels: the axis rule's d is 2.5 as well.
+  const auto rotated = Fp(2.5 / 32, 2.5 / 32, -2.5 / 32, 2.5 / 32);
+  for (auto [rule, f] : { std::pair{ txk::LodRule::LectureWidthBlend, lecture },
+         std::pair{ txk::LodRule::AxisWidthBlend, rotated }, std::pair{ txk::LodRule::AxisWidthBlend, lecture } })
+  {
+    auto o = Options(FilterMethod::Trilinear);
+    o.Rule = rule;
+    const Value trilinear = Sample(p, o, uv, f);
+    o.Method = FilterMethod::MipNearestLevelBilinear;
+    const Value nearest = Sample(p, o, uv, f);
+    for (int ch = 0; ch < 3; ++ch)
+    {
+      EXPECT_NEAR(trilinear[ch], 0.75f * bil1[ch] + 0.25f * bil2[ch], 1e-6);
+      EXPECT_EQ(nearest[ch], bil1[ch]); // weight 0.25 < 0.5: the finer level
+    }
+  }
+  // The nearest level switches where the weight reaches 0.5 (d = 3), not at d = 2^1.5 = 2.83.
+  auto o = Options(FilterMethod::MipNearestLevelBilinear);
+  o.Rule = txk::LodRule::AxisWidthBlend;
+  EXPECT_EQ(Sample(p, o, uv, Fp(2.9 / 32, 0, 0, 2.9 / 32))[0], bil1[0]);
+  EXPECT_EQ(Sample(p, o, uv, Fp(3.0 / 32, 0, 0, 3.0 / 32))[0], bil2[0]);
+  o.Rule = txk::LodRule::LectureMaxAxis;
+  EXPECT_EQ(Sample(p, o, uv, Fp(2.9 / 32, 0, 0, 2.9 / 32))[0], bil2[0]);
+  // The sampler's own LOD paths agree with LevelOfDetail (Footprint.h) for every fast rule,
+  // also with a bias: trilinear equals the lerp of the two bilinear levels it names.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> uni(-0.4, 0.4);
+  for (txk::LodRule rule : { txk::LodRule::LectureMaxAxis, txk::LodRule::AreaRoot,
+         txk::LodRule::LectureWidthBlend, txk::LodRule::AxisWidthBlend })
+  {
+    for (int i = 0; i < 200; ++i)
+    {
+      const auto f = Fp(uni(rng), uni(rng), uni(rng), uni(rng));
+      const double bias = i % 3 == 0 ? 0.0 : uni(rng) * 4;
+      auto t = Options(FilterMethod::Trilinear);
+      t.Rule = rule;
+      t.LodBias = bias;
+      const double lod = txk::LevelOfDetail(f, 32, 32, rule, bias);
+      const int k = static_cast<int>(lod);
+      const float w = static_cast<float>(lod - k);
+      const Value fine = at(k, FilterMethod::Bilinear);
+      const Value coarse = at(std::min(k + 1, 5), FilterMethod::Bilinear);
+      const Value got = Sample(p, t, uv, f);
+      for (int ch = 0; ch < 3; ++ch)
+      {
+        EXPECT_NEAR(got[ch], fine[ch] + w * (coarse[ch] - fine[ch]), 2e-6) << i;
+      }
+    }
+  }
+}
+
 TEST(TextureSampler, IntegerLodTouchesOneLevel)
 {
   const txk::MipPyramid p(Random(64, 64, 1, 4));
@@ -516,6 +578,101 @@ TEST(TextureSampler, AnisotropicIsTheMeanOfTrilinearProbesAlongTheMajorAxis)
     expected += Sample(p, Options(FilterMethod::Trilinear), probe, wide)[0] / 8;
   }
   EXPECT_NEAR(Sample(p, clamped, uv, Fp(1.0 / 64, 0, 0, 1.0))[0], expected, 1e-6);
+}
+
+TEST(TextureSampler, AnisotropicWidthBlendRulesBlendTheProbeLevelsLinearlyInWidth)
+{
+  const txk::MipPyramid p(Random(64, 64, 1, 21));
+  const glm::dvec2 uv{ 0.37, 0.61 };
+  // Axis-aligned isotropic footprints: one probe of width d, the width-blend rules' trilinear.
+  for (double d : { 0.5, 1.0, 1.5, 3.0, 5.5, 8.0, 40.0 })
+  {
+    const auto iso = Fp(d / 64, 0, 0, d / 64);
+    for (txk::LodRule rule : { txk::LodRule::LectureWidthBlend, txk::LodRule::AxisWidthBlend })
+    {
+      auto aniso = Options(FilterMethod::Anisotropic);
+      aniso.Rule = rule;
+      auto tri = Options(FilterMethod::Trilinear);
+      tri.Rule = txk::LodRule::LectureWidthBlend;
+      EXPECT_EQ(Sample(p, aniso, uv, iso)[0], Sample(p, tri, uv, iso)[0]) << d;
+      aniso.LodBias = tri.LodBias = -0.5;
+      EXPECT_EQ(Sample(p, aniso, uv, iso)[0], Sample(p, tri, uv, iso)[0]) << d;
+    }
+  }
+  // The other rules keep the log2 blend: width 3 lerps levels 1 and 2 by log2(1.5) (not 0.5).
+  const auto iso3 = Fp(3.0 / 64, 0, 0, 3.0 / 64);
+  auto logBlend = Options(FilterMethod::Anisotropic);
+  logBlend.Rule = txk::LodRule::MajorAxis;
+  EXPECT_EQ(Sample(p, logBlend, uv, iso3)[0], Sample(p, Options(FilterMethod::Trilinear), uv, iso3)[0]);
+}
+
+TEST(TextureSampler, AnisotropicGaussianProbesHaveTheGaussianPixelsResponse)
+{
+  // A sinusoid of period P = 64 texels along u; a footprint whose major axis is P along u. The
+  // box-weighted probes average a whole period away (their response is sinc(Major/P) = 0); the
+  // Gaussian-weighted ones are a Gaussian of sigma = Major/sqrt(12), whose response to the
+  // period is exp(-2 pi^2 sigma^2 / P^2) = exp(-pi^2/6) = 0.193 (times the probes' own small
+  // blur of width 64/16 = 4 texels: sinc(4/64)·sinc²(4/64) = 0.98).
+  const double period = 64;
+  const txk::MipPyramid p(Image(256, 16, 1, [&](int x, int, int) {
+    return float(0.5 + 0.5 * std::cos(2 * M_PI * (x + 0.5) / period));
+  }));
+  auto box = Options(FilterMethod::Anisotropic);
+  auto gauss = box;
+  gauss.ProbeWeights = txk::ProbeWeighting::Gaussian;
+  const double expectedGain = std::exp(-M_PI * M_PI / 6) * 0.98;
+  for (int shift = 0; shift < 8; ++shift)
+  {
+    const double u = (shift * 8.0) / 256; // texel edge at shift·8: cos phase 2 pi shift/8
+    const auto major = Fp(period / 256, 0, 0, 1.0 / 16 / 16);
+    const double phase = 2 * M_PI * (u * 256) / period;
+    EXPECT_NEAR(Sample(p, box, { u, 0.5 }, major)[0], 0.5, 0.01) << shift;
+    EXPECT_NEAR(Sample(p, gauss, { u, 0.5 }, major)[0], 0.5 + 0.5 * expectedGain * std::cos(phase), 0.01)
+      << shift;
+  }
+  // Constant textures stay constant (the weights sum to 1), for all orientations and clamps.
+  const txk::MipPyramid flat(Image(33, 20, 2, [](int, int, int ch) { return 0.25f + 0.5f * ch; }));
+  std::mt19937 rng(22);
+  std::uniform_real_distribution<double> uni(-0.5, 0.5);
+  for (int i = 0; i < 300; ++i)
+  {
+    auto o = gauss;
+    o.MaxAnisotropy = 1 + i % 64;
+    const Value v = Sample(flat, o, { 3 * uni(rng), 3 * uni(rng) },
+      Fp(uni(rng), uni(rng) * 1e-2, uni(rng) * 1e-3, uni(rng)));
+    EXPECT_NEAR(v[0], 0.25f, 1e-5);
+    EXPECT_NEAR(v[1], 0.75f, 1e-5);
+  }
+}
+
+TEST(TextureSampler, AnisotropicGaussianProbesAgreeWithBoxWhereOneProbeIsEnough)
+{
+  const txk::MipPyramid p(Random(64, 64, 3, 23));
+  auto gauss = Options(FilterMethod::Anisotropic, WrapMode::Mirror);
+  gauss.ProbeWeights = txk::ProbeWeighting::Gaussian;
+  const auto box = Options(FilterMethod::Anisotropic, WrapMode::Mirror);
+  const glm::dvec2 uv{ 0.3, -7.2 };
+  // Isotropic and magnified footprints, zero, NaN and infinite derivatives: one probe, the same
+  // as the box weighting (exactly).
+  const txk::Footprint cases[] = { Fp(3.0 / 64, 0, 0, 3.0 / 64), Fp(0.2 / 64, 0, 0, 0.2 / 64),
+    Fp(0, 0, 0, 0), Fp(nan, nan, nan, nan), Fp(inf, 0, 0, 1.0 / 64), Fp(1.0 / 64, nan, -inf, 0) };
+  for (const auto& f : cases)
+  {
+    const Value g = Sample(p, gauss, uv, f), b = Sample(p, box, uv, f);
+    for (int ch = 0; ch < 3; ++ch)
+    {
+      EXPECT_TRUE(std::isfinite(g[ch]));
+      EXPECT_EQ(g[ch], b[ch]);
+    }
+  }
+  // Far from the origin (u = 1e7) the Gaussian probes see the texels a small u sees.
+  const auto aniso = Fp(20.0 / 64, 5.0 / 64, 0, 1.0 / 64);
+  const Value nearOrigin = Sample(p, gauss, { 0.25, 0.5 }, aniso);
+  const Value far = Sample(p, gauss, { 0.25 + 1e7, 0.5 }, aniso);
+  for (int ch = 0; ch < 3; ++ch)
+  {
+    EXPECT_NEAR(far[ch], nearOrigin[ch], 1e-5);
+  }
 }
 
 TEST(TextureSampler, AnisotropicAndEWAAverageAWholeCheckerPeriod)

@@ -93,8 +93,12 @@ double FootprintWidth(const Footprint& footprint, int width, int height, LodRule
   switch (rule)
   {
     case LodRule::LectureMaxAxis:
+    case LodRule::LectureWidthBlend:
       // Plain sqrt: overflow to inf means the coarsest level anyway.
       d = std::sqrt(std::max(ex.x * ex.x + ex.y * ex.y, ey.x * ey.x + ey.y * ey.y));
+      break;
+    case LodRule::AxisWidthBlend:
+      d = std::max({ std::abs(ex.x), std::abs(ex.y), std::abs(ey.x), std::abs(ey.y) });
       break;
     case LodRule::MajorAxis:
       d = EllipseAxes(ex, ey).Major;
@@ -111,7 +115,23 @@ double LevelOfDetail(
 {
   const double coarsest = MipLevelCount(width, height) - 1;
   const double d = FootprintWidth(footprint, width, height, rule);
-  double lod = std::log2(d) + (std::isfinite(bias) ? bias : 0.0); // log2(0) = -inf
+  const double b = std::isfinite(bias) ? bias : 0.0;
+  if (rule == LodRule::LectureWidthBlend || rule == LodRule::AxisWidthBlend)
+  {
+    if (!(d > 0.0) || std::isinf(d))
+    {
+      return d > 0.0 ? coarsest : 0.0; // the bias does not move 0 or inf (no 0·inf)
+    }
+    const double scaled = d * std::exp2(b); // may overflow to inf or underflow to 0: both fine
+    if (!(scaled > 0.0) || std::isinf(scaled))
+    {
+      return scaled > 0.0 ? coarsest : 0.0;
+    }
+    int e = 0;
+    const double m = 2.0 * std::frexp(scaled, &e); // scaled = m·2^(e-1), m in [1, 2)
+    return std::clamp((e - 1) + (m - 1.0), 0.0, coarsest);
+  }
+  double lod = std::log2(d) + b; // log2(0) = -inf
   if (std::isnan(lod))
   {
     lod = 0.0; // only from an infinite bias meeting an infinite d; bias is sanitized above

@@ -1,5 +1,7 @@
 #include "txk/MipPyramid.h"
 
+#include "txk/MipTaps.h"
+
 #include <algorithm>
 #include <string>
 
@@ -20,56 +22,18 @@ int MipLevelCount(int width, int height)
 
 namespace
 {
-int Halve(int side)
-{
-  return side > 1 ? side / 2 : 1;
-}
-
-// The taps of one parent along one axis: up to 3 children with their weights (see MipPyramid.h).
-struct Taps
-{
-  int First = 0;
-  int Count = 0;
-  double Weight[3] = { 0, 0, 0 };
-};
-
-std::vector<Taps> AxisTaps(int childSide)
-{
-  const int parentSide = Halve(childSide);
-  std::vector<Taps> taps(parentSide);
-  for (int i = 0; i < parentSide; ++i)
-  {
-    Taps& t = taps[i];
-    if (childSide == 1)
-    {
-      t = { 0, 1, { 1.0, 0, 0 } };
-    }
-    else if (childSide % 2 == 0)
-    {
-      t = { 2 * i, 2, { 0.5, 0.5, 0 } };
-    }
-    else
-    {
-      const double m = childSide / 2;
-      const double n = childSide;
-      t = { 2 * i, 3, { (m - i) / n, m / n, (i + 1) / n } };
-    }
-  }
-  return taps;
-}
-
 TextureImage Downsample(const TextureImage& child)
 {
   const int c = child.Channels();
-  TextureImage parent(Halve(child.Width()), Halve(child.Height()), c);
-  const std::vector<Taps> tx = AxisTaps(child.Width());
-  const std::vector<Taps> ty = AxisTaps(child.Height());
+  TextureImage parent(MipHalve(child.Width()), MipHalve(child.Height()), c);
+  const std::vector<MipTaps> tx = MipAxisTaps(child.Width());
+  const std::vector<MipTaps> ty = MipAxisTaps(child.Height());
   for (int j = 0; j < parent.Height(); ++j)
   {
-    const Taps& yt = ty[j];
+    const MipTaps& yt = ty[j];
     for (int i = 0; i < parent.Width(); ++i)
     {
-      const Taps& xt = tx[i];
+      const MipTaps& xt = tx[i];
       double sum[4] = { 0, 0, 0, 0 };
       for (int b = 0; b < yt.Count; ++b)
       {
@@ -97,7 +61,21 @@ TextureImage Downsample(const TextureImage& child)
 MipPyramid::MipPyramid(TextureImage level0)
 {
   this->LevelCount = MipLevelCount(level0.Width(), level0.Height());
+  this->ChannelCount = level0.Channels();
   this->Levels.resize(this->LevelCount);
+  this->Views.reset(new MipLevelView[this->LevelCount]);
+  const auto mask = [](std::int64_t n) -> std::int64_t { return (n & (n - 1)) == 0 ? n - 1 : -1; };
+  for (int k = 0, w = level0.Width(), h = level0.Height(); k < this->LevelCount;
+       ++k, w = MipHalve(w), h = MipHalve(h))
+  {
+    MipLevelView& view = this->Views[k];
+    view.Width = w;
+    view.Height = h;
+    view.DWidth = w;
+    view.DHeight = h;
+    view.MaskX = mask(w);
+    view.MaskY = mask(h);
+  }
   this->Once.reset(new std::once_flag[this->LevelCount]);
   this->Built.reset(new std::atomic<bool>[this->LevelCount]);
   for (int k = 0; k < this->LevelCount; ++k)
@@ -105,7 +83,13 @@ MipPyramid::MipPyramid(TextureImage level0)
     this->Built[k].store(false, std::memory_order_relaxed);
   }
   this->Levels[0] = std::make_unique<TextureImage>(std::move(level0));
+  this->SetView(0);
   this->Built[0].store(true, std::memory_order_release);
+}
+
+void MipPyramid::SetView(int k) const
+{
+  this->Views[k].Data = this->Levels[k]->Data();
 }
 
 std::optional<MipPyramid> MipPyramid::FromLevels(std::vector<TextureImage> levels, std::string* error)
@@ -139,11 +123,11 @@ std::optional<MipPyramid> MipPyramid::FromLevels(std::vector<TextureImage> level
   {
     const TextureImage& child = levels[k - 1];
     const TextureImage& parent = levels[k];
-    if (parent.Width() != Halve(child.Width()) || parent.Height() != Halve(child.Height()))
+    if (parent.Width() != MipHalve(child.Width()) || parent.Height() != MipHalve(child.Height()))
     {
       return fail("mip level " + std::to_string(k) + " is " + size(parent) + "; after the " +
         size(child) + " level " + std::to_string(k - 1) + " it must be " +
-        std::to_string(Halve(child.Width())) + " x " + std::to_string(Halve(child.Height())));
+        std::to_string(MipHalve(child.Width())) + " x " + std::to_string(MipHalve(child.Height())));
     }
     if (parent.Channels() != first.Channels())
     {
@@ -158,6 +142,7 @@ std::optional<MipPyramid> MipPyramid::FromLevels(std::vector<TextureImage> level
     // Mark the given level done so that Level() never builds it.
     std::call_once(pyramid.Once[k], [] {});
     pyramid.Levels[k] = std::make_unique<TextureImage>(std::move(levels[k]));
+    pyramid.SetView(static_cast<int>(k));
     pyramid.Built[k].store(true, std::memory_order_release);
   }
   return pyramid;
@@ -169,7 +154,7 @@ int MipPyramid::LevelWidth(int k) const
   int side = this->Levels[0]->Width();
   for (int i = 0; i < k; ++i)
   {
-    side = Halve(side);
+    side = MipHalve(side);
   }
   return side;
 }
@@ -180,7 +165,7 @@ int MipPyramid::LevelHeight(int k) const
   int side = this->Levels[0]->Height();
   for (int i = 0; i < k; ++i)
   {
-    side = Halve(side);
+    side = MipHalve(side);
   }
   return side;
 }
@@ -190,6 +175,7 @@ void MipPyramid::BuildLevel(int k) const
   std::call_once(this->Once[k], [this, k] {
     const TextureImage& child = this->Level(k - 1); // builds the finer levels first
     this->Levels[k] = std::make_unique<TextureImage>(Downsample(child));
+    this->SetView(k);
     this->Built[k].store(true, std::memory_order_release);
   });
 }

@@ -12,6 +12,14 @@ namespace txk
 
 namespace
 {
+// The small functions of the hot paths are forced inline: the compiler's size heuristics otherwise
+// keep several of them out of line in the many method x channel x wrap instantiations.
+#if defined(__GNUC__)
+#define TXK_HOT inline __attribute__((always_inline))
+#else
+#define TXK_HOT inline
+#endif
+
 // Texel coordinates are clamped to ±2^62 before conversion to int64: far beyond any precision a
 // double keeps in its fraction, and index + 1 or 2n cannot overflow.
 constexpr double CoordinateLimit = 4.611686018427388e18;
@@ -20,7 +28,7 @@ constexpr double CoordinateLimit = 4.611686018427388e18;
 // The floor is an int64 conversion and a correction: std::floor is a library call on plain
 // x86-64, and lookups do two of these per bilinear tap. Exact: below 2^53 the conversion
 // truncates exactly, above it every double is an integer.
-inline std::int64_t SplitCoordinate(double x, double& fraction)
+TXK_HOT std::int64_t SplitCoordinate(double x, double& fraction)
 {
   x = std::min(std::max(x, -CoordinateLimit), CoordinateLimit);
   std::int64_t i = static_cast<std::int64_t>(x);
@@ -29,29 +37,8 @@ inline std::int64_t SplitCoordinate(double x, double& fraction)
   return i;
 }
 
-// One pyramid level as the lookups see it.
-struct Level
-{
-  const float* Data;
-  std::int64_t Width;
-  std::int64_t Height;
-  double DWidth;
-  double DHeight;
-  std::int64_t MaskX; // Width - 1 for power-of-two widths (wrapping is a bit mask), else -1
-  std::int64_t MaskY;
-};
-
-std::int64_t PowerOfTwoMask(std::int64_t n)
-{
-  return (n & (n - 1)) == 0 ? n - 1 : -1;
-}
-
-Level ViewOf(const TextureImage& image)
-{
-  return { image.Data(), image.Width(), image.Height(), static_cast<double>(image.Width()),
-    static_cast<double>(image.Height()), PowerOfTwoMask(image.Width()),
-    PowerOfTwoMask(image.Height()) };
-}
+// One pyramid level as the lookups see it (precomputed by the pyramid).
+using Level = MipLevelView;
 
 // WrapTexel without the 64-bit division for the power-of-two sides of Repeat and Mirror (the
 // common case of out-of-range indices, e.g. a repeating texture seen far away).
@@ -99,14 +86,24 @@ struct Context
   WrapMode WrapV;
   const float* Border;
   int Levels;
+  const MipLevelView* Complete; // all levels, if all are built (the usual case): no checks
 
-  Level At(int k) const { return ViewOf(this->Pyramid->Level(k)); }
+  // Level k in [0, Levels - 1].
+  TXK_HOT const Level& At(int k) const
+  {
+    return this->Complete ? this->Complete[k] : this->Pyramid->View(k);
+  }
 };
 
-// Texel (x, y) after wrapping, or the border colour.
-template <int C>
-inline const float* Fetch(const Context& ctx, const Level& level, std::int64_t x, std::int64_t y)
+// Texel (x, y) after wrapping, or the border colour. RepeatMask: both axes Repeat on power-of-two
+// sides, where every level wraps by a bit mask (no branches, no Border).
+template <int C, bool RepeatMask>
+TXK_HOT const float* Fetch(const Context& ctx, const Level& level, std::int64_t x, std::int64_t y)
 {
+  if constexpr (RepeatMask)
+  {
+    return level.Data + ((y & level.MaskY) * level.Width + (x & level.MaskX)) * C;
+  }
   x = WrapFast(x, level.Width, level.MaskX, ctx.WrapU);
   y = WrapFast(y, level.Height, level.MaskY, ctx.WrapV);
   if ((x | y) < 0)
@@ -117,7 +114,7 @@ inline const float* Fetch(const Context& ctx, const Level& level, std::int64_t x
 }
 
 template <int C>
-inline void Accumulate(float* acc, const float* texel, float weight)
+TXK_HOT void Accumulate(float* acc, const float* texel, float weight)
 {
   for (int ch = 0; ch < C; ++ch)
   {
@@ -126,20 +123,20 @@ inline void Accumulate(float* acc, const float* texel, float weight)
 }
 
 // acc += weight · (texel containing uv).
-template <int C>
-inline void PointAdd(const Context& ctx, const Level& level, const glm::dvec2& uv, float weight,
+template <int C, bool RepeatMask>
+TXK_HOT void PointAdd(const Context& ctx, const Level& level, const glm::dvec2& uv, float weight,
   float* acc)
 {
   double fx, fy;
   const std::int64_t x = SplitCoordinate(uv.x * level.DWidth, fx);
   const std::int64_t y = SplitCoordinate(uv.y * level.DHeight, fy);
-  Accumulate<C>(acc, Fetch<C>(ctx, level, x, y), weight);
+  Accumulate<C>(acc, Fetch<C, RepeatMask>(ctx, level, x, y), weight);
 }
 
 // acc += weight · (the lecture's lerp of lerps around the texel centres).
 // Same, at texel-space coordinates (tx, ty) = uv · size - 0.5 (texel centres at integers).
-template <int C>
-inline void BilinearAtTexel(const Context& ctx, const Level& level, double tx, double ty,
+template <int C, bool RepeatMask>
+TXK_HOT void BilinearAtTexel(const Context& ctx, const Level& level, double tx, double ty,
   float weight, float* acc)
 {
   double fxd, fyd;
@@ -147,16 +144,33 @@ inline void BilinearAtTexel(const Context& ctx, const Level& level, double tx, d
   const std::int64_t y0 = SplitCoordinate(ty, fyd);
   const float fx = static_cast<float>(fxd);
   const float fy = static_cast<float>(fyd);
-  // Wrap each of the two columns and rows once (not once per tap).
-  std::int64_t xa, xb, ya, yb;
-  WrapPair(x0, level.Width, level.MaskX, ctx.WrapU, xa, xb);
-  WrapPair(y0, level.Height, level.MaskY, ctx.WrapV, ya, yb);
-  const std::int64_t rowA = ya * level.Width;
-  const std::int64_t rowB = yb * level.Width;
-  const float* t00 = (xa | ya) < 0 ? ctx.Border : level.Data + (rowA + xa) * C;
-  const float* t10 = (xb | ya) < 0 ? ctx.Border : level.Data + (rowA + xb) * C;
-  const float* t01 = (xa | yb) < 0 ? ctx.Border : level.Data + (rowB + xa) * C;
-  const float* t11 = (xb | yb) < 0 ? ctx.Border : level.Data + (rowB + xb) * C;
+  const float* t00;
+  const float* t10;
+  const float* t01;
+  const float* t11;
+  if constexpr (RepeatMask)
+  {
+    const std::int64_t xa = x0 & level.MaskX, xb = (x0 + 1) & level.MaskX;
+    const float* rowA = level.Data + (y0 & level.MaskY) * level.Width * C;
+    const float* rowB = level.Data + ((y0 + 1) & level.MaskY) * level.Width * C;
+    t00 = rowA + xa * C;
+    t10 = rowA + xb * C;
+    t01 = rowB + xa * C;
+    t11 = rowB + xb * C;
+  }
+  else
+  {
+    // Wrap each of the two columns and rows once (not once per tap).
+    std::int64_t xa, xb, ya, yb;
+    WrapPair(x0, level.Width, level.MaskX, ctx.WrapU, xa, xb);
+    WrapPair(y0, level.Height, level.MaskY, ctx.WrapV, ya, yb);
+    const std::int64_t rowA = ya * level.Width;
+    const std::int64_t rowB = yb * level.Width;
+    t00 = (xa | ya) < 0 ? ctx.Border : level.Data + (rowA + xa) * C;
+    t10 = (xb | ya) < 0 ? ctx.Border : level.Data + (rowA + xb) * C;
+    t01 = (xa | yb) < 0 ? ctx.Border : level.Data + (rowB + xa) * C;
+    t11 = (xb | yb) < 0 ? ctx.Border : level.Data + (rowB + xb) * C;
+  }
   for (int ch = 0; ch < C; ++ch)
   {
     const float bottom = t00[ch] + fx * (t10[ch] - t00[ch]);
@@ -165,16 +179,16 @@ inline void BilinearAtTexel(const Context& ctx, const Level& level, double tx, d
   }
 }
 
-template <int C>
-inline void BilinearAdd(const Context& ctx, const Level& level, const glm::dvec2& uv,
+template <int C, bool RepeatMask = false>
+TXK_HOT void BilinearAdd(const Context& ctx, const Level& level, const glm::dvec2& uv,
   float weight, float* acc)
 {
-  BilinearAtTexel<C>(ctx, level, uv.x * level.DWidth - 0.5, uv.y * level.DHeight - 0.5, weight, acc);
+  BilinearAtTexel<C, RepeatMask>(ctx, level, uv.x * level.DWidth - 0.5, uv.y * level.DHeight - 0.5, weight, acc);
 }
 
 // acc += weight · Σ bilinear at first + i·step (uv), i < count: the anisotropic probes on one
 // level, stepping in texel space.
-template <int C>
+template <int C, bool RepeatMask>
 inline void BilinearLineAdd(const Context& ctx, const Level& level, const glm::dvec2& first,
   const glm::dvec2& step, int count, float weight, float* acc)
 {
@@ -182,7 +196,7 @@ inline void BilinearLineAdd(const Context& ctx, const Level& level, const glm::d
   const double dx = step.x * level.DWidth, dy = step.y * level.DHeight;
   for (int i = 0; i < count; ++i)
   {
-    BilinearAtTexel<C>(ctx, level, x0 + i * dx, y0 + i * dy, weight, acc);
+    BilinearAtTexel<C, RepeatMask>(ctx, level, x0 + i * dx, y0 + i * dy, weight, acc);
   }
 }
 
@@ -194,7 +208,7 @@ struct LevelPair
   float T;
 };
 
-LevelPair PairFor(double lod, int levels)
+TXK_HOT LevelPair PairFor(double lod, int levels)
 {
   const double k = static_cast<double>(static_cast<int>(lod)); // lod >= 0: floor
   LevelPair pair;
@@ -209,12 +223,12 @@ LevelPair PairFor(double lod, int levels)
   return pair;
 }
 
-int NearestLevel(double lod)
+TXK_HOT int NearestLevel(double lod)
 {
   return static_cast<int>(lod + 0.5); // lod >= 0: round half up
 }
 
-double SafeBias(double bias)
+TXK_HOT double SafeBias(double bias)
 {
   return std::isfinite(bias) ? bias : 0.0;
 }
@@ -222,7 +236,7 @@ double SafeBias(double bias)
 // log2(x) for finite x > 0 to about 1e-8 (exact at powers of two), without the library call:
 // x = 2^e · m with m in [√½, √2), log2(m) = 2/ln2 · atanh(t), t = (m-1)/(m+1), |t| < 0.172.
 // Anything else goes to std::log2 (0 -> -inf, inf -> inf, subnormals).
-inline double FastLog2(double x)
+TXK_HOT double FastLog2(double x)
 {
   std::uint64_t bits;
   std::memcpy(&bits, &x, sizeof bits);
@@ -247,23 +261,99 @@ inline double FastLog2(double x)
 }
 
 // Trilinear (or its one-level form) at a given LOD into acc with a weight.
-template <int C>
-inline void TrilinearAdd(const Context& ctx, const Level& fine, const Level& coarse,
+template <int C, bool RepeatMask>
+TXK_HOT void TrilinearAdd(const Context& ctx, const Level& fine, const Level& coarse,
   const LevelPair& pair, const glm::dvec2& uv, float weight, float* acc)
 {
-  BilinearAdd<C>(ctx, fine, uv, weight * (1.0f - pair.T), acc);
+  BilinearAdd<C, RepeatMask>(ctx, fine, uv, weight * (1.0f - pair.T), acc);
   if (pair.T > 0.0f)
   {
-    BilinearAdd<C>(ctx, coarse, uv, weight * pair.T, acc);
+    BilinearAdd<C, RepeatMask>(ctx, coarse, uv, weight * pair.T, acc);
   }
 }
 
 // ---- Anisotropic ----
-template <int C>
+// The width-blend LOD (Footprint.h, LectureWidthBlend) of a width d >= 0 (not NaN), as the levels
+// it lerps: d·2^bias = m·2^e gives levels e and e+1 with weight m - 1 on e+1 (clamped to the
+// pyramid), straight from the bits of the double.
+TXK_HOT LevelPair WidthBlendPair(double d, double bias, int levels)
+{
+  if (bias != 0.0 && d > 0.0 && !std::isinf(d)) // the bias does not move 0 or inf (no 0·inf)
+  {
+    d *= std::exp2(bias);
+  }
+  std::uint64_t bits;
+  std::memcpy(&bits, &d, sizeof bits);
+  const int e = static_cast<int>(bits >> 52) - 1023; // d >= 0: no sign bit
+  if (e < 0)
+  {
+    return { 0, 0, 0.0f }; // d < 1 (also 0 and subnormals): level 0
+  }
+  if (e >= levels - 1)
+  {
+    return { levels - 1, levels - 1, 0.0f }; // also inf
+  }
+  bits = (bits & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL;
+  double m;
+  std::memcpy(&m, &bits, sizeof m);
+  const float t = static_cast<float>(m - 1.0);
+  return { e, t > 0.0f ? e + 1 : e, t }; // m = 1: one level only (as PairFor)
+}
+
+// Gaussian-weighted probes (ProbeWeighting::Gaussian). Along the major axis the target is a
+// Gaussian of the one-pixel box's variance, sigma² = Major²/12; the probes' own filter (a level-k
+// bilinear tap is a 2^k box convolved with a 2^k tent) already adds about ProbeVariance·width²
+// along it, so the probe positions get sigma² = Major²/12 - ProbeVariance·width² (none left: one
+// probe). 2·h + 1 probes, one every <= `width` texels over ±GaussianProbeReach·sigma (h <= 64),
+// weighted by exp(-x²/2sigma²) and renormalised. ProbeVariance = 0.1 (not the 0.25 of a bare
+// level-k tap: the tent's tails are shared with the neighbouring probes) and the reach 2.5 were
+// the most accurate on TxkTextureBenchmark's Gaussian reference (0.25, 0.15, 0.05 and reach 3
+// measured lower or slower).
+constexpr double GaussianProbeReach = 2.5;
+constexpr double GaussianProbeVariance = 0.1;
+
+template <int C, bool RepeatMask>
+void GaussianProbesAdd(const Context& ctx, const glm::dvec2& uv, const FootprintAxes& axes,
+  double width, const Level& fine, const Level& coarse, const LevelPair& pair, float* acc)
+{
+  const Level& base = ctx.At(0);
+  const double sigma2 =
+    axes.Major * axes.Major / 12.0 - GaussianProbeVariance * width * width;
+  // width > 0 here unless Major is 0 too (then sigma2 = 0): no division by 0.
+  const int half = sigma2 > 0.0
+    ? static_cast<int>(std::min(64.0, std::ceil(GaussianProbeReach * std::sqrt(sigma2) / width)))
+    : 0;
+  if (half == 0)
+  {
+    TrilinearAdd<C, RepeatMask>(ctx, fine, coarse, pair, uv, 1.0f, acc);
+    return;
+  }
+  const double sigma = std::sqrt(sigma2);
+  const double spacing = GaussianProbeReach * sigma / half; // texels, <= width
+  const glm::dvec2 step{ axes.MajorDirection.x * spacing / base.DWidth,
+    axes.MajorDirection.y * spacing / base.DHeight };
+  float weights[2 * 64 + 1];
+  double total = 0.0;
+  for (int i = -half; i <= half; ++i)
+  {
+    const double x = i * spacing / sigma;
+    const double w = std::exp(-0.5 * x * x);
+    weights[i + half] = static_cast<float>(w);
+    total += w;
+  }
+  const glm::dvec2 first = uv - step * static_cast<double>(half);
+  for (int i = 0; i <= 2 * half; ++i)
+  {
+    const float w = static_cast<float>(weights[i] / total);
+    TrilinearAdd<C, RepeatMask>(ctx, fine, coarse, pair, first + step * static_cast<double>(i), w, acc);
+  }
+}
+
+template <int C, bool RepeatMask>
 void AnisotropicAdd(const Context& ctx, const SampleOptions& options, const glm::dvec2& uv,
   const Footprint& footprint, float* acc)
 {
-  const Level base = ctx.At(0);
+  const Level& base = ctx.At(0);
   const FootprintAxes axes =
     EllipseAxes(footprint, static_cast<int>(base.Width), static_cast<int>(base.Height));
   if (!axes.Finite())
@@ -282,22 +372,32 @@ void AnisotropicAdd(const Context& ctx, const SampleOptions& options, const glm:
     probes = std::max(1, static_cast<int>(std::ceil(axes.Major / axes.Minor)));
   }
   const double width = std::max(axes.Minor, axes.Major / maxAniso);
-  const double lod =
-    std::clamp(FastLog2(width) + SafeBias(options.LodBias), 0.0, double(ctx.Levels - 1));
-  const LevelPair pair = PairFor(lod, ctx.Levels);
-  const Level fine = ctx.At(pair.Fine);
-  const Level coarse = ctx.At(pair.Coarse);
+  // The width-blend rules also blend the probes' levels linearly in width (sharper, see
+  // LodRule::LectureWidthBlend); the other rules by log2(width).
+  const bool widthBlend =
+    options.Rule == LodRule::LectureWidthBlend || options.Rule == LodRule::AxisWidthBlend;
+  const LevelPair pair = widthBlend
+    ? WidthBlendPair(width, SafeBias(options.LodBias), ctx.Levels)
+    : PairFor(std::clamp(FastLog2(width) + SafeBias(options.LodBias), 0.0, double(ctx.Levels - 1)),
+        ctx.Levels);
+  const Level& fine = ctx.At(pair.Fine);
+  const Level& coarse = ctx.At(pair.Coarse);
   // Probe spacing in uv: Major texels along the axis, split into `probes` equal parts.
   const double spacing = axes.Major / probes;
   const glm::dvec2 step{ axes.MajorDirection.x * spacing / base.DWidth,
     axes.MajorDirection.y * spacing / base.DHeight };
   const glm::dvec2 first = uv - step * (0.5 * (probes - 1));
+  if (options.ProbeWeights == ProbeWeighting::Gaussian)
+  {
+    GaussianProbesAdd<C, RepeatMask>(ctx, uv, axes, width, fine, coarse, pair, acc);
+    return;
+  }
   const float weight = 1.0f / static_cast<float>(probes);
   // Level by level (the same as trilinear per probe, with better locality).
-  BilinearLineAdd<C>(ctx, fine, first, step, probes, weight * (1.0f - pair.T), acc);
+  BilinearLineAdd<C, RepeatMask>(ctx, fine, first, step, probes, weight * (1.0f - pair.T), acc);
   if (pair.T > 0.0f)
   {
-    BilinearLineAdd<C>(ctx, coarse, first, step, probes, weight * pair.T, acc);
+    BilinearLineAdd<C, RepeatMask>(ctx, coarse, first, step, probes, weight * pair.T, acc);
   }
 }
 
@@ -336,8 +436,8 @@ template <int C>
 bool EWALevel(const Context& ctx, int k, const glm::dvec2& uv, double c00, double c01,
   double c11, float* out)
 {
-  const Level base = ctx.At(0);
-  const Level level = ctx.At(k);
+  const Level& base = ctx.At(0);
+  const Level& level = ctx.At(k);
   const bool coarsest = level.Width == 1 && level.Height == 1;
   if (coarsest && ctx.WrapU != WrapMode::Border && ctx.WrapV != WrapMode::Border)
   {
@@ -425,7 +525,7 @@ template <int C>
 void EWAAdd(const Context& ctx, const SampleOptions& options, const glm::dvec2& uv,
   const Footprint& footprint, float* acc)
 {
-  const Level base = ctx.At(0);
+  const Level& base = ctx.At(0);
   const FootprintAxes axes =
     EllipseAxes(footprint, static_cast<int>(base.Width), static_cast<int>(base.Height));
   if (!axes.Finite() || axes.Major > 1e150)
@@ -703,7 +803,7 @@ void AreaLevel(const Context& ctx, const Level& level, const glm::dvec2& uv,
 template <int C>
 void AreaAdd(const Context& ctx, const glm::dvec2& uv, const Footprint& footprint, float* acc)
 {
-  const Level base = ctx.At(0);
+  const Level& base = ctx.At(0);
   glm::dvec2 ex, ey;
   TexelEdges(footprint, static_cast<int>(base.Width), static_cast<int>(base.Height), ex, ey);
   const double det = std::abs(ex.x * ey.y - ex.y * ey.x);
@@ -726,7 +826,7 @@ void AreaAdd(const Context& ctx, const glm::dvec2& uv, const Footprint& footprin
     ++k;
     scale *= 0.5;
   }
-  const Level level = k == 0 ? base : ctx.At(k);
+  const Level& level = ctx.At(k);
   const double sx = level.DWidth / base.DWidth;
   const double sy = level.DHeight / base.DHeight;
   float value[C];
@@ -736,120 +836,231 @@ void AreaAdd(const Context& ctx, const glm::dvec2& uv, const Footprint& footprin
 
 // ---- dispatch ----
 
-// LevelOfDetail (Footprint.h) for the level-0 size, without its per-call overheads.
-double IsotropicLod(const Context& ctx, const SampleOptions& options, const Footprint& raw)
+// The lecture's d² = max(|ex|², |ey|²) in level-0 texels², NaN if a derivative is NaN.
+TXK_HOT double LectureWidthSquared(const Level& base, const Footprint& f)
 {
-  const TextureImage& image = ctx.Pyramid->Level(0);
-  if (options.Rule != LodRule::LectureMaxAxis)
+  const double ux = f.dUVdx.x * base.DWidth, vx = f.dUVdx.y * base.DHeight;
+  const double uy = f.dUVdy.x * base.DWidth, vy = f.dUVdy.y * base.DHeight;
+  const double ex = ux * ux + vx * vx, ey = uy * uy + vy * vy;
+  if (std::isnan(ex + ey))
   {
-    return LevelOfDetail(raw, image.Width(), image.Height(), options.Rule, options.LodBias);
+    return std::numeric_limits<double>::quiet_NaN();
   }
-  const double w = image.Width();
-  const double h = image.Height();
-  // NaN components count as 0 (see Footprint.h).
-  const double ux = std::isnan(raw.dUVdx.x) ? 0.0 : raw.dUVdx.x * w;
-  const double vx = std::isnan(raw.dUVdx.y) ? 0.0 : raw.dUVdx.y * h;
-  const double uy = std::isnan(raw.dUVdy.x) ? 0.0 : raw.dUVdy.x * w;
-  const double vy = std::isnan(raw.dUVdy.y) ? 0.0 : raw.dUVdy.y * h;
-  double d2 = std::max(ux * ux + vx * vx, uy * uy + vy * vy);
-  if (std::isnan(d2))
-  {
-    d2 = std::numeric_limits<double>::infinity(); // inf - inf style: an infinite footprint
-  }
-  // log2(d) = log2(d²)/2; log2(0) = -inf, clamped to level 0.
-  const double lod = 0.5 * FastLog2(d2) + SafeBias(options.LodBias);
-  return std::clamp(lod, 0.0, static_cast<double>(ctx.Levels - 1));
+  return ex > ey ? ex : ey;
 }
 
-template <int C>
-void SampleChannels(const Context& ctx, const SampleOptions& options, const glm::dvec2& uv,
+// The binary exponent of a finite x > 0 (x = m·2^e, m in [1, 2)) and m; false for 0, subnormal,
+// inf (or NaN, negative).
+TXK_HOT bool Exponent(double x, int& e, double& m)
+{
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  const int biased = static_cast<int>(bits >> 52); // sign 0 for x >= 0
+  if (biased == 0 || biased >= 0x7ff)
+  {
+    return false;
+  }
+  e = biased - 1023;
+  bits = (bits & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL;
+  std::memcpy(&m, &bits, sizeof m);
+  return true;
+}
+
+// AxisWidthBlend's d = max |component| of the texel-space edges, NaN if a derivative is NaN.
+TXK_HOT double AxisWidth(const Level& base, const Footprint& f)
+{
+  const double ux = std::abs(f.dUVdx.x * base.DWidth), vx = std::abs(f.dUVdx.y * base.DHeight);
+  const double uy = std::abs(f.dUVdy.x * base.DWidth), vy = std::abs(f.dUVdy.y * base.DHeight);
+  if (std::isnan(ux + vx + uy + vy))
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  const double a = ux > vx ? ux : vx, b = uy > vy ? uy : vy;
+  return a > b ? a : b;
+}
+
+// LevelOfDetail (Footprint.h) for the level-0 size, without its per-call overheads: the lecture's
+// and the area-root rules straight from the derivatives, the others through Footprint.cpp (as are
+// NaN derivatives, which count as 0 there, and inf - inf determinants).
+TXK_HOT double IsotropicLod(const Context& ctx, const SampleOptions& options, const Footprint& raw)
+{
+  const Level& base = ctx.At(0);
+  // Both fast rules give d² (log2(d) = log2(d²)/2; log2(0) = -inf, clamped to level 0).
+  double d2 = std::numeric_limits<double>::quiet_NaN();
+  if (options.Rule == LodRule::LectureMaxAxis)
+  {
+    d2 = LectureWidthSquared(base, raw);
+  }
+  else if (options.Rule == LodRule::AreaRoot)
+  {
+    // d² = |det J| in texels².
+    d2 = std::abs((raw.dUVdx.x * base.DWidth) * (raw.dUVdy.y * base.DHeight) -
+      (raw.dUVdx.y * base.DHeight) * (raw.dUVdy.x * base.DWidth));
+  }
+  if (!std::isnan(d2))
+  {
+    return std::clamp(0.5 * FastLog2(d2) + SafeBias(options.LodBias), 0.0,
+      static_cast<double>(ctx.Levels - 1));
+  }
+  return LevelOfDetail(raw, static_cast<int>(base.Width), static_cast<int>(base.Height),
+    options.Rule, options.LodBias);
+}
+
+// The width d of the width-blend rules, NaN for the other rules or NaN derivatives.
+TXK_HOT double BlendWidth(const Context& ctx, const SampleOptions& options, const Footprint& raw)
+{
+  if (options.Rule == LodRule::AxisWidthBlend)
+  {
+    return AxisWidth(ctx.At(0), raw);
+  }
+  if (options.Rule == LodRule::LectureWidthBlend)
+  {
+    return std::sqrt(LectureWidthSquared(ctx.At(0), raw));
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// The two levels (and the coarser one's weight) of the isotropic rules.
+TXK_HOT LevelPair IsotropicPair(const Context& ctx, const SampleOptions& options, const Footprint& raw)
+{
+  const double d = BlendWidth(ctx, options, raw);
+  if (!std::isnan(d))
+  {
+    return WidthBlendPair(d, SafeBias(options.LodBias), ctx.Levels);
+  }
+  return PairFor(IsotropicLod(ctx, options, raw), ctx.Levels);
+}
+
+// The nearest level of the isotropic rules: round(lod) half up. For the lecture's rule without a
+// bias straight from the exponent of d² = m·2^e: round(log2(d²)/2) = floor((e + 1) / 2); for the
+// width-blend rules the level of the larger weight (the coarser one from m >= 1.5).
+TXK_HOT int IsotropicNearestLevel(const Context& ctx, const SampleOptions& options, const Footprint& raw)
+{
+  if (options.Rule == LodRule::LectureMaxAxis && options.LodBias == 0.0)
+  {
+    const double d2 = LectureWidthSquared(ctx.At(0), raw);
+    int e;
+    double m;
+    if (Exponent(d2, e, m))
+    {
+      return std::clamp((e + 1) >> 1, 0, ctx.Levels - 1); // >> 1 floors negative e too
+    }
+    if (d2 >= 0.0) // not NaN: 0, subnormal or inf
+    {
+      return d2 > 1.0 ? ctx.Levels - 1 : 0;
+    }
+  }
+  const double d = BlendWidth(ctx, options, raw);
+  if (!std::isnan(d))
+  {
+    const LevelPair pair = WidthBlendPair(d, SafeBias(options.LodBias), ctx.Levels);
+    return pair.T >= 0.5f ? pair.Coarse : pair.Fine;
+  }
+  return NearestLevel(IsotropicLod(ctx, options, raw));
+}
+
+// One method for C channels, fully inlined: Sample() calls exactly one of these.
+template <int C, bool RepeatMask, FilterMethod M>
+void SampleMethod(const Context& ctx, const SampleOptions& options, const glm::dvec2& uv,
   const Footprint& rawFootprint, float* out)
 {
   float acc[C] = {};
-  switch (options.Method)
+  if constexpr (M == FilterMethod::Point)
   {
-    case FilterMethod::Point:
-      PointAdd<C>(ctx, ctx.At(0), uv, 1.0f, acc);
-      break;
-    case FilterMethod::Bilinear:
-      BilinearAdd<C>(ctx, ctx.At(0), uv, 1.0f, acc);
-      break;
-    case FilterMethod::MipNearestLevelPoint:
-    case FilterMethod::MipBothLevelsPoint:
-    case FilterMethod::MipNearestLevelBilinear:
-    case FilterMethod::Trilinear:
+    PointAdd<C, RepeatMask>(ctx, ctx.At(0), uv, 1.0f, acc);
+  }
+  else if constexpr (M == FilterMethod::Bilinear)
+  {
+    BilinearAdd<C, RepeatMask>(ctx, ctx.At(0), uv, 1.0f, acc);
+  }
+  else if constexpr (M == FilterMethod::MipNearestLevelPoint)
+  {
+    PointAdd<C, RepeatMask>(
+      ctx, ctx.At(IsotropicNearestLevel(ctx, options, rawFootprint)), uv, 1.0f, acc);
+  }
+  else if constexpr (M == FilterMethod::MipNearestLevelBilinear)
+  {
+    BilinearAdd<C, RepeatMask>(
+      ctx, ctx.At(IsotropicNearestLevel(ctx, options, rawFootprint)), uv, 1.0f, acc);
+  }
+  else if constexpr (M == FilterMethod::MipBothLevelsPoint)
+  {
+    const LevelPair pair = IsotropicPair(ctx, options, rawFootprint);
+    PointAdd<C, RepeatMask>(ctx, ctx.At(pair.Fine), uv, 1.0f - pair.T, acc);
+    if (pair.T > 0.0f)
     {
-      const double lod = IsotropicLod(ctx, options, rawFootprint);
-      if (options.Method == FilterMethod::MipNearestLevelPoint)
-      {
-        PointAdd<C>(ctx, ctx.At(NearestLevel(lod)), uv, 1.0f, acc);
-      }
-      else if (options.Method == FilterMethod::MipNearestLevelBilinear)
-      {
-        BilinearAdd<C>(ctx, ctx.At(NearestLevel(lod)), uv, 1.0f, acc);
-      }
-      else
-      {
-        const LevelPair pair = PairFor(lod, ctx.Levels);
-        const Level fine = ctx.At(pair.Fine);
-        if (options.Method == FilterMethod::Trilinear)
-        {
-          TrilinearAdd<C>(ctx, fine, ctx.At(pair.Coarse), pair, uv, 1.0f, acc);
-        }
-        else
-        {
-          PointAdd<C>(ctx, fine, uv, 1.0f - pair.T, acc);
-          if (pair.T > 0.0f)
-          {
-            PointAdd<C>(ctx, ctx.At(pair.Coarse), uv, pair.T, acc);
-          }
-        }
-      }
-      break;
+      PointAdd<C, RepeatMask>(ctx, ctx.At(pair.Coarse), uv, pair.T, acc);
     }
-    case FilterMethod::Anisotropic:
-      AnisotropicAdd<C>(ctx, options, uv, SanitizeFootprint(rawFootprint), acc);
-      break;
-    case FilterMethod::EWA:
-      EWAAdd<C>(ctx, options, uv, SanitizeFootprint(rawFootprint), acc);
-      break;
-    case FilterMethod::Area:
-      AreaAdd<C>(ctx, uv, SanitizeFootprint(rawFootprint), acc);
-      break;
+  }
+  else if constexpr (M == FilterMethod::Trilinear)
+  {
+    const LevelPair pair = IsotropicPair(ctx, options, rawFootprint);
+    TrilinearAdd<C, RepeatMask>(ctx, ctx.At(pair.Fine), ctx.At(pair.Coarse), pair, uv, 1.0f, acc);
+  }
+  else if constexpr (M == FilterMethod::Anisotropic)
+  {
+    AnisotropicAdd<C, RepeatMask>(ctx, options, uv, SanitizeFootprint(rawFootprint), acc);
+  }
+  else if constexpr (M == FilterMethod::EWA)
+  {
+    EWAAdd<C>(ctx, options, uv, SanitizeFootprint(rawFootprint), acc);
+  }
+  else
+  {
+    AreaAdd<C>(ctx, uv, SanitizeFootprint(rawFootprint), acc);
   }
   for (int ch = 0; ch < C; ++ch)
   {
     out[ch] = acc[ch];
   }
 }
+
+using SampleFunction = void (*)(
+  const Context&, const SampleOptions&, const glm::dvec2&, const Footprint&, float*);
+constexpr int MethodCount = static_cast<int>(FilterMethod::Area) + 1;
+
+template <int C, bool RepeatMask>
+struct MethodTable
+{
+  static constexpr SampleFunction Functions[MethodCount] = {
+    &SampleMethod<C, RepeatMask, FilterMethod::Point>,
+    &SampleMethod<C, RepeatMask, FilterMethod::Bilinear>,
+    &SampleMethod<C, RepeatMask, FilterMethod::MipNearestLevelPoint>,
+    &SampleMethod<C, RepeatMask, FilterMethod::MipBothLevelsPoint>,
+    &SampleMethod<C, RepeatMask, FilterMethod::MipNearestLevelBilinear>,
+    &SampleMethod<C, RepeatMask, FilterMethod::Trilinear>,
+    &SampleMethod<C, RepeatMask, FilterMethod::Anisotropic>,
+    &SampleMethod<C, RepeatMask, FilterMethod::EWA>,
+    &SampleMethod<C, RepeatMask, FilterMethod::Area>,
+  };
+};
+
+// [channels - 1][RepeatMask][method]. RepeatMask: both axes Repeat on power-of-two sides (then
+// every level's sides are powers of two), where wrapping is a bit mask.
+const SampleFunction* const Dispatch[4][2] = {
+  { MethodTable<1, false>::Functions, MethodTable<1, true>::Functions },
+  { MethodTable<2, false>::Functions, MethodTable<2, true>::Functions },
+  { MethodTable<3, false>::Functions, MethodTable<3, true>::Functions },
+  { MethodTable<4, false>::Functions, MethodTable<4, true>::Functions },
+};
 } // namespace
 
 void Sample(const MipPyramid& pyramid, const SampleOptions& options, const glm::dvec2& uv,
   const Footprint& footprint, float* out)
 {
-  const int channels = pyramid.Level(0).Channels();
-  if (!std::isfinite(uv.x) || !std::isfinite(uv.y))
+  const int channels = pyramid.Channels(); // 1..4 (TextureImage refuses others)
+  const unsigned method = static_cast<unsigned>(options.Method);
+  if (!std::isfinite(uv.x) || !std::isfinite(uv.y) || method >= MethodCount)
   {
     std::copy(options.Border, options.Border + channels, out);
     return;
   }
   const Context ctx{ &pyramid, options.WrapU, options.WrapV, options.Border,
-    pyramid.NumberOfLevels() };
-  switch (channels)
-  {
-    case 1:
-      SampleChannels<1>(ctx, options, uv, footprint, out);
-      break;
-    case 2:
-      SampleChannels<2>(ctx, options, uv, footprint, out);
-      break;
-    case 3:
-      SampleChannels<3>(ctx, options, uv, footprint, out);
-      break;
-    default:
-      SampleChannels<4>(ctx, options, uv, footprint, out);
-      break;
-  }
+    pyramid.NumberOfLevels(), pyramid.ViewsIfComplete() };
+  const MipLevelView& base = pyramid.View(0);
+  const bool repeatMask = options.WrapU == WrapMode::Repeat && options.WrapV == WrapMode::Repeat &&
+    (base.MaskX | base.MaskY) >= 0;
+  Dispatch[channels - 1][repeatMask ? 1 : 0][method](ctx, options, uv, footprint, out);
 }
 
 } // namespace txk

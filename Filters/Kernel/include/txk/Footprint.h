@@ -34,6 +34,25 @@ enum class LodRule
   // d = sqrt(|det J|) = sqrt(Major·Minor), the side of the square of the footprint's area: sharper
   // under anisotropy, at the price of some aliasing along the major axis.
   AreaRoot,
+  // The lecture's d, but the LOD's fraction is linear in d instead of in log2(d): for
+  // d = m·2^k (m in [1, 2)) the LOD is k + (m - 1). Lerping level k (box width 2^k) and level k+1
+  // (width 2^(k+1)) with weight t gives a filter of width (1-t)·2^k + t·2^(k+1), which is d
+  // exactly for t = m - 1; t = log2(m) gives up to 6 % more (at m ≈ 1.44), i.e. extra blur
+  // between levels. OpenImageIO's trilinear blends the same way (its d is the largest |component|
+  // of the derivatives, which equals the lecture's d for axis-aligned footprints). A bias b scales d
+  // by 2^b first. The nearest level rounds this LOD (k+1 from m >= 1.5).
+  LectureWidthBlend,
+  // d = the largest |component| of ex and ey (the longest extent of a pixel edge along a texel
+  // axis, never above the lecture's d and up to √2 below it for rotated footprints), with the
+  // width-linear blend of LectureWidthBlend: OpenImageIO's trilinear rule (TextureOpt's default
+  // conservative_filter). It is sharper than the lecture's rule where that one over-blurs: the
+  // level-k lookup is a 2^k box convolved with a bilinear tent of the same width, so it is wider
+  // than 2^k, and a footprint rotated against the texel axes needs a mip box no wider than its
+  // extent along each axis. Against TxkTextureBenchmark's box reference it is the most accurate
+  // trilinear rule on scenes a (grazing checker, 22.20 dB; lecture 21.44, LectureWidthBlend 21.80)
+  // and b (zone plate, 20.25 dB; lecture 19.89), equal to OpenImageIO's trilinear there; on the
+  // rotated photo c AreaRoot is sharper still (35.50 against 34.00 dB) but aliases on a (20.33).
+  AxisWidthBlend,
 };
 
 // The footprint with NaN components replaced by 0.

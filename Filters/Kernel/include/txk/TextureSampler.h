@@ -18,6 +18,17 @@
 //                           being the pixel's length along that axis), all at the LOD of
 //                           max(Minor, Major/MaxAnisotropy) + bias: when the anisotropy is
 //                           clamped the probes get wider instead of the footprint shorter.
+//                           With Rule = LectureWidthBlend or AxisWidthBlend the probes' two
+//                           levels are blended linearly in width (as those rules do; sharper),
+//                           otherwise by log2(width). ProbeWeights = Gaussian instead puts
+//                           2h+1 probes (h <= 64), at most `width` texels apart, over ±2.5 sigma
+//                           with Gaussian weights, sigma² = Major²/12 - 0.1·width² (the one-pixel
+//                           box's variance less what the probes' own filter adds): the pixel
+//                           filtered by a Gaussian of the box's variance (one probe when
+//                           sigma² <= 0). On TxkTextureBenchmark's Gaussian reference (sigma =
+//                           1/sqrt(12) px) it scores 40.4 / 21.15 / 42.3 dB on scenes a / b / c
+//                           (box probes: 30.2 / 20.8 / 39.8) at about half the box's speed; on
+//                           the box reference the box probes win (43.5 against 30.2 dB on a).
 //  EWA                      Heckbert's elliptical weighted average over the footprint ellipse with
 //                           a Gaussian weight exp(-2 r²) (r = 1 on the ellipse), shifted to reach 0
 //                           at the r = 1 cut-off so that weights are continuous, renormalised by
@@ -34,7 +45,7 @@
 //                           texel² gives Bilinear. A footprint touching more than AreaMaxTexels
 //                           texels is integrated on the finest mip level where it touches fewer.
 //
-// Bad input: NaN or infinite uv gives the border colour. Footprints follow Footprint.h (NaN
+// Bad input: NaN or infinite uv (or a Method outside the enum) gives the border colour. Footprints follow Footprint.h (NaN
 // components count as 0; infinite footprints, and those too large for the ellipse math, give the
 // coarsest level, i.e. the texture's average, filtered with the method's in-level filter). The
 // Point and Bilinear methods ignore the footprint. The output is never NaN unless texels are.
@@ -63,15 +74,23 @@ enum class FilterMethod
   Area,                    // exact box-weighted average of the texels under the footprint
 };
 
+// How the Anisotropic method weights its probes along the major axis.
+enum class ProbeWeighting
+{
+  Box,      // equal weights over the pixel's extent (matches a box-filtered pixel)
+  Gaussian, // Gaussian weights (matches a Gaussian-filtered pixel of the same variance)
+};
+
 struct SampleOptions
 {
   FilterMethod Method = FilterMethod::Trilinear;
   WrapMode WrapU = WrapMode::Repeat;
   WrapMode WrapV = WrapMode::Repeat;
   float Border[4] = { 0, 0, 0, 0 };
-  LodRule Rule = LodRule::LectureMaxAxis; // for the isotropic mip methods
+  LodRule Rule = LodRule::LectureMaxAxis; // isotropic mip methods; Anisotropic: level blend
   double LodBias = 0;                     // added to every method's LOD (not Point/Bilinear/Area)
   int MaxAnisotropy = 16;                 // clamped to [1, 64]
+  ProbeWeighting ProbeWeights = ProbeWeighting::Box; // Anisotropic only (see above)
 };
 
 // Area integrates at most this many texels of one level per lookup.
