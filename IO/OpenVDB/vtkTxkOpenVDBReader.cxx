@@ -1,0 +1,701 @@
+#include "vtkTxkOpenVDBReader.h"
+
+#include "vtkTxkOpenVDBCommon.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkErrorCode.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <openvdb/io/File.h>
+#include <openvdb/tools/Dense.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <fstream>
+#include <sys/stat.h>
+
+vtkStandardNewMacro(vtkTxkOpenVDBReader);
+
+namespace
+{
+bool IsRegularFile(const char* path, long long* size)
+{
+  struct stat info;
+  if (stat(path, &info) != 0 || !S_ISREG(info.st_mode))
+  {
+    return false;
+  }
+  *size = static_cast<long long>(info.st_size);
+  return true;
+}
+
+// OpenVDB's message, made printable and short: a corrupt file can put kilobytes of garbage into it.
+std::string Describe(const std::exception& e)
+{
+  std::string text;
+  bool space = false;
+  for (const char* c = e.what(); *c && text.size() < 200; ++c)
+  {
+    const unsigned char u = static_cast<unsigned char>(*c);
+    if (u == ' ' || u == '\t' || u == '\n' || u == '\r')
+    {
+      space = true;
+      continue;
+    }
+    if (space && !text.empty())
+    {
+      text += ' ';
+    }
+    space = false;
+    text += (u >= 32 && u < 127) ? *c : '?';
+  }
+  return text;
+}
+
+bool IsReadableType(const std::string& type)
+{
+  return type == "float" || type == "double" || type == "vec3s";
+}
+
+int VTKTypeOf(const std::string& type)
+{
+  return type == "double" ? VTK_DOUBLE : VTK_FLOAT;
+}
+
+int ComponentsOf(const std::string& type)
+{
+  return type == "vec3s" ? 3 : 1;
+}
+
+std::string ArrayNameFor(const std::string& gridName)
+{
+  return gridName.empty() ? std::string("Scalars") : gridName;
+}
+
+// The components of a grid value, as doubles.
+void Components(float v, double* out) { out[0] = v; }
+void Components(double v, double* out) { out[0] = v; }
+void Components(const openvdb::Vec3s& v, double* out)
+{
+  out[0] = v[0];
+  out[1] = v[1];
+  out[2] = v[2];
+}
+
+template <typename GridT>
+using ScalarOf = typename openvdb::VecTraits<typename GridT::ValueType>::ElementType;
+
+template <typename GridT>
+vtkSmartPointer<vtkDataArray> NewArray(vtkIdType tuples, const std::string& name)
+{
+  using Element = ScalarOf<GridT>;
+  vtkSmartPointer<vtkDataArray> array;
+  if (std::is_same<Element, double>::value)
+  {
+    array = vtkSmartPointer<vtkDoubleArray>::New();
+  }
+  else
+  {
+    array = vtkSmartPointer<vtkFloatArray>::New();
+  }
+  array->SetNumberOfComponents(openvdb::VecTraits<typename GridT::ValueType>::Size);
+  array->SetNumberOfTuples(tuples);
+  array->SetName(name.c_str());
+  return array;
+}
+
+template <typename GridT>
+typename GridT::ValueType* ValuesOf(vtkDataArray* array)
+{
+  // float, double and Vec3s are laid out as 1 or 3 contiguous scalars, as the VTK array holds them.
+  return reinterpret_cast<typename GridT::ValueType*>(array->GetVoidPointer(0));
+}
+
+template <typename GridT>
+vtkSmartPointer<vtkDoubleArray> BackgroundArray(const GridT& grid)
+{
+  const int n = openvdb::VecTraits<typename GridT::ValueType>::Size;
+  double value[3] = { 0.0, 0.0, 0.0 };
+  Components(grid.background(), value);
+  vtkNew<vtkDoubleArray> background;
+  background->SetName("TxkBackground");
+  background->SetNumberOfComponents(n);
+  background->SetNumberOfTuples(1);
+  background->SetTypedTuple(0, value);
+  return background.GetPointer();
+}
+
+// The voxels of `extent` (inclusive, in the grid's index space) into a new point array, background
+// where the grid holds nothing. VTK's x-fastest order is OpenVDB's LayoutXYZ.
+template <typename GridT>
+vtkSmartPointer<vtkDataArray> CopyExtent(const GridT& grid, const int extent[6], const std::string& name)
+{
+  const openvdb::CoordBBox box(openvdb::Coord(extent[0], extent[2], extent[4]),
+    openvdb::Coord(extent[1], extent[3], extent[5]));
+  auto array = NewArray<GridT>(static_cast<vtkIdType>(box.volume()), name);
+  openvdb::tools::Dense<typename GridT::ValueType, openvdb::tools::LayoutXYZ> dense(
+    box, ValuesOf<GridT>(array));
+  openvdb::tools::copyToDense(grid, dense);
+  return array;
+}
+
+void AddCount(vtkFieldData* fieldData, const char* name, vtkIdType value)
+{
+  vtkNew<vtkIdTypeArray> count;
+  count->SetName(name);
+  count->InsertNextValue(value);
+  fieldData->AddArray(count);
+}
+
+void AddName(vtkFieldData* fieldData, const std::string& gridName)
+{
+  vtkNew<vtkStringArray> name;
+  name->SetName("TxkGridName");
+  name->InsertNextValue(gridName);
+  fieldData->AddArray(name);
+}
+
+vtkSmartPointer<vtkImageData> NewBrick(const txkvdb::ImageGeometry& geometry, const int extent[6])
+{
+  auto brick = vtkSmartPointer<vtkImageData>::New();
+  brick->SetOrigin(geometry.Origin);
+  brick->SetSpacing(geometry.Spacing);
+  brick->SetDirectionMatrix(geometry.Direction);
+  brick->SetExtent(const_cast<int*>(extent));
+  return brick;
+}
+
+bool Overlaps(const openvdb::CoordBBox& box, const int region[6])
+{
+  return box.max().x() >= region[0] && box.min().x() <= region[1] && box.max().y() >= region[2] &&
+    box.min().y() <= region[3] && box.max().z() >= region[4] && box.min().z() <= region[5];
+}
+
+// One 8^3 brick per leaf node holding an active voxel and per 8^3 block of an active tile.
+template <typename GridT>
+void CopyBricks(const GridT& grid, const txkvdb::ImageGeometry& geometry, const std::string& name,
+  const int* region, int piece, int numberOfPieces, vtkMultiBlockDataSet* output, vtkIdType* voxelsCopied)
+{
+  using TreeT = typename GridT::TreeType;
+  using LeafT = typename TreeT::LeafNodeType;
+  constexpr int Dim = LeafT::DIM;
+  std::vector<vtkSmartPointer<vtkImageData>> bricks;
+  const auto addBrick = [&](const openvdb::Coord& origin, const LeafT* leaf,
+                          const typename GridT::ValueType& tileValue) {
+    const int extent[6] = { origin.x(), origin.x() + Dim - 1, origin.y(), origin.y() + Dim - 1,
+      origin.z(), origin.z() + Dim - 1 };
+    auto brick = NewBrick(geometry, extent);
+    auto array = NewArray<GridT>(Dim * Dim * Dim, name);
+    auto* values = ValuesOf<GridT>(array);
+    vtkNew<vtkUnsignedCharArray> active;
+    active->SetName("TxkActive");
+    active->SetNumberOfTuples(Dim * Dim * Dim);
+    for (int k = 0; k < Dim; ++k)
+    {
+      for (int j = 0; j < Dim; ++j)
+      {
+        for (int i = 0; i < Dim; ++i)
+        {
+          // A leaf stores z fastest; VTK stores x fastest.
+          const auto offset = LeafT::coordToOffset(origin.offsetBy(i, j, k));
+          values[i + Dim * (j + Dim * k)] = leaf ? leaf->getValue(offset) : tileValue;
+          active->SetValue(i + Dim * (j + Dim * k), leaf ? leaf->isValueOn(offset) : 1);
+        }
+      }
+    }
+    brick->GetPointData()->SetScalars(array);
+    brick->GetPointData()->AddArray(active);
+    bricks.push_back(brick);
+  };
+  for (auto leaf = grid.tree().cbeginLeaf(); leaf; ++leaf)
+  {
+    if (leaf->onVoxelCount() > 0 && (!region || Overlaps(leaf->getNodeBoundingBox(), region)))
+    {
+      addBrick(leaf->origin(), leaf.getLeaf(), grid.background());
+    }
+  }
+  typename TreeT::ValueOnCIter tile = grid.tree().cbeginValueOn();
+  tile.setMaxDepth(TreeT::ValueOnCIter::LEAF_DEPTH - 1); // tiles only, not the voxels of leaves
+  for (; tile; ++tile)
+  {
+    openvdb::CoordBBox box;
+    tile.getBoundingBox(box);
+    for (int z = box.min().z(); z <= box.max().z(); z += Dim)
+    {
+      for (int y = box.min().y(); y <= box.max().y(); y += Dim)
+      {
+        for (int x = box.min().x(); x <= box.max().x(); x += Dim)
+        {
+          const openvdb::Coord origin(x, y, z);
+          if (!region || Overlaps(openvdb::CoordBBox::createCube(origin, Dim), region))
+          {
+            addBrick(origin, nullptr, tile.getValue());
+          }
+        }
+      }
+    }
+  }
+  // Every piece has every block slot; piece p fills a contiguous share of them, the rest stay empty.
+  const size_t count = bricks.size();
+  output->SetNumberOfBlocks(static_cast<unsigned int>(count));
+  size_t local = 0;
+  for (size_t b = 0; b < count; ++b)
+  {
+    if (static_cast<int>(b * numberOfPieces / count) == piece)
+    {
+      output->SetBlock(static_cast<unsigned int>(b), bricks[b]);
+      ++local;
+    }
+  }
+  *voxelsCopied = static_cast<vtkIdType>(local) * Dim * Dim * Dim;
+}
+
+// The world-space box that covers an index box under the grid's transform.
+openvdb::BBoxd WorldBoxOf(const openvdb::math::Transform& transform, const int extent[6])
+{
+  openvdb::BBoxd world;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const openvdb::Vec3d index(extent[(corner & 1) ? 1 : 0], extent[(corner & 2) ? 3 : 2],
+      extent[(corner & 4) ? 5 : 4]);
+    world.expand(transform.indexToWorld(index));
+  }
+  return world;
+}
+} // namespace
+
+vtkTxkOpenVDBReader::vtkTxkOpenVDBReader()
+{
+  this->SetNumberOfInputPorts(0);
+  this->SetNumberOfOutputPorts(1);
+  this->GridNamesArray = vtkStringArray::New();
+  this->GridNamesArray->SetName("GridNames");
+}
+
+vtkTxkOpenVDBReader::~vtkTxkOpenVDBReader()
+{
+  this->SetFileName(nullptr);
+  this->SetGridName(nullptr);
+  this->GridNamesArray->Delete();
+}
+
+void vtkTxkOpenVDBReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "GridName: " << (this->GridName ? this->GridName : "(first grid)") << "\n";
+  os << indent << "OutputMode: " << (this->OutputMode == Sparse ? "Sparse" : "Dense") << "\n";
+  os << indent << "UseRegion: " << this->UseRegion << "\n";
+  os << indent << "Region: " << this->Region[0] << " " << this->Region[1] << " " << this->Region[2]
+     << " " << this->Region[3] << " " << this->Region[4] << " " << this->Region[5] << "\n";
+  os << indent << "Grids: " << this->Grids.size() << "\n";
+}
+
+const char* vtkTxkOpenVDBReader::GetGridName(int index) const
+{
+  return index >= 0 && index < this->GetNumberOfGrids() ? this->Grids[index].Name.c_str() : "";
+}
+
+const char* vtkTxkOpenVDBReader::GetGridType(int index) const
+{
+  return index >= 0 && index < this->GetNumberOfGrids() ? this->Grids[index].Type.c_str() : "";
+}
+
+vtkIdType vtkTxkOpenVDBReader::GetGridActiveVoxelCount(int index) const
+{
+  return index >= 0 && index < this->GetNumberOfGrids()
+    ? static_cast<vtkIdType>(this->Grids[index].ActiveVoxels)
+    : -1;
+}
+
+vtkStringArray* vtkTxkOpenVDBReader::GetGridNames()
+{
+  return this->GridNamesArray;
+}
+
+int vtkTxkOpenVDBReader::CanReadFile(const char* fileName)
+{
+  long long size = 0;
+  if (!fileName || !IsRegularFile(fileName, &size) || size < 8)
+  {
+    return 0;
+  }
+  std::ifstream in(fileName, std::ios::binary);
+  std::int32_t magic = 0;
+  in.read(reinterpret_cast<char*>(&magic), sizeof(magic));
+  return in && magic == openvdb::OPENVDB_MAGIC ? 1 : 0;
+}
+
+int vtkTxkOpenVDBReader::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkDataObject");
+  return 1;
+}
+
+int vtkTxkOpenVDBReader::RequestDataObject(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkDataObject* output = vtkDataObject::GetData(outInfo);
+  if (this->OutputMode == Sparse)
+  {
+    if (!vtkMultiBlockDataSet::SafeDownCast(output))
+    {
+      vtkNew<vtkMultiBlockDataSet> blocks;
+      outInfo->Set(vtkDataObject::DATA_OBJECT(), blocks);
+    }
+  }
+  else if (!vtkImageData::SafeDownCast(output))
+  {
+    vtkNew<vtkImageData> image;
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), image);
+  }
+  return 1;
+}
+
+int vtkTxkOpenVDBReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  this->HeaderValid = false;
+  this->Grids.clear();
+  this->GridNamesArray->Reset();
+  this->ChosenGrid.clear();
+  this->SetErrorCode(vtkErrorCode::NoError);
+  const int emptyExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  std::copy(emptyExtent, emptyExtent + 6, this->WholeExtent);
+  // An empty extent makes RequestData produce an empty output when the file cannot be used.
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), emptyExtent, 6);
+
+  long long size = 0;
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No FileName was set.");
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    return 1;
+  }
+  if (!IsRegularFile(this->FileName, &size))
+  {
+    vtkErrorMacro("Cannot read '" << this->FileName << "': no such file.");
+    this->SetErrorCode(vtkErrorCode::FileNotFoundError);
+    return 1;
+  }
+  if (size == 0)
+  {
+    vtkErrorMacro("Cannot read '" << this->FileName << "': the file is empty.");
+    this->SetErrorCode(vtkErrorCode::PrematureEndOfFileError);
+    return 1;
+  }
+  if (!this->CanReadFile(this->FileName))
+  {
+    vtkErrorMacro("Cannot read '" << this->FileName << "': it is not an OpenVDB file.");
+    this->SetErrorCode(vtkErrorCode::UnrecognizedFileTypeError);
+    return 1;
+  }
+
+  txkvdb::EnsureInitialized();
+  openvdb::GridPtrVecPtr grids;
+  try
+  {
+    openvdb::io::File file(this->FileName);
+    file.open(false);
+    grids = file.readAllGridMetadata();
+    file.close();
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Cannot read '" << this->FileName << "' (the file may be truncated or corrupt): "
+                                  << Describe(e));
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
+  }
+  if (!grids || grids->empty())
+  {
+    vtkErrorMacro("'" << this->FileName << "' holds no grid.");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
+  }
+  openvdb::GridBase::ConstPtr chosen;
+  std::string available;
+  for (const openvdb::GridBase::Ptr& grid : *grids)
+  {
+    GridEntry entry;
+    entry.Name = grid->getName();
+    entry.Type = grid->valueType();
+    if (auto count = grid->getMetadata<openvdb::Int64Metadata>(openvdb::GridBase::META_FILE_VOXEL_COUNT))
+    {
+      entry.ActiveVoxels = count->value();
+    }
+    this->Grids.push_back(entry);
+    this->GridNamesArray->InsertNextValue(entry.Name);
+    available += (available.empty() ? "'" : ", '") + entry.Name + "'";
+    const bool wanted = this->GridName && *this->GridName ? entry.Name == this->GridName : !chosen;
+    if (wanted && !chosen)
+    {
+      chosen = grid;
+    }
+  }
+  if (!chosen)
+  {
+    vtkErrorMacro("'" << this->FileName << "' has no grid named '" << this->GridName
+                      << "'; its grids are " << available << ".");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
+  }
+  const std::string type = chosen->valueType();
+  if (!IsReadableType(type))
+  {
+    vtkErrorMacro("Grid '" << chosen->getName() << "' of '" << this->FileName << "' holds " << type
+                           << " values; the reader reads float, double and vec3s (Vec3f) grids.");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
+  }
+  txkvdb::ImageGeometry geometry;
+  std::string why;
+  if (!txkvdb::GeometryFromTransform(chosen->constTransform(), &geometry, &why))
+  {
+    vtkErrorMacro("Grid '" << chosen->getName() << "' of '" << this->FileName << "' cannot be read: "
+                           << why << ".");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
+  }
+
+  int extent[6] = { 0, -1, 0, -1, 0, -1 };
+  if (this->UseRegion)
+  {
+    if (this->Region[0] > this->Region[1] || this->Region[2] > this->Region[3] ||
+      this->Region[4] > this->Region[5])
+    {
+      vtkErrorMacro("The Region (" << this->Region[0] << ".." << this->Region[1] << ", "
+                                   << this->Region[2] << ".." << this->Region[3] << ", "
+                                   << this->Region[4] << ".." << this->Region[5] << ") is empty.");
+      this->SetErrorCode(vtkErrorCode::UserError);
+      return 1;
+    }
+    std::copy(this->Region, this->Region + 6, extent);
+  }
+  else
+  {
+    auto low = chosen->getMetadata<openvdb::Vec3IMetadata>(openvdb::GridBase::META_FILE_BBOX_MIN);
+    auto high = chosen->getMetadata<openvdb::Vec3IMetadata>(openvdb::GridBase::META_FILE_BBOX_MAX);
+    openvdb::CoordBBox box;
+    if (low && high)
+    {
+      box = openvdb::CoordBBox(openvdb::Coord(low->value()), openvdb::Coord(high->value()));
+    }
+    else
+    {
+      // Files written without grid statistics: the topology tells.
+      try
+      {
+        openvdb::io::File file(this->FileName);
+        file.open(false);
+        box = file.readGrid(chosen->getName())->evalActiveVoxelBoundingBox();
+      }
+      catch (const std::exception& e)
+      {
+        vtkErrorMacro("Cannot read grid '" << chosen->getName() << "' of '" << this->FileName
+                                          << "' (the file may be truncated or corrupt): " << Describe(e));
+        this->SetErrorCode(vtkErrorCode::PrematureEndOfFileError);
+        return 1;
+      }
+    }
+    if (!box.empty())
+    {
+      const int boxExtent[6] = { box.min().x(), box.max().x(), box.min().y(), box.max().y(),
+        box.min().z(), box.max().z() };
+      std::copy(boxExtent, boxExtent + 6, extent);
+    }
+  }
+
+  this->ChosenGrid = chosen->getName();
+  std::copy(extent, extent + 6, this->WholeExtent);
+  this->HeaderValid = true;
+  if (this->OutputMode == Dense)
+  {
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+    outInfo->Set(vtkDataObject::ORIGIN(), geometry.Origin, 3);
+    outInfo->Set(vtkDataObject::SPACING(), geometry.Spacing, 3);
+    outInfo->Set(vtkDataObject::DIRECTION(), geometry.Direction, 9);
+    outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+    outInfo->Remove(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST());
+    vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTKTypeOf(type), ComponentsOf(type));
+  }
+  else
+  {
+    outInfo->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+    outInfo->Remove(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT());
+    outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1); // pieces share out the bricks
+  }
+  return 1;
+}
+
+int vtkTxkOpenVDBReader::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector*)
+{
+  return 1; // no inputs
+}
+
+int vtkTxkOpenVDBReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkDataObject* output = vtkDataObject::GetData(outInfo);
+  vtkImageData* image = vtkImageData::SafeDownCast(output);
+  vtkMultiBlockDataSet* blocks = vtkMultiBlockDataSet::SafeDownCast(output);
+  if (image)
+  {
+    image->Initialize();
+  }
+  if (blocks)
+  {
+    blocks->Initialize();
+  }
+  if (!this->HeaderValid || (!image && !blocks))
+  {
+    return 1; // RequestInformation reported the problem already
+  }
+
+  int extent[6];
+  std::copy(this->WholeExtent, this->WholeExtent + 6, extent);
+  if (image && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  }
+  const bool emptyExtent = extent[0] > extent[1] || extent[2] > extent[3] || extent[4] > extent[5];
+  if (image && emptyExtent)
+  {
+    if (this->WholeExtent[0] > this->WholeExtent[1])
+    {
+      vtkWarningMacro("Grid '" << this->ChosenGrid << "' of '" << this->FileName
+                               << "' has no active voxel; set a Region to read it densely.");
+    }
+    return 1;
+  }
+
+  openvdb::GridBase::Ptr grid;
+  try
+  {
+    openvdb::io::File file(this->FileName);
+    file.open(true); // delayed loading: only the leaf nodes in the box are read from the file
+    if (image)
+    {
+      grid = file.readGrid(this->ChosenGrid, WorldBoxOf(*file.readGridMetadata(this->ChosenGrid)->transformPtr(), extent));
+    }
+    else if (this->UseRegion)
+    {
+      grid = file.readGrid(this->ChosenGrid, WorldBoxOf(*file.readGridMetadata(this->ChosenGrid)->transformPtr(), this->Region));
+    }
+    else
+    {
+      grid = file.readGrid(this->ChosenGrid);
+    }
+    file.close();
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Cannot read grid '" << this->ChosenGrid << "' of '" << this->FileName
+                                      << "' (the file may be truncated or corrupt): " << Describe(e));
+    this->SetErrorCode(vtkErrorCode::PrematureEndOfFileError);
+    return 1;
+  }
+
+  txkvdb::ImageGeometry geometry;
+  std::string why;
+  if (!grid || !txkvdb::GeometryFromTransform(grid->constTransform(), &geometry, &why))
+  {
+    vtkErrorMacro("Grid '" << this->ChosenGrid << "' of '" << this->FileName << "' changed since its "
+                           << "information was read.");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
+  }
+  const std::string name = ArrayNameFor(this->ChosenGrid);
+  vtkIdType leafNodes = 0;
+  vtkIdType voxelsCopied = 0;
+  vtkSmartPointer<vtkDoubleArray> background;
+  try
+  {
+    const auto read = [&](const auto& typed) {
+      leafNodes = static_cast<vtkIdType>(typed.tree().leafCount());
+      background = BackgroundArray(typed);
+      if (image)
+      {
+        image->SetOrigin(geometry.Origin);
+        image->SetSpacing(geometry.Spacing);
+        image->SetDirectionMatrix(geometry.Direction);
+        image->SetExtent(extent);
+        auto values = CopyExtent(typed, extent, name);
+        voxelsCopied = values->GetNumberOfTuples();
+        image->GetPointData()->SetScalars(values);
+      }
+      else
+      {
+        const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+          ? std::max(1, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()))
+          : 1;
+        const int piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+          ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+          : 0;
+        CopyBricks(typed, geometry, name, this->UseRegion ? this->Region : nullptr, piece, pieces,
+          blocks, &voxelsCopied);
+      }
+    };
+    if (auto f = openvdb::GridBase::grid<openvdb::FloatGrid>(grid))
+    {
+      read(*f);
+    }
+    else if (auto d = openvdb::GridBase::grid<openvdb::DoubleGrid>(grid))
+    {
+      read(*d);
+    }
+    else if (auto v = openvdb::GridBase::grid<openvdb::Vec3SGrid>(grid))
+    {
+      read(*v);
+    }
+    else
+    {
+      vtkErrorMacro("Grid '" << this->ChosenGrid << "' of '" << this->FileName << "' holds "
+                             << grid->valueType() << " values; the reader reads float, double and "
+                             << "vec3s (Vec3f) grids.");
+      this->SetErrorCode(vtkErrorCode::FileFormatError);
+      return 1;
+    }
+  }
+  catch (const std::exception& e)
+  {
+    // Delayed loading reads leaf data only now, so a truncated file can fail here.
+    if (image)
+    {
+      image->Initialize();
+    }
+    if (blocks)
+    {
+      blocks->Initialize();
+    }
+    vtkErrorMacro("Cannot read the voxels of grid '" << this->ChosenGrid << "' of '" << this->FileName
+                                                     << "' (the file may be truncated or corrupt): "
+                                                     << Describe(e));
+    this->SetErrorCode(vtkErrorCode::PrematureEndOfFileError);
+    return 1;
+  }
+
+  vtkFieldData* fieldData = output->GetFieldData();
+  fieldData->AddArray(background);
+  AddCount(fieldData, "TxkLeafNodesRead", leafNodes);
+  AddCount(fieldData, "TxkVoxelsCopied", voxelsCopied);
+  AddName(fieldData, this->ChosenGrid);
+  return 1;
+}
