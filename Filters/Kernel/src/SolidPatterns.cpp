@@ -1,0 +1,233 @@
+#include "txk/SolidPatterns.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace txk
+{
+
+namespace
+{
+constexpr double TwoPi = 6.283185307179586;
+
+bool FiniteVector(const glm::dvec3& v)
+{
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+glm::dvec3 UnitOr(const glm::dvec3& v, const glm::dvec3& fallback)
+{
+  const double length = glm::length(v);
+  return FiniteVector(v) && length > 0.0 && std::isfinite(length) ? v / length : fallback;
+}
+
+double SmoothStep(double x)
+{
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+std::string Positive(const char* name, double value, double minimum, bool inclusive)
+{
+  if (!std::isfinite(value) || (inclusive ? value < minimum : value <= minimum))
+  {
+    std::ostringstream error;
+    error << name << " is " << value << "; it must be finite and " << (inclusive ? ">= " : "> ")
+          << minimum << '.';
+    return error.str();
+  }
+  return std::string();
+}
+} // namespace
+
+std::string WoodParameters::Validate() const
+{
+  if (!FiniteVector(this->Center))
+  {
+    return "The wood Center is not finite.";
+  }
+  if (!FiniteVector(this->Axis) || !(glm::length(this->Axis) > 0.0))
+  {
+    return "The wood Axis must be a finite, non-zero direction.";
+  }
+  for (const std::string& e : { Positive("RingSpacing", this->RingSpacing, 0.0, false),
+         Positive("RingNoise", this->RingNoise, 0.0, true),
+         Positive("GrainFrequency", this->GrainFrequency, 0.0, false),
+         Positive("GrainStretch", this->GrainStretch, 1.0, true) })
+  {
+    if (!e.empty())
+    {
+      return e;
+    }
+  }
+  if (!(this->Grain >= 0.0 && this->Grain <= 1.0))
+  {
+    return "Grain must be in [0, 1].";
+  }
+  return this->Noise.Validate();
+}
+
+double WoodPattern::RingProfile(double x)
+{
+  return x < 0.8 ? SmoothStep(x / 0.8) : SmoothStep((1.0 - x) / 0.2);
+}
+
+WoodPattern::WoodPattern(std::uint64_t seed, const WoodParameters& parameters, ColorSpline colors)
+  : Params(parameters)
+  , UnitAxis(UnitOr(parameters.Axis, { 0.0, 0.0, 1.0 }))
+  , Perturbation(seed, parameters.Noise)
+  , GrainNoise(MixBits(seed + 0x6772616eULL), FractalParameters{ 3, 2.0, 0.5, 1.0 })
+  , Colors(std::move(colors))
+{
+  auto& p = this->Params;
+  p.RingSpacing = std::isfinite(p.RingSpacing) && p.RingSpacing > 0.0 ? p.RingSpacing : 0.1;
+  p.RingNoise = std::isfinite(p.RingNoise) ? std::max(p.RingNoise, 0.0) : 0.0;
+  p.Grain = p.Grain == p.Grain ? std::clamp(p.Grain, 0.0, 1.0) : 0.0;
+  p.GrainFrequency = std::isfinite(p.GrainFrequency) && p.GrainFrequency > 0.0 ? p.GrainFrequency : 40.0;
+  p.GrainStretch = std::isfinite(p.GrainStretch) ? std::max(p.GrainStretch, 1.0) : 10.0;
+  if (!FiniteVector(p.Center))
+  {
+    p.Center = glm::dvec3(0.0);
+  }
+  // Mean over one ring of the spline through the profile, with the grain at its mean darkening.
+  glm::dvec4 sum(0.0);
+  const int n = 512;
+  for (int k = 0; k < n; ++k)
+  {
+    sum += this->Colors.Evaluate(RingProfile((k + 0.5) / n));
+  }
+  this->Mean = sum / double(n);
+}
+
+PatternSample WoodPattern::Evaluate(const glm::dvec3& p, double footprint) const
+{
+  const auto& params = this->Params;
+  const glm::dvec3 q = p - params.Center;
+  const double along = glm::dot(q, this->UnitAxis);
+  const glm::dvec3 radial = q - along * this->UnitAxis;
+  const double r = glm::length(radial);
+  const NoiseSample n = this->Perturbation.FBmWithGradient(p, footprint);
+  const double amplitude = params.RingNoise * params.RingSpacing;
+  const double s = (r + amplitude * n.Value) / params.RingSpacing;
+  // |∇s| <= (|∇r| + amplitude·|∇n|)/RingSpacing with |∇r| = 1 (also on the axis, where r has no
+  // gradient but the rings are densest): a bound that cannot cancel (see MarblePattern).
+  const double gradLength = (1.0 + amplitude * glm::length(n.Gradient)) / params.RingSpacing;
+  const double wavelength = gradLength > 0.0 ? 1.0 / gradLength : INFINITY;
+  const double weight = BandLimitWeight(wavelength, footprint);
+
+  PatternSample result;
+  const double t = RingProfile(s - std::floor(s));
+  glm::dvec4 color = weight > 0.0 ? this->Colors.Evaluate(t) : this->Mean;
+  if (weight < 1.0)
+  {
+    color = weight * color + (1.0 - weight) * this->Mean;
+  }
+  result.Parameter = weight * t + (1.0 - weight) * 0.5;
+  if (params.Grain > 0.0)
+  {
+    // Grain coordinates: across the axis at GrainFrequency, along it GrainStretch times slower.
+    const glm::dvec3 g = (radial + (along / params.GrainStretch) * this->UnitAxis) * params.GrainFrequency;
+    const double grain = this->GrainNoise.FBm(g, footprint * params.GrainFrequency);
+    const double darkening = params.Grain * std::clamp(0.5 + 2.0 * grain, 0.0, 1.0);
+    color = glm::dvec4(glm::dvec3(color) * (1.0 - darkening), color.a);
+  }
+  result.Color = color;
+  return result;
+}
+
+std::string MarbleParameters::Validate() const
+{
+  if (!FiniteVector(this->Direction) || !(glm::length(this->Direction) > 0.0))
+  {
+    return "The marble Direction must be a finite, non-zero direction.";
+  }
+  for (const std::string& e : { Positive("StripeFrequency", this->StripeFrequency, 0.0, true),
+         Positive("Strength", this->Strength, 0.0, true) })
+  {
+    if (!e.empty())
+    {
+      return e;
+    }
+  }
+  return this->Noise.Validate();
+}
+
+MarblePattern::MarblePattern(std::uint64_t seed, const MarbleParameters& parameters, ColorSpline colors)
+  : Params(parameters)
+  , UnitDirection(UnitOr(parameters.Direction, { 1.0, 0.0, 0.0 }))
+  , Turbulence(seed, parameters.Noise)
+  , Colors(std::move(colors))
+{
+  auto& p = this->Params;
+  p.StripeFrequency = std::isfinite(p.StripeFrequency) ? std::max(p.StripeFrequency, 0.0) : 1.0;
+  p.Strength = std::isfinite(p.Strength) ? std::max(p.Strength, 0.0) : 0.0;
+  glm::dvec4 sum(0.0);
+  const int n = 1024;
+  for (int k = 0; k < n; ++k)
+  {
+    sum += this->Colors.Evaluate(0.5 + 0.5 * std::sin(TwoPi * (k + 0.5) / n));
+  }
+  this->Mean = sum / double(n);
+}
+
+PatternSample MarblePattern::Evaluate(const glm::dvec3& p, double footprint) const
+{
+  const auto& params = this->Params;
+  const NoiseSample turbulence = this->Turbulence.TurbulenceWithGradient(p, footprint);
+  const double phase =
+    TwoPi * params.StripeFrequency * glm::dot(p, this->UnitDirection) + params.Strength * turbulence.Value;
+  // The local frequency bound |∇φ| <= 2π·StripeFrequency + Strength·|∇turbulence|: the plain
+  // |∇φ| can cancel to near zero at single points amid unresolved stripes and would leave
+  // full-contrast speckles there.
+  const double gradLength =
+    TwoPi * params.StripeFrequency + params.Strength * glm::length(turbulence.Gradient);
+  const double wavelength = gradLength > 0.0 ? TwoPi / gradLength : INFINITY;
+  const double weight = BandLimitWeight(wavelength, footprint);
+  PatternSample result;
+  // sin of a large phase: reduce it first so 1e7 coordinates keep their stripes.
+  const double t = 0.5 + 0.5 * std::sin(std::remainder(phase, TwoPi));
+  result.Parameter = weight * t + (1.0 - weight) * 0.5;
+  glm::dvec4 color = weight > 0.0 ? this->Colors.Evaluate(t) : this->Mean;
+  if (weight < 1.0)
+  {
+    color = weight * color + (1.0 - weight) * this->Mean;
+  }
+  result.Color = color;
+  return result;
+}
+
+ColorSpline DefaultWoodColors()
+{
+  return ColorSpline({ { 0.0, { 0.22, 0.09, 0.025, 1.0 } }, { 0.35, { 0.42, 0.20, 0.07, 1.0 } },
+    { 0.7, { 0.62, 0.36, 0.15, 1.0 } }, { 1.0, { 0.72, 0.46, 0.22, 1.0 } } });
+}
+
+ColorSpline DefaultMarbleColors()
+{
+  return ColorSpline({ { 0.0, { 0.10, 0.12, 0.11, 1.0 } }, { 0.08, { 0.30, 0.34, 0.32, 1.0 } },
+    { 0.25, { 0.70, 0.72, 0.70, 1.0 } }, { 0.5, { 0.86, 0.86, 0.84, 1.0 } },
+    { 1.0, { 0.95, 0.94, 0.92, 1.0 } } });
+}
+
+ColorSpline GreyRamp()
+{
+  return ColorSpline({ { 0.0, { 0.0, 0.0, 0.0, 1.0 } }, { 1.0, { 1.0, 1.0, 1.0, 1.0 } } });
+}
+
+ColorSpline FireColors()
+{
+  // Emissive: even thin fire is bright red-orange (its alpha, the density, keeps it faint).
+  return ColorSpline({ { 0.0, { 0.55, 0.04, 0.0, 1.0 } }, { 0.3, { 1.0, 0.28, 0.0, 1.0 } },
+    { 0.6, { 1.0, 0.62, 0.08, 1.0 } }, { 1.0, { 1.0, 0.95, 0.7, 1.0 } } });
+}
+
+ColorSpline CloudColors()
+{
+  return ColorSpline({ { 0.0, { 0.55, 0.6, 0.7, 1.0 } }, { 0.5, { 0.85, 0.87, 0.9, 1.0 } },
+    { 1.0, { 1.0, 1.0, 1.0, 1.0 } } });
+}
+
+} // namespace txk

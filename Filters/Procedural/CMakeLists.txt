@@ -1,0 +1,10 @@
+vtk_module_add_module(Texkit::FiltersProcedural
+  CLASSES
+    vtkTxkSolidTexture
+    vtkTxkProceduralTexture
+    vtkTxkHypertexture
+    vtkTxkSolidTextureSource
+    vtkTxkApplySolidTexture
+  PRIVATE_HEADERS
+    vtkTxkColorPoints.h)
+vtk_module_link(Texkit::FiltersProcedural PRIVATE Texkit::Kernel)
