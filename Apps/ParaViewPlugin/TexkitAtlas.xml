@@ -1,0 +1,82 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="TxkTextureAtlas" class="vtkTxkTextureAtlas" label="Txk Texture Atlas">
+      <Documentation short_help="Charts, conformal flattening and packing of a surface into one texture, with its distortion."
+                     long_help="Cuts a surface into disk-shaped charts, flattens each by least-squares conformal maps and packs them into [0,1]x[0,1], with the distortion as cell and field arrays.">
+        Cuts the surface into charts (region growing on normal deviation, optionally stopped at
+        sharp edges and material changes; every chart a topological disk), flattens every chart with
+        a least-squares conformal map (no flipped triangle: a chart that flips is projected to its
+        plane or split), and packs the charts into [0,1]x[0,1] for a texture of Resolution texels,
+        with a gutter of 2^MipLevels texels so that mip-mapping does not blend charts. The output has
+        its seams split (each copy of a point carries every point array), TCoords, the cell arrays
+        ChartId, L2Stretch, LinfStretch, ConformalDistortion and AreaDistortion, and field data with
+        the totals (normalized stretch, utilization, chart count, flipped triangles, overlaps).
+        Polygons are triangulated; degenerate and repeated triangles are dropped; non-manifold
+        edges and vertices are cut.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The surface to make an atlas of.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="MaxNormalDeviation" command="SetMaxNormalDeviation" number_of_elements="1" default_values="40">
+        <DoubleRangeDomain name="range" min="0.1" max="179"/>
+        <Documentation>Largest angle (degrees) between a triangle's normal and the mean normal of its
+          chart. Smaller: more, flatter charts with less stretch.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxCharts" command="SetMaxCharts" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>At most this many charts from charting (0: no limit); the normal limit is
+          widened until charting gives no more.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MaxChartArea" command="SetMaxChartArea" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Largest chart area in the surface's units (0: no limit).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxChartTriangles" command="SetMaxChartTriangles" number_of_elements="1" default_values="20000">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Most triangles in a chart (0: no limit). The flattening of a chart costs more
+          than linearly in its size, so the limit keeps big surfaces fast.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RespectFeatureEdges" command="SetRespectFeatureEdges" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Never let a chart cross an edge sharper than FeatureAngle.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle" number_of_elements="1" default_values="60">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>Dihedral angle (degrees) above which an edge is a feature edge.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RespectFeatureEdges" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="MaterialArrayName" command="SetMaterialArrayName" number_of_elements="1" default_values="">
+        <Documentation>An integer cell array (e.g. material ids) whose changes are chart boundaries;
+          empty: none.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1" default_values="1024">
+        <IntRangeDomain name="range" min="8" max="16384"/>
+        <Documentation>Texels along each side of the square texture the atlas is packed for.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MipLevels" command="SetMipLevels" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Mip levels below level 0 the gutter must survive: charts are 2^MipLevels
+          texels apart at level 0, so no texel of those levels mixes two charts.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GutterTexels" command="SetGutterTexels" number_of_elements="1" default_values="-1">
+        <Documentation>The gutter in level-0 texels; negative: 2^MipLevels.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="RotateCharts" command="SetRotateCharts" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Rotate charts (minimum-area rectangle, quarter turns) for a tighter packing.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Texkit"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

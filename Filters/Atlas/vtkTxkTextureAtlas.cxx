@@ -1,0 +1,339 @@
+#include "vtkTxkTextureAtlas.h"
+
+#include "vtkTxkArrayChecks.h"
+#include "vtkTxkPointDuplicator.h"
+
+#include "txk/Atlas.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkTriangleFilter.h"
+#include "vtkTypeInt64Array.h"
+
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkTxkTextureAtlas);
+
+namespace
+{
+
+template <typename T>
+void AddFieldValue(vtkFieldData* field, const char* name, T value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->InsertNextValue(static_cast<double>(value));
+  field->AddArray(array);
+}
+
+vtkSmartPointer<vtkFloatArray> NewFloatArray(const char* name, vtkIdType size)
+{
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(size);
+  return array;
+}
+
+} // namespace
+
+vtkTxkTextureAtlas::vtkTxkTextureAtlas() = default;
+
+vtkTxkTextureAtlas::~vtkTxkTextureAtlas()
+{
+  this->SetMaterialArrayName(nullptr);
+}
+
+void vtkTxkTextureAtlas::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaxNormalDeviation: " << this->MaxNormalDeviation << "\n";
+  os << indent << "MaxCharts: " << this->MaxCharts << "\n";
+  os << indent << "MaxChartArea: " << this->MaxChartArea << "\n";
+  os << indent << "MaxChartTriangles: " << this->MaxChartTriangles << "\n";
+  os << indent << "RespectFeatureEdges: " << this->RespectFeatureEdges << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "MaterialArrayName: "
+     << (this->MaterialArrayName ? this->MaterialArrayName : "(none)") << "\n";
+  os << indent << "Resolution: " << this->Resolution << "\n";
+  os << indent << "MipLevels: " << this->MipLevels << "\n";
+  os << indent << "GutterTexels: " << this->GutterTexels << "\n";
+  os << indent << "RotateCharts: " << this->RotateCharts << "\n";
+}
+
+int vtkTxkTextureAtlas::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->L2Stretch = this->LinfStretch = this->Utilization = 0.0;
+  this->NumberOfCharts = 0;
+  this->NumberOfFlippedTriangles = this->NumberOfOverlaps = 0;
+  output->Initialize();
+  if (!input || input->GetNumberOfPoints() == 0 ||
+    input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  {
+    vtkErrorMacro("The input has no polygons or triangle strips: there is nothing to make an atlas of.");
+    return 1;
+  }
+  vtkIdType badPoint = vtkTxk::FindFirstNonFiniteTuple(input->GetPoints()->GetData());
+  if (badPoint >= 0)
+  {
+    vtkErrorMacro("Point " << badPoint << " of the input is NaN or infinite.");
+    return 1;
+  }
+
+  // Triangulate polygons and strips (cell data follow their triangles); verts and lines go.
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(input->GetPoints());
+  surface->SetPolys(input->GetPolys());
+  surface->SetStrips(input->GetStrips());
+  surface->GetPointData()->PassData(input->GetPointData());
+  {
+    // Cell data of polys and strips only: skip the verts' and lines' tuples.
+    const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
+    const vtkIdType count = input->GetNumberOfPolys() + input->GetNumberOfStrips();
+    vtkNew<vtkIdList> ids;
+    ids->SetNumberOfIds(count);
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      ids->SetId(i, first + i);
+    }
+    vtkNew<vtkCellData> cellData;
+    cellData->ShallowCopy(input->GetCellData());
+    vtkTxk::ExtendAttributes(cellData, 0, ids);
+    surface->GetCellData()->ShallowCopy(cellData);
+  }
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(surface);
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  triangulate->Update();
+  vtkPolyData* triangles = triangulate->GetOutput();
+
+  const vtkIdType numPoints = triangles->GetNumberOfPoints();
+  std::vector<double> points(3 * static_cast<std::size_t>(numPoints));
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    triangles->GetPoint(p, points.data() + 3 * p);
+  }
+  std::vector<txk::SeamIndex> connectivity;
+  connectivity.reserve(3 * static_cast<std::size_t>(triangles->GetNumberOfPolys()));
+  {
+    vtkCellArray* polys = triangles->GetPolys();
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
+    {
+      // vtkTriangleFilter leaves only triangles; a degenerate polygon may come out with fewer
+      // points and is skipped (it covers nothing).
+      if (npts == 3)
+      {
+        connectivity.insert(connectivity.end(), pts, pts + 3);
+      }
+      else
+      {
+        connectivity.insert(connectivity.end(), { 0, 0, 0 }); // dropped as a bad triangle
+      }
+    }
+  }
+  std::vector<int> groups;
+  txk::AtlasMesh mesh;
+  mesh.NumberOfPoints = numPoints;
+  mesh.Points = points.data();
+  mesh.NumberOfTriangles = static_cast<txk::SeamIndex>(connectivity.size() / 3);
+  mesh.Triangles = connectivity.data();
+  if (this->MaterialArrayName && *this->MaterialArrayName)
+  {
+    vtkDataArray* material = triangles->GetCellData()->GetArray(this->MaterialArrayName);
+    if (!material || material->GetNumberOfComponents() != 1)
+    {
+      vtkErrorMacro("The material array '" << this->MaterialArrayName
+                                           << "' is not a one-component cell array of the input.");
+      return 1;
+    }
+    groups.resize(static_cast<std::size_t>(mesh.NumberOfTriangles));
+    for (vtkIdType t = 0; t < mesh.NumberOfTriangles; ++t)
+    {
+      groups[t] = static_cast<int>(material->GetTuple1(t));
+    }
+    mesh.TriangleGroup = groups.data();
+  }
+  txk::AtlasOptions options;
+  options.MaxNormalDeviationDegrees = this->MaxNormalDeviation;
+  options.FeatureAngleDegrees = this->RespectFeatureEdges ? this->FeatureAngle : 0.0;
+  options.MaxChartArea = this->MaxChartArea;
+  options.MaxCharts = this->MaxCharts;
+  options.MaxChartTriangles = this->MaxChartTriangles;
+  options.Resolution = this->Resolution;
+  options.MipLevels = this->MipLevels;
+  options.GutterTexels = this->GutterTexels;
+  options.RotateCharts = this->RotateCharts;
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh, options);
+  if (!result.Success)
+  {
+    vtkErrorMacro("No atlas: " << result.Error << ".");
+    return 1;
+  }
+
+  // Points: one copy per (point, chart), with every point array.
+  const auto numVertices = static_cast<vtkIdType>(result.VertexSource.size());
+  vtkNew<vtkIdList> sources;
+  sources->SetNumberOfIds(numVertices);
+  for (vtkIdType v = 0; v < numVertices; ++v)
+  {
+    sources->SetId(v, result.VertexSource[v]);
+  }
+  vtkNew<vtkPoints> outPoints;
+  outPoints->SetDataType(triangles->GetPoints()->GetDataType());
+  outPoints->SetNumberOfPoints(numVertices);
+  // InsertTuples(destination ids, source ids, source).
+  vtkNew<vtkIdList> destination;
+  destination->SetNumberOfIds(numVertices);
+  for (vtkIdType v = 0; v < numVertices; ++v)
+  {
+    destination->SetId(v, v);
+  }
+  outPoints->GetData()->InsertTuples(destination, sources, triangles->GetPoints()->GetData());
+  output->SetPoints(outPoints);
+  output->GetPointData()->ShallowCopy(triangles->GetPointData());
+  if (output->GetPointData()->GetArray("TCoords"))
+  {
+    output->GetPointData()->RemoveArray("TCoords");
+  }
+  vtkTxk::ExtendAttributes(output->GetPointData(), 0, sources);
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetName("TCoords");
+  tcoords->SetNumberOfComponents(2);
+  tcoords->SetNumberOfTuples(numVertices);
+  for (vtkIdType k = 0; k < 2 * numVertices; ++k)
+  {
+    tcoords->SetValue(k, static_cast<float>(result.UV[k]));
+  }
+  output->GetPointData()->SetTCoords(tcoords);
+
+  // Cells: the kept triangles in input order, with their cell data.
+  vtkNew<vtkIdList> kept;
+  for (vtkIdType t = 0; t < mesh.NumberOfTriangles; ++t)
+  {
+    if (result.ChartOfTriangle[t] >= 0)
+    {
+      kept->InsertNextId(t);
+    }
+  }
+  const vtkIdType numKept = kept->GetNumberOfIds();
+  vtkNew<vtkTypeInt64Array> offsets, cellPoints;
+  offsets->SetNumberOfValues(numKept + 1);
+  cellPoints->SetNumberOfValues(3 * numKept);
+  for (vtkIdType k = 0; k < numKept; ++k)
+  {
+    const vtkIdType t = kept->GetId(k);
+    offsets->SetValue(k, 3 * k);
+    for (int j = 0; j < 3; ++j)
+    {
+      cellPoints->SetValue(3 * k + j, result.Triangles[3 * t + j]);
+    }
+  }
+  offsets->SetValue(numKept, 3 * numKept);
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, cellPoints);
+  output->SetPolys(polys);
+  output->GetCellData()->ShallowCopy(triangles->GetCellData());
+  vtkTxk::ExtendAttributes(output->GetCellData(), 0, kept);
+
+  vtkNew<vtkIntArray> chartIds;
+  chartIds->SetName("ChartId");
+  chartIds->SetNumberOfValues(numKept);
+  auto l2 = NewFloatArray("L2Stretch", numKept);
+  auto linf = NewFloatArray("LinfStretch", numKept);
+  auto conformal = NewFloatArray("ConformalDistortion", numKept);
+  auto area = NewFloatArray("AreaDistortion", numKept);
+  for (vtkIdType k = 0; k < numKept; ++k)
+  {
+    chartIds->SetValue(k, result.ChartOfTriangle[kept->GetId(k)]);
+    const txk::TriangleDistortion& d = result.Evaluation.Triangles[k];
+    l2->SetValue(k, d.L2);
+    linf->SetValue(k, d.Linf);
+    conformal->SetValue(k, d.Conformal);
+    area->SetValue(k, d.Area);
+  }
+  for (vtkAbstractArray* array : { static_cast<vtkAbstractArray*>(chartIds.Get()),
+         static_cast<vtkAbstractArray*>(l2), static_cast<vtkAbstractArray*>(linf),
+         static_cast<vtkAbstractArray*>(conformal), static_cast<vtkAbstractArray*>(area) })
+  {
+    output->GetCellData()->RemoveArray(array->GetName());
+    output->GetCellData()->AddArray(array);
+  }
+
+  // Totals and per-chart measures.
+  const txk::AtlasEvaluation& e = result.Evaluation;
+  vtkNew<vtkFieldData> field;
+  if (input->GetFieldData())
+  {
+    field->ShallowCopy(input->GetFieldData());
+  }
+  AddFieldValue(field, "AtlasL2Stretch", e.L2);
+  AddFieldValue(field, "AtlasLinfStretch", e.Linf);
+  AddFieldValue(field, "AtlasConformalDistortion", e.Conformal);
+  AddFieldValue(field, "AtlasAreaDistortion", e.Area);
+  AddFieldValue(field, "AtlasUtilization", e.Utilization);
+  AddFieldValue(field, "AtlasChartCount", result.NumberOfCharts);
+  AddFieldValue(field, "AtlasFlippedTriangles", e.Flipped);
+  AddFieldValue(field, "AtlasOverlappingTrianglePairs", e.OverlappingPairs);
+  AddFieldValue(field, "AtlasOverlappingCharts", e.OverlappingCharts);
+  AddFieldValue(field, "AtlasGutterTexels", result.GutterTexels);
+  AddFieldValue(field, "AtlasTexelsPerUnit", result.TexelsPerUnit);
+  AddFieldValue(field, "AtlasResolution", this->Resolution);
+  AddFieldValue(field, "AtlasDroppedDegenerateTriangles", result.DroppedDegenerate + result.DroppedBadIndex);
+  AddFieldValue(field, "AtlasDroppedDuplicateTriangles", result.DroppedDuplicate);
+  AddFieldValue(field, "AtlasNonManifoldEdges", result.NonManifoldEdges);
+  AddFieldValue(field, "AtlasInconsistentEdges", result.InconsistentEdges);
+  AddFieldValue(field, "AtlasUnreferencedPoints", result.UnreferencedPoints);
+  const auto numCharts = static_cast<vtkIdType>(e.Charts.size());
+  vtkNew<vtkDoubleArray> chartL2, chartLinf, chartConformal, chartArea, chartSurface, chartCount;
+  const std::pair<vtkDoubleArray*, const char*> chartArrays[] = { { chartL2, "ChartL2Stretch" },
+    { chartLinf, "ChartLinfStretch" }, { chartConformal, "ChartConformalDistortion" },
+    { chartArea, "ChartAreaDistortion" }, { chartSurface, "ChartSurfaceArea" },
+    { chartCount, "ChartTriangleCount" } };
+  for (const auto& entry : chartArrays)
+  {
+    entry.first->SetName(entry.second);
+    entry.first->SetNumberOfValues(numCharts);
+  }
+  for (vtkIdType c = 0; c < numCharts; ++c)
+  {
+    chartL2->SetValue(c, e.Charts[c].L2);
+    chartLinf->SetValue(c, e.Charts[c].Linf);
+    chartConformal->SetValue(c, e.Charts[c].Conformal);
+    chartArea->SetValue(c, e.Charts[c].Area);
+    chartSurface->SetValue(c, e.Charts[c].SurfaceArea);
+    chartCount->SetValue(c, static_cast<double>(e.Charts[c].NumberOfTriangles));
+  }
+  for (const auto& entry : chartArrays)
+  {
+    field->AddArray(entry.first);
+  }
+  output->SetFieldData(field);
+
+  this->L2Stretch = e.L2;
+  this->LinfStretch = e.Linf;
+  this->Utilization = e.Utilization;
+  this->NumberOfCharts = result.NumberOfCharts;
+  this->NumberOfFlippedTriangles = e.Flipped;
+  this->NumberOfOverlaps = e.OverlappingPairs;
+  return 1;
+}

@@ -1,0 +1,160 @@
+/**
+ * @class   vtkTxkTextureAtlas
+ * @brief   texture atlas of a surface: charts, low-distortion flattening, packing, distortion
+ *
+ * Cuts the input surface into charts, flattens each chart with a least-squares conformal map
+ * and packs the charts into [0,1]^2 for a Resolution x Resolution texture, with a gutter sized
+ * for MipLevels levels of mip-mapping (see txk/Atlas.h for the algorithm):
+ *  - charts grow by region growing while triangle normals stay within MaxNormalDeviation
+ *    degrees of the chart's mean normal; with RespectFeatureEdges, edges whose dihedral angle
+ *    exceeds FeatureAngle are never crossed; with MaterialArrayName set, neither is a change of
+ *    that integer cell array; MaxCharts, MaxChartArea and MaxChartTriangles limit the count and size
+ *    of charts;
+ *  - every chart is a topological disk (charts that are not are split);
+ *  - no flipped triangle: a chart whose conformal map flips or overlaps itself is projected to
+ *    its plane when that is clean, and split otherwise;
+ *  - the gutter: charts are at least 2^MipLevels texels apart at level 0 (GutterTexels >= 0
+ *    sets it directly), so no texel of levels 0..MipLevels mixes two charts.
+ *
+ * Input repair (counts in the field data): polygons and triangle strips are triangulated;
+ * degenerate triangles (no area, a repeated point), triangles with a NaN or infinite point and
+ * repeated triangles are dropped; unreferenced points are not passed; an edge shared by three or
+ * more triangles, or by two with opposite orientations, is cut (charts never cross it), and a
+ * vertex where charts or fans meet gets one copy per chart, so non-manifold edges and vertices
+ * are split. Vertices and lines are not passed. Several connected components are fine. An input
+ * without any triangle with an area gives one error and an empty output.
+ *
+ * Output: the kept triangles (input order, their cell data copied), with seams split: a point on
+ * a chart boundary has one copy per chart, each copy carrying every point array of the input.
+ * Point array "TCoords" (2 floats, the active texture coordinates); cell arrays "ChartId"
+ * (int), "L2Stretch", "LinfStretch" (Sander et al.'s stretch, normalized so that a uniform
+ * scale of the atlas is 1), "ConformalDistortion" (ratio of the singular values, 1 = angles
+ * kept) and "AreaDistortion" (max(r, 1/r) of the normalized area ratio, 1 = areas kept); field
+ * data with the totals ("AtlasL2Stretch", "AtlasLinfStretch", "AtlasConformalDistortion",
+ * "AtlasAreaDistortion", "AtlasUtilization", "AtlasChartCount", "AtlasFlippedTriangles",
+ * "AtlasOverlappingTrianglePairs", "AtlasGutterTexels", "AtlasTexelsPerUnit", the repair counts)
+ * and per-chart arrays (one tuple per chart: "ChartL2Stretch", "ChartLinfStretch",
+ * "ChartConformalDistortion", "ChartAreaDistortion", "ChartSurfaceArea", "ChartTriangleCount").
+ */
+#ifndef vtkTxkTextureAtlas_h
+#define vtkTxkTextureAtlas_h
+
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkTxkFiltersAtlasModule.h"
+
+class VTKTXKFILTERSATLAS_EXPORT vtkTxkTextureAtlas : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkTxkTextureAtlas* New();
+  vtkTypeMacro(vtkTxkTextureAtlas, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Largest angle in degrees between a triangle's normal and its chart's mean normal (40).
+  vtkSetClampMacro(MaxNormalDeviation, double, 0.1, 179.0);
+  vtkGetMacro(MaxNormalDeviation, double);
+  ///@}
+
+  ///@{
+  /// At most this many charts from charting (0: no limit): the normal limit is widened until
+  /// charting gives no more; disk splits and flip fallbacks may still add a few.
+  vtkSetClampMacro(MaxCharts, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaxCharts, int);
+  ///@}
+
+  ///@{
+  /// Largest chart area in the mesh's units (0: no limit).
+  vtkSetClampMacro(MaxChartArea, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaxChartArea, double);
+  ///@}
+
+  ///@{
+  /// Most triangles in a chart (0: no limit; 20000 by default: the sparse factorization of a
+  /// chart costs more than linearly in its size, so the limit keeps big meshes linear).
+  vtkSetClampMacro(MaxChartTriangles, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaxChartTriangles, int);
+  ///@}
+
+  ///@{
+  /// Whether sharp edges (dihedral angle above FeatureAngle degrees, default 60) are chart
+  /// boundaries (off).
+  vtkSetMacro(RespectFeatureEdges, bool);
+  vtkGetMacro(RespectFeatureEdges, bool);
+  vtkBooleanMacro(RespectFeatureEdges, bool);
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /// An integer cell array (e.g. material ids) whose changes are chart boundaries (none).
+  vtkSetStringMacro(MaterialArrayName);
+  vtkGetStringMacro(MaterialArrayName);
+  ///@}
+
+  ///@{
+  /// Texels along each side of the square texture the atlas is packed for (1024).
+  vtkSetClampMacro(Resolution, int, 8, 65536);
+  vtkGetMacro(Resolution, int);
+  ///@}
+
+  ///@{
+  /// Mip levels below level 0 the gutter must survive (2): the gutter is 2^MipLevels texels.
+  vtkSetClampMacro(MipLevels, int, 0, 10);
+  vtkGetMacro(MipLevels, int);
+  ///@}
+
+  ///@{
+  /// The gutter in level-0 texels; negative (default -1): 2^MipLevels.
+  vtkSetMacro(GutterTexels, double);
+  vtkGetMacro(GutterTexels, double);
+  ///@}
+
+  ///@{
+  /// Rotate charts for a tight packing (on).
+  vtkSetMacro(RotateCharts, bool);
+  vtkGetMacro(RotateCharts, bool);
+  vtkBooleanMacro(RotateCharts, bool);
+  ///@}
+
+  ///@{
+  /// Results of the last update: normalized L2 and Linf stretch, utilization, chart count,
+  /// flipped triangles and overlapping triangle pairs (all 0 after a failed update).
+  vtkGetMacro(L2Stretch, double);
+  vtkGetMacro(LinfStretch, double);
+  vtkGetMacro(Utilization, double);
+  vtkGetMacro(NumberOfCharts, int);
+  vtkGetMacro(NumberOfFlippedTriangles, vtkIdType);
+  vtkGetMacro(NumberOfOverlaps, vtkIdType);
+  ///@}
+
+protected:
+  vtkTxkTextureAtlas();
+  ~vtkTxkTextureAtlas() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  vtkTxkTextureAtlas(const vtkTxkTextureAtlas&) = delete;
+  void operator=(const vtkTxkTextureAtlas&) = delete;
+
+  double MaxNormalDeviation = 40.0;
+  int MaxCharts = 0;
+  double MaxChartArea = 0.0;
+  int MaxChartTriangles = 20000;
+  bool RespectFeatureEdges = false;
+  double FeatureAngle = 60.0;
+  char* MaterialArrayName = nullptr;
+  int Resolution = 1024;
+  int MipLevels = 2;
+  double GutterTexels = -1.0;
+  bool RotateCharts = true;
+
+  double L2Stretch = 0.0;
+  double LinfStretch = 0.0;
+  double Utilization = 0.0;
+  int NumberOfCharts = 0;
+  vtkIdType NumberOfFlippedTriangles = 0;
+  vtkIdType NumberOfOverlaps = 0;
+};
+
+#endif

@@ -1,0 +1,653 @@
+#include "txk/Atlas.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+
+struct Mesh
+{
+  std::vector<double> Points;
+  std::vector<txk::SeamIndex> Triangles;
+
+  txk::SeamIndex AddPoint(double x, double y, double z)
+  {
+    this->Points.insert(this->Points.end(), { x, y, z });
+    return static_cast<txk::SeamIndex>(this->Points.size() / 3) - 1;
+  }
+  void AddTriangle(txk::SeamIndex a, txk::SeamIndex b, txk::SeamIndex c)
+  {
+    this->Triangles.insert(this->Triangles.end(), { a, b, c });
+  }
+  txk::AtlasMesh View() const
+  {
+    txk::AtlasMesh view;
+    view.NumberOfPoints = static_cast<txk::SeamIndex>(this->Points.size() / 3);
+    view.Points = this->Points.data();
+    view.NumberOfTriangles = static_cast<txk::SeamIndex>(this->Triangles.size() / 3);
+    view.Triangles = this->Triangles.data();
+    return view;
+  }
+};
+
+// An n x n grid of squares (two triangles each) on [0,1]^2 in the plane z = 0, counter-clockwise
+// seen from +z.
+Mesh PlanarSquare(int n, double offset = 0.0)
+{
+  Mesh mesh;
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      mesh.AddPoint(offset + double(i) / n, offset + double(j) / n, offset);
+    }
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const txk::SeamIndex a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      mesh.AddTriangle(a, b, d);
+      mesh.AddTriangle(a, d, c);
+    }
+  }
+  return mesh;
+}
+
+// A closed unit cube with every face an n x n grid; shared points, outward orientation.
+Mesh Cube(int n)
+{
+  Mesh mesh;
+  // Each face: origin corner and two edge directions whose cross product points outwards.
+  const double faces[6][9] = {
+    { 0, 0, 0, 0, 1, 0, 1, 0, 0 }, // z = 0, normal -z
+    { 0, 0, 1, 1, 0, 0, 0, 1, 0 }, // z = 1
+    { 0, 0, 0, 1, 0, 0, 0, 0, 1 }, // y = 0, normal -y
+    { 0, 1, 0, 0, 0, 1, 1, 0, 0 }, // y = 1
+    { 0, 0, 0, 0, 0, 1, 0, 1, 0 }, // x = 0, normal -x
+    { 1, 0, 0, 0, 1, 0, 0, 0, 1 }, // x = 1
+  };
+  std::vector<std::pair<std::array<long, 3>, txk::SeamIndex>> known;
+  auto point = [&](double x, double y, double z) {
+    const std::array<long, 3> key = { std::lround(x * n), std::lround(y * n), std::lround(z * n) };
+    for (const auto& k : known)
+    {
+      if (k.first == key)
+      {
+        return k.second;
+      }
+    }
+    const txk::SeamIndex id = mesh.AddPoint(x, y, z);
+    known.emplace_back(key, id);
+    return id;
+  };
+  for (const auto& f : faces)
+  {
+    std::vector<txk::SeamIndex> ids;
+    for (int j = 0; j <= n; ++j)
+    {
+      for (int i = 0; i <= n; ++i)
+      {
+        const double s = double(i) / n, t = double(j) / n;
+        ids.push_back(point(f[0] + s * f[3] + t * f[6], f[1] + s * f[4] + t * f[7],
+          f[2] + s * f[5] + t * f[8]));
+      }
+    }
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const txk::SeamIndex a = ids[j * (n + 1) + i], b = ids[j * (n + 1) + i + 1],
+                             c = ids[(j + 1) * (n + 1) + i], d = ids[(j + 1) * (n + 1) + i + 1];
+        mesh.AddTriangle(a, b, d);
+        mesh.AddTriangle(a, d, c);
+      }
+    }
+  }
+  return mesh;
+}
+
+// A closed UV sphere: poles as single points, outward orientation.
+Mesh UVSphere(int rings, int segments, double bump = 0.0)
+{
+  Mesh mesh;
+  auto radius = [&](double theta, double phi) {
+    return 1.0 + bump * std::sin(6 * theta) * std::sin(6 * phi);
+  };
+  const txk::SeamIndex north = mesh.AddPoint(0, 0, 1);
+  for (int r = 1; r < rings; ++r)
+  {
+    const double theta = Pi * r / rings;
+    for (int s = 0; s < segments; ++s)
+    {
+      const double phi = 2 * Pi * s / segments;
+      const double rad = radius(theta, phi);
+      mesh.AddPoint(rad * std::sin(theta) * std::cos(phi), rad * std::sin(theta) * std::sin(phi),
+        rad * std::cos(theta));
+    }
+  }
+  const txk::SeamIndex south = mesh.AddPoint(0, 0, -1);
+  auto ring = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
+  for (int s = 0; s < segments; ++s)
+  {
+    mesh.AddTriangle(north, ring(1, s), ring(1, s + 1));
+    mesh.AddTriangle(south, ring(rings - 1, s + 1), ring(rings - 1, s));
+  }
+  for (int r = 1; r + 1 < rings; ++r)
+  {
+    for (int s = 0; s < segments; ++s)
+    {
+      mesh.AddTriangle(ring(r, s), ring(r + 1, s), ring(r + 1, s + 1));
+      mesh.AddTriangle(ring(r, s), ring(r + 1, s + 1), ring(r, s + 1));
+    }
+  }
+  return mesh;
+}
+
+// An open cylinder of radius 1 and height 2 around z, outward orientation.
+Mesh Cylinder(int rings, int segments)
+{
+  Mesh mesh;
+  for (int r = 0; r <= rings; ++r)
+  {
+    for (int s = 0; s < segments; ++s)
+    {
+      const double phi = 2 * Pi * s / segments;
+      mesh.AddPoint(std::cos(phi), std::sin(phi), 2.0 * r / rings);
+    }
+  }
+  for (int r = 0; r < rings; ++r)
+  {
+    for (int s = 0; s < segments; ++s)
+    {
+      const txk::SeamIndex a = r * segments + s, b = r * segments + (s + 1) % segments,
+                           c = a + segments, d = b + segments;
+      mesh.AddTriangle(a, b, d);
+      mesh.AddTriangle(a, d, c);
+    }
+  }
+  return mesh;
+}
+
+// Signed uv area of every output triangle is positive, uv in [0,1], and charts are disks.
+void ExpectValidAtlas(const Mesh& mesh, const txk::AtlasResult& result)
+{
+  ASSERT_TRUE(result.Success) << result.Error;
+  EXPECT_EQ(result.Evaluation.Flipped, 0);
+  EXPECT_EQ(result.Evaluation.OverlappingPairs, 0);
+  for (double value : result.UV)
+  {
+    EXPECT_GE(value, 0.0);
+    EXPECT_LE(value, 1.0);
+  }
+  // Every output vertex belongs to one chart and copies one input point; per chart the
+  // Euler characteristic is 1 with exactly one boundary loop.
+  const auto numTriangles = mesh.Triangles.size() / 3;
+  std::vector<std::int32_t> chartOfVertex(result.VertexSource.size(), -1);
+  std::vector<std::vector<txk::SeamIndex>> chartTriangles(result.NumberOfCharts);
+  for (std::size_t t = 0; t < numTriangles; ++t)
+  {
+    const std::int32_t chart = result.ChartOfTriangle[t];
+    if (chart < 0)
+    {
+      continue;
+    }
+    chartTriangles[chart].push_back(static_cast<txk::SeamIndex>(t));
+    for (int k = 0; k < 3; ++k)
+    {
+      const txk::SeamIndex v = result.Triangles[3 * t + k];
+      ASSERT_GE(v, 0);
+      EXPECT_EQ(result.VertexSource[v], mesh.Triangles[3 * t + k]);
+      EXPECT_TRUE(chartOfVertex[v] < 0 || chartOfVertex[v] == chart);
+      chartOfVertex[v] = chart;
+    }
+  }
+  for (std::int32_t c = 0; c < result.NumberOfCharts; ++c)
+  {
+    std::set<std::pair<txk::SeamIndex, txk::SeamIndex>> directed;
+    std::set<txk::SeamIndex> vertices;
+    for (txk::SeamIndex t : chartTriangles[c])
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        directed.emplace(result.Triangles[3 * t + k], result.Triangles[3 * t + (k + 1) % 3]);
+        vertices.insert(result.Triangles[3 * t + k]);
+      }
+    }
+    std::size_t boundary = 0, interior = 0;
+    for (const auto& e : directed)
+    {
+      (directed.count({ e.second, e.first }) ? interior : boundary) += 1;
+    }
+    const long long edges = static_cast<long long>(boundary + interior / 2);
+    EXPECT_EQ(static_cast<long long>(vertices.size()) - edges +
+        static_cast<long long>(chartTriangles[c].size()),
+      1)
+      << "chart " << c;
+    EXPECT_GT(boundary, 0U);
+  }
+}
+
+} // namespace
+
+TEST(Atlas, PlanarSquareIsOneChartWithoutStretch)
+{
+  const Mesh mesh = PlanarSquare(8);
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.NumberOfCharts, 1);
+  // No seams: one output vertex per input point.
+  EXPECT_EQ(result.VertexSource.size(), mesh.Points.size() / 3);
+  EXPECT_NEAR(result.Evaluation.L2, 1.0, 1e-9);
+  EXPECT_NEAR(result.Evaluation.Linf, 1.0, 1e-9);
+  EXPECT_NEAR(result.Evaluation.Conformal, 1.0, 1e-9);
+  EXPECT_NEAR(result.Evaluation.Area, 1.0, 1e-9);
+  // One square chart with a 4-texel gutter (2 mip levels) at 1024: (1024 - 4)^2 / 1024^2 at best.
+  EXPECT_EQ(result.GutterTexels, 4.0);
+  EXPECT_GT(result.Evaluation.Utilization, 0.97);
+  EXPECT_LE(result.Evaluation.Utilization, std::pow(1020.0 / 1024.0, 2) + 1e-9);
+}
+
+TEST(Atlas, FarFromOriginSquareKeepsItsShape)
+{
+  const Mesh mesh = PlanarSquare(4, 1e7);
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.NumberOfCharts, 1);
+  EXPECT_NEAR(result.Evaluation.L2, 1.0, 1e-6);
+}
+
+TEST(Atlas, CubeGivesSixUndistortedCharts)
+{
+  const Mesh mesh = Cube(4);
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.NumberOfCharts, 6);
+  EXPECT_NEAR(result.Evaluation.L2, 1.0, 1e-9);
+  EXPECT_NEAR(result.Evaluation.Linf, 1.0, 1e-9);
+  EXPECT_NEAR(result.Evaluation.Area, 1.0, 1e-9);
+  // Each chart is one face: 25 own vertices, so 150 in all.
+  EXPECT_EQ(result.VertexSource.size(), 150U);
+  for (const auto& chart : result.Evaluation.Charts)
+  {
+    EXPECT_NEAR(chart.SurfaceArea, 1.0, 1e-9);
+    EXPECT_EQ(chart.NumberOfTriangles, 32);
+  }
+}
+
+TEST(Atlas, SphereChartsAreDisksWithLowStretch)
+{
+  const Mesh mesh = UVSphere(48, 96);
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
+  ExpectValidAtlas(mesh, result);
+  EXPECT_GE(result.NumberOfCharts, 6);
+  EXPECT_LE(result.NumberOfCharts, 60);
+  EXPECT_LT(result.Evaluation.L2, 1.1);
+  EXPECT_GT(result.Evaluation.Utilization, 0.6);
+  // A closed surface cannot be one disk: charting must have cut it.
+  EXPECT_GT(result.VertexSource.size(), mesh.Points.size() / 3);
+}
+
+TEST(Atlas, CylinderChartsAreDisksWithoutStretch)
+{
+  const Mesh mesh = Cylinder(10, 64);
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
+  ExpectValidAtlas(mesh, result);
+  // A cylinder is developable: LSCM flattens its strips almost exactly (chords of a faceted
+  // cylinder are flat, so every chart is isometric to the plane).
+  EXPECT_LT(result.Evaluation.L2, 1.01);
+  EXPECT_LT(result.Evaluation.Conformal, 1.01);
+}
+
+TEST(Atlas, BumpySphereHasNoFlipsOrOverlaps)
+{
+  const Mesh mesh = UVSphere(40, 80, 0.08);
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
+  ExpectValidAtlas(mesh, result);
+  EXPECT_LT(result.Evaluation.L2, 1.2);
+}
+
+namespace
+{
+double SegmentDistance(const double* a, const double* b, const double* c, const double* d)
+{
+  // Segments that do not cross: the distance is reached at an end point of one of them.
+  auto pointToSegment = [](const double* p, const double* s0, const double* s1) {
+    const double ex = s1[0] - s0[0], ey = s1[1] - s0[1];
+    const double lengthSquared = ex * ex + ey * ey;
+    double t = lengthSquared > 0.0 ? ((p[0] - s0[0]) * ex + (p[1] - s0[1]) * ey) / lengthSquared : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    return std::hypot(p[0] - s0[0] - t * ex, p[1] - s0[1] - t * ey);
+  };
+  return std::min({ pointToSegment(a, c, d), pointToSegment(b, c, d), pointToSegment(c, a, b),
+    pointToSegment(d, a, b) });
+}
+} // namespace
+
+// Round charts nest into each other's holes with the raster packer: every pair of triangles of
+// different charts must still be the full gutter apart (not only their bounding boxes), and
+// every chart half the gutter from the border.
+TEST(Atlas, RasterPackingKeepsTheGutterBetweenNestedCharts)
+{
+  const Mesh mesh = UVSphere(12, 24, 0.1);
+  txk::AtlasOptions options;
+  options.Resolution = 256;
+  options.MipLevels = 2;
+  options.MaxNormalDeviationDegrees = 25.0;
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, result);
+  ASSERT_GE(result.NumberOfCharts, 6);
+  const double gutter = 4.0;
+  std::vector<double> texels(result.UV.size());
+  for (std::size_t i = 0; i < texels.size(); ++i)
+  {
+    texels[i] = result.UV[i] * options.Resolution;
+    EXPECT_GE(texels[i], 0.5 * gutter - 1e-6);
+    EXPECT_LE(texels[i], options.Resolution - 0.5 * gutter + 1e-6);
+  }
+  double closest = std::numeric_limits<double>::infinity();
+  const std::size_t n = result.Triangles.size() / 3;
+  for (std::size_t a = 0; a < n; ++a)
+  {
+    for (std::size_t b = a + 1; b < n; ++b)
+    {
+      if (result.ChartOfTriangle[a] < 0 || result.ChartOfTriangle[b] < 0 ||
+        result.ChartOfTriangle[a] == result.ChartOfTriangle[b])
+      {
+        continue;
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          closest = std::min(closest,
+            SegmentDistance(&texels[2 * result.Triangles[3 * a + i]],
+              &texels[2 * result.Triangles[3 * a + (i + 1) % 3]],
+              &texels[2 * result.Triangles[3 * b + j]],
+              &texels[2 * result.Triangles[3 * b + (j + 1) % 3]]));
+        }
+      }
+    }
+  }
+  EXPECT_GE(closest, gutter - 1e-6);
+  // Not much more than the gutter either: the packer nests charts closely.
+  EXPECT_LT(closest, 3.0 * gutter);
+  // 256 texels with a 4-texel gutter around some 20 charts: the gutter takes a large share.
+  EXPECT_GT(result.Evaluation.Utilization, 0.3);
+}
+
+TEST(Atlas, GutterGrowsWithMipLevelsAndSeparatesCharts)
+{
+  const Mesh mesh = Cube(2);
+  txk::AtlasOptions options;
+  options.Resolution = 256;
+  for (int levels : { 0, 2, 4 })
+  {
+    options.MipLevels = levels;
+    const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
+    ExpectValidAtlas(mesh, result);
+    const double gutter = std::ldexp(1.0, levels);
+    EXPECT_EQ(result.GutterTexels, gutter);
+    // Bounding boxes of different charts, in texels, are at least the gutter apart along x or y
+    // (the charts are axis-aligned squares here, so their boxes are the charts), and half of it
+    // from the border.
+    std::vector<std::array<double, 4>> boxes(result.NumberOfCharts,
+      { 1e9, 1e9, -1e9, -1e9 });
+    for (std::size_t t = 0; t < result.ChartOfTriangle.size(); ++t)
+    {
+      auto& box = boxes[result.ChartOfTriangle[t]];
+      for (int k = 0; k < 3; ++k)
+      {
+        const txk::SeamIndex v = result.Triangles[3 * t + k];
+        const double u = result.UV[2 * v] * 256, w = result.UV[2 * v + 1] * 256;
+        box = { std::min(box[0], u), std::min(box[1], w), std::max(box[2], u), std::max(box[3], w) };
+      }
+    }
+    for (std::size_t a = 0; a < boxes.size(); ++a)
+    {
+      EXPECT_GE(boxes[a][0], 0.5 * gutter - 1e-6);
+      EXPECT_GE(boxes[a][1], 0.5 * gutter - 1e-6);
+      EXPECT_LE(boxes[a][2], 256 - 0.5 * gutter + 1e-6);
+      EXPECT_LE(boxes[a][3], 256 - 0.5 * gutter + 1e-6);
+      for (std::size_t b = a + 1; b < boxes.size(); ++b)
+      {
+        const double dx = std::max(boxes[b][0] - boxes[a][2], boxes[a][0] - boxes[b][2]);
+        const double dy = std::max(boxes[b][1] - boxes[a][3], boxes[a][1] - boxes[b][3]);
+        EXPECT_GE(std::max(dx, dy), gutter - 1e-6) << "levels " << levels;
+      }
+    }
+  }
+  options.GutterTexels = 3.0;
+  EXPECT_EQ(txk::AtlasGutterTexels(options), 3.0);
+}
+
+TEST(Atlas, RepairsDegenerateDuplicateAndBadTriangles)
+{
+  Mesh mesh = PlanarSquare(2);
+  const txk::SeamIndex unused = mesh.AddPoint(5, 5, 5); // unreferenced
+  (void)unused;
+  const txk::SeamIndex nanPoint = mesh.AddPoint(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  mesh.AddTriangle(0, 1, 0);        // repeated index
+  mesh.AddTriangle(0, 1, 2);        // collinear points: no area
+  mesh.AddTriangle(0, 4, 8);        // collinear along the diagonal
+  mesh.AddTriangle(4, 8, 0);        // collinear again (and a duplicate of the one before)
+  mesh.AddTriangle(0, 1, 4);        // duplicate of triangle 0 (0, 1, 4)
+  mesh.AddTriangle(4, 1, 0);        // the same points, reversed
+  mesh.AddTriangle(0, 1, 99);       // out of range
+  mesh.AddTriangle(0, 1, nanPoint); // non-finite point
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
+  ASSERT_TRUE(result.Success) << result.Error;
+  EXPECT_EQ(result.DroppedBadIndex, 2);
+  EXPECT_EQ(result.DroppedDegenerate, 4);
+  EXPECT_EQ(result.DroppedDuplicate, 2);
+  EXPECT_EQ(result.UnreferencedPoints, 2);
+  EXPECT_EQ(result.NumberOfCharts, 1);
+  EXPECT_EQ(result.Evaluation.Flipped, 0);
+  EXPECT_EQ(result.Evaluation.OverlappingPairs, 0);
+  EXPECT_NEAR(result.Evaluation.L2, 1.0, 1e-9);
+  for (std::size_t t = 8; t < result.Status.size(); ++t)
+  {
+    EXPECT_NE(result.Status[t], txk::TriangleStatus::Kept);
+    EXPECT_EQ(result.ChartOfTriangle[t], -1);
+    EXPECT_EQ(result.Triangles[3 * t], -1);
+  }
+}
+
+TEST(Atlas, NonManifoldEdgeAndVertexAreCut)
+{
+  // Three triangles on one edge (a "book"), plus two triangles touching at one vertex only.
+  Mesh mesh;
+  const auto a = mesh.AddPoint(0, 0, 0), b = mesh.AddPoint(1, 0, 0);
+  const auto c = mesh.AddPoint(0.5, 1, 0), d = mesh.AddPoint(0.5, -1, 0), e = mesh.AddPoint(0.5, 0, 1);
+  mesh.AddTriangle(a, b, c);
+  mesh.AddTriangle(b, a, d);
+  mesh.AddTriangle(b, a, e);
+  const auto f = mesh.AddPoint(2, 1, 0), g = mesh.AddPoint(2, -1, 0);
+  const auto h = mesh.AddPoint(3, 1, 0), i = mesh.AddPoint(3, -1, 0);
+  const auto bow = mesh.AddPoint(2.5, 0, 0);
+  mesh.AddTriangle(f, g, bow);
+  mesh.AddTriangle(bow, i, h);
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.NonManifoldEdges, 1);
+  // Every triangle of the book is alone; the bowtie's two triangles are two charts (not
+  // neighbours: they share no edge), so the bowtie vertex has two copies.
+  EXPECT_EQ(result.NumberOfCharts, 5);
+  EXPECT_EQ(result.VertexSource.size(), 15U);
+}
+
+TEST(Atlas, InconsistentOrientationIsACut)
+{
+  Mesh mesh;
+  const auto a = mesh.AddPoint(0, 0, 0), b = mesh.AddPoint(1, 0, 0);
+  const auto c = mesh.AddPoint(0, 1, 0), d = mesh.AddPoint(1, 1, 0);
+  mesh.AddTriangle(a, b, d);
+  mesh.AddTriangle(a, c, d); // same direction along a-d as the first: flipped neighbour
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.InconsistentEdges, 1);
+  EXPECT_EQ(result.NumberOfCharts, 2);
+}
+
+TEST(Atlas, FeatureEdgesAndGroupsSplitCharts)
+{
+  const Mesh mesh = PlanarSquare(4);
+  // The middle column line x = 0.5 as feature edges.
+  std::vector<txk::SeamIndex> features;
+  for (int j = 0; j < 4; ++j)
+  {
+    features.push_back(j * 5 + 2);
+    features.push_back((j + 1) * 5 + 2);
+  }
+  txk::AtlasMesh view = mesh.View();
+  view.NumberOfFeatureEdges = 4;
+  view.FeatureEdges = features.data();
+  txk::AtlasResult result = txk::ComputeAtlas(view);
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.NumberOfCharts, 2);
+  // Groups: the lower and upper halves.
+  std::vector<int> group(mesh.Triangles.size() / 3);
+  for (std::size_t t = 0; t < group.size(); ++t)
+  {
+    group[t] = t < group.size() / 2 ? 0 : 1;
+  }
+  view = mesh.View();
+  view.TriangleGroup = group.data();
+  result = txk::ComputeAtlas(view);
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.NumberOfCharts, 2);
+  for (std::size_t t = 0; t < group.size(); ++t)
+  {
+    EXPECT_EQ(result.ChartOfTriangle[t], result.ChartOfTriangle[group[t] == 0 ? 0 : group.size() - 1]);
+  }
+}
+
+TEST(Atlas, SharpFeatureAngleSplitsAFold)
+{
+  // Two squares folded by 60 degrees: one chart at a 70 degree normal limit, two with a 30 degree
+  // feature angle.
+  Mesh mesh;
+  const auto a = mesh.AddPoint(0, 0, 0), b = mesh.AddPoint(1, 0, 0);
+  const auto c = mesh.AddPoint(0, 1, 0), d = mesh.AddPoint(1, 1, 0);
+  const auto e = mesh.AddPoint(0, 1.5, std::sqrt(0.75)), f = mesh.AddPoint(1, 1.5, std::sqrt(0.75));
+  mesh.AddTriangle(a, b, d);
+  mesh.AddTriangle(a, d, c);
+  mesh.AddTriangle(c, d, f);
+  mesh.AddTriangle(c, f, e);
+  txk::AtlasOptions options;
+  options.MaxNormalDeviationDegrees = 70.0;
+  EXPECT_EQ(txk::ComputeAtlas(mesh.View(), options).NumberOfCharts, 1);
+  options.FeatureAngleDegrees = 30.0;
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.NumberOfCharts, 2);
+  EXPECT_NEAR(result.Evaluation.L2, 1.0, 1e-9);
+}
+
+TEST(Atlas, SeveralComponentsArePackedApart)
+{
+  Mesh mesh = Cube(1);
+  const Mesh square = PlanarSquare(3, 5.0);
+  const auto base = static_cast<txk::SeamIndex>(mesh.Points.size() / 3);
+  mesh.Points.insert(mesh.Points.end(), square.Points.begin(), square.Points.end());
+  for (txk::SeamIndex id : square.Triangles)
+  {
+    mesh.Triangles.push_back(id + base);
+  }
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.NumberOfCharts, 7);
+}
+
+TEST(Atlas, MaxChartsWidensTheNormalLimit)
+{
+  const Mesh mesh = UVSphere(24, 48);
+  txk::AtlasOptions options;
+  options.MaxNormalDeviationDegrees = 10.0;
+  const txk::AtlasResult many = txk::ComputeAtlas(mesh.View(), options);
+  options.MaxCharts = 12;
+  const txk::AtlasResult few = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, many);
+  ExpectValidAtlas(mesh, few);
+  EXPECT_GT(many.NumberOfCharts, 12);
+  EXPECT_LT(few.NumberOfCharts, many.NumberOfCharts);
+}
+
+TEST(Atlas, BadInputIsAnError)
+{
+  Mesh empty;
+  txk::AtlasResult result = txk::ComputeAtlas(empty.View());
+  EXPECT_FALSE(result.Success);
+  EXPECT_FALSE(result.Error.empty());
+  Mesh onlyDegenerate = PlanarSquare(1);
+  onlyDegenerate.Triangles = { 0, 1, 1 };
+  result = txk::ComputeAtlas(onlyDegenerate.View());
+  EXPECT_FALSE(result.Success);
+  txk::AtlasOptions options;
+  options.MaxNormalDeviationDegrees = 0.0;
+  EXPECT_FALSE(txk::ComputeAtlas(PlanarSquare(1).View(), options).Success);
+  options = {};
+  options.Resolution = 2;
+  EXPECT_FALSE(txk::ComputeAtlas(PlanarSquare(1).View(), options).Success);
+  // A gutter larger than the atlas leaves no room for any chart.
+  options = {};
+  options.Resolution = 16;
+  options.GutterTexels = 40;
+  result = txk::ComputeAtlas(PlanarSquare(1).View(), options);
+  EXPECT_FALSE(result.Success);
+  EXPECT_FALSE(result.Error.empty());
+}
+
+TEST(AtlasEvaluation, KnownStretchOfAnAffineMap)
+{
+  // One right triangle (legs 1) mapped to uv with u scaled by 2: singular values of uv -> 3D are
+  // 1/2 and 1; after normalization by sqrt(uvArea / area) = sqrt(2): Linf = sqrt(2),
+  // L2 = sqrt((1/4 + 1) / 2) * sqrt(2), conformal 2, area 1.
+  const double points[9] = { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
+  const double uv[6] = { 0, 0, 0.5, 0, 0, 0.25 };
+  const txk::SeamIndex tri[3] = { 0, 1, 2 };
+  // Scale uv so that the map is u = 0.5 x, v = 0.25 y: singular values (of uv -> 3D) 2 and 4.
+  const txk::AtlasEvaluation eval = txk::EvaluateAtlas(3, points, uv, 1, tri, nullptr);
+  const double norm = std::sqrt(0.0625 / 0.5);
+  EXPECT_NEAR(eval.Linf, 4.0 * norm, 1e-12);
+  EXPECT_NEAR(eval.L2, std::sqrt((4.0 + 16.0) / 2.0) * norm, 1e-12);
+  EXPECT_NEAR(eval.Conformal, 2.0, 1e-12);
+  EXPECT_NEAR(eval.Area, 1.0, 1e-12);
+  EXPECT_NEAR(eval.Utilization, 0.0625, 1e-12);
+  EXPECT_EQ(eval.Flipped, 0);
+}
+
+TEST(AtlasEvaluation, CountsFlipsOverlapsAndClipsUtilization)
+{
+  // Two triangles overlapping in uv and one flipped.
+  const double points[18] = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1 };
+  const double uv[12] = { 0, 0, 0.5, 0, 0, 0.5, 0.1, 0.1, 0.6, 0.1, 0.1, 0.6 };
+  const txk::SeamIndex tris[9] = { 0, 1, 2, 3, 4, 5, 0, 2, 1 };
+  const std::int32_t charts[3] = { 0, 1, 2 };
+  const txk::AtlasEvaluation eval = txk::EvaluateAtlas(6, points, uv, 3, tris, charts);
+  EXPECT_EQ(eval.Flipped, 1);
+  // 0-1 overlap, 0-2 coincide (interiors intersect), 1-2 overlap.
+  EXPECT_EQ(eval.OverlappingPairs, 3);
+  EXPECT_EQ(eval.OverlappingCharts, 3);
+  EXPECT_TRUE(std::isinf(eval.Triangles[2].L2));
+  // Triangles sharing only an edge do not overlap.
+  const double uv2[8] = { 0, 0, 1, 0, 1, 1, 0, 1 };
+  const double points2[12] = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0 };
+  const txk::SeamIndex tris2[6] = { 0, 1, 2, 0, 2, 3 };
+  const txk::AtlasEvaluation square = txk::EvaluateAtlas(4, points2, uv2, 2, tris2, nullptr);
+  EXPECT_EQ(square.OverlappingPairs, 0);
+  EXPECT_NEAR(square.Utilization, 1.0, 1e-12);
+  // Half of this triangle is outside the unit square.
+  const double uv3[6] = { 0.5, 0, 1.5, 0, 0.5, 1 };
+  const txk::AtlasEvaluation clipped = txk::EvaluateAtlas(3, points2, uv3, 1, tris2, nullptr);
+  EXPECT_NEAR(clipped.Utilization, 0.5 - 0.125, 1e-12);
+}

@@ -1,0 +1,202 @@
+// Texture atlases: a triangle mesh cut into charts, each flattened with little distortion and
+// packed into the unit square for a target texture resolution, with the distortion measured.
+//
+// ComputeAtlas runs these steps:
+//  1. Repair. Triangles with an index out of range, a repeated index, a non-finite point or no
+//     area (relative to their longest edge) are dropped, as are repeats of a triangle already
+//     seen (same three points in any order). Points no kept triangle uses are ignored.
+//  2. Adjacency. Two kept triangles are neighbours across an edge when exactly two triangles use
+//     the edge and run along it in opposite directions. Every other edge (used once, by three or
+//     more triangles, or by two with opposite orientations) is a cut: charts never cross it.
+//     Edges given as features, edges whose dihedral angle exceeds FeatureAngleDegrees, and edges
+//     between triangles of different groups (e.g. materials) are cuts too.
+//  3. Charting. Charts grow from seeds over neighbours, cheapest triangle first: the cost is the
+//     deviation of the triangle's normal from the chart's mean normal, plus a compactness term
+//     (squared distance from the chart's centroid over the chart's area), minus a reward for
+//     every edge the triangle shares with the chart. A triangle joins only while its normal is
+//     within MaxNormalDeviationDegrees of the chart's mean normal and the chart stays under
+//     MaxChartArea and MaxChartTriangles (20000 by default: the sparse factorization of a chart
+//     costs more than linearly in its size, so this keeps big meshes linear). Then every chart under the mean chart area is
+//     merged into the neighbour it shares the most edges with, when all normals of the merged
+//     chart stay within 1.5 x the normal deviation (at most 89 degrees) of its mean.
+//  4. Disks. A chart must be a topological disk: one boundary loop, no vertex where two boundary
+//     loops touch, and V - E + F = 1. A chart that is not is split in two at the median of its
+//     triangle centroids along its longest axis, and every connected piece is checked again (a
+//     single triangle is always a disk). So non-manifold vertices end up on chart boundaries,
+//     where every chart gets its own copy of them.
+//  5. Parameterization. A chart whose triangles all have the same normal is projected onto its
+//     plane (exact). Other charts get least-squares conformal maps (LSCM): the quadratic energy
+//     sum_T area_T * |J_T - conformal|^2 with two far-apart boundary points pinned, solved with a
+//     sparse Cholesky factorization (Eigen's SimplicialLDLT). A chart with a flipped or empty uv
+//     triangle, or with two of its uv triangles overlapping, is projected onto its best-fit plane
+//     when every triangle faces that plane within 60 degrees and the projection is clean, and is
+//     split in two (step 4) otherwise. The output therefore has no flipped triangle.
+//  6. Packing. Every chart is scaled to its 3D area (one common texels-per-unit for the atlas),
+//     rotated to its minimum-area bounding rectangle, and placed by a raster packer: each chart
+//     is rasterized conservatively (every cell its triangles, dilated by half the gutter, touch)
+//     into a bit mask on a working grid (one cell per texel up to 1024 texels, coarser above),
+//     and charts, largest first, go where the mask fits with the lowest top (then leftmost),
+//     trying 4 rotations by 90 degrees (with 64 charts or fewer, also longest side first, the
+//     better packing kept); rows are scanned from the bottom, so small charts fill the holes
+//     between big ones. Fits are tested 64 cells at a time with bit operations, after
+//     a reject on each row's longest free run. The texels-per-unit is the largest one found (a
+//     few packings, each predicting the next scale from the height it used) that fits the
+//     charts into Resolution x Resolution texels.
+//     The gutter: any two charts are at least GutterTexels texels apart at level 0, and half that
+//     from the border. A level-k texel of a mip pyramid is a 2^k x 2^k block of level-0 texels,
+//     so charts g texels apart never share a texel at level k while g >= 2^k. With GutterTexels
+//     < 0 (the default) the gutter is 2^MipLevels texels, so the charts stay apart on every
+//     level the pyramid will use, and the padding grows with the level count.
+//  7. Evaluation (EvaluateAtlas, also usable on any other parameterization): see below.
+//
+// Output vertices are (point, chart) pairs: a point on the boundary between charts gets one
+// vertex per chart, so seams are split. They are ordered chart by chart, and within a chart by
+// first use in the chart's triangle order.
+#ifndef txk_Atlas_h
+#define txk_Atlas_h
+
+#include "txk/SeamSplit.h" // SeamIndex
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace txk
+{
+
+// A triangle mesh. Pointers are borrowed for the call.
+struct AtlasMesh
+{
+  SeamIndex NumberOfPoints = 0;
+  const double* Points = nullptr; // 3 per point
+  SeamIndex NumberOfTriangles = 0;
+  const SeamIndex* Triangles = nullptr; // 3 point indices per triangle
+  // Optional: point pairs (2 indices each) that charts must not cross.
+  SeamIndex NumberOfFeatureEdges = 0;
+  const SeamIndex* FeatureEdges = nullptr;
+  // Optional: one group per triangle (e.g. a material); charts never cross a change of group.
+  const int* TriangleGroup = nullptr;
+};
+
+struct AtlasOptions
+{
+  double MaxNormalDeviationDegrees = 40.0; // in (0, 180)
+  double FeatureAngleDegrees = 0.0;        // > 0: edges with a larger dihedral angle are cuts
+  double MaxChartArea = 0.0;               // > 0: in the mesh's area units; 0: no limit
+  // > 0: a limit; 0: none. The default bounds the cost of each chart's sparse factorization,
+  // which grows faster than linearly with the chart's size, so big meshes stay linear overall.
+  SeamIndex MaxChartTriangles = 20000;
+  // > 0: when charting gives more charts, it is redone with a larger normal deviation (x1.5
+  // each time, up to 179 degrees); disk splits and flip fallbacks may still add charts.
+  SeamIndex MaxCharts = 0;
+  double CompactnessWeight = 1.0; // weight of the compactness term in the growth cost
+  double BoundaryWeight = 0.25;   // reward per edge a candidate shares with the chart
+  // Merge charts under the mean chart area into the neighbour they share the most edges
+  // with, while the merged normals stay within a cone of 1.5 x the normal deviation (< 90).
+  bool MergeSmallCharts = true;
+  int Resolution = 1024;          // texels along each side of the square atlas, >= 8
+  int MipLevels = 2;              // levels below level 0 the gutter must survive, 0..10
+  double GutterTexels = -1.0;     // >= 0: the gutter; < 0: 2^MipLevels
+  bool RotateCharts = true;       // minimum-area rectangle and 90-degree turns while packing
+};
+
+enum class TriangleStatus : std::uint8_t
+{
+  Kept = 0,
+  BadIndex = 1,   // an index out of range or repeated
+  Degenerate = 2, // no area, or a non-finite point
+  Duplicate = 3   // the same points as an earlier triangle
+};
+
+// Distortion of a map from texture space to the surface, per triangle (Sander et al. 2001):
+// with Gamma >= gamma the singular values of the Jacobian of the uv -> 3D map,
+//  L2 = sqrt((Gamma^2 + gamma^2) / 2) and Linf = Gamma, both times sqrt(uvArea / area) of the
+//  whole mesh (so that a uniform scale of the atlas is 1: an isometry up to scale gives 1);
+//  Conformal = Gamma / gamma (1: angles kept);
+//  Area = max(r, 1/r) with r = (area_T / uvArea_T) * (uvArea / area) (1: areas kept up to scale).
+// A flipped or empty uv triangle gets +inf in all four.
+struct TriangleDistortion
+{
+  float L2 = 0.0F;
+  float Linf = 0.0F;
+  float Conformal = 0.0F;
+  float Area = 0.0F;
+};
+
+struct AtlasEvaluation
+{
+  std::vector<TriangleDistortion> Triangles; // one per evaluated triangle
+  // Per chart (when charts are given): normalized L2 stretch over the chart, area-weighted means
+  // of conformal and area distortion, the largest Linf, 3D and uv area, triangle count.
+  struct Chart
+  {
+    double L2 = 0.0, Linf = 0.0, Conformal = 0.0, Area = 0.0;
+    double SurfaceArea = 0.0, UVArea = 0.0;
+    SeamIndex NumberOfTriangles = 0;
+  };
+  std::vector<Chart> Charts;
+  double L2 = 0.0;        // sqrt(sum area_T L2_T^2 / sum area_T), normalized
+  double Linf = 0.0;      // max Linf_T, normalized
+  double Conformal = 0.0; // area-weighted mean of Conformal_T
+  double MaxConformal = 0.0;
+  double Area = 0.0;      // area-weighted mean of Area_T
+  double SurfaceArea = 0.0;
+  double UVArea = 0.0;    // sum of |uv area|
+  // Fraction of [0,1]^2 covered by uv triangles: their area clipped to the square (exact when
+  // they do not overlap).
+  double Utilization = 0.0;
+  SeamIndex Flipped = 0;            // uv triangles with signed area <= 0
+  SeamIndex OverlappingPairs = 0;   // pairs of uv triangles whose interiors intersect
+  SeamIndex OverlappingCharts = 0;  // distinct chart pairs among them (a chart with itself counts)
+};
+
+// Evaluates a parameterization: triangles index vertices that have a 3D position (vertexPoints:
+// 3 per vertex) and uv (2 per vertex); chartOfTriangle may be null. Overlaps are found with a
+// uniform grid over the uv bounding box (about one triangle per cell), then exact separating-axis
+// tests of the triangle pairs sharing a cell; triangles that only touch along an edge or at a
+// point do not overlap. Linear in the triangle count for meshes with a bounded triangle size.
+AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPoints,
+  const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,
+  const std::int32_t* chartOfTriangle);
+
+struct AtlasResult
+{
+  bool Success = false;
+  std::string Error; // when not Success
+
+  std::vector<TriangleStatus> Status;   // per input triangle
+  std::vector<std::int32_t> ChartOfTriangle; // per input triangle; -1 when dropped
+  // Output vertices: the input point each one copies, and its texture coordinates in [0,1]^2.
+  std::vector<SeamIndex> VertexSource;
+  std::vector<double> UV; // 2 per output vertex
+  // Per input triangle, 3 output vertex indices (-1 for dropped triangles).
+  std::vector<SeamIndex> Triangles;
+  std::int32_t NumberOfCharts = 0;
+  double GutterTexels = 0.0;
+  double TexelsPerUnit = 0.0; // level-0 texels per unit of surface length
+
+  // What repair and charting found.
+  SeamIndex DroppedBadIndex = 0, DroppedDegenerate = 0, DroppedDuplicate = 0;
+  SeamIndex NonManifoldEdges = 0;     // edges used by 3 or more triangles
+  SeamIndex InconsistentEdges = 0;    // edges used twice in the same direction
+  SeamIndex DiskSplits = 0;           // charts split because they were not disks
+  SeamIndex FlipSplits = 0;           // charts split because their LSCM had flips or overlaps
+  SeamIndex PlanarFallbacks = 0;      // charts projected after their LSCM had flips or overlaps
+  SeamIndex UnreferencedPoints = 0;
+
+  // The distortion of the kept triangles (Triangles in input order, dropped ones omitted:
+  // Evaluation.Triangles[k] belongs to the k-th kept triangle).
+  AtlasEvaluation Evaluation;
+
+  // Seconds spent per step.
+  double ChartSeconds = 0.0, ParameterizeSeconds = 0.0, PackSeconds = 0.0, EvaluateSeconds = 0.0;
+};
+
+AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options = {});
+
+// The gutter ComputeAtlas uses for these options, in level-0 texels.
+double AtlasGutterTexels(const AtlasOptions& options);
+
+} // namespace txk
+
+#endif

@@ -1,0 +1,998 @@
+#include "txk/Atlas.h"
+
+#include "AtlasInternal.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace txk
+{
+namespace
+{
+
+using Vec3 = glm::dvec3;
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The kept triangles with their geometry and neighbours across their edges.
+struct CleanMesh
+{
+  SeamIndex NumberOfPoints = 0;
+  const double* Points = nullptr;
+  std::vector<std::array<SeamIndex, 3>> Triangles;
+  std::vector<SeamIndex> InputTriangle; // the input index of each kept triangle
+  std::vector<Vec3> Normal;             // unit
+  std::vector<Vec3> Centroid;
+  std::vector<double> Area;
+  // Neighbour across edge k (points k, k+1) of kept triangle t: Neighbour[3t + k], -1 for a cut.
+  std::vector<SeamIndex> Neighbour;
+
+  Vec3 Point(SeamIndex p) const { return { Points[3 * p], Points[3 * p + 1], Points[3 * p + 2] }; }
+  SeamIndex Size() const { return static_cast<SeamIndex>(Triangles.size()); }
+};
+
+void Repair(const AtlasMesh& mesh, CleanMesh& clean, AtlasResult& result)
+{
+  const SeamIndex numTriangles = mesh.NumberOfTriangles;
+  result.Status.assign(static_cast<std::size_t>(numTriangles), TriangleStatus::Kept);
+  clean.NumberOfPoints = mesh.NumberOfPoints;
+  clean.Points = mesh.Points;
+  for (SeamIndex t = 0; t < numTriangles; ++t)
+  {
+    const SeamIndex* ids = mesh.Triangles + 3 * t;
+    bool inRange = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      inRange = inRange && ids[k] >= 0 && ids[k] < mesh.NumberOfPoints;
+    }
+    if (!inRange || ids[0] == ids[1] || ids[1] == ids[2] || ids[0] == ids[2])
+    {
+      result.Status[t] = TriangleStatus::BadIndex;
+      continue;
+    }
+    const Vec3 p0 = clean.Point(ids[0]), p1 = clean.Point(ids[1]), p2 = clean.Point(ids[2]);
+    const Vec3 cross = glm::cross(p1 - p0, p2 - p0);
+    const double twiceArea = glm::length(cross);
+    const double longest =
+      std::max({ glm::dot(p1 - p0, p1 - p0), glm::dot(p2 - p1, p2 - p1), glm::dot(p0 - p2, p0 - p2) });
+    // Also false for NaN and infinite points.
+    if (!(twiceArea > 1e-12 * longest) || !std::isfinite(twiceArea) || !std::isfinite(longest))
+    {
+      result.Status[t] = TriangleStatus::Degenerate;
+      continue;
+    }
+    clean.Triangles.push_back({ ids[0], ids[1], ids[2] });
+    clean.InputTriangle.push_back(t);
+    clean.Normal.push_back(cross / twiceArea);
+    clean.Centroid.push_back((p0 + p1 + p2) / 3.0);
+    clean.Area.push_back(0.5 * twiceArea);
+  }
+  // Duplicates: sort by the sorted point triple, keep the first of every run.
+  std::vector<SeamIndex> order(clean.Triangles.size());
+  std::iota(order.begin(), order.end(), SeamIndex{ 0 });
+  auto key = [&clean](SeamIndex t) {
+    std::array<SeamIndex, 3> k = clean.Triangles[t];
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  std::vector<std::array<SeamIndex, 3>> keys(clean.Triangles.size());
+  for (std::size_t t = 0; t < keys.size(); ++t)
+  {
+    keys[t] = key(static_cast<SeamIndex>(t));
+  }
+  std::sort(order.begin(), order.end(),
+    [&keys](SeamIndex a, SeamIndex b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
+  std::vector<unsigned char> duplicate(clean.Triangles.size(), 0);
+  bool anyDuplicate = false;
+  for (std::size_t k = 1; k < order.size(); ++k)
+  {
+    if (keys[order[k]] == keys[order[k - 1]])
+    {
+      duplicate[order[k]] = 1;
+      anyDuplicate = true;
+    }
+  }
+  if (anyDuplicate)
+  {
+    std::size_t out = 0;
+    for (std::size_t t = 0; t < clean.Triangles.size(); ++t)
+    {
+      if (duplicate[t])
+      {
+        result.Status[clean.InputTriangle[t]] = TriangleStatus::Duplicate;
+        continue;
+      }
+      clean.Triangles[out] = clean.Triangles[t];
+      clean.InputTriangle[out] = clean.InputTriangle[t];
+      clean.Normal[out] = clean.Normal[t];
+      clean.Centroid[out] = clean.Centroid[t];
+      clean.Area[out] = clean.Area[t];
+      ++out;
+    }
+    clean.Triangles.resize(out);
+    clean.InputTriangle.resize(out);
+    clean.Normal.resize(out);
+    clean.Centroid.resize(out);
+    clean.Area.resize(out);
+  }
+  for (const TriangleStatus status : result.Status)
+  {
+    result.DroppedBadIndex += status == TriangleStatus::BadIndex;
+    result.DroppedDegenerate += status == TriangleStatus::Degenerate;
+    result.DroppedDuplicate += status == TriangleStatus::Duplicate;
+  }
+}
+
+void FindNeighbours(const AtlasMesh& mesh, const AtlasOptions& options, CleanMesh& clean,
+  AtlasResult& result)
+{
+  struct HalfEdge
+  {
+    SeamIndex Low, High, Id; // Id = 3 t + k
+    bool Forward;            // runs from Low to High
+  };
+  const SeamIndex n = clean.Size();
+  std::vector<HalfEdge> edges(static_cast<std::size_t>(3 * n));
+  for (SeamIndex t = 0; t < n; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const SeamIndex a = clean.Triangles[t][k], b = clean.Triangles[t][(k + 1) % 3];
+      edges[3 * t + k] = { std::min(a, b), std::max(a, b), 3 * t + k, a < b };
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [](const HalfEdge& x, const HalfEdge& y) {
+    return x.Low != y.Low ? x.Low < y.Low : (x.High != y.High ? x.High < y.High : x.Id < y.Id);
+  });
+  std::vector<std::pair<SeamIndex, SeamIndex>> features;
+  for (SeamIndex e = 0; e < mesh.NumberOfFeatureEdges && mesh.FeatureEdges; ++e)
+  {
+    const SeamIndex a = mesh.FeatureEdges[2 * e], b = mesh.FeatureEdges[2 * e + 1];
+    features.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  std::sort(features.begin(), features.end());
+  const double cosFeature = options.FeatureAngleDegrees > 0.0
+    ? std::cos(options.FeatureAngleDegrees * 3.14159265358979323846 / 180.0)
+    : -2.0;
+  clean.Neighbour.assign(static_cast<std::size_t>(3 * n), -1);
+  for (std::size_t first = 0; first < edges.size();)
+  {
+    std::size_t last = first + 1;
+    while (last < edges.size() && edges[last].Low == edges[first].Low &&
+      edges[last].High == edges[first].High)
+    {
+      ++last;
+    }
+    const std::size_t count = last - first;
+    if (count >= 3)
+    {
+      ++result.NonManifoldEdges;
+    }
+    else if (count == 2 && edges[first].Forward == edges[first + 1].Forward)
+    {
+      ++result.InconsistentEdges;
+    }
+    else if (count == 2)
+    {
+      const SeamIndex ta = edges[first].Id / 3, tb = edges[first + 1].Id / 3;
+      const bool feature = std::binary_search(
+        features.begin(), features.end(), std::make_pair(edges[first].Low, edges[first].High));
+      const bool sharp = glm::dot(clean.Normal[ta], clean.Normal[tb]) < cosFeature;
+      const bool groupChange = mesh.TriangleGroup &&
+        mesh.TriangleGroup[clean.InputTriangle[ta]] != mesh.TriangleGroup[clean.InputTriangle[tb]];
+      if (!feature && !sharp && !groupChange)
+      {
+        clean.Neighbour[edges[first].Id] = tb;
+        clean.Neighbour[edges[first + 1].Id] = ta;
+      }
+    }
+    first = last;
+  }
+}
+
+// Region growing (txk/Atlas.h, step 3). Returns the charts as lists of kept triangles.
+std::vector<std::vector<SeamIndex>> GrowCharts(
+  const CleanMesh& clean, const AtlasOptions& options, double maxDeviationDegrees)
+{
+  const SeamIndex n = clean.Size();
+  const double cosMax = std::cos(maxDeviationDegrees * 3.14159265358979323846 / 180.0);
+  const double normalScale = 1.0 / std::max(1e-6, 1.0 - cosMax);
+  const double maxArea = options.MaxChartArea > 0.0 ? options.MaxChartArea
+                                                    : std::numeric_limits<double>::infinity();
+  const SeamIndex maxTriangles = options.MaxChartTriangles > 0 ? options.MaxChartTriangles
+                                                               : std::numeric_limits<SeamIndex>::max();
+  std::vector<std::int32_t> chartOf(static_cast<std::size_t>(n), -1);
+  std::vector<std::vector<SeamIndex>> charts;
+  using Entry = std::pair<double, SeamIndex>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
+  for (SeamIndex seed = 0; seed < n; ++seed)
+  {
+    if (chartOf[seed] >= 0)
+    {
+      continue;
+    }
+    const auto chart = static_cast<std::int32_t>(charts.size());
+    charts.emplace_back();
+    std::vector<SeamIndex>& members = charts.back();
+    Vec3 normalSum(0.0), centroidSum(0.0);
+    double area = 0.0;
+    auto add = [&](SeamIndex t) {
+      chartOf[t] = chart;
+      members.push_back(t);
+      normalSum += clean.Normal[t] * clean.Area[t];
+      centroidSum += clean.Centroid[t] * clean.Area[t];
+      area += clean.Area[t];
+    };
+    auto cost = [&](SeamIndex t) {
+      const Vec3 mean = glm::normalize(normalSum);
+      const double deviation = (1.0 - glm::dot(mean, clean.Normal[t])) * normalScale;
+      const Vec3 centre = centroidSum / area;
+      const Vec3 d = clean.Centroid[t] - centre;
+      const double compact = glm::dot(d, d) * 3.14159265358979323846 / (area + clean.Area[t]);
+      int shared = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const SeamIndex nb = clean.Neighbour[3 * t + k];
+        shared += nb >= 0 && chartOf[nb] == chart;
+      }
+      return deviation + options.CompactnessWeight * compact - options.BoundaryWeight * (shared - 1);
+    };
+    auto pushNeighbours = [&](SeamIndex t) {
+      for (int k = 0; k < 3; ++k)
+      {
+        const SeamIndex nb = clean.Neighbour[3 * t + k];
+        if (nb >= 0 && chartOf[nb] < 0)
+        {
+          heap.emplace(cost(nb), nb);
+        }
+      }
+    };
+    add(seed);
+    pushNeighbours(seed);
+    while (!heap.empty())
+    {
+      const auto [queued, t] = heap.top();
+      heap.pop();
+      if (chartOf[t] >= 0)
+      {
+        continue;
+      }
+      const Vec3 mean = glm::normalize(normalSum);
+      if (glm::dot(mean, clean.Normal[t]) < cosMax || area + clean.Area[t] > maxArea ||
+        static_cast<SeamIndex>(members.size()) >= maxTriangles)
+      {
+        continue; // may come back through another neighbour while the mean normal moves
+      }
+      const double now = cost(t);
+      if (now > queued + 1e-9)
+      {
+        heap.emplace(now, t); // its cost went up since it was queued: wait its turn
+        continue;
+      }
+      add(t);
+      pushNeighbours(t);
+    }
+  }
+  return charts;
+}
+
+// Merges every chart smaller than the mean chart area into the neighbour it shares the most
+// edges with, as long as the normals of the merged chart stay within a cone of maxConeDegrees
+// (tracked conservatively as an axis and half-angle per chart). Small charts waste their gutter.
+void MergeSmallCharts(const CleanMesh& clean, const AtlasOptions& options,
+  std::vector<std::vector<SeamIndex>>& charts, double maxConeDegrees)
+{
+  const double maxArea = options.MaxChartArea > 0.0 ? options.MaxChartArea
+                                                    : std::numeric_limits<double>::infinity();
+  const std::size_t maxTriangles = options.MaxChartTriangles > 0
+    ? static_cast<std::size_t>(options.MaxChartTriangles)
+    : std::numeric_limits<std::size_t>::max();
+  const std::size_t numCharts = charts.size();
+  if (numCharts < 2)
+  {
+    return;
+  }
+  const double maxCone = maxConeDegrees * 3.14159265358979323846 / 180.0;
+  std::vector<std::int32_t> chartOf(static_cast<std::size_t>(clean.Size()), -1);
+  struct Info
+  {
+    Vec3 NormalSum{ 0.0 };
+    double Area = 0.0;
+    Vec3 Axis{ 0.0, 0.0, 1.0 };
+    double HalfAngle = 3.14159265358979323846;
+  };
+  std::vector<Info> info(numCharts);
+  double totalArea = 0.0;
+  for (std::size_t c = 0; c < numCharts; ++c)
+  {
+    Info& i = info[c];
+    for (SeamIndex t : charts[c])
+    {
+      chartOf[t] = static_cast<std::int32_t>(c);
+      i.NormalSum += clean.Normal[t] * clean.Area[t];
+      i.Area += clean.Area[t];
+    }
+    const double length = glm::length(i.NormalSum);
+    if (length > 0.0)
+    {
+      i.Axis = i.NormalSum / length;
+      i.HalfAngle = 0.0;
+      for (SeamIndex t : charts[c])
+      {
+        i.HalfAngle = std::max(i.HalfAngle, std::acos(std::clamp(glm::dot(i.Axis, clean.Normal[t]), -1.0, 1.0)));
+      }
+    }
+    totalArea += i.Area;
+  }
+  const double small = totalArea / static_cast<double>(numCharts);
+  std::vector<std::size_t> order(numCharts);
+  std::iota(order.begin(), order.end(), std::size_t{ 0 });
+  std::stable_sort(order.begin(), order.end(),
+    [&info](std::size_t a, std::size_t b) { return info[a].Area < info[b].Area; });
+  auto angle = [](const Vec3& a, const Vec3& b) {
+    return std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0));
+  };
+  std::vector<std::pair<std::int32_t, int>> shared;
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    bool merged = false;
+    for (const std::size_t c : order)
+    {
+      if (charts[c].empty() || info[c].Area >= small)
+      {
+        continue;
+      }
+      shared.clear();
+      for (SeamIndex t : charts[c])
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const SeamIndex nb = clean.Neighbour[3 * t + k];
+          if (nb < 0 || chartOf[nb] == static_cast<std::int32_t>(c))
+          {
+            continue;
+          }
+          auto found = std::find_if(shared.begin(), shared.end(),
+            [&](const std::pair<std::int32_t, int>& e) { return e.first == chartOf[nb]; });
+          if (found == shared.end())
+          {
+            shared.emplace_back(chartOf[nb], 1);
+          }
+          else
+          {
+            ++found->second;
+          }
+        }
+      }
+      std::sort(shared.begin(), shared.end(),
+        [](const auto& a, const auto& b) { return a.second != b.second ? a.second > b.second : a.first < b.first; });
+      for (const auto& [d, count] : shared)
+      {
+        Info& target = info[d];
+        const Vec3 sum = target.NormalSum + info[c].NormalSum;
+        const double length = glm::length(sum);
+        if (!(length > 0.0))
+        {
+          continue;
+        }
+        const Vec3 axis = sum / length;
+        const double cone = std::max(angle(axis, info[c].Axis) + info[c].HalfAngle,
+          angle(axis, target.Axis) + target.HalfAngle);
+        if (cone > maxCone || target.Area + info[c].Area > maxArea ||
+          charts[d].size() + charts[c].size() > maxTriangles)
+        {
+          continue;
+        }
+        for (SeamIndex t : charts[c])
+        {
+          chartOf[t] = d;
+        }
+        charts[d].insert(charts[d].end(), charts[c].begin(), charts[c].end());
+        charts[c].clear();
+        target.NormalSum = sum;
+        target.Area += info[c].Area;
+        target.Axis = axis;
+        target.HalfAngle = cone;
+        merged = true;
+        break;
+      }
+    }
+    if (!merged)
+    {
+      break;
+    }
+  }
+  charts.erase(std::remove_if(charts.begin(), charts.end(),
+                 [](const std::vector<SeamIndex>& c) { return c.empty(); }),
+    charts.end());
+}
+
+// Per-chart work on the kept triangles, with scratch arrays sized for the whole mesh.
+class ChartWorker
+{
+public:
+  ChartWorker(const CleanMesh& clean)
+    : Clean(clean)
+    , Label(static_cast<std::size_t>(clean.Size()), -1)
+    , Local(static_cast<std::size_t>(clean.NumberOfPoints), -1)
+  {
+  }
+
+  // Marks the chart's triangles with a fresh label and gives its points local indices.
+  void Begin(const std::vector<SeamIndex>& chart)
+  {
+    ++this->CurrentLabel;
+    for (SeamIndex t : chart)
+    {
+      this->Label[t] = this->CurrentLabel;
+    }
+    this->Points.clear();
+    this->Triangles.clear();
+    for (SeamIndex t : chart)
+    {
+      std::array<std::int32_t, 3> local{};
+      for (int k = 0; k < 3; ++k)
+      {
+        const SeamIndex p = this->Clean.Triangles[t][k];
+        if (this->Local[p] < 0)
+        {
+          this->Local[p] = static_cast<SeamIndex>(this->Points.size());
+          this->Points.push_back(p);
+        }
+        local[k] = static_cast<std::int32_t>(this->Local[p]);
+      }
+      this->Triangles.push_back(local);
+    }
+  }
+
+  void End()
+  {
+    for (SeamIndex p : this->Points)
+    {
+      this->Local[p] = -1;
+    }
+  }
+
+  bool Inside(SeamIndex t) const { return t >= 0 && this->Label[t] == this->CurrentLabel; }
+
+  // One boundary loop, no pinched boundary vertex, V - E + F = 1. Fills BoundaryPoints (local).
+  bool IsDisk(const std::vector<SeamIndex>& chart)
+  {
+    const auto numLocal = this->Points.size();
+    std::vector<std::int32_t> next(numLocal, -1);
+    SeamIndex boundaryHalfEdges = 0;
+    bool pinched = false;
+    this->BoundaryPoints.clear();
+    for (std::size_t i = 0; i < chart.size(); ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        if (this->Inside(this->Clean.Neighbour[3 * chart[i] + k]))
+        {
+          continue;
+        }
+        ++boundaryHalfEdges;
+        const std::int32_t a = this->Triangles[i][k], b = this->Triangles[i][(k + 1) % 3];
+        if (next[a] >= 0)
+        {
+          pinched = true;
+        }
+        next[a] = b;
+        this->BoundaryPoints.push_back(a);
+      }
+    }
+    if (pinched || boundaryHalfEdges == 0)
+    {
+      return false;
+    }
+    const auto faces = static_cast<SeamIndex>(chart.size());
+    const SeamIndex edges = (3 * faces + boundaryHalfEdges) / 2;
+    if (static_cast<SeamIndex>(numLocal) - edges + faces != 1)
+    {
+      return false;
+    }
+    // One loop: walking from a boundary point must visit every boundary half-edge.
+    SeamIndex steps = 0;
+    std::int32_t p = this->BoundaryPoints.front();
+    do
+    {
+      p = next[p];
+      ++steps;
+    } while (p >= 0 && p != this->BoundaryPoints.front() && steps <= boundaryHalfEdges);
+    return p == this->BoundaryPoints.front() && steps == boundaryHalfEdges;
+  }
+
+  // Splits the chart at the median of its centroids along their principal axis; appends the
+  // connected pieces to out.
+  void Split(const std::vector<SeamIndex>& chart, std::vector<std::vector<SeamIndex>>& out)
+  {
+    Vec3 mean(0.0);
+    for (SeamIndex t : chart)
+    {
+      mean += this->Clean.Centroid[t];
+    }
+    mean /= static_cast<double>(chart.size());
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (SeamIndex t : chart)
+    {
+      const Vec3 d = this->Clean.Centroid[t] - mean;
+      const Eigen::Vector3d e(d.x, d.y, d.z);
+      covariance += e * e.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+    const Eigen::Vector3d axis = solver.eigenvectors().col(2);
+    std::vector<std::pair<double, SeamIndex>> keyed;
+    keyed.reserve(chart.size());
+    for (SeamIndex t : chart)
+    {
+      const Vec3 c = this->Clean.Centroid[t];
+      keyed.emplace_back(axis.x() * c.x + axis.y() * c.y + axis.z() * c.z, t);
+    }
+    const std::size_t half = keyed.size() / 2;
+    std::nth_element(keyed.begin(), keyed.begin() + half, keyed.end());
+    // Two fresh labels for the halves, then flood fill inside each.
+    const std::int32_t low = ++this->CurrentLabel;
+    const std::int32_t high = ++this->CurrentLabel;
+    for (std::size_t i = 0; i < keyed.size(); ++i)
+    {
+      this->Label[keyed[i].second] = i < half ? low : high;
+    }
+    for (const auto& entry : keyed)
+    {
+      const SeamIndex seed = entry.second;
+      const std::int32_t side = this->Label[seed];
+      if (side != low && side != high)
+      {
+        continue; // already in a piece
+      }
+      const std::int32_t piece = ++this->CurrentLabel;
+      out.emplace_back();
+      std::vector<SeamIndex>& members = out.back();
+      this->Label[seed] = piece;
+      members.push_back(seed);
+      for (std::size_t k = 0; k < members.size(); ++k)
+      {
+        for (int e = 0; e < 3; ++e)
+        {
+          const SeamIndex nb = this->Clean.Neighbour[3 * members[k] + e];
+          if (nb >= 0 && this->Label[nb] == side)
+          {
+            this->Label[nb] = piece;
+            members.push_back(nb);
+          }
+        }
+      }
+    }
+  }
+
+  // Area-weighted mean normal (unit) and the smallest cosine between it and a triangle normal.
+  std::pair<Vec3, double> MeanNormal(const std::vector<SeamIndex>& chart) const
+  {
+    Vec3 sum(0.0);
+    for (SeamIndex t : chart)
+    {
+      sum += this->Clean.Normal[t] * this->Clean.Area[t];
+    }
+    const double length = glm::length(sum);
+    if (!(length > 0.0))
+    {
+      return { Vec3(0.0), -1.0 };
+    }
+    const Vec3 mean = sum / length;
+    double minCos = 1.0;
+    for (SeamIndex t : chart)
+    {
+      minCos = std::min(minCos, glm::dot(mean, this->Clean.Normal[t]));
+    }
+    return { mean, minCos };
+  }
+
+  // Orthogonal projection onto the plane through the chart with this normal.
+  void Project(const Vec3& normal, std::vector<double>& uv) const
+  {
+    const Vec3 helper = std::abs(normal.x) < 0.6 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+    const Vec3 e1 = glm::normalize(glm::cross(helper, normal));
+    const Vec3 e2 = glm::cross(normal, e1);
+    const Vec3 origin = this->Clean.Point(this->Points.front());
+    uv.resize(2 * this->Points.size());
+    for (std::size_t i = 0; i < this->Points.size(); ++i)
+    {
+      const Vec3 d = this->Clean.Point(this->Points[i]) - origin;
+      uv[2 * i] = glm::dot(d, e1);
+      uv[2 * i + 1] = glm::dot(d, e2);
+    }
+  }
+
+  // Least-squares conformal map with two far-apart boundary points pinned. False when the
+  // factorization fails.
+  bool Conformal(const std::vector<SeamIndex>& chart, std::vector<double>& uv)
+  {
+    const auto numLocal = static_cast<std::int32_t>(this->Points.size());
+    // Two boundary points far apart: the farthest from any boundary point, then the farthest
+    // from that one.
+    auto farthest = [this](std::int32_t from) {
+      const Vec3 origin = this->Clean.Point(this->Points[from]);
+      std::int32_t best = from;
+      double bestDistance = -1.0;
+      for (std::int32_t p : this->BoundaryPoints)
+      {
+        const Vec3 d = this->Clean.Point(this->Points[p]) - origin;
+        const double distance = glm::dot(d, d);
+        if (distance > bestDistance)
+        {
+          bestDistance = distance;
+          best = p;
+        }
+      }
+      return best;
+    };
+    const std::int32_t pinA = farthest(this->BoundaryPoints.front());
+    const std::int32_t pinB = farthest(pinA);
+    if (pinA == pinB)
+    {
+      return false;
+    }
+    const double span =
+      glm::length(this->Clean.Point(this->Points[pinB]) - this->Clean.Point(this->Points[pinA]));
+    // Unknowns u_i = 2i, v_i = 2i + 1; the pinned ones are moved to the right-hand side.
+    std::vector<std::int32_t> column(2 * static_cast<std::size_t>(numLocal));
+    std::int32_t numFree = 0;
+    for (std::int32_t i = 0; i < numLocal; ++i)
+    {
+      const bool pinned = i == pinA || i == pinB;
+      column[2 * i] = pinned ? -1 : numFree++;
+      column[2 * i + 1] = pinned ? -1 : numFree++;
+    }
+    std::vector<double> pinnedValue(2 * static_cast<std::size_t>(numLocal), 0.0);
+    pinnedValue[2 * pinB] = span;
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(chart.size() * 36);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(numFree);
+    for (std::size_t i = 0; i < chart.size(); ++i)
+    {
+      const auto& tri = this->Clean.Triangles[chart[i]];
+      const Vec3 p0 = this->Clean.Point(tri[0]), p1 = this->Clean.Point(tri[1]),
+                 p2 = this->Clean.Point(tri[2]);
+      // The triangle in its own plane: x0 = (0,0), x1 = (|p1-p0|, 0), x2 above the x axis.
+      const double l01 = glm::length(p1 - p0);
+      const Vec3 e1 = (p1 - p0) / l01;
+      const Vec3 e2 = glm::normalize(glm::cross(this->Clean.Normal[chart[i]], e1));
+      const double x[3] = { 0.0, l01, glm::dot(p2 - p0, e1) };
+      const double y[3] = { 0.0, 0.0, glm::dot(p2 - p0, e2) };
+      const double twiceArea = x[1] * y[2];
+      const double weight = std::sqrt(0.5 * twiceArea);
+      // Gradient of the hat function of corner j: the opposite edge turned by 90 degrees.
+      double row1[6], row2[6];
+      for (int j = 0; j < 3; ++j)
+      {
+        const int a = (j + 1) % 3, b = (j + 2) % 3;
+        const double gx = -(y[b] - y[a]) / twiceArea;
+        const double gy = (x[b] - x[a]) / twiceArea;
+        // Residuals u_x - v_y and u_y + v_x of the Cauchy-Riemann equations.
+        row1[2 * j] = weight * gx;
+        row1[2 * j + 1] = -weight * gy;
+        row2[2 * j] = weight * gy;
+        row2[2 * j + 1] = weight * gx;
+      }
+      std::int32_t unknown[6];
+      for (int j = 0; j < 3; ++j)
+      {
+        unknown[2 * j] = 2 * this->Triangles[i][j];
+        unknown[2 * j + 1] = 2 * this->Triangles[i][j] + 1;
+      }
+      for (int r = 0; r < 6; ++r)
+      {
+        const std::int32_t cr = column[unknown[r]];
+        if (cr < 0)
+        {
+          continue;
+        }
+        for (int c = 0; c < 6; ++c)
+        {
+          const double q = row1[r] * row1[c] + row2[r] * row2[c];
+          const std::int32_t cc = column[unknown[c]];
+          if (cc >= 0)
+          {
+            triplets.emplace_back(cr, cc, q);
+          }
+          else
+          {
+            rhs[cr] -= q * pinnedValue[unknown[c]];
+          }
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> matrix(numFree, numFree);
+    matrix.setFromTriplets(triplets.begin(), triplets.end());
+    triplets = {};
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+    solver.compute(matrix);
+    if (solver.info() != Eigen::Success)
+    {
+      return false;
+    }
+    const Eigen::VectorXd solution = solver.solve(rhs);
+    if (solver.info() != Eigen::Success)
+    {
+      return false;
+    }
+    uv.resize(2 * static_cast<std::size_t>(numLocal));
+    for (std::size_t k = 0; k < uv.size(); ++k)
+    {
+      uv[k] = column[k] >= 0 ? solution[column[k]] : pinnedValue[k];
+    }
+    return true;
+  }
+
+  // Scales uv to the chart's 3D area; false when a uv triangle is flipped or (nearly) empty,
+  // or two uv triangles overlap.
+  bool ScaleAndCheck(const std::vector<SeamIndex>& chart, std::vector<double>& uv) const
+  {
+    double surface = 0.0, flat = 0.0;
+    std::vector<double> signedArea(chart.size());
+    for (std::size_t i = 0; i < chart.size(); ++i)
+    {
+      const auto& tri = this->Triangles[i];
+      const double ax = uv[2 * tri[1]] - uv[2 * tri[0]], ay = uv[2 * tri[1] + 1] - uv[2 * tri[0] + 1];
+      const double bx = uv[2 * tri[2]] - uv[2 * tri[0]], by = uv[2 * tri[2] + 1] - uv[2 * tri[0] + 1];
+      signedArea[i] = 0.5 * (ax * by - ay * bx);
+      surface += this->Clean.Area[chart[i]];
+      flat += std::abs(signedArea[i]);
+    }
+    if (!(flat > 0.0) || !std::isfinite(flat))
+    {
+      return false;
+    }
+    const double scale = std::sqrt(surface / flat);
+    for (std::size_t i = 0; i < chart.size(); ++i)
+    {
+      // Relative to the triangle's own area: a sliver squashed to nothing is as bad as a flip.
+      if (!(signedArea[i] * scale * scale > 1e-9 * this->Clean.Area[chart[i]]))
+      {
+        return false;
+      }
+    }
+    for (double& value : uv)
+    {
+      value *= scale;
+    }
+    if (chart.size() < 2)
+    {
+      return true;
+    }
+    std::vector<SeamIndex> local(3 * chart.size());
+    for (std::size_t i = 0; i < chart.size(); ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        local[3 * i + k] = this->Triangles[i][k];
+      }
+    }
+    return atlas::FindOverlaps(uv.data(), static_cast<SeamIndex>(chart.size()), local.data(),
+             nullptr) == 0;
+  }
+
+  const CleanMesh& Clean;
+  std::vector<std::int32_t> Label;
+  std::int32_t CurrentLabel = 0;
+  std::vector<SeamIndex> Local;
+  std::vector<SeamIndex> Points;                       // local -> input point
+  std::vector<std::array<std::int32_t, 3>> Triangles; // local triangles, chart order
+  std::vector<std::int32_t> BoundaryPoints;            // local, one per boundary half-edge
+};
+
+} // namespace
+
+double AtlasGutterTexels(const AtlasOptions& options)
+{
+  if (options.GutterTexels >= 0.0)
+  {
+    return options.GutterTexels;
+  }
+  return std::ldexp(1.0, std::clamp(options.MipLevels, 0, 10));
+}
+
+AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
+{
+  AtlasResult result;
+  if (mesh.NumberOfPoints < 0 || mesh.NumberOfTriangles < 0 ||
+    (mesh.NumberOfPoints > 0 && !mesh.Points) || (mesh.NumberOfTriangles > 0 && !mesh.Triangles))
+  {
+    result.Error = "the mesh has negative sizes or missing arrays";
+    return result;
+  }
+  if (!(options.MaxNormalDeviationDegrees > 0.0 && options.MaxNormalDeviationDegrees < 180.0))
+  {
+    result.Error = "the maximum normal deviation must be in (0, 180) degrees";
+    return result;
+  }
+  if (options.Resolution < 8 || options.Resolution > (1 << 16))
+  {
+    result.Error = "the resolution must be in [8, 65536] texels";
+    return result;
+  }
+  if (!std::isfinite(options.GutterTexels) || options.MipLevels < 0 || options.MipLevels > 10)
+  {
+    result.Error = "the gutter must be finite and the mip levels in [0, 10]";
+    return result;
+  }
+  const auto chartStart = Clock::now();
+  CleanMesh clean;
+  Repair(mesh, clean, result);
+  if (clean.Size() == 0)
+  {
+    result.Error = "the mesh has no triangle with an area";
+    return result;
+  }
+  FindNeighbours(mesh, options, clean, result);
+  {
+    std::vector<unsigned char> used(static_cast<std::size_t>(mesh.NumberOfPoints), 0);
+    for (const auto& tri : clean.Triangles)
+    {
+      used[tri[0]] = used[tri[1]] = used[tri[2]] = 1;
+    }
+    result.UnreferencedPoints =
+      mesh.NumberOfPoints - std::count(used.begin(), used.end(), static_cast<unsigned char>(1));
+  }
+
+  double deviation = options.MaxNormalDeviationDegrees;
+  auto makeCharts = [&]() {
+    std::vector<std::vector<SeamIndex>> grown = GrowCharts(clean, options, deviation);
+    if (options.MergeSmallCharts)
+    {
+      MergeSmallCharts(clean, options, grown, std::min(1.5 * deviation, 89.0));
+    }
+    return grown;
+  };
+  std::vector<std::vector<SeamIndex>> pending = makeCharts();
+  while (options.MaxCharts > 0 && static_cast<SeamIndex>(pending.size()) > options.MaxCharts &&
+    deviation < 179.0)
+  {
+    deviation = std::min(179.0, deviation * 1.5);
+    pending = makeCharts();
+  }
+  result.ChartSeconds = SecondsSince(chartStart);
+
+  const auto parameterizeStart = Clock::now();
+  ChartWorker worker(clean);
+  std::vector<atlas::FlatChart> charts;
+  const double cosPlanarFallback = 0.5; // 60 degrees
+  std::vector<double> uv;
+  while (!pending.empty())
+  {
+    std::vector<SeamIndex> chart = std::move(pending.back());
+    pending.pop_back();
+    worker.Begin(chart);
+    if (!worker.IsDisk(chart))
+    {
+      worker.End();
+      ++result.DiskSplits;
+      worker.Split(chart, pending);
+      continue;
+    }
+    const auto [normal, minCos] = worker.MeanNormal(chart);
+    bool ok = false;
+    if (minCos >= 1.0 - 1e-12)
+    {
+      worker.Project(normal, uv);
+      ok = worker.ScaleAndCheck(chart, uv);
+    }
+    if (!ok)
+    {
+      ok = worker.Conformal(chart, uv) && worker.ScaleAndCheck(chart, uv);
+      if (!ok && minCos >= cosPlanarFallback)
+      {
+        worker.Project(normal, uv);
+        ok = worker.ScaleAndCheck(chart, uv);
+        result.PlanarFallbacks += ok;
+      }
+    }
+    if (!ok)
+    {
+      worker.End();
+      ++result.FlipSplits;
+      worker.Split(chart, pending);
+      continue;
+    }
+    atlas::FlatChart flat;
+    flat.Points = worker.Points;
+    flat.Triangles = worker.Triangles;
+    flat.InputTriangles.reserve(chart.size());
+    for (SeamIndex t : chart)
+    {
+      flat.InputTriangles.push_back(clean.InputTriangle[t]);
+    }
+    flat.UV = uv;
+    charts.push_back(std::move(flat));
+    worker.End();
+  }
+  result.ParameterizeSeconds = SecondsSince(parameterizeStart);
+
+  const auto packStart = Clock::now();
+  result.GutterTexels = AtlasGutterTexels(options);
+  result.TexelsPerUnit = atlas::PackCharts(
+    charts, options.Resolution, result.GutterTexels, options.RotateCharts, &result.Error);
+  result.PackSeconds = SecondsSince(packStart);
+  if (!(result.TexelsPerUnit > 0.0))
+  {
+    return result;
+  }
+
+  // Output vertices chart by chart; triangles in input order.
+  result.NumberOfCharts = static_cast<std::int32_t>(charts.size());
+  result.ChartOfTriangle.assign(static_cast<std::size_t>(mesh.NumberOfTriangles), -1);
+  result.Triangles.assign(3 * static_cast<std::size_t>(mesh.NumberOfTriangles), -1);
+  std::size_t numVertices = 0;
+  for (const auto& chart : charts)
+  {
+    numVertices += chart.Points.size();
+  }
+  result.VertexSource.reserve(numVertices);
+  result.UV.reserve(2 * numVertices);
+  for (std::size_t c = 0; c < charts.size(); ++c)
+  {
+    const auto& chart = charts[c];
+    const auto base = static_cast<SeamIndex>(result.VertexSource.size());
+    result.VertexSource.insert(result.VertexSource.end(), chart.Points.begin(), chart.Points.end());
+    result.UV.insert(result.UV.end(), chart.UV.begin(), chart.UV.end());
+    for (std::size_t i = 0; i < chart.Triangles.size(); ++i)
+    {
+      const SeamIndex t = chart.InputTriangles[i];
+      result.ChartOfTriangle[t] = static_cast<std::int32_t>(c);
+      for (int k = 0; k < 3; ++k)
+      {
+        result.Triangles[3 * t + k] = base + chart.Triangles[i][k];
+      }
+    }
+  }
+
+  const auto evaluateStart = Clock::now();
+  std::vector<double> vertexPoints(3 * numVertices);
+  for (std::size_t v = 0; v < numVertices; ++v)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      vertexPoints[3 * v + k] = mesh.Points[3 * result.VertexSource[v] + k];
+    }
+  }
+  std::vector<SeamIndex> keptTriangles;
+  std::vector<std::int32_t> keptCharts;
+  keptTriangles.reserve(3 * clean.Triangles.size());
+  keptCharts.reserve(clean.Triangles.size());
+  for (SeamIndex t = 0; t < mesh.NumberOfTriangles; ++t)
+  {
+    if (result.ChartOfTriangle[t] >= 0)
+    {
+      keptTriangles.insert(keptTriangles.end(), result.Triangles.begin() + 3 * t,
+        result.Triangles.begin() + 3 * t + 3);
+      keptCharts.push_back(result.ChartOfTriangle[t]);
+    }
+  }
+  result.Evaluation = EvaluateAtlas(static_cast<SeamIndex>(numVertices), vertexPoints.data(),
+    result.UV.data(), static_cast<SeamIndex>(keptCharts.size()), keptTriangles.data(),
+    keptCharts.data());
+  result.EvaluateSeconds = SecondsSince(evaluateStart);
+  result.Success = true;
+  return result;
+}
+
+} // namespace txk

@@ -1,0 +1,409 @@
+// Distortion, utilization and overlap measures of a parameterization (txk/Atlas.h).
+#include "txk/Atlas.h"
+
+#include "AtlasInternal.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace txk
+{
+namespace atlas
+{
+namespace
+{
+
+struct Box
+{
+  double MinX, MinY, MaxX, MaxY;
+};
+
+Box TriangleBox(const double* uv, const SeamIndex* tri)
+{
+  Box box{ uv[2 * tri[0]], uv[2 * tri[0] + 1], uv[2 * tri[0]], uv[2 * tri[0] + 1] };
+  for (int k = 1; k < 3; ++k)
+  {
+    box.MinX = std::min(box.MinX, uv[2 * tri[k]]);
+    box.MaxX = std::max(box.MaxX, uv[2 * tri[k]]);
+    box.MinY = std::min(box.MinY, uv[2 * tri[k] + 1]);
+    box.MaxY = std::max(box.MaxY, uv[2 * tri[k] + 1]);
+  }
+  return box;
+}
+
+// Separating-axis test on the six edge normals; touching counts as separated.
+bool InteriorsIntersect(const double* uv, const SeamIndex* a, const SeamIndex* b)
+{
+  double pa[3][2], pb[3][2];
+  for (int k = 0; k < 3; ++k)
+  {
+    pa[k][0] = uv[2 * a[k]];
+    pa[k][1] = uv[2 * a[k] + 1];
+    pb[k][0] = uv[2 * b[k]];
+    pb[k][1] = uv[2 * b[k] + 1];
+  }
+  const double(*tris[2])[2] = { pa, pb };
+  for (int which = 0; which < 2; ++which)
+  {
+    const double(*t)[2] = tris[which];
+    for (int k = 0; k < 3; ++k)
+    {
+      const double nx = -(t[(k + 1) % 3][1] - t[k][1]);
+      const double ny = t[(k + 1) % 3][0] - t[k][0];
+      const double length = std::hypot(nx, ny);
+      if (!(length > 0.0))
+      {
+        continue;
+      }
+      double minA = std::numeric_limits<double>::infinity(), maxA = -minA, minB = minA, maxB = -minA;
+      for (int j = 0; j < 3; ++j)
+      {
+        const double da = (pa[j][0] * nx + pa[j][1] * ny) / length;
+        const double db = (pb[j][0] * nx + pb[j][1] * ny) / length;
+        minA = std::min(minA, da);
+        maxA = std::max(maxA, da);
+        minB = std::min(minB, db);
+        maxB = std::max(maxB, db);
+      }
+      // Shared edges and points project onto the same values up to rounding.
+      const double tolerance = 1e-9 * std::max({ std::abs(minA), std::abs(maxA), 1e-3 * length });
+      if (maxA <= minB + tolerance || maxB <= minA + tolerance)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Area of a triangle clipped to the unit square (Sutherland-Hodgman on 4 sides).
+double ClippedArea(const double* uv, const SeamIndex* tri)
+{
+  std::vector<std::array<double, 2>> polygon = { { uv[2 * tri[0]], uv[2 * tri[0] + 1] },
+    { uv[2 * tri[1]], uv[2 * tri[1] + 1] }, { uv[2 * tri[2]], uv[2 * tri[2] + 1] } };
+  for (int side = 0; side < 4 && !polygon.empty(); ++side)
+  {
+    const int axis = side % 2;
+    const bool keepAbove = side < 2; // x >= 0, y >= 0, then x <= 1, y <= 1
+    const double bound = keepAbove ? 0.0 : 1.0;
+    auto inside = [&](const std::array<double, 2>& p) {
+      return keepAbove ? p[axis] >= bound : p[axis] <= bound;
+    };
+    std::vector<std::array<double, 2>> out;
+    for (std::size_t i = 0; i < polygon.size(); ++i)
+    {
+      const auto& a = polygon[i];
+      const auto& b = polygon[(i + 1) % polygon.size()];
+      if (inside(a))
+      {
+        out.push_back(a);
+      }
+      if (inside(a) != inside(b))
+      {
+        const double t = (bound - a[axis]) / (b[axis] - a[axis]);
+        out.push_back({ a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]) });
+      }
+    }
+    polygon.swap(out);
+  }
+  double area = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+  {
+    const auto& a = polygon[i];
+    const auto& b = polygon[(i + 1) % polygon.size()];
+    area += a[0] * b[1] - a[1] * b[0];
+  }
+  return 0.5 * std::abs(area);
+}
+
+} // namespace
+
+SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,
+  std::vector<std::array<SeamIndex, 2>>* pairs)
+{
+  if (numberOfTriangles < 2)
+  {
+    return 0;
+  }
+  std::vector<Box> boxes(static_cast<std::size_t>(numberOfTriangles));
+  Box all{ std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+    -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
+  double boxArea = 0.0;
+  for (SeamIndex t = 0; t < numberOfTriangles; ++t)
+  {
+    const Box b = TriangleBox(uv, triangles + 3 * t);
+    boxes[t] = b;
+    all.MinX = std::min(all.MinX, b.MinX);
+    all.MinY = std::min(all.MinY, b.MinY);
+    all.MaxX = std::max(all.MaxX, b.MaxX);
+    all.MaxY = std::max(all.MaxY, b.MaxY);
+    boxArea += (b.MaxX - b.MinX) * (b.MaxY - b.MinY);
+  }
+  if (!(std::isfinite(all.MinX) && std::isfinite(all.MaxX) && std::isfinite(all.MinY) &&
+        std::isfinite(all.MaxY)))
+  {
+    return 0;
+  }
+  // Cells about the size of a mean triangle box; at most ~4 cells per triangle overall.
+  const double width = std::max(all.MaxX - all.MinX, 1e-300);
+  const double height = std::max(all.MaxY - all.MinY, 1e-300);
+  double cell = std::sqrt(std::max(boxArea / numberOfTriangles, 1e-300));
+  const double maxCells = 4.0 * static_cast<double>(numberOfTriangles) + 16.0;
+  cell = std::max(cell, std::sqrt(width * height / maxCells));
+  const auto nx = static_cast<SeamIndex>(std::clamp(std::ceil(width / cell), 1.0, maxCells));
+  const auto ny = static_cast<SeamIndex>(std::clamp(std::ceil(height / cell), 1.0, maxCells));
+  auto cellX = [&](double x) {
+    return std::clamp(static_cast<SeamIndex>((x - all.MinX) / cell), SeamIndex{ 0 }, nx - 1);
+  };
+  auto cellY = [&](double y) {
+    return std::clamp(static_cast<SeamIndex>((y - all.MinY) / cell), SeamIndex{ 0 }, ny - 1);
+  };
+  std::vector<SeamIndex> start(static_cast<std::size_t>(nx * ny + 1), 0);
+  for (SeamIndex t = 0; t < numberOfTriangles; ++t)
+  {
+    for (SeamIndex y = cellY(boxes[t].MinY); y <= cellY(boxes[t].MaxY); ++y)
+    {
+      for (SeamIndex x = cellX(boxes[t].MinX); x <= cellX(boxes[t].MaxX); ++x)
+      {
+        ++start[y * nx + x + 1];
+      }
+    }
+  }
+  for (std::size_t k = 1; k < start.size(); ++k)
+  {
+    start[k] += start[k - 1];
+  }
+  std::vector<SeamIndex> fill(start.begin(), start.end() - 1);
+  std::vector<SeamIndex> members(static_cast<std::size_t>(start.back()));
+  for (SeamIndex t = 0; t < numberOfTriangles; ++t)
+  {
+    for (SeamIndex y = cellY(boxes[t].MinY); y <= cellY(boxes[t].MaxY); ++y)
+    {
+      for (SeamIndex x = cellX(boxes[t].MinX); x <= cellX(boxes[t].MaxX); ++x)
+      {
+        members[fill[y * nx + x]++] = t;
+      }
+    }
+  }
+  SeamIndex count = 0;
+  for (SeamIndex y = 0; y < ny; ++y)
+  {
+    for (SeamIndex x = 0; x < nx; ++x)
+    {
+      const SeamIndex begin = start[y * nx + x], end = start[y * nx + x + 1];
+      for (SeamIndex i = begin; i < end; ++i)
+      {
+        const SeamIndex a = members[i];
+        for (SeamIndex j = i + 1; j < end; ++j)
+        {
+          const SeamIndex b = members[j];
+          const Box& ba = boxes[a];
+          const Box& bb = boxes[b];
+          if (ba.MaxX <= bb.MinX || bb.MaxX <= ba.MinX || ba.MaxY <= bb.MinY || bb.MaxY <= ba.MinY)
+          {
+            continue;
+          }
+          // Test each pair once: in the first cell their boxes share.
+          const SeamIndex firstX = cellX(std::max(ba.MinX, bb.MinX));
+          const SeamIndex firstY = cellY(std::max(ba.MinY, bb.MinY));
+          if (firstX != x || firstY != y)
+          {
+            continue;
+          }
+          if (InteriorsIntersect(uv, triangles + 3 * a, triangles + 3 * b))
+          {
+            ++count;
+            if (pairs)
+            {
+              pairs->push_back({ std::min(a, b), std::max(a, b) });
+            }
+          }
+        }
+      }
+    }
+  }
+  return count;
+}
+
+} // namespace atlas
+
+AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPoints,
+  const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,
+  const std::int32_t* chartOfTriangle)
+{
+  AtlasEvaluation eval;
+  const auto n = static_cast<std::size_t>(std::max<SeamIndex>(0, numberOfTriangles));
+  eval.Triangles.resize(n);
+  std::vector<double> surface(n), flat(n), gammaMax(n), gammaMin(n);
+  std::int32_t numCharts = 0;
+  for (std::size_t t = 0; t < n; ++t)
+  {
+    const SeamIndex* tri = triangles + 3 * t;
+    bool valid = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      valid = valid && tri[k] >= 0 && tri[k] < numberOfVertices;
+    }
+    if (chartOfTriangle)
+    {
+      numCharts = std::max(numCharts, chartOfTriangle[t] + 1);
+    }
+    if (!valid)
+    {
+      flat[t] = 0.0;
+      continue;
+    }
+    const double* q[3] = { vertexPoints + 3 * tri[0], vertexPoints + 3 * tri[1], vertexPoints + 3 * tri[2] };
+    const double s[3] = { uv[2 * tri[0]], uv[2 * tri[1]], uv[2 * tri[2]] };
+    const double r[3] = { uv[2 * tri[0] + 1], uv[2 * tri[1] + 1], uv[2 * tri[2] + 1] };
+    const double signedArea = 0.5 * ((s[1] - s[0]) * (r[2] - r[0]) - (s[2] - s[0]) * (r[1] - r[0]));
+    double e1[3], e2[3], cross[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      e1[k] = q[1][k] - q[0][k];
+      e2[k] = q[2][k] - q[0][k];
+    }
+    cross[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    cross[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    cross[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    surface[t] = 0.5 * std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
+    flat[t] = signedArea;
+    if (!(signedArea > 0.0))
+    {
+      continue;
+    }
+    // Partial derivatives of the surface point with respect to s and t (Sander et al.).
+    double ds[3], dt[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      ds[k] = (q[0][k] * (r[1] - r[2]) + q[1][k] * (r[2] - r[0]) + q[2][k] * (r[0] - r[1])) /
+        (2.0 * signedArea);
+      dt[k] = (q[0][k] * (s[2] - s[1]) + q[1][k] * (s[0] - s[2]) + q[2][k] * (s[1] - s[0])) /
+        (2.0 * signedArea);
+    }
+    const double a = ds[0] * ds[0] + ds[1] * ds[1] + ds[2] * ds[2];
+    const double b = ds[0] * dt[0] + ds[1] * dt[1] + ds[2] * dt[2];
+    const double c = dt[0] * dt[0] + dt[1] * dt[1] + dt[2] * dt[2];
+    const double root = std::sqrt((a - c) * (a - c) + 4.0 * b * b);
+    gammaMax[t] = std::sqrt(0.5 * (a + c + root));
+    gammaMin[t] = std::sqrt(std::max(0.0, 0.5 * (a + c - root)));
+  }
+  double sumSurface = 0.0, sumFlat = 0.0;
+  for (std::size_t t = 0; t < n; ++t)
+  {
+    if (flat[t] > 0.0)
+    {
+      sumSurface += surface[t];
+      sumFlat += flat[t];
+    }
+    else
+    {
+      ++eval.Flipped;
+    }
+    eval.UVArea += std::abs(flat[t]);
+  }
+  eval.SurfaceArea = sumSurface;
+  const double norm = sumSurface > 0.0 ? std::sqrt(sumFlat / sumSurface) : 0.0;
+  const double areaNorm = sumSurface > 0.0 ? sumFlat / sumSurface : 0.0;
+  const float inf = std::numeric_limits<float>::infinity();
+  eval.Charts.resize(static_cast<std::size_t>(numCharts));
+  double sumL2 = 0.0, sumConformal = 0.0, sumArea = 0.0;
+  for (std::size_t t = 0; t < n; ++t)
+  {
+    TriangleDistortion& d = eval.Triangles[t];
+    AtlasEvaluation::Chart* chart =
+      chartOfTriangle && chartOfTriangle[t] >= 0 ? &eval.Charts[chartOfTriangle[t]] : nullptr;
+    if (chart)
+    {
+      ++chart->NumberOfTriangles;
+    }
+    if (!(flat[t] > 0.0))
+    {
+      d = { inf, inf, inf, inf };
+      if (chart)
+      {
+        chart->Linf = std::numeric_limits<double>::infinity();
+      }
+      continue;
+    }
+    const double l2 = std::sqrt(0.5 * (gammaMax[t] * gammaMax[t] + gammaMin[t] * gammaMin[t])) * norm;
+    const double linf = gammaMax[t] * norm;
+    const double conformal = gammaMin[t] > 0.0 ? gammaMax[t] / gammaMin[t]
+                                               : std::numeric_limits<double>::infinity();
+    const double ratio = surface[t] / flat[t] * areaNorm;
+    const double area = std::max(ratio, 1.0 / ratio);
+    d = { static_cast<float>(l2), static_cast<float>(linf), static_cast<float>(conformal),
+      static_cast<float>(area) };
+    sumL2 += surface[t] * l2 * l2;
+    sumConformal += surface[t] * conformal;
+    sumArea += surface[t] * area;
+    eval.Linf = std::max(eval.Linf, linf);
+    eval.MaxConformal = std::max(eval.MaxConformal, conformal);
+    if (chart)
+    {
+      chart->L2 += surface[t] * l2 * l2;
+      chart->Conformal += surface[t] * conformal;
+      chart->Area += surface[t] * area;
+      chart->Linf = std::max(chart->Linf, linf);
+      chart->SurfaceArea += surface[t];
+      chart->UVArea += flat[t];
+    }
+  }
+  if (sumSurface > 0.0)
+  {
+    eval.L2 = std::sqrt(sumL2 / sumSurface);
+    eval.Conformal = sumConformal / sumSurface;
+    eval.Area = sumArea / sumSurface;
+  }
+  for (auto& chart : eval.Charts)
+  {
+    if (chart.SurfaceArea > 0.0)
+    {
+      chart.L2 = std::sqrt(chart.L2 / chart.SurfaceArea);
+      chart.Conformal /= chart.SurfaceArea;
+      chart.Area /= chart.SurfaceArea;
+    }
+  }
+  for (std::size_t t = 0; t < n; ++t)
+  {
+    const SeamIndex* tri = triangles + 3 * t;
+    if (flat[t] == 0.0 || tri[0] < 0 || tri[1] < 0 || tri[2] < 0 || tri[0] >= numberOfVertices ||
+      tri[1] >= numberOfVertices || tri[2] >= numberOfVertices)
+    {
+      continue;
+    }
+    bool inside = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double u = uv[2 * tri[k]], v = uv[2 * tri[k] + 1];
+      inside = inside && u >= 0.0 && u <= 1.0 && v >= 0.0 && v <= 1.0;
+    }
+    eval.Utilization += inside ? std::abs(flat[t]) : atlas::ClippedArea(uv, tri);
+  }
+  std::vector<std::array<SeamIndex, 2>> pairs;
+  eval.OverlappingPairs = atlas::FindOverlaps(uv, numberOfTriangles, triangles, &pairs);
+  if (chartOfTriangle)
+  {
+    std::vector<std::pair<std::int32_t, std::int32_t>> chartPairs;
+    for (const auto& p : pairs)
+    {
+      const std::int32_t a = chartOfTriangle[p[0]], b = chartOfTriangle[p[1]];
+      chartPairs.emplace_back(std::min(a, b), std::max(a, b));
+    }
+    std::sort(chartPairs.begin(), chartPairs.end());
+    eval.OverlappingCharts = static_cast<SeamIndex>(
+      std::unique(chartPairs.begin(), chartPairs.end()) - chartPairs.begin());
+  }
+  else
+  {
+    eval.OverlappingCharts = eval.OverlappingPairs > 0 ? 1 : 0;
+  }
+  return eval;
+}
+
+} // namespace txk

@@ -1,0 +1,40 @@
+// Pieces of ComputeAtlas shared between its source files (not installed).
+#ifndef txk_AtlasInternal_h
+#define txk_AtlasInternal_h
+
+#include "txk/Atlas.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace txk
+{
+namespace atlas
+{
+
+// One flattened chart: its local vertices (the input points they copy), local triangles and uv
+// (2 per local vertex, in surface length units before packing, in [0,1]^2 after).
+struct FlatChart
+{
+  std::vector<SeamIndex> Points;
+  std::vector<std::array<std::int32_t, 3>> Triangles;
+  std::vector<SeamIndex> InputTriangles; // the input triangle of each local triangle
+  std::vector<double> UV;
+};
+
+// Places every chart in [0,1]^2 (see txk/Atlas.h, step 6); their UV are rewritten. Returns the
+// level-0 texels per surface unit, or 0 with *error when the charts cannot be packed.
+double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
+  bool rotate, std::string* error);
+
+// Pairs of triangles whose uv interiors intersect (see EvaluateAtlas). When pairs is not null
+// the overlapping pairs are appended to it.
+SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,
+  std::vector<std::array<SeamIndex, 2>>* pairs);
+
+} // namespace atlas
+} // namespace txk
+
+#endif

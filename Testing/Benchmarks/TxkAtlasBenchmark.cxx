@@ -1,0 +1,362 @@
+// TxkAtlasBenchmark: time and quality of Texkit's texture atlas (txk::ComputeAtlas) on real meshes
+// from assimp-testmodels and on analytic spheres of growing size, next to xatlas's published
+// figures (measured on a 2-core Xeon VM, one core, default options; see /work/shared/ANCHORS.md):
+// xatlas is not installable here (not in Debian), so it is not run.
+//
+// Build Release, then run:
+//   ninja -C build TxkAtlasBenchmark
+//   build/bin/TxkAtlasBenchmark --csv atlas-benchmark.csv
+// Options: --smoke (two small inputs, for the bench-smoke test), --max-triangles N (skip larger
+// analytic inputs, default 1100000), --resolution R (default 1024), --mip-levels L (default 2:
+// a 4-texel gutter), --models DIR (default /usr/share/assimp/models), --csv FILE, --repeat N
+// (timed runs for inputs under 200k triangles, median reported; default 3).
+//
+// Inputs: PLY/Wuson.ply, OBJ/spider.obj, STL/sphereWithHole.stl and STL/3DSMaxExport.STL, read
+// with VTK's readers, exact duplicate points merged (vtkCleanPolyData, tolerance 0) and
+// triangulated; smooth UV spheres (rings r, 2r segments, 4r^2 - 2r triangles, poles as single
+// points) of about 10k, 100k, 211k (where xatlas crashes) and 1M triangles; bumpy spheres
+// (radius 1 + 0.05 sin(12 theta) sin(12 phi), the same tessellation) of about 100k and 1M.
+// Columns: triangles kept, seconds (one thread; charting / parameterization / packing /
+// evaluation), charts, normalized L2 and Linf stretch (Sander et al.), area-weighted conformal
+// (Gamma/gamma) and area (max(r, 1/r)) distortion, utilization of [0,1]^2, flipped triangles,
+// overlapping triangle pairs. Timing is never asserted; the program exits 3 when any input has a
+// flipped triangle or an overlap, 4 when an atlas fails.
+#include "txk/Atlas.h"
+
+#include "vtkCellArray.h"
+#include "vtkCleanPolyData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkPLYReader.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSTLReader.h"
+#include "vtkSmartPointer.h"
+#include "vtkTriangleFilter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+
+struct Mesh
+{
+  std::string Name;
+  std::vector<double> Points;
+  std::vector<txk::SeamIndex> Triangles;
+  // xatlas's figures for this input, when ANCHORS.md has them (seconds, L2, utilization; or a
+  // note).
+  std::string Anchor;
+};
+
+Mesh Sphere(const std::string& name, int rings, double bump)
+{
+  Mesh mesh;
+  mesh.Name = name;
+  const int segments = 2 * rings;
+  auto add = [&mesh](double theta, double phi, double radius) {
+    mesh.Points.insert(mesh.Points.end(), { radius * std::sin(theta) * std::cos(phi),
+                                            radius * std::sin(theta) * std::sin(phi),
+                                            radius * std::cos(theta) });
+  };
+  add(0.0, 0.0, 1.0);
+  for (int r = 1; r < rings; ++r)
+  {
+    const double theta = Pi * r / rings;
+    for (int s = 0; s < segments; ++s)
+    {
+      const double phi = 2 * Pi * s / segments;
+      add(theta, phi, 1.0 + bump * std::sin(12 * theta) * std::sin(12 * phi));
+    }
+  }
+  add(Pi, 0.0, 1.0);
+  const txk::SeamIndex north = 0, south = 1 + static_cast<txk::SeamIndex>(rings - 1) * segments;
+  auto ring = [segments](int r, int s) {
+    return 1 + static_cast<txk::SeamIndex>(r - 1) * segments + (s % segments);
+  };
+  auto tri = [&mesh](txk::SeamIndex a, txk::SeamIndex b, txk::SeamIndex c) {
+    mesh.Triangles.insert(mesh.Triangles.end(), { a, b, c });
+  };
+  for (int s = 0; s < segments; ++s)
+  {
+    tri(north, ring(1, s), ring(1, s + 1));
+    tri(south, ring(rings - 1, s + 1), ring(rings - 1, s));
+  }
+  for (int r = 1; r + 1 < rings; ++r)
+  {
+    for (int s = 0; s < segments; ++s)
+    {
+      tri(ring(r, s), ring(r + 1, s), ring(r + 1, s + 1));
+      tri(ring(r, s), ring(r + 1, s + 1), ring(r, s + 1));
+    }
+  }
+  return mesh;
+}
+
+// Rings for about n triangles (4 r^2 - 2 r).
+int RingsFor(double triangles)
+{
+  return static_cast<int>(std::lround((2.0 + std::sqrt(4.0 + 16.0 * triangles)) / 8.0));
+}
+
+bool ReadModel(const std::string& path, Mesh& mesh)
+{
+  vtkSmartPointer<vtkPolyDataAlgorithm> reader;
+  const std::string lower = [&path] {
+    std::string s = path;
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+    return s;
+  }();
+  auto endsWith = [&lower](const char* suffix) {
+    const std::string s(suffix);
+    return lower.size() >= s.size() && lower.compare(lower.size() - s.size(), s.size(), s) == 0;
+  };
+  if (endsWith(".ply"))
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (endsWith(".obj"))
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (endsWith(".stl"))
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else
+  {
+    return false;
+  }
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(reader->GetOutputPort());
+  clean->SetTolerance(0.0);
+  clean->PointMergingOn();
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(clean->GetOutputPort());
+  triangles->PassVertsOff();
+  triangles->PassLinesOff();
+  triangles->Update();
+  vtkPolyData* poly = triangles->GetOutput();
+  if (!poly || poly->GetNumberOfPolys() == 0)
+  {
+    return false;
+  }
+  mesh.Points.resize(3 * static_cast<std::size_t>(poly->GetNumberOfPoints()));
+  for (vtkIdType p = 0; p < poly->GetNumberOfPoints(); ++p)
+  {
+    poly->GetPoint(p, mesh.Points.data() + 3 * p);
+  }
+  vtkCellArray* polys = poly->GetPolys();
+  vtkNew<vtkIdList> ids;
+  for (polys->InitTraversal(); polys->GetNextCell(ids);)
+  {
+    if (ids->GetNumberOfIds() == 3)
+    {
+      mesh.Triangles.insert(mesh.Triangles.end(), { ids->GetId(0), ids->GetId(1), ids->GetId(2) });
+    }
+  }
+  return true;
+}
+
+double Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  bool smoke = false;
+  double maxTriangles = 1100000;
+  int repeat = 3;
+  std::string models = "/usr/share/assimp/models";
+  std::string csvPath;
+  txk::AtlasOptions options;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc)
+      {
+        std::cerr << "missing value after " << arg << "\n";
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (arg == "--smoke")
+    {
+      smoke = true;
+    }
+    else if (arg == "--max-triangles")
+    {
+      maxTriangles = std::stod(next());
+    }
+    else if (arg == "--resolution")
+    {
+      options.Resolution = std::stoi(next());
+    }
+    else if (arg == "--mip-levels")
+    {
+      options.MipLevels = std::stoi(next());
+    }
+    else if (arg == "--models")
+    {
+      models = next();
+    }
+    else if (arg == "--csv")
+    {
+      csvPath = next();
+    }
+    else if (arg == "--repeat")
+    {
+      repeat = std::max(1, std::stoi(next()));
+    }
+    else
+    {
+      std::cerr << "unknown option " << arg << "\n";
+      return 2;
+    }
+  }
+
+  struct Input
+  {
+    std::string Name, File, Anchor;
+    int Rings = 0;
+    double Bump = 0.0;
+  };
+  std::vector<Input> inputs;
+  inputs.push_back({ "Wuson.ply", "PLY/Wuson.ply", "xatlas 0.17 s, L2 1.017, util 65%" });
+  if (!smoke)
+  {
+    inputs.push_back({ "spider.obj", "OBJ/spider.obj", "" });
+    inputs.push_back({ "sphereWithHole.stl", "STL/sphereWithHole.stl", "" });
+    inputs.push_back({ "3DSMaxExport.STL", "STL/3DSMaxExport.STL", "" });
+  }
+  const std::vector<double> smoothSizes =
+    smoke ? std::vector<double>{ 10000 } : std::vector<double>{ 10000, 100000, 211000, 1000000 };
+  for (double size : smoothSizes)
+  {
+    if (size <= maxTriangles)
+    {
+      inputs.push_back({ "uv sphere", "", size >= 211000 ? "xatlas segfaults (>= 211k)" : "",
+        RingsFor(size), 0.0 });
+    }
+  }
+  if (!smoke)
+  {
+    for (double size : { 100000.0, 1000000.0 })
+    {
+      if (size <= maxTriangles)
+      {
+        inputs.push_back({ "bumpy sphere", "",
+          size < 500000 ? "xatlas 17 s, L2 1.135, util 74%" : "xatlas 700 s, L2 1.215, util 74%",
+          RingsFor(size), 0.05 });
+      }
+    }
+  }
+
+  std::ofstream csv;
+  if (!csvPath.empty())
+  {
+    csv.open(csvPath);
+    csv << "input,triangles,seconds,chart_s,parameterize_s,pack_s,evaluate_s,charts,l2,linf,"
+           "conformal,area,utilization,flipped,overlaps,gutter,resolution,xatlas\n";
+  }
+  std::printf("Texture atlas, %dx%d, gutter %.0f texels (%d mip levels), one thread\n",
+    options.Resolution, options.Resolution, txk::AtlasGutterTexels(options), options.MipLevels);
+  std::printf("%-20s %9s %8s %28s %6s %6s %7s %6s %6s %6s %5s %5s  %s\n", "input", "triangles",
+    "seconds", "(chart/param/pack/eval)", "charts", "L2", "Linf", "confor", "area", "util%",
+    "flip", "ovl", "xatlas (ANCHORS.md)");
+  int status = 0;
+  for (const Input& input : inputs)
+  {
+    Mesh mesh;
+    if (!input.File.empty())
+    {
+      if (!ReadModel(models + "/" + input.File, mesh))
+      {
+        std::printf("%-20s (not readable: %s/%s; install assimp-testmodels)\n", input.Name.c_str(),
+          models.c_str(), input.File.c_str());
+        continue;
+      }
+      mesh.Name = input.Name;
+    }
+    else
+    {
+      mesh = Sphere(input.Name, input.Rings, input.Bump);
+    }
+    txk::AtlasMesh view;
+    view.NumberOfPoints = static_cast<txk::SeamIndex>(mesh.Points.size() / 3);
+    view.Points = mesh.Points.data();
+    view.NumberOfTriangles = static_cast<txk::SeamIndex>(mesh.Triangles.size() / 3);
+    view.Triangles = mesh.Triangles.data();
+    const int runs = view.NumberOfTriangles < 200000 ? repeat : 1;
+    std::vector<double> seconds;
+    txk::AtlasResult result;
+    for (int run = 0; run < runs; ++run)
+    {
+      const auto start = std::chrono::steady_clock::now();
+      result = txk::ComputeAtlas(view, options);
+      seconds.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    if (!result.Success)
+    {
+      std::printf("%-20s %9lld  atlas failed: %s\n", mesh.Name.c_str(),
+        static_cast<long long>(view.NumberOfTriangles), result.Error.c_str());
+      status = 4;
+      continue;
+    }
+    const txk::AtlasEvaluation& e = result.Evaluation;
+    const long long kept = static_cast<long long>(e.Triangles.size());
+    const double time = Median(seconds);
+    char phases[64];
+    std::snprintf(phases, sizeof(phases), "%.3f/%.3f/%.3f/%.3f", result.ChartSeconds,
+      result.ParameterizeSeconds, result.PackSeconds, result.EvaluateSeconds);
+    std::printf("%-20s %9lld %8.3f %28s %6d %6.3f %7.3f %6.3f %6.3f %6.1f %5lld %5lld  %s\n",
+      mesh.Name.c_str(), kept, time, phases, result.NumberOfCharts, e.L2, e.Linf, e.Conformal,
+      e.Area, 100.0 * e.Utilization, static_cast<long long>(e.Flipped),
+      static_cast<long long>(e.OverlappingPairs), input.Anchor.c_str());
+    std::printf("%-20s   repair: %lld bad, %lld degenerate, %lld duplicate; %lld non-manifold and %lld "
+                "inconsistent edges; splits: %lld disk, %lld flip/overlap; %lld planar fallbacks\n",
+      "", static_cast<long long>(result.DroppedBadIndex),
+      static_cast<long long>(result.DroppedDegenerate), static_cast<long long>(result.DroppedDuplicate),
+      static_cast<long long>(result.NonManifoldEdges), static_cast<long long>(result.InconsistentEdges),
+      static_cast<long long>(result.DiskSplits), static_cast<long long>(result.FlipSplits),
+      static_cast<long long>(result.PlanarFallbacks));
+    std::fflush(stdout);
+    if (csv)
+    {
+      csv << mesh.Name << "," << kept << "," << time << "," << result.ChartSeconds << ","
+          << result.ParameterizeSeconds << "," << result.PackSeconds << ","
+          << result.EvaluateSeconds << "," << result.NumberOfCharts << "," << e.L2 << "," << e.Linf
+          << "," << e.Conformal << "," << e.Area << "," << e.Utilization << "," << e.Flipped << ","
+          << e.OverlappingPairs << "," << result.GutterTexels << "," << options.Resolution << ",\""
+          << input.Anchor << "\"\n";
+    }
+    if (e.Flipped != 0 || e.OverlappingPairs != 0)
+    {
+      status = status == 0 ? 3 : status;
+    }
+  }
+  return status;
+}

@@ -1,0 +1,365 @@
+// vtkTxkTextureAtlas: atlases of VTK surfaces, seam splitting with every array carried, the
+// distortion arrays and totals, input repair and bad input.
+#include "TxkMessageCatcher.h"
+
+#include "vtkTxkTextureAtlas.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+namespace
+{
+
+double Field(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  EXPECT_NE(array, nullptr) << name;
+  return array ? array->GetTuple1(0) : std::numeric_limits<double>::quiet_NaN();
+}
+
+vtkSmartPointer<vtkPolyData> Sphere(int theta, int phi)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(theta);
+  sphere->SetPhiResolution(phi);
+  sphere->Update();
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(sphere->GetOutput());
+  return copy;
+}
+
+} // namespace
+
+TEST(TxkTextureAtlas, SphereAtlasSplitsSeamsAndCarriesEveryArray)
+{
+  auto sphere = Sphere(48, 24);
+  // A point array that must follow each point into all of its copies.
+  vtkNew<vtkDoubleArray> height;
+  height->SetName("Height");
+  for (vtkIdType p = 0; p < sphere->GetNumberOfPoints(); ++p)
+  {
+    height->InsertNextValue(sphere->GetPoint(p)[2] * 10.0 + p * 1e-3);
+  }
+  sphere->GetPointData()->AddArray(height);
+  vtkNew<vtkIntArray> cellTag;
+  cellTag->SetName("Tag");
+  for (vtkIdType c = 0; c < sphere->GetNumberOfCells(); ++c)
+  {
+    cellTag->InsertNextValue(static_cast<int>(c));
+  }
+  sphere->GetCellData()->AddArray(cellTag);
+
+  TxkMessageCatcher messages;
+  vtkNew<vtkTxkTextureAtlas> atlas;
+  atlas->SetInputData(sphere);
+  atlas->Update();
+  EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+  vtkPolyData* out = atlas->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPolys(), sphere->GetNumberOfPolys());
+  EXPECT_GT(out->GetNumberOfPoints(), sphere->GetNumberOfPoints()); // seams split
+  vtkDataArray* tcoords = out->GetPointData()->GetTCoords();
+  ASSERT_NE(tcoords, nullptr);
+  EXPECT_STREQ(tcoords->GetName(), "TCoords");
+  vtkDataArray* outHeight = out->GetPointData()->GetArray("Height");
+  ASSERT_NE(outHeight, nullptr);
+  // Every copy: same position and same array values as some input point with that position.
+  std::map<std::array<double, 3>, double> heightAt;
+  for (vtkIdType p = 0; p < sphere->GetNumberOfPoints(); ++p)
+  {
+    const double* x = sphere->GetPoint(p);
+    heightAt[{ x[0], x[1], x[2] }] = height->GetValue(p);
+  }
+  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+  {
+    const double* x = out->GetPoint(p);
+    const auto found = heightAt.find({ x[0], x[1], x[2] });
+    ASSERT_NE(found, heightAt.end());
+    EXPECT_EQ(outHeight->GetTuple1(p), found->second);
+    for (int k = 0; k < 2; ++k)
+    {
+      EXPECT_GE(tcoords->GetComponent(p, k), 0.0);
+      EXPECT_LE(tcoords->GetComponent(p, k), 1.0);
+    }
+  }
+  // Cell data in input order, plus the chart and distortion arrays.
+  vtkDataArray* tag = out->GetCellData()->GetArray("Tag");
+  ASSERT_NE(tag, nullptr);
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    EXPECT_EQ(tag->GetTuple1(c), c);
+  }
+  vtkDataArray* chart = out->GetCellData()->GetArray("ChartId");
+  ASSERT_NE(chart, nullptr);
+  const int charts = static_cast<int>(Field(out, "AtlasChartCount"));
+  EXPECT_EQ(charts, atlas->GetNumberOfCharts());
+  EXPECT_GE(charts, 2);
+  EXPECT_EQ(chart->GetRange()[0], 0);
+  EXPECT_EQ(chart->GetRange()[1], charts - 1);
+  // A point copy belongs to one chart only.
+  std::map<vtkIdType, int> chartOfPoint;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    out->GetCellPoints(c, npts, pts);
+    for (vtkIdType k = 0; k < npts; ++k)
+    {
+      const auto inserted = chartOfPoint.emplace(pts[k], static_cast<int>(chart->GetTuple1(c)));
+      EXPECT_EQ(inserted.first->second, chart->GetTuple1(c));
+    }
+  }
+  for (const char* name : { "L2Stretch", "LinfStretch", "ConformalDistortion", "AreaDistortion" })
+  {
+    vtkDataArray* array = out->GetCellData()->GetArray(name);
+    ASSERT_NE(array, nullptr) << name;
+    EXPECT_GE(array->GetRange()[0], 0.0) << name;
+    EXPECT_TRUE(std::isfinite(array->GetRange()[1])) << name;
+  }
+  EXPECT_GE(out->GetCellData()->GetArray("ConformalDistortion")->GetRange()[0], 1.0 - 1e-6);
+  EXPECT_EQ(Field(out, "AtlasFlippedTriangles"), 0);
+  EXPECT_EQ(Field(out, "AtlasOverlappingTrianglePairs"), 0);
+  EXPECT_LT(Field(out, "AtlasL2Stretch"), 1.1);
+  EXPECT_GE(Field(out, "AtlasL2Stretch"), 1.0 - 1e-9);
+  EXPECT_EQ(Field(out, "AtlasL2Stretch"), atlas->GetL2Stretch());
+  EXPECT_GT(Field(out, "AtlasUtilization"), 0.3);
+  EXPECT_EQ(Field(out, "AtlasGutterTexels"), 4.0);
+  ASSERT_NE(out->GetFieldData()->GetArray("ChartL2Stretch"), nullptr);
+  EXPECT_EQ(out->GetFieldData()->GetArray("ChartL2Stretch")->GetNumberOfTuples(), charts);
+  double chartTriangles = 0.0;
+  vtkDataArray* counts = out->GetFieldData()->GetArray("ChartTriangleCount");
+  for (vtkIdType c = 0; c < counts->GetNumberOfTuples(); ++c)
+  {
+    chartTriangles += counts->GetTuple1(c);
+  }
+  EXPECT_EQ(chartTriangles, out->GetNumberOfCells());
+}
+
+TEST(TxkTextureAtlas, QuadsAreTriangulatedIntoOneUndistortedChart)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(5, 3);
+  plane->SetOrigin(0, 0, 0);
+  plane->SetPoint1(5, 0, 0);
+  plane->SetPoint2(0, 3, 0);
+  vtkNew<vtkTxkTextureAtlas> atlas;
+  atlas->SetInputConnection(plane->GetOutputPort());
+  atlas->SetMipLevels(3);
+  atlas->Update();
+  vtkPolyData* out = atlas->GetOutput();
+  EXPECT_EQ(out->GetNumberOfPolys(), 30);
+  EXPECT_EQ(out->GetNumberOfPoints(), 24); // one chart: no seam, no copy
+  EXPECT_EQ(atlas->GetNumberOfCharts(), 1);
+  EXPECT_NEAR(atlas->GetL2Stretch(), 1.0, 1e-6);
+  EXPECT_NEAR(atlas->GetLinfStretch(), 1.0, 1e-6);
+  EXPECT_EQ(Field(out, "AtlasGutterTexels"), 8.0);
+  // The 5 x 3 rectangle keeps its aspect ratio in uv.
+  double bounds[4] = { 1, 1, 0, 0 };
+  vtkDataArray* tc = out->GetPointData()->GetTCoords();
+  for (vtkIdType p = 0; p < tc->GetNumberOfTuples(); ++p)
+  {
+    bounds[0] = std::min(bounds[0], tc->GetComponent(p, 0));
+    bounds[1] = std::min(bounds[1], tc->GetComponent(p, 1));
+    bounds[2] = std::max(bounds[2], tc->GetComponent(p, 0));
+    bounds[3] = std::max(bounds[3], tc->GetComponent(p, 1));
+  }
+  const double du = bounds[2] - bounds[0], dv = bounds[3] - bounds[1];
+  EXPECT_NEAR(std::max(du, dv) / std::min(du, dv), 5.0 / 3.0, 1e-3);
+}
+
+TEST(TxkTextureAtlas, RepairsAndReportsBadTopology)
+{
+  // A unit square of two triangles, plus: a degenerate triangle, a repeated triangle, a third
+  // triangle on the diagonal (non-manifold edge), a quad, a vertex and a line, an unused point.
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  points->InsertNextPoint(1, 1, 0);
+  points->InsertNextPoint(0, 1, 0);
+  points->InsertNextPoint(0.5, 0.5, 1);
+  points->InsertNextPoint(9, 9, 9); // unused
+  points->InsertNextPoint(3, 0, 0);
+  points->InsertNextPoint(4, 0, 0);
+  points->InsertNextPoint(4, 1, 0);
+  points->InsertNextPoint(3, 1, 0);
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType tris[][3] = { { 0, 1, 2 }, { 0, 2, 3 }, { 0, 1, 1 }, { 2, 0, 1 }, { 0, 2, 4 } };
+  for (const auto& t : tris)
+  {
+    polys->InsertNextCell(3, t);
+  }
+  const vtkIdType quad[4] = { 6, 7, 8, 9 };
+  polys->InsertNextCell(4, quad);
+  vtkNew<vtkCellArray> verts, lines;
+  const vtkIdType vert[1] = { 5 };
+  verts->InsertNextCell(1, vert);
+  const vtkIdType line[2] = { 0, 5 };
+  lines->InsertNextCell(2, line);
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  mesh->SetVerts(verts);
+  mesh->SetLines(lines);
+  vtkNew<vtkIntArray> tag; // verts, lines, then polys
+  tag->SetName("Tag");
+  for (int v : { -1, -2, 10, 11, 12, 13, 14, 15 })
+  {
+    tag->InsertNextValue(v);
+  }
+  mesh->GetCellData()->AddArray(tag);
+
+  TxkMessageCatcher messages;
+  vtkNew<vtkTxkTextureAtlas> atlas;
+  atlas->SetInputData(mesh);
+  atlas->Update();
+  EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+  vtkPolyData* out = atlas->GetOutput();
+  EXPECT_EQ(out->GetNumberOfVerts(), 0);
+  EXPECT_EQ(out->GetNumberOfLines(), 0);
+  // Kept: 0-1-2, 0-2-3, 0-2-4 and the quad's two triangles.
+  ASSERT_EQ(out->GetNumberOfPolys(), 5);
+  EXPECT_EQ(Field(out, "AtlasDroppedDegenerateTriangles"), 1);
+  EXPECT_EQ(Field(out, "AtlasDroppedDuplicateTriangles"), 1);
+  EXPECT_EQ(Field(out, "AtlasNonManifoldEdges"), 1);
+  EXPECT_EQ(Field(out, "AtlasUnreferencedPoints"), 1);
+  EXPECT_EQ(Field(out, "AtlasFlippedTriangles"), 0);
+  EXPECT_EQ(Field(out, "AtlasOverlappingTrianglePairs"), 0);
+  // The three triangles on the non-manifold diagonal are three charts, the quad one more.
+  EXPECT_EQ(atlas->GetNumberOfCharts(), 4);
+  // Cell data follow the polygons (the quad's value to both of its triangles).
+  vtkDataArray* outTag = out->GetCellData()->GetArray("Tag");
+  ASSERT_NE(outTag, nullptr);
+  std::multiset<double> values;
+  for (vtkIdType c = 0; c < 5; ++c)
+  {
+    values.insert(outTag->GetTuple1(c));
+  }
+  EXPECT_EQ(values, (std::multiset<double>{ 10, 11, 14, 15, 15 }));
+}
+
+TEST(TxkTextureAtlas, MaterialBoundariesAndFeatureEdgesSplitCharts)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(4, 4);
+  plane->Update();
+  vtkNew<vtkPolyData> mesh;
+  mesh->DeepCopy(plane->GetOutput());
+  vtkNew<vtkIntArray> material;
+  material->SetName("Material");
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    material->InsertNextValue(c < 8 ? 0 : 1);
+  }
+  mesh->GetCellData()->AddArray(material);
+  vtkNew<vtkTxkTextureAtlas> atlas;
+  atlas->SetInputData(mesh);
+  atlas->Update();
+  EXPECT_EQ(atlas->GetNumberOfCharts(), 1);
+  atlas->SetMaterialArrayName("Material");
+  atlas->Update();
+  EXPECT_EQ(atlas->GetNumberOfCharts(), 2);
+
+  // A cube: sharp edges at 90 degrees; with a 100 degree normal limit charts would cross them
+  // unless feature edges are respected.
+  auto cubeLike = Sphere(4, 3); // an octahedron-like solid with sharp edges
+  vtkNew<vtkTxkTextureAtlas> sharp;
+  sharp->SetInputData(cubeLike);
+  sharp->SetMaxNormalDeviation(100.0);
+  sharp->Update();
+  const int loose = sharp->GetNumberOfCharts();
+  sharp->RespectFeatureEdgesOn();
+  sharp->SetFeatureAngle(30.0);
+  sharp->Update();
+  EXPECT_GT(sharp->GetNumberOfCharts(), loose);
+  EXPECT_EQ(sharp->GetNumberOfFlippedTriangles(), 0);
+}
+
+TEST(TxkTextureAtlas, MaxChartTrianglesBoundsEveryChart)
+{
+  // A flat square: one chart without a limit, several of at most 50 triangles with one.
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(10, 10);
+  vtkNew<vtkTxkTextureAtlas> atlas;
+  atlas->SetInputConnection(plane->GetOutputPort());
+  EXPECT_EQ(atlas->GetMaxChartTriangles(), 20000);
+  atlas->Update();
+  EXPECT_EQ(atlas->GetNumberOfCharts(), 1);
+  atlas->SetMaxChartTriangles(50);
+  atlas->Update();
+  EXPECT_GE(atlas->GetNumberOfCharts(), 4); // 200 triangles
+  vtkDataArray* counts = atlas->GetOutput()->GetFieldData()->GetArray("ChartTriangleCount");
+  ASSERT_NE(counts, nullptr);
+  EXPECT_EQ(counts->GetNumberOfTuples(), atlas->GetNumberOfCharts());
+  for (vtkIdType c = 0; c < counts->GetNumberOfTuples(); ++c)
+  {
+    EXPECT_LE(counts->GetTuple1(c), 50.0);
+    EXPECT_GE(counts->GetTuple1(c), 1.0);
+  }
+  EXPECT_EQ(atlas->GetNumberOfFlippedTriangles(), 0);
+  EXPECT_EQ(atlas->GetOutput()->GetNumberOfPolys(), 200);
+}
+
+TEST(TxkTextureAtlas, BadInputGivesOneErrorAndAnEmptyOutput)
+{
+  vtkNew<vtkTxkTextureAtlas> atlas;
+  {
+    TxkMessageCatcher messages;
+    vtkNew<vtkPolyData> empty;
+    atlas->SetInputData(empty);
+    atlas->Update();
+    EXPECT_EQ(messages.Errors().size(), 1U) << messages.AllErrors();
+    EXPECT_EQ(atlas->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  {
+    TxkMessageCatcher messages;
+    auto sphere = Sphere(8, 6);
+    sphere->GetPoints()->SetPoint(3, std::numeric_limits<double>::quiet_NaN(), 0, 0);
+    atlas->SetInputData(sphere);
+    atlas->Update();
+    EXPECT_EQ(messages.Errors().size(), 1U) << messages.AllErrors();
+    EXPECT_EQ(atlas->GetOutput()->GetNumberOfPoints(), 0);
+    EXPECT_EQ(atlas->GetOutput()->GetNumberOfCells(), 0);
+  }
+  {
+    TxkMessageCatcher messages;
+    vtkNew<vtkPoints> points;
+    points->InsertNextPoint(0, 0, 0);
+    points->InsertNextPoint(1, 0, 0);
+    points->InsertNextPoint(2, 0, 0);
+    vtkNew<vtkCellArray> polys;
+    const vtkIdType tri[3] = { 0, 1, 2 }; // collinear: no area
+    polys->InsertNextCell(3, tri);
+    vtkNew<vtkPolyData> flat;
+    flat->SetPoints(points);
+    flat->SetPolys(polys);
+    atlas->SetInputData(flat);
+    atlas->Update();
+    EXPECT_EQ(messages.Errors().size(), 1U) << messages.AllErrors();
+    EXPECT_EQ(atlas->GetOutput()->GetNumberOfCells(), 0);
+  }
+  {
+    TxkMessageCatcher messages;
+    atlas->SetInputData(Sphere(8, 6));
+    atlas->SetMaterialArrayName("NoSuchArray");
+    atlas->Update();
+    EXPECT_EQ(messages.Errors().size(), 1U) << messages.AllErrors();
+    EXPECT_EQ(atlas->GetOutput()->GetNumberOfCells(), 0);
+  }
+}

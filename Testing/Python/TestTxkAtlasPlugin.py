@@ -1,0 +1,87 @@
+"""The plugin's texture-atlas proxy from pvpython: arrays, totals, seams, and the plain Python class.
+
+pvpython TestTxkAtlasPlugin.py PLUGIN
+"""
+import sys
+
+import numpy as np
+from paraview import servermanager
+from paraview.simple import LoadPlugin, Sphere
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+LoadPlugin(sys.argv[1], ns=globals())
+failures = []
+
+
+def check(condition, what):
+    print(("ok: " if condition else "FAILED: ") + what)
+    if not condition:
+        failures.append(what)
+
+
+sphere = Sphere(ThetaResolution=64, PhiResolution=32)
+atlas = TxkTextureAtlas(Input=sphere, MaxNormalDeviation=35.0, MipLevels=3, Resolution=512)  # noqa: F821
+atlas.UpdatePipeline()
+data = servermanager.Fetch(atlas)
+field = data.GetFieldData()
+
+
+def total(name):
+    array = field.GetArray(name)
+    check(array is not None, "field data " + name)
+    return array.GetValue(0) if array is not None else float("nan")
+
+
+check(data.GetNumberOfPolys() == sphere.GetDataInformation().GetNumberOfCells(), "every triangle kept")
+check(data.GetNumberOfPoints() > sphere.GetDataInformation().GetNumberOfPoints(), "seams split")
+uv = vtk_to_numpy(data.GetPointData().GetTCoords())
+check(uv.min() >= 0.0 and uv.max() <= 1.0, "texture coordinates in [0,1]")
+normals = data.GetPointData().GetArray("Normals")
+check(normals is not None and normals.GetNumberOfTuples() == data.GetNumberOfPoints(),
+      "the sphere's Normals follow every point copy")
+for name in ("ChartId", "L2Stretch", "LinfStretch", "ConformalDistortion", "AreaDistortion"):
+    check(data.GetCellData().GetArray(name) is not None, "cell array " + name)
+charts = int(total("AtlasChartCount"))
+chart_ids = vtk_to_numpy(data.GetCellData().GetArray("ChartId"))
+check(charts >= 2 and chart_ids.max() == charts - 1, "%d charts, ids 0..%d" % (charts, charts - 1))
+check(total("AtlasFlippedTriangles") == 0, "no flipped triangle")
+check(total("AtlasOverlappingTrianglePairs") == 0, "no overlap")
+l2 = total("AtlasL2Stretch")
+check(1.0 <= l2 < 1.1, "normalized L2 stretch %.4f in [1, 1.1)" % l2)
+check(total("AtlasGutterTexels") == 8.0, "gutter 2^3 texels for 3 mip levels")
+check(0.3 < total("AtlasUtilization") <= 1.0, "utilization %.3f" % total("AtlasUtilization"))
+per_chart = field.GetArray("ChartL2Stretch")
+check(per_chart is not None and per_chart.GetNumberOfTuples() == charts, "per-chart L2 stretch")
+
+# Fewer charts when asked.
+atlas.MaxNormalDeviation = 10.0
+atlas.UpdatePipeline()
+many = int(servermanager.Fetch(atlas).GetFieldData().GetArray("AtlasChartCount").GetValue(0))
+atlas.MaxCharts = 8
+atlas.UpdatePipeline()
+few = int(servermanager.Fetch(atlas).GetFieldData().GetArray("AtlasChartCount").GetValue(0))
+check(few < many, "MaxCharts lowers the chart count (%d -> %d)" % (many, few))
+
+# Smaller charts when asked: no chart above MaxChartTriangles triangles.
+atlas.MaxCharts = 0
+atlas.MaxChartTriangles = 100
+atlas.UpdatePipeline()
+counts = vtk_to_numpy(servermanager.Fetch(atlas).GetFieldData().GetArray("ChartTriangleCount"))
+check(counts.max() <= 100 and counts.sum() == data.GetNumberOfPolys(),
+      "MaxChartTriangles bounds every chart (largest %d)" % counts.max())
+
+# The same class from the plain Python package.
+try:
+    import txk
+    check(hasattr(txk, "vtkTxkTextureAtlas"), "txk.vtkTxkTextureAtlas exists")
+    plain = txk.vtkTxkTextureAtlas()
+    plain.SetInputData(data)
+    plain.Update()
+    check(plain.GetNumberOfFlippedTriangles() == 0 and plain.GetNumberOfCharts() >= 1,
+          "plain Python atlas of the atlas output")
+except ImportError as error:
+    check(False, "import txk: %s" % error)
+
+if failures:
+    print("%d check(s) failed" % len(failures))
+    sys.exit(1)
