@@ -15,6 +15,8 @@ if (NOT TARGET glm::glm)
   add_library(glm::glm INTERFACE IMPORTED)
   set_target_properties(glm::glm PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${GLM_INCLUDE_DIRS}")
 endif ()
+# Sparse solvers of the atlas kernel (linked privately: users of the kernel headers need only GLM).
+texkit_require_package(Eigen3 libeigen3-dev CONFIG)
 
 if (BUILD_TESTING)
   texkit_require_package(GTest libgtest-dev)

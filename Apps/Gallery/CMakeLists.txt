@@ -19,3 +19,31 @@ vtk_module_autoinit(TARGETS txk-gallery MODULES VTK::RenderingOpenGL2 VTK::Rende
   VTK::InteractionStyle)
 install(TARGETS txk-gallery RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 target_compile_definitions(txk-gallery PRIVATE TEXKIT_DATA_DIR="${CMAKE_SOURCE_DIR}/Data")
+
+# Issue 7: texture atlases (TxkGalleryAtlasScenes.cxx).
+target_sources(TexkitGalleryScenes PRIVATE TxkGalleryAtlasScenes.cxx)
+target_link_libraries(TexkitGalleryScenes PRIVATE Texkit::FiltersAtlas VTK::FiltersCore VTK::IOPLY)
+
+# Issue 6, procedural textures: wood and marble surfaces, band-limited plane, cloud and fire volumes
+# (TxkGalleryProceduralScenes.cxx).
+target_sources(TexkitGalleryScenes PRIVATE TxkGalleryProceduralScenes.cxx)
+target_link_libraries(TexkitGalleryScenes PRIVATE Texkit::FiltersProcedural
+  VTK::FiltersModeling VTK::FiltersSources VTK::IOPLY VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+
+# Issue 6, carving: the head and the phantom carved out of wood and marble
+# (TxkGalleryCarvingScenes.cxx, built from txk-carve's scene pieces in Apps/Carve).
+target_sources(TexkitGalleryScenes PRIVATE TxkGalleryCarvingScenes.cxx)
+target_link_libraries(TexkitGalleryScenes PRIVATE TexkitCarveScene Texkit::FiltersCarving
+  Texkit::FiltersProcedural VTK::CommonDataModel)
+
+# Issue 5, volume textures: a head MRI's skin coloured from a 3D checker tile through
+# vtkTxkProbeVolumeTexture, plain and mip-mapped (TxkGalleryVolumeScenes.cxx).
+target_sources(TexkitGalleryScenes PRIVATE TxkGalleryVolumeScenes.cxx)
+target_link_libraries(TexkitGalleryScenes PRIVATE Texkit::FiltersVolume
+  VTK::FiltersCore VTK::ImagingCore VTK::IOImage)
+
+# Issue 5, OpenVDB: a level-set torus written to .vdb and read back, dense and sparse
+# (TxkGalleryOpenVDBScenes.cxx).
+target_sources(TexkitGalleryScenes PRIVATE TxkGalleryOpenVDBScenes.cxx)
+target_link_libraries(TexkitGalleryScenes PRIVATE Texkit::IOOpenVDB
+  VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)

@@ -743,7 +743,8 @@ const std::vector<Scene>& AllScenes()
   // One list per topic, each in its own file (TxkGallery<Topic>Scenes.cxx), in gallery order.
   static const std::vector<Scene> scenes = []() {
     std::vector<Scene> all;
-    for (const auto& topic : { SurfaceScenes() })
+    for (const auto& topic : { SurfaceScenes(), AtlasScenes(), ProceduralScenes(), CarvingScenes(),
+           VolumeScenes(), OpenVDBScenes() })
     {
       all.insert(all.end(), topic.begin(), topic.end());
     }

@@ -21,6 +21,11 @@ struct Scene
 
 // The scenes of each topic (surface maps and 2D textures here; one file per topic).
 std::vector<Scene> SurfaceScenes();
+std::vector<Scene> AtlasScenes(); // TxkGalleryAtlasScenes.cxx
+std::vector<Scene> ProceduralScenes(); // TxkGalleryProceduralScenes.cxx
+std::vector<Scene> CarvingScenes(); // TxkGalleryCarvingScenes.cxx
+std::vector<Scene> OpenVDBScenes(); // TxkGalleryOpenVDBScenes.cxx
+std::vector<Scene> VolumeScenes(); // TxkGalleryVolumeScenes.cxx
 
 // Every scene, in gallery order.
 const std::vector<Scene>& AllScenes();

@@ -27,7 +27,7 @@
           the plane fitted through the area-weighted moments of the input, with i and j along its two
           principal axes of largest extent, so that the projection spans exactly [0,1]x[0,1].
           Bounding Box: the plane of the two largest bounding-box extents, with O at the box's
-          minimum corner and i, j its edges.</Documentation>
+          minimum corner and i, j its edges. In a distributed run (pvbatch with MPI) the fit covers the pieces of every rank, so all pieces get the same mapping.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Origin" command="SetOrigin" number_of_elements="3" default_values="0 0 0">
         <Documentation>The plane's origin O, where (u, v) = (0, 0).</Documentation>
@@ -123,7 +123,7 @@
                          default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Fit the intermediate surface around the input along its principal axes,
-          instead of Center, Axis, ReferenceDirection, Radius, Height and Size.</Documentation>
+          instead of Center, Axis, ReferenceDirection, Radius, Height and Size. In a distributed run (pvbatch with MPI) the fit covers the pieces of every rank, so all pieces get the same mapping.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="CentroidMode" command="SetCentroidMode" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
@@ -266,6 +266,8 @@
           <Entry value="0" text="Lecture max axis"/>
           <Entry value="1" text="Major axis"/>
           <Entry value="2" text="Area root"/>
+          <Entry value="3" text="Lecture width blend"/>
+          <Entry value="4" text="Axis width blend"/>
         </EnumerationDomain>
         <Documentation>How the isotropic mip methods turn the footprint into a level of detail.</Documentation>
       </IntVectorProperty>
@@ -383,7 +385,7 @@
       </InputProperty>
       <IntVectorProperty name="AutomaticFrame" command="SetAutomaticFrame" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Fit Base, Axis, ReferenceDirection and Height to the input.</Documentation>
+        <Documentation>Fit Base, Axis, ReferenceDirection and Height to the input (area-weighted principal axes). In a distributed run (pvbatch with MPI) the fit covers the pieces of every rank, so all pieces get the same mapping.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Base" command="SetBase" number_of_elements="3" default_values="0 0 0">
         <Documentation>Point on the axis where z = 0.</Documentation>
@@ -486,7 +488,7 @@
           <Entry value="1" text="Bounding Box"/>
           <Entry value="2" text="Area-Weighted Centroid"/>
         </EnumerationDomain>
-        <Documentation>Where the centre comes from: the Center property, the bounding box's centre, or the surface's area-weighted centroid.</Documentation>
+        <Documentation>Where the centre comes from: the Center property, the bounding box's centre, or the surface's area-weighted centroid. In a distributed run (pvbatch with MPI) the fit covers the pieces of every rank, so all pieces get the same mapping.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="Center" command="SetCenter" number_of_elements="3" default_values="0 0 0">
         <Documentation>Centre of the sphere (with Automatic Center Off).</Documentation>

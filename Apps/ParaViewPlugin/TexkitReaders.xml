@@ -12,6 +12,20 @@
         <FileListDomain name="files"/>
         <Documentation>The image file to read.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="MipLevel" command="SetMipLevel" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>The mip level read from a mip-mapped file (.tx, or OpenEXR/TIFF written by
+          maketx or oiiotool -otex): 0 is the full resolution, each level halves it. A level the
+          file does not have is an error.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfMipLevels" command="GetNumberOfMipLevels" information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>How many mip levels the file has (1 for a plain image).</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="ColorSpace" command="GetColorSpace" information_only="1">
+        <SimpleStringInformationHelper/>
+        <Documentation>The colour space the file declares ("sRGB", "Linear", ...; empty if none).</Documentation>
+      </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="png jpg jpeg tif tiff exr hdr tx"
                        file_description="Texkit texture image (OpenImageIO)"/>

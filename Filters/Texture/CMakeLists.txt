@@ -8,6 +8,8 @@ vtk_module_add_module(Texkit::FiltersTexture
     vtkTxkTwoStageTextureMap
     vtkTxkApplyTexture
     vtkTxkTextureRenderer
+  HEADERS
+    vtkTxkRankReduction.h
   PRIVATE_HEADERS
     vtkTxkArrayChecks.h
     vtkTxkAxisMapping.h
@@ -24,5 +26,6 @@ vtk_module_add_module(Texkit::FiltersTexture
     vtkTxkTextureSampling.cxx
     vtkTxkSeamSplitter.cxx
     vtkTxkPointDuplicator.cxx
-    vtkTxkAutomaticFrame.cxx)
+    vtkTxkAutomaticFrame.cxx
+    vtkTxkRankReduction.cxx)
 vtk_module_link(Texkit::FiltersTexture PRIVATE Texkit::Kernel)

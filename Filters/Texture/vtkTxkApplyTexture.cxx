@@ -1,5 +1,7 @@
 #include "vtkTxkApplyTexture.h"
 
+#include "vtkTxkArrayChecks.h"
+#include "vtkTxkRankReduction.h"
 #include "vtkTxkTextureImageConversion.h"
 #include "vtkTxkTextureSampling.h"
 
@@ -297,6 +299,16 @@ int vtkTxkApplyTexture::FillInputPortInformation(int port, vtkInformation* info)
   return this->Superclass::FillInputPortInformation(port, info);
 }
 
+int vtkTxkApplyTexture::RequestDataObject(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (vtkTxk::GiveWrongInputAnEmptyOutput(inputVector, outputVector))
+  {
+    return 1;
+  }
+  return this->Superclass::RequestDataObject(request, inputVector, outputVector);
+}
+
 int vtkTxkApplyTexture::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -314,10 +326,17 @@ int vtkTxkApplyTexture::RequestUpdateExtent(
     }
   }
   vtkInformation* textureInfo = inputVector[1]->GetInformationObject(0);
-  if (textureInfo && textureInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  if (textureInfo)
   {
-    textureInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      textureInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    // One piece of one, or a reader that streams would give each piece part of the texture.
+    textureInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+    textureInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+    textureInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    if (textureInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      textureInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+        textureInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    }
   }
   return 1;
 }
@@ -338,6 +357,11 @@ int vtkTxkApplyTexture::RequestData(
   const vtkIdType numPoints = input->GetNumberOfPoints();
   if (numPoints == 0)
   {
+    if (vtkTxk::RankReduction::ForRequest(outputVector->GetInformationObject(0)).IsDistributed())
+    {
+      output->ShallowCopy(input); // an empty piece of a distributed dataset is no error
+      return 1;
+    }
     vtkErrorMacro("The input has no points: there is nothing to texture.");
     return 1;
   }

@@ -3,6 +3,11 @@
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
+#include "vtkDataSet.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
@@ -72,3 +77,20 @@ vtkIdType FindFirstNonFiniteTuple(vtkDataArray* array)
   return result;
 }
 } // namespace vtkTxk
+
+bool vtkTxk::GiveWrongInputAnEmptyOutput(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkDataObject* input = inInfo ? inInfo->Get(vtkDataObject::DATA_OBJECT()) : nullptr;
+  if (!input || vtkDataSet::SafeDownCast(input))
+  {
+    return false;
+  }
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (!vtkPolyData::SafeDownCast(outInfo->Get(vtkDataObject::DATA_OBJECT())))
+  {
+    outInfo->Set(vtkDataObject::DATA_OBJECT(), vtkSmartPointer<vtkPolyData>::New());
+  }
+  return true;
+}

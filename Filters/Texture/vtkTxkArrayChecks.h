@@ -5,11 +5,18 @@
 #include "vtkType.h"
 
 class vtkDataArray;
+class vtkInformationVector;
 
 namespace vtkTxk
 {
 /// Index of the lowest tuple with a NaN or infinite component, or -1 when every value is finite.
 vtkIdType FindFirstNonFiniteTuple(vtkDataArray* array);
+
+/// For a vtkDataSetAlgorithm's RequestDataObject: when input port 0 holds something that is not a
+/// vtkDataSet (a vtkTable, say), gives output 0 an empty vtkPolyData and returns true, so that the
+/// executive then names the wrong type ("... is of type vtkTable, but a vtkDataSet is required")
+/// instead of a bare "returned failure for request". False otherwise: do the usual thing.
+bool GiveWrongInputAnEmptyOutput(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
 }
 
 #endif

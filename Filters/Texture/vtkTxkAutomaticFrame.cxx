@@ -6,15 +6,21 @@
 #include "vtkCellTypes.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkRectilinearGrid.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStructuredGrid.h"
 #include "vtkTypeInt32Array.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
@@ -26,6 +32,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -39,6 +46,19 @@ glm::dvec3 PointOf(vtkDataSet* input, vtkIdType id)
   double p[3];
   input->GetPoint(id, p);
   return { p[0], p[1], p[2] };
+}
+
+// Ghost cells are copies of another piece's cells: they must not add their area twice.
+const unsigned char* CellGhosts(vtkDataSet* input)
+{
+  vtkUnsignedCharArray* ghosts = input->GetCellGhostArray();
+  return ghosts && ghosts->GetNumberOfTuples() == input->GetNumberOfCells() ? ghosts->GetPointer(0)
+                                                                            : nullptr;
+}
+
+bool IsDuplicate(const unsigned char* ghosts, vtkIdType cellId)
+{
+  return ghosts && (ghosts[cellId] & vtkDataSetAttributes::DUPLICATECELL);
 }
 
 bool HasSurfaceCells(vtkDataSet* input)
@@ -69,6 +89,7 @@ bool HasSurfaceCells(vtkDataSet* input)
 struct SurfaceMoments
 {
   vtkDataSet* Input;
+  const unsigned char* Ghosts; // the cell ghost flags, or null
   vtkSMPThreadLocal<txk::MomentAccumulator> Local;
   vtkSMPThreadLocal<std::vector<glm::dvec3>> Corners;
   vtkSMPThreadLocalObject<vtkIdList> Ids;
@@ -79,6 +100,7 @@ struct SurfaceMoments
 
   explicit SurfaceMoments(vtkDataSet* input)
     : Input(input)
+    , Ghosts(CellGhosts(input))
   {
   }
 
@@ -91,6 +113,10 @@ struct SurfaceMoments
     vtkIdList* ids = this->Ids.Local();
     for (vtkIdType cellId = begin; cellId < end; ++cellId)
     {
+      if (IsDuplicate(this->Ghosts, cellId))
+      {
+        continue;
+      }
       const int type = this->Input->GetCellType(cellId);
       if (vtkCellTypes::GetDimension(static_cast<unsigned char>(type)) != 2)
       {
@@ -157,7 +183,7 @@ struct SurfaceMoments
   }
 };
 
-// Calls add(acc, p) for every point, in parallel, one accumulator per thread; returns their sum.
+// Calls add(acc, id, p) for every point, in parallel, one accumulator per thread; returns their sum.
 // Explicit points are read through a typed range, implicit ones through GetPoint.
 template <typename Accumulator, typename Add>
 Accumulator AccumulatePoints(vtkDataSet* input, const Accumulator& empty, const Add& add)
@@ -169,9 +195,10 @@ Accumulator AccumulatePoints(vtkDataSet* input, const Accumulator& empty, const 
   auto typed = [&](auto* array) {
     vtkSMPTools::For(0, array->GetNumberOfTuples(), [&](vtkIdType begin, vtkIdType end) {
       Accumulator& acc = local.Local();
+      vtkIdType id = begin;
       for (const auto p : vtk::DataArrayTupleRange<3>(array, begin, end))
       {
-        add(acc, glm::dvec3(p[0], p[1], p[2]));
+        add(acc, id++, glm::dvec3(p[0], p[1], p[2]));
       }
     });
   };
@@ -181,7 +208,7 @@ Accumulator AccumulatePoints(vtkDataSet* input, const Accumulator& empty, const 
       Accumulator& acc = local.Local();
       for (vtkIdType id = begin; id < end; ++id)
       {
-        add(acc, PointOf(input, id));
+        add(acc, id, PointOf(input, id));
       }
     });
   }
@@ -210,9 +237,10 @@ struct CellLists
 // per-cell moments as SurfaceMoments, in the same cell order.
 template <typename PointArrayT, typename IndexT>
 txk::MomentAccumulator ExplicitSurfaceMoments(vtkDataSet* input, PointArrayT* pointArray,
-  const CellLists<IndexT>& cells, const unsigned char* types, bool strips,
+  const CellLists<IndexT>& cells, const unsigned char* types, bool strips, vtkIdType firstCellId,
   const txk::MomentAccumulator& start)
 {
+  const unsigned char* ghosts = CellGhosts(input);
   const auto points = vtk::DataArrayTupleRange<3>(pointArray);
   vtkSMPThreadLocal<txk::MomentAccumulator> local;
   vtkSMPThreadLocal<std::vector<glm::dvec3>> localCorners;
@@ -227,6 +255,10 @@ txk::MomentAccumulator ExplicitSurfaceMoments(vtkDataSet* input, PointArrayT* po
     };
     for (vtkIdType cell = begin; cell < end; ++cell)
     {
+      if (IsDuplicate(ghosts, firstCellId + cell))
+      {
+        continue;
+      }
       const IndexT first = cells.Offsets[cell];
       const IndexT size = cells.Offsets[cell + 1] - first;
       const IndexT* ids = cells.Connectivity + first;
@@ -268,7 +300,7 @@ txk::MomentAccumulator ExplicitSurfaceMoments(vtkDataSet* input, PointArrayT* po
 
 template <typename PointArrayT>
 txk::MomentAccumulator CellArrayMoments(vtkDataSet* input, PointArrayT* points, vtkCellArray* cells,
-  const unsigned char* types, bool strips, const txk::MomentAccumulator& start)
+  const unsigned char* types, bool strips, vtkIdType firstCellId, const txk::MomentAccumulator& start)
 {
   if (!cells || cells->GetNumberOfCells() == 0)
   {
@@ -278,11 +310,11 @@ txk::MomentAccumulator CellArrayMoments(vtkDataSet* input, PointArrayT* points, 
   {
     const CellLists<vtkTypeInt64> lists{ cells->GetOffsetsArray64()->GetPointer(0),
       cells->GetConnectivityArray64()->GetPointer(0), cells->GetNumberOfCells() };
-    return ExplicitSurfaceMoments(input, points, lists, types, strips, start);
+    return ExplicitSurfaceMoments(input, points, lists, types, strips, firstCellId, start);
   }
   const CellLists<vtkTypeInt32> lists{ cells->GetOffsetsArray32()->GetPointer(0),
     cells->GetConnectivityArray32()->GetPointer(0), cells->GetNumberOfCells() };
-  return ExplicitSurfaceMoments(input, points, lists, types, strips, start);
+  return ExplicitSurfaceMoments(input, points, lists, types, strips, firstCellId, start);
 }
 
 // The area-weighted moments by the fast path; false when input is not an explicit mesh with
@@ -304,8 +336,11 @@ bool FastSurfaceMoments(vtkDataSet* input, txk::MomentAccumulator* moments)
     if (polyData)
     {
       // vtkPolyData numbers its cells verts, lines, polys, strips: the 2D ones come in this order.
-      *moments = CellArrayMoments(input, points, polyData->GetPolys(), nullptr, false, *moments);
-      *moments = CellArrayMoments(input, points, polyData->GetStrips(), nullptr, true, *moments);
+      const vtkIdType firstPoly = polyData->GetNumberOfVerts() + polyData->GetNumberOfLines();
+      *moments =
+        CellArrayMoments(input, points, polyData->GetPolys(), nullptr, false, firstPoly, *moments);
+      *moments = CellArrayMoments(input, points, polyData->GetStrips(), nullptr, true,
+        firstPoly + polyData->GetNumberOfPolys(), *moments);
     }
     else
     {
@@ -315,7 +350,7 @@ bool FastSurfaceMoments(vtkDataSet* input, txk::MomentAccumulator* moments)
         grid->GetCell(0, warmUp);
       }
       *moments = CellArrayMoments(input, points, grid->GetCells(),
-        grid->GetCellTypesArray()->GetPointer(0), false, *moments);
+        grid->GetCellTypesArray()->GetPointer(0), false, 0, *moments);
     }
   };
   return vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::Reals>::Execute(
@@ -326,29 +361,127 @@ bool AllFinite(const double* values, int count)
 {
   return std::all_of(values, values + count, [](double x) { return std::isfinite(x); });
 }
-} // namespace
 
-AutomaticFrame ComputeAutomaticFrame(vtkDataSet* input, CenterRule rule)
+// The points whose weight belongs to another piece: ghost points, and for a structured piece
+// (with the whole extent known) the points on its upper faces inside the whole extent, which the
+// next piece also has. Empty when every point counts.
+std::vector<unsigned char> SharedPoints(vtkDataSet* input, const FrameScope& scope)
 {
-  AutomaticFrame frame;
-  if (!input || input->GetNumberOfPoints() == 0)
-  {
-    return frame;
-  }
   const vtkIdType numPoints = input->GetNumberOfPoints();
-  // Bounds of every point (vtkPolyData::GetBounds would skip points no cell uses).
-  double bounds[6];
-  if (auto* pointSet = vtkPointSet::SafeDownCast(input))
+  std::vector<unsigned char> shared;
+  vtkUnsignedCharArray* ghosts = input->GetPointGhostArray();
+  if (ghosts && ghosts->GetNumberOfTuples() == numPoints)
   {
-    pointSet->GetPoints()->GetBounds(bounds);
+    shared.assign(static_cast<std::size_t>(numPoints), 0);
+    for (vtkIdType id = 0; id < numPoints; ++id)
+    {
+      shared[id] = (ghosts->GetValue(id) & vtkDataSetAttributes::DUPLICATEPOINT) ? 1 : 0;
+    }
+  }
+  int extent[6];
+  bool structured = true;
+  if (auto* image = vtkImageData::SafeDownCast(input))
+  {
+    image->GetExtent(extent);
+  }
+  else if (auto* rectilinear = vtkRectilinearGrid::SafeDownCast(input))
+  {
+    rectilinear->GetExtent(extent);
+  }
+  else if (auto* grid = vtkStructuredGrid::SafeDownCast(input))
+  {
+    grid->GetExtent(extent);
   }
   else
   {
-    input->GetBounds(bounds);
+    structured = false;
   }
-  if (!AllFinite(bounds, 6))
+  if (!structured || !scope.HasWholeExtent)
+  {
+    return shared;
+  }
+  const int* whole = scope.WholeExtent;
+  const vtkIdType nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1;
+  if (nx * ny * (extent[5] - extent[4] + 1) != numPoints)
+  {
+    return shared; // not the points of its extent (should not happen)
+  }
+  shared.resize(static_cast<std::size_t>(numPoints), 0);
+  for (vtkIdType id = 0; id < numPoints; ++id)
+  {
+    const int index[3] = { extent[0] + static_cast<int>(id % nx),
+      extent[2] + static_cast<int>((id / nx) % ny), extent[4] + static_cast<int>(id / (nx * ny)) };
+    for (int k = 0; k < 3; ++k)
+    {
+      if (index[k] == extent[2 * k + 1] && extent[2 * k + 1] < whole[2 * k + 1])
+      {
+        shared[id] = 1;
+      }
+    }
+  }
+  return shared;
+}
+
+// The moments of every rank's piece, merged in rank order (the same bits on every rank).
+txk::MomentAccumulator ReduceMoments(const txk::MomentAccumulator& local, const RankReduction& ranks)
+{
+  if (!ranks.IsDistributed())
+  {
+    return local;
+  }
+  constexpr std::size_t size = txk::MomentAccumulator::StateSize;
+  double state[size];
+  local.SaveState(state);
+  const std::vector<double> all = ranks.GatherAll(state, static_cast<vtkIdType>(size));
+  txk::MomentAccumulator merged;
+  for (int rank = 0; rank < ranks.NumberOfRanks(); ++rank)
+  {
+    merged += txk::MomentAccumulator::FromState(all.data() + size * rank);
+  }
+  return merged;
+}
+} // namespace
+
+FrameScope FrameScope::ForRequest(vtkInformation* inputInfo, vtkInformation* outputInfo)
+{
+  FrameScope scope;
+  scope.Ranks = RankReduction::ForRequest(outputInfo);
+  if (scope.Ranks.IsDistributed() && inputInfo &&
+    inputInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inputInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), scope.WholeExtent);
+    scope.HasWholeExtent = true;
+  }
+  return scope;
+}
+
+AutomaticFrame ComputeAutomaticFrame(vtkDataSet* input, CenterRule rule, const FrameScope& scope)
+{
+  AutomaticFrame frame;
+  const RankReduction& ranks = scope.Ranks;
+  const vtkIdType numPoints = input ? input->GetNumberOfPoints() : 0;
+  // Bounds of every point (vtkPolyData::GetBounds would skip points no cell uses).
+  double bounds[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
+  if (numPoints > 0)
+  {
+    if (auto* pointSet = vtkPointSet::SafeDownCast(input))
+    {
+      pointSet->GetPoints()->GetBounds(bounds);
+    }
+    else
+    {
+      input->GetBounds(bounds);
+    }
+  }
+  // Every rank takes the same early returns, so that none waits for a reduction the others skip.
+  if (ranks.Any(numPoints > 0 && !AllFinite(bounds, 6)))
   {
     return frame;
+  }
+  ranks.MergeBounds(bounds);
+  if (!(bounds[0] <= bounds[1]))
+  {
+    return frame; // no points on any rank
   }
   std::copy(bounds, bounds + 6, frame.Bounds);
   for (int k = 0; k < 3; ++k)
@@ -357,9 +490,12 @@ AutomaticFrame ComputeAutomaticFrame(vtkDataSet* input, CenterRule rule)
   }
 
   // Lazily built structures (polydata cell links, image geometry) must exist before threads read them.
-  input->GetPoint(0);
+  if (numPoints > 0)
+  {
+    input->GetPoint(0);
+  }
   txk::MomentAccumulator moments;
-  if (HasSurfaceCells(input))
+  if (numPoints > 0 && HasSurfaceCells(input))
   {
     if (!FastSurfaceMoments(input, &moments))
     {
@@ -370,20 +506,40 @@ AutomaticFrame ComputeAutomaticFrame(vtkDataSet* input, CenterRule rule)
       vtkSMPTools::For(0, input->GetNumberOfCells(), surface);
       moments = surface.Result;
     }
-    frame.AreaWeighted = moments.Weight() > 0.0;
   }
+  moments = ReduceMoments(moments, ranks);
+  frame.AreaWeighted = moments.Weight() > 0.0;
   if (!frame.AreaWeighted)
   {
-    moments = AccumulatePoints(input, txk::MomentAccumulator(),
-      [](txk::MomentAccumulator& acc, const glm::dvec3& p) { acc.AddPoint(p); });
+    moments = txk::MomentAccumulator();
+    if (numPoints > 0)
+    {
+      const std::vector<unsigned char> shared = SharedPoints(input, scope);
+      moments = AccumulatePoints(input, txk::MomentAccumulator(),
+        [&shared](txk::MomentAccumulator& acc, vtkIdType id, const glm::dvec3& p) {
+          if (shared.empty() || !shared[id])
+          {
+            acc.AddPoint(p);
+          }
+        });
+    }
+    moments = ReduceMoments(moments, ranks);
   }
 
   const txk::PrincipalFrame principal = moments.Principal();
   const glm::dvec3 centroid = principal.Center;
-  const txk::AxisRangeAccumulator ranges = AccumulatePoints(input,
-    txk::AxisRangeAccumulator(centroid, principal.Axes[0], principal.Axes[1], principal.Axes[2]),
-    [](txk::AxisRangeAccumulator& acc, const glm::dvec3& p) { acc.Add(p); });
-  const glm::dvec3 low = ranges.Lowest(), high = ranges.Highest();
+  txk::AxisRangeAccumulator ranges(centroid, principal.Axes[0], principal.Axes[1], principal.Axes[2]);
+  if (numPoints > 0)
+  {
+    ranges = AccumulatePoints(input, ranges,
+      [](txk::AxisRangeAccumulator& acc, vtkIdType, const glm::dvec3& p) { acc.Add(p); });
+  }
+  glm::dvec3 low = ranges.Lowest(), high = ranges.Highest();
+  double lowest[3] = { low.x, low.y, low.z }, highest[3] = { high.x, high.y, high.z };
+  ranks.Min(lowest, 3);
+  ranks.Max(highest, 3);
+  low = { lowest[0], lowest[1], lowest[2] };
+  high = { highest[0], highest[1], highest[2] };
 
   // Order the axes by extent; the sort is stable, so near-equal extents keep the variance order.
   int order[3] = { 0, 1, 2 };

@@ -3,10 +3,26 @@
 #ifndef vtkTxkAutomaticFrame_h
 #define vtkTxkAutomaticFrame_h
 
+#include "vtkTxkRankReduction.h"
+
 class vtkDataSet;
+class vtkInformation;
 
 namespace vtkTxk
 {
+
+// Where a frame is computed: over this process's data only, or over the pieces of every rank of
+// a distributed run (see vtkTxkRankReduction.h), with the whole extent of structured pieces so
+// that the points two neighbouring pieces share count once.
+struct FrameScope
+{
+  RankReduction Ranks;
+  bool HasWholeExtent = false;
+  int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
+
+  // From a filter's input and output information during RequestData (either may be null).
+  static FrameScope ForRequest(vtkInformation* inputInfo, vtkInformation* outputInfo);
+};
 
 struct AutomaticFrame
 {
@@ -45,7 +61,15 @@ enum class CenterRule
 // signed areas, pixels, triangle strips, higher-order cells through their triangulation),
 // point-weighted over all points otherwise, or when every 2D cell has zero area. Extents and bounds
 // always cover all points. Threads accumulate with vtkSMPTools and reduce with +=.
-AutomaticFrame ComputeAutomaticFrame(vtkDataSet* input, CenterRule rule);
+// Ghost cells (vtkDataSetAttributes::DUPLICATECELL) add no area; ghost points (DUPLICATEPOINT) and,
+// for structured pieces with a known whole extent, the points on a piece's upper faces that the
+// next piece also has add no weight to point-weighted moments, so a distributed dataset counts
+// everything once.
+// In a distributed scope the moments, bounds and axis ranges of all ranks are reduced (moments as
+// saved accumulator states merged in rank order), so every rank returns the same frame; the call
+// is then collective, and ranks with an empty piece must make it too.
+AutomaticFrame ComputeAutomaticFrame(
+  vtkDataSet* input, CenterRule rule, const FrameScope& scope = FrameScope());
 
 } // namespace vtkTxk
 

@@ -1,6 +1,7 @@
 #include "vtkTxkTextureMapFilter.h"
 
 #include "vtkTxkArrayChecks.h"
+#include "vtkTxkRankReduction.h"
 
 #include "vtkDataSet.h"
 #include "vtkInformationVector.h"
@@ -28,11 +29,38 @@ int vtkTxkTextureMapFilter::RequestData(
     return 0;
   }
   output->Initialize(); // every early return leaves an empty output
-  if (!this->ValidateInput(input))
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const vtkTxk::RankReduction ranks = vtkTxk::RankReduction::ForRequest(outInfo);
+  if (ranks.IsDistributed())
+  {
+    // Collective from here on: every rank must reach the subclass's reductions, or none.
+    const bool bad = input->GetNumberOfPoints() > 0 && !this->ValidateInput(input);
+    if (ranks.Any(bad))
+    {
+      vtkDebugMacro("Another piece has a non-finite point: this piece stays empty too.");
+      return 1;
+    }
+  }
+  else if (!this->ValidateInput(input))
   {
     return 1;
   }
-  return this->MapTextureCoordinates(input, output);
+  this->InputInformation = inputVector[0]->GetInformationObject(0);
+  this->OutputInformation = outInfo;
+  const int result = this->MapTextureCoordinates(input, output);
+  this->InputInformation = nullptr;
+  this->OutputInformation = nullptr;
+  return result;
+}
+
+int vtkTxkTextureMapFilter::RequestDataObject(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (vtkTxk::GiveWrongInputAnEmptyOutput(inputVector, outputVector))
+  {
+    return 1;
+  }
+  return this->Superclass::RequestDataObject(request, inputVector, outputVector);
 }
 
 bool vtkTxkTextureMapFilter::ValidateInput(vtkDataSet* input)

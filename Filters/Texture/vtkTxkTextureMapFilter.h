@@ -7,6 +7,11 @@
  * (OutputPrecision). RequestData does what they all share: it empties the output, refuses an
  * input without points or with a NaN or infinite point with one error message, and then calls
  * the subclass's MapTextureCoordinates, which leaves the output empty on any error of its own.
+ *
+ * Distributed runs (pvbatch with MPI, the request one piece of several): automatic parameters are
+ * reduced over all ranks, so every piece gets the mapping of the whole dataset. An empty piece is
+ * then no error (it takes part in the reductions and gives an empty output), and a NaN point on
+ * any rank empties every piece, as it empties a serial run; the rank that has it reports it.
  */
 #ifndef vtkTxkTextureMapFilter_h
 #define vtkTxkTextureMapFilter_h
@@ -43,6 +48,9 @@ protected:
   ~vtkTxkTextureMapFilter() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// An input that is not a vtkDataSet (a vtkTable, say) gets an empty polydata output here, so
+  /// that the executive reports the wrong type by name instead of a bare "returned failure".
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   /// Fills output (empty on entry) from input, whose points exist and are finite. Returns what
   /// RequestData returns: 1, also after reporting bad parameters with an empty output.
@@ -56,6 +64,11 @@ protected:
 
   char* TCoordsArrayName = nullptr;
   int OutputPrecision = SINGLE_PRECISION;
+
+  /// The input's and output's pipeline information, set during MapTextureCoordinates (null
+  /// otherwise): where the request's piece and the input's whole extent come from.
+  vtkInformation* InputInformation = nullptr;
+  vtkInformation* OutputInformation = nullptr;
 
 private:
   vtkTxkTextureMapFilter(const vtkTxkTextureMapFilter&) = delete;

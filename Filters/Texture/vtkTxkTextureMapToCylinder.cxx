@@ -40,8 +40,9 @@ int vtkTxkTextureMapToCylinder::MapTextureCoordinates(vtkDataSet* input, vtkData
     this->Height };
   if (this->AutomaticFrame)
   {
-    const vtkTxk::AutomaticFrame fit =
-      vtkTxk::ComputeAutomaticFrame(input, vtkTxk::CenterRule::AreaWeightedCentroid);
+    const vtkTxk::AutomaticFrame fit = vtkTxk::ComputeAutomaticFrame(input,
+      vtkTxk::CenterRule::AreaWeightedCentroid,
+      vtkTxk::FrameScope::ForRequest(this->InputInformation, this->OutputInformation));
     if (!fit.Valid)
     {
       vtkErrorMacro("No automatic cylinder frame fits the input (its points are coincident or "

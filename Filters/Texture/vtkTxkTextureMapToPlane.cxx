@@ -69,6 +69,10 @@ void MapDataSetPoints(vtkDataSet* input, TCoordsT* tcoords, const txk::PlaneMapp
 template <typename TCoordsT>
 void MapPoints(vtkDataSet* input, TCoordsT* tcoords, const txk::PlaneMapping& mapping)
 {
+  if (input->GetNumberOfPoints() == 0)
+  {
+    return; // an empty piece of a distributed run
+  }
   vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);
   vtkDataArray* points = pointSet && pointSet->GetPoints() ? pointSet->GetPoints()->GetData() : nullptr;
   MapPointArray worker;
@@ -213,8 +217,9 @@ bool vtkTxkTextureMapToPlane::ChoosePlane(
 {
   if (this->PlaneMode == LEAST_SQUARES)
   {
-    const vtkTxk::AutomaticFrame fit =
-      vtkTxk::ComputeAutomaticFrame(input, vtkTxk::CenterRule::AreaWeightedCentroid);
+    const vtkTxk::AutomaticFrame fit = vtkTxk::ComputeAutomaticFrame(input,
+      vtkTxk::CenterRule::AreaWeightedCentroid,
+      vtkTxk::FrameScope::ForRequest(this->InputInformation, this->OutputInformation));
     if (!fit.Valid)
     {
       vtkErrorMacro("No least-squares plane fits the input: its points are coincident or colinear "
@@ -243,9 +248,13 @@ bool vtkTxkTextureMapToPlane::ChoosePlane(
   }
   if (this->PlaneMode == BOUNDING_BOX)
   {
-    double bounds[6];
+    double bounds[6] = { 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 };
     vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);
-    if (pointSet && pointSet->GetPoints())
+    if (input->GetNumberOfPoints() == 0)
+    {
+      // an empty piece of a distributed dataset: the other pieces' bounds follow
+    }
+    else if (pointSet && pointSet->GetPoints())
     {
       pointSet->GetPoints()->GetBounds(bounds); // every point, also those no cell uses
     }
@@ -253,6 +262,8 @@ bool vtkTxkTextureMapToPlane::ChoosePlane(
     {
       input->GetBounds(bounds);
     }
+    // The whole dataset's box when this is one piece of several.
+    vtkTxk::RankReduction::ForRequest(this->OutputInformation).MergeBounds(bounds);
     const double extent[3] = { bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] };
     int dropped = 0; // the smallest extent; on ties the later axis, so a cube gives the xy plane
     for (int k = 1; k < 3; ++k)

@@ -37,7 +37,8 @@ int vtkTxkTextureMapToSphere::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
   {
     const vtkTxk::AutomaticFrame fit = vtkTxk::ComputeAutomaticFrame(input,
       this->AutomaticCenter == BOUNDING_BOX ? vtkTxk::CenterRule::BoundingBox
-                                            : vtkTxk::CenterRule::AreaWeightedCentroid);
+                                            : vtkTxk::CenterRule::AreaWeightedCentroid,
+      vtkTxk::FrameScope::ForRequest(this->InputInformation, this->OutputInformation));
     // Only the centre is used, and a centre exists for any non-empty input.
     frame.Center = this->AutomaticCenter == BOUNDING_BOX ? vtkTxk::ToVec3(fit.BoundsCenter) : vtkTxk::ToVec3(fit.Center);
   }

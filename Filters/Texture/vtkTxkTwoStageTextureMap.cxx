@@ -161,7 +161,8 @@ std::optional<txk::IntermediateSurface> BuildSurface(
 
 // Largest distance of the input's points from the line (or, with no axis, the point) through
 // center; in parallel.
-double FarthestDistance(vtkDataSet* input, const glm::dvec3& center, const glm::dvec3* axis)
+double FarthestDistance(vtkDataSet* input, const glm::dvec3& center, const glm::dvec3* axis,
+  const vtkTxk::RankReduction& ranks)
 {
   vtkSMPThreadLocal<double> local(0.0);
   vtkTxk::ForEachPoint(input, [&](vtkIdType, const glm::dvec3& p) {
@@ -178,13 +179,15 @@ double FarthestDistance(vtkDataSet* input, const glm::dvec3& center, const glm::
   {
     result = std::max(result, d);
   }
+  ranks.Max(&result, 1); // the farthest point of the whole dataset
   // A relative sliver more, so that the farthest points stay inside despite rounding and rays
   // cast outward from them still meet the surface.
   return result * (1.0 + 1e-9);
 }
 
 // The intermediate surface fitted around the input (see the class documentation).
-Placement FitPlacement(vtkDataSet* input, const vtkTxk::AutomaticFrame& fit, int shape)
+Placement FitPlacement(
+  vtkDataSet* input, const vtkTxk::AutomaticFrame& fit, int shape, const vtkTxk::RankReduction& ranks)
 {
   std::array<glm::dvec3, 3> axes;
   std::array<double, 3> mid, extent;
@@ -213,12 +216,12 @@ Placement FitPlacement(vtkDataSet* input, const vtkTxk::AutomaticFrame& fit, int
     {
       place.Center = center + mid[axisIndex] * place.Axis;
       place.Height = extent[axisIndex];
-      place.Radius = FarthestDistance(input, center, &place.Axis);
+      place.Radius = FarthestDistance(input, center, &place.Axis, ranks);
     }
     else
     {
       place.Center = center;
-      place.Radius = FarthestDistance(input, center, nullptr);
+      place.Radius = FarthestDistance(input, center, nullptr, ranks);
     }
     if (!(place.Radius > minimum))
     {
@@ -340,6 +343,56 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
     return 1;
   }
 
+  // The object's centre, and the intermediate surface's placement. First, before any check of
+  // this piece's own data: in a distributed run the fit is a reduction every rank must join.
+  const vtkTxk::FrameScope scope =
+    vtkTxk::FrameScope::ForRequest(this->InputInformation, this->OutputInformation);
+  Placement place;
+  place.Center = vtkTxk::ToVec3(this->Center);
+  place.Axis = vtkTxk::ToVec3(this->Axis);
+  place.Reference = vtkTxk::ToVec3(this->ReferenceDirection);
+  place.Radius = this->Radius;
+  place.Height = this->Height;
+  place.Size = vtkTxk::ToVec3(this->Size);
+  glm::dvec3 centroid(0.0);
+  if (this->AutomaticPlacement || this->Projection == CENTROID_RAY)
+  {
+    const vtkTxk::AutomaticFrame fit = vtkTxk::ComputeAutomaticFrame(input,
+      this->CentroidMode == BOUNDING_BOX ? vtkTxk::CenterRule::BoundingBox
+                                         : vtkTxk::CenterRule::AreaWeightedCentroid,
+      scope);
+    if (this->AutomaticPlacement && !fit.Valid)
+    {
+      vtkErrorMacro("No automatic placement fits the input (its points are coincident or "
+                    "colinear): set AutomaticPlacement off and place the "
+                    << ShapeName(this->IntermediateSurface) << " by hand.");
+      return 1;
+    }
+    centroid = vtkTxk::ToVec3(fit.Center); // also meaningful for colinear points
+    if (this->AutomaticPlacement)
+    {
+      place = FitPlacement(input, fit, this->IntermediateSurface, scope.Ranks);
+    }
+  }
+  if (numPoints == 0)
+  {
+    // An empty piece of a distributed run: it joined the reductions; nothing to map.
+    output->ShallowCopy(input);
+    vtkSmartPointer<vtkDataArray> empty;
+    if (this->OutputPrecision == DOUBLE_PRECISION)
+    {
+      empty = vtkSmartPointer<vtkDoubleArray>::New();
+    }
+    else
+    {
+      empty = vtkSmartPointer<vtkFloatArray>::New();
+    }
+    empty->SetNumberOfComponents(2);
+    empty->SetName(this->GetTCoordsArrayNameOrDefault());
+    output->GetPointData()->SetTCoords(empty);
+    return 1;
+  }
+
   // Normals, for the projections that cast along or reflect about them.
   const bool needNormals = this->Projection == OBJECT_NORMAL || this->Projection == REFLECTED_RAY;
   vtkSmartPointer<vtkDataArray> normals = input->GetPointData()->GetNormals();
@@ -385,34 +438,6 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
     {
       vtkErrorMacro("Normal " << bad << " is not finite: no texture coordinates are computed.");
       return 1;
-    }
-  }
-
-  // The object's centre, and the intermediate surface's placement.
-  Placement place;
-  place.Center = vtkTxk::ToVec3(this->Center);
-  place.Axis = vtkTxk::ToVec3(this->Axis);
-  place.Reference = vtkTxk::ToVec3(this->ReferenceDirection);
-  place.Radius = this->Radius;
-  place.Height = this->Height;
-  place.Size = vtkTxk::ToVec3(this->Size);
-  glm::dvec3 centroid(0.0);
-  if (this->AutomaticPlacement || this->Projection == CENTROID_RAY)
-  {
-    const vtkTxk::AutomaticFrame fit = vtkTxk::ComputeAutomaticFrame(input,
-      this->CentroidMode == BOUNDING_BOX ? vtkTxk::CenterRule::BoundingBox
-                                         : vtkTxk::CenterRule::AreaWeightedCentroid);
-    if (this->AutomaticPlacement && !fit.Valid)
-    {
-      vtkErrorMacro("No automatic placement fits the input (its points are coincident or "
-                    "colinear): set AutomaticPlacement off and place the "
-                    << ShapeName(this->IntermediateSurface) << " by hand.");
-      return 1;
-    }
-    centroid = vtkTxk::ToVec3(fit.Center); // also meaningful for colinear points
-    if (this->AutomaticPlacement)
-    {
-      place = FitPlacement(input, fit, this->IntermediateSurface);
     }
   }
 

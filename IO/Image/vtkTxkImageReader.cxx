@@ -16,7 +16,9 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <cstring>
 #include <memory>
+#include <vector>
 #include <cctype>
 #include <cstdlib>
 #include <string>
@@ -86,6 +88,67 @@ std::unique_ptr<OIIO::ImageInput> OpenImage(const char* path)
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
   return OIIO::ImageInput::open(path, &config);
+}
+
+// Reads the pixels of VTK extent `extent` (rows counted from the bottom) of the open level into
+// `out`, whose rows are the extent's, bottom first. Only the file rows (scanline files) or tiles
+// (tiled files) that cover the extent are read; for scanline files every row above the extent is
+// still decoded by sequential formats such as PNG, which cannot seek.
+bool ReadPixels(OIIO::ImageInput& in, int mipLevel, const int extent[6], int channels,
+  OIIO::TypeDesc type, int valueBytes, char* out)
+{
+  const OIIO::ImageSpec& spec = in.spec();
+  const OIIO::stride_t pixelBytes = static_cast<OIIO::stride_t>(valueBytes) * channels;
+  const int width = extent[1] - extent[0] + 1, height = extent[3] - extent[2] + 1;
+  const OIIO::stride_t outRow = pixelBytes * width, outSlice = outRow * height;
+  // File row y (from the top of the data window) holds VTK row spec.height - 1 - y.
+  const int fileRowBegin = spec.height - 1 - extent[3], fileRowEnd = spec.height - extent[2];
+  if (spec.tile_width <= 0)
+  {
+    const bool wholeRows = extent[0] == 0 && extent[1] == spec.width - 1;
+    std::vector<char> rows(wholeRows ? 0 : static_cast<std::size_t>(pixelBytes) * spec.width * height);
+    for (int z = extent[4]; z <= extent[5]; ++z)
+    {
+      char* slice = out + outSlice * (z - extent[4]);
+      // Whole rows go straight to the output, top file row to the top output row.
+      char* target = wholeRows ? slice + outRow * (height - 1) : rows.data();
+      const OIIO::stride_t rowStride = wholeRows ? -outRow : pixelBytes * spec.width;
+      if (!in.read_scanlines(0, mipLevel, spec.y + fileRowBegin, spec.y + fileRowEnd, spec.z + z, 0,
+            channels, type, target, pixelBytes, rowStride))
+      {
+        return false;
+      }
+      for (int r = 0; !wholeRows && r < height; ++r)
+      {
+        std::memcpy(slice + outRow * (height - 1 - r), rows.data() + rowStride * r + pixelBytes * extent[0],
+          static_cast<std::size_t>(outRow));
+      }
+    }
+    return true;
+  }
+  // Tiled: the tile-aligned box around the extent, then its part that was asked for.
+  const int tw = spec.tile_width, th = spec.tile_height, td = std::max(1, spec.tile_depth);
+  const int x0 = extent[0] / tw * tw, x1 = std::min(spec.width, (extent[1] / tw + 1) * tw);
+  const int y0 = fileRowBegin / th * th, y1 = std::min(spec.height, ((fileRowEnd - 1) / th + 1) * th);
+  const int z0 = extent[4] / td * td, z1 = std::min(spec.depth, (extent[5] / td + 1) * td);
+  const OIIO::stride_t tileRow = pixelBytes * (x1 - x0), tileSlice = tileRow * (y1 - y0);
+  std::vector<char> tiles(static_cast<std::size_t>(tileSlice) * (z1 - z0));
+  if (!in.read_tiles(0, mipLevel, spec.x + x0, spec.x + x1, spec.y + y0, spec.y + y1, spec.z + z0,
+        spec.z + z1, 0, channels, type, tiles.data(), pixelBytes, tileRow, tileSlice))
+  {
+    return false;
+  }
+  for (int z = extent[4]; z <= extent[5]; ++z)
+  {
+    for (int r = 0; r < height; ++r)
+    {
+      const int fileRow = fileRowBegin + r;
+      std::memcpy(out + outSlice * (z - extent[4]) + outRow * (height - 1 - r),
+        tiles.data() + tileSlice * (z - z0) + tileRow * (fileRow - y0) + pixelBytes * (extent[0] - x0),
+        static_cast<std::size_t>(outRow));
+    }
+  }
+  return true;
 }
 
 bool IsRegularFile(const char* path)
@@ -194,6 +257,8 @@ int vtkTxkImageReader::RequestInformation(
   double spacing[3] = { 1.0, 1.0, 1.0 };
   double origin[3] = { 0.0, 0.0, 0.0 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  // Any sub-extent can be read on its own (streaming, and pieces under ParaView).
+  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, this->ScalarType, this->NumberOfComponents);
@@ -205,12 +270,30 @@ int vtkTxkImageReader::RequestData(
 {
   vtkImageData* output = vtkImageData::GetData(outputVector);
   output->Initialize();
+  this->ReadExtent[0] = this->ReadExtent[2] = this->ReadExtent[4] = 0;
+  this->ReadExtent[1] = this->ReadExtent[3] = this->ReadExtent[5] = -1;
   if (!this->HeaderValid)
   {
     return 1; // RequestInformation reported the problem already
   }
-  // The whole image is read: texture files are small next to the pyramids built from them.
-  output->SetExtent(0, this->Dimensions[0] - 1, 0, this->Dimensions[1] - 1, 0, this->Dimensions[2] - 1);
+  // Only the requested extent (the whole image unless a consumer streams or asks for a piece).
+  int extent[6] = { 0, this->Dimensions[0] - 1, 0, this->Dimensions[1] - 1, 0, this->Dimensions[2] - 1 };
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    int requested[6];
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
+    for (int k = 0; k < 3; ++k)
+    {
+      extent[2 * k] = std::max(extent[2 * k], requested[2 * k]);
+      extent[2 * k + 1] = std::min(extent[2 * k + 1], requested[2 * k + 1]);
+    }
+  }
+  if (extent[0] > extent[1] || extent[2] > extent[3] || extent[4] > extent[5])
+  {
+    return 1; // an empty request (e.g. a piece of a streamed image that has no pixels)
+  }
+  output->SetExtent(extent);
   output->AllocateScalars(this->ScalarType, this->NumberOfComponents);
   vtkDataArray* scalars = output->GetPointData()->GetScalars();
   scalars->SetName("ImageScalars");
@@ -220,14 +303,10 @@ int vtkTxkImageReader::RequestData(
   std::string why = ok ? std::string() : OIIO::geterror();
   if (ok)
   {
-    // Write the rows bottom-up: the file's first row is the top of the picture, VTK's row 0 the bottom.
-    const OIIO::stride_t pixelBytes =
-      static_cast<OIIO::stride_t>(scalars->GetDataTypeSize()) * this->NumberOfComponents;
-    const OIIO::stride_t rowBytes = pixelBytes * this->Dimensions[0];
-    const OIIO::stride_t sliceBytes = rowBytes * this->Dimensions[1];
-    char* lastRow = static_cast<char*>(scalars->GetVoidPointer(0)) + rowBytes * (this->Dimensions[1] - 1);
-    ok = in->read_image(0, this->MipLevel, 0, this->NumberOfComponents, FileTypeFor(this->ScalarType), lastRow,
-      pixelBytes, -rowBytes, sliceBytes);
+    // Rows bottom-up: the file's first row is the top of the picture, VTK's row 0 the bottom.
+    ok = in->seek_subimage(0, this->MipLevel) &&
+      ReadPixels(*in, this->MipLevel, extent, this->NumberOfComponents, FileTypeFor(this->ScalarType),
+        scalars->GetDataTypeSize(), static_cast<char*>(scalars->GetVoidPointer(0)));
     if (!ok || in->has_error())
     {
       ok = false;
@@ -251,6 +330,7 @@ int vtkTxkImageReader::RequestData(
   isSRGB->InsertNextValue(this->IsSRGB);
   output->GetFieldData()->AddArray(colorSpace);
   output->GetFieldData()->AddArray(isSRGB);
+  std::copy(extent, extent + 6, this->ReadExtent);
   return 1;
 }
 

@@ -22,6 +22,12 @@
  * A missing, unreadable, truncated or corrupt file, or a MipLevel the file does
  * not have, gives one error message, an error code (vtkErrorCode) and an empty
  * output.
+ *
+ * Only the requested update extent is read (streaming, or one piece of several
+ * under ParaView), also of the slices of a volume file: tiled files (.tx, tiled
+ * TIFF and OpenEXR) read just the tiles that cover it, scanline files just its
+ * rows, although sequential formats (PNG, JPEG) still decode the rows above it.
+ * GetReadExtent() tells what the last update read.
  */
 #ifndef vtkTxkImageReader_h
 #define vtkTxkImageReader_h
@@ -68,6 +74,9 @@ public:
   /// After an update: the file's own format name as OpenImageIO calls it ("png", "openexr", ...).
   const char* GetFileFormat() const { return this->FileFormat.c_str(); }
 
+  /// After an update: the extent the last RequestData read (empty when it read nothing).
+  vtkGetVector6Macro(ReadExtent, int);
+
 protected:
   vtkTxkImageReader();
   ~vtkTxkImageReader() override;
@@ -90,6 +99,7 @@ private:
   int NumberOfFileChannels = 0;
   int NumberOfMipLevels = 0;
   int IsSRGB = 0;
+  int ReadExtent[6] = { 0, -1, 0, -1, 0, -1 };
   std::string ColorSpace;
   std::string FileFormat;
 };

@@ -31,3 +31,27 @@ texkit_add_vtk_gtest(TestTxkMappingFastPaths
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkPyramidFile
   Texkit::FiltersTexture Texkit::IOImage VTK::CommonCore VTK::CommonDataModel OpenImageIO::OpenImageIO)
+texkit_add_vtk_gtest(TestTxkDistributedFrames
+  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersCore
+  VTK::FiltersGeneral VTK::FiltersSources)
+texkit_add_vtk_gtest(TestTxkImageReaderExtent
+  Texkit::IOImage VTK::CommonCore VTK::CommonDataModel OpenImageIO::OpenImageIO)
+texkit_add_vtk_gtest(TestTxkOpenVDB
+  Texkit::IOOpenVDB VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel OpenVDB::openvdb)
+texkit_add_vtk_gtest(TestTxkSheppLoganSource
+  Texkit::FiltersCarving VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+texkit_add_vtk_gtest(TestTxkCarveVolume
+  Texkit::FiltersCarving Texkit::FiltersProcedural VTK::CommonCore VTK::CommonDataModel
+  VTK::CommonExecutionModel VTK::CommonMath)
+texkit_add_vtk_gtest(TestTxkCarveSurface
+  Texkit::FiltersCarving VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  VTK::FiltersCore)
+texkit_add_vtk_gtest(TestTxkProbeVolumeTexture
+  Texkit::FiltersVolume VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::ImagingCore)
+texkit_add_vtk_gtest(TestTxkProcedural
+  Texkit::FiltersProcedural VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::FiltersSources)
+texkit_add_vtk_gtest(TestTxkTextureAtlas
+  Texkit::FiltersAtlas VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
+texkit_add_vtk_gtest(TestTxkImageSolidTexture
+  Texkit::FiltersVolume Texkit::FiltersProcedural Texkit::FiltersCarving Texkit::IOOpenVDB
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::ImagingCore)

@@ -24,6 +24,25 @@ list(APPEND TEXKIT_IMAGE_SCENES
 list(APPEND TEXKIT_IMAGE_SCENES
   two-stage-wuson-object-normal two-stage-wuson-intermediate-normal two-stage-wuson-centroid-ray
   two-stage-wuson-reflected-ray two-stage-wuson-box)
+# Issue 7: a checkerboard on the Wuson's atlas, the packed atlas with chart outlines, L2 stretch.
+list(APPEND TEXKIT_IMAGE_SCENES
+  atlas-wuson-checker atlas-wuson-layout atlas-wuson-stretch)
+# Issue 6, carving: the head MRI in wood (cut away) and marble, the phantom, the carved surface.
+list(APPEND TEXKIT_IMAGE_SCENES
+  carve-head-wood-cutaway carve-head-marble carve-phantom-cutaway carve-head-wood-surface)
+# Issue 5, OpenVDB: a level-set torus written to .vdb and read back (contour and sparse bricks).
+list(APPEND TEXKIT_IMAGE_SCENES openvdb-torus)
+# Issue 5, volume textures: a head MRI's skin coloured from a 3D checker tile, nearest and trilinear
+# (aliased) and through the 3D mip pyramid at three footprints.
+list(APPEND TEXKIT_IMAGE_SCENES
+  volume-head-nearest volume-head-trilinear volume-head-mip-fine volume-head-mip-vertex
+  volume-head-mip-coarse)
+# Issue 6, procedural textures: wood and marble solid textures on the Wuson and a sphere, a
+# minified marble plane point-sampled vs band-limited, hypertexture cloud and fire volumes.
+list(APPEND TEXKIT_IMAGE_SCENES
+  procedural-wuson-wood procedural-wuson-marble procedural-sphere-marble
+  procedural-marble-plane-point procedural-marble-plane-bandlimited
+  procedural-hypertexture-cloud procedural-hypertexture-fire)
 foreach (scene IN LISTS TEXKIT_IMAGE_SCENES)
   add_test(NAME "image.${scene}"
     COMMAND TestGalleryScene "${scene}"

@@ -1,12 +1,16 @@
 """Texture-map a real mesh with Texkit's plane map in ParaView and save a picture.
 
     xvfb-run -a pvpython Apps/Examples/Python/plane_map.py build/lib/Texkit/Texkit.so out.png
+
+Optional: --baseline PNG compares the picture with a baseline and exits 1 when they differ.
 """
 import os
 import sys
 
 from paraview.simple import (CreateTexture, GetActiveViewOrCreate, LoadPlugin, PLYReader, SaveScreenshot,
                              Show)
+
+from baseline_check import baseline_argument, exit_unless_matches  # beside this script
 
 plugin, picture = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, ns=globals())
@@ -25,10 +29,14 @@ print("u in [%.3f, %.3f]" % u_range)
 view = GetActiveViewOrCreate("RenderView")
 view.ViewSize = [480, 360]
 display = Show(mapped, view)
-texture = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data", "Textures", "uv-grid.png")
+texture = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "Data", "Textures", "uv-grid.png")
 display.Texture = CreateTexture(texture)
 view.CameraPosition = [6, 2, 0]
 view.CameraFocalPoint = [0, 0.75, 0]
 view.CameraViewUp = [0, 1, 0]
 SaveScreenshot(picture, view, ImageResolution=[480, 360])
 print("wrote", picture)
+
+baseline = baseline_argument()
+if baseline:
+    exit_unless_matches(picture, baseline)

@@ -1,17 +1,24 @@
 add_executable(txkKernelTests
+  TestAtlas.cpp
   TestChartSplit.cpp
   TestCylinderMapping.cpp
   TestFastMath.cpp
   TestFootprint.cpp
   TestFrameFit.cpp
+  TestGradientNoise.cpp
   TestIntermediateSurface.cpp
   TestMipPyramid.cpp
   TestPlaneMapping.cpp
   TestSeamSplit.cpp
+  TestSolidPatterns.cpp
   TestSphereMapping.cpp
   TestTextureApplication.cpp
   TestTextureImage.cpp
-  TestTextureSampler.cpp)
+  TestTextureSampler.cpp
+  TestVolumeFootprint.cpp
+  TestVolumeGeometry.cpp
+  TestVolumePyramid.cpp
+  TestVolumeSampler.cpp)
 target_link_libraries(txkKernelTests PRIVATE Texkit::Kernel GTest::gtest GTest::gtest_main)
 # The mip pyramid tests start std::threads.
 find_package(Threads REQUIRED)

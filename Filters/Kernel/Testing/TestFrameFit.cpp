@@ -374,6 +374,36 @@ TEST(FrameFit, MergingTwoHalvesEqualsTheWhole)
   }
 }
 
+TEST(FrameFit, SavedStateRestoresTheAccumulatorBitForBit)
+{
+  // Far from the origin, with points and a triangle: the exchange between MPI ranks loses nothing.
+  txk::MomentAccumulator acc;
+  acc.AddPoint({ 1e8 + 0.25, -3.0, 7.5 });
+  acc.AddPoint({ 1e8 - 1.5, 2.0, 7.0 }, 2.5);
+  acc.AddTriangle({ 1e8, 0.0, 0.0 }, { 1e8 + 1.0, 0.0, 0.0 }, { 1e8, 1.0, 0.5 });
+  double state[txk::MomentAccumulator::StateSize];
+  acc.SaveState(state);
+  const txk::MomentAccumulator copy = txk::MomentAccumulator::FromState(state);
+  double again[txk::MomentAccumulator::StateSize];
+  copy.SaveState(again);
+  for (std::size_t k = 0; k < txk::MomentAccumulator::StateSize; ++k)
+  {
+    EXPECT_EQ(state[k], again[k]) << "state value " << k;
+  }
+  EXPECT_EQ(copy.SampleCount(), 3u);
+  EXPECT_EQ(copy.Weight(), acc.Weight());
+  ExpectNear(copy.Centroid(), acc.Centroid(), 0.0);
+  ExpectNear(copy.Covariance(), acc.Covariance(), 0.0);
+  // An empty accumulator survives the trip as empty (merging it adds nothing).
+  txk::MomentAccumulator empty;
+  empty.SaveState(state);
+  txk::MomentAccumulator merged = acc;
+  merged += txk::MomentAccumulator::FromState(state);
+  EXPECT_TRUE(txk::MomentAccumulator::FromState(state).Empty());
+  EXPECT_EQ(merged.SampleCount(), acc.SampleCount());
+  ExpectNear(merged.Centroid(), acc.Centroid(), 0.0);
+}
+
 TEST(FrameFit, AxisRangesMeasureTheBoxInItsFrame)
 {
   const glm::dmat3 r = SkewRotation();

@@ -287,6 +287,42 @@ MomentAccumulator& MomentAccumulator::operator+=(const MomentAccumulator& other)
   return *this;
 }
 
+void MomentAccumulator::SaveState(double state[StateSize]) const
+{
+  state[0] = this->TotalWeight;
+  state[1] = static_cast<double>(this->Samples);
+  for (int k = 0; k < 3; ++k)
+  {
+    state[2 + k] = this->Reference[k];
+    state[5 + k] = this->Mean[k];
+    state[17 + k] = this->Min[k];
+    state[20 + k] = this->Max[k];
+    for (int r = 0; r < 3; ++r)
+    {
+      state[8 + 3 * k + r] = this->Scatter[k][r];
+    }
+  }
+}
+
+MomentAccumulator MomentAccumulator::FromState(const double state[StateSize])
+{
+  MomentAccumulator acc;
+  acc.TotalWeight = state[0];
+  acc.Samples = static_cast<std::size_t>(state[1]);
+  for (int k = 0; k < 3; ++k)
+  {
+    acc.Reference[k] = state[2 + k];
+    acc.Mean[k] = state[5 + k];
+    acc.Min[k] = state[17 + k];
+    acc.Max[k] = state[20 + k];
+    for (int r = 0; r < 3; ++r)
+    {
+      acc.Scatter[k][r] = state[8 + 3 * k + r];
+    }
+  }
+  return acc;
+}
+
 glm::dvec3 MomentAccumulator::BoundsCenter() const
 {
   return this->HasBounds() ? 0.5 * (this->Min + this->Max) : glm::dvec3(0.0);

@@ -94,6 +94,12 @@ public:
   PrincipalFrame Principal() const;
   PlaneFit Plane() const;
 
+  // The whole state as StateSize doubles and back, so that MPI ranks can exchange accumulators
+  // and merge them with += in the same order everywhere (every rank then gets the same bits).
+  static constexpr std::size_t StateSize = 23;
+  void SaveState(double state[StateSize]) const;
+  static MomentAccumulator FromState(const double state[StateSize]);
+
 private:
   // Merges a block of weight w, mean localMean (relative to Reference) and central second moment s.
   void Merge(double w, const glm::dvec3& localMean, const glm::dmat3& s);

@@ -1,0 +1,70 @@
+// Reductions of a filter's automatic parameters across the ranks of a distributed run.
+//
+// Under pvbatch with MPI every rank executes the same filter on its own piece. A filter whose
+// parameters come from the data (a fitted frame, a centre, bounds, a radius) must compute them
+// from the whole dataset, or every piece gets a different mapping: each rank accumulates its
+// piece's sums, moments or bounds, reduces them with one of these calls, and derives the
+// parameters from the reduced values, which are the same bits on every rank.
+//
+// Collective: when IsDistributed(), every rank must make the same calls in the same order, also
+// ranks with an empty piece and ranks that will report an error afterwards. Serial (no global
+// controller, one process, or a request for a single piece) every call returns its input.
+//
+// Not wrapped (C++ only); public so that other Texkit modules can reduce their own parameters.
+#ifndef vtkTxkRankReduction_h
+#define vtkTxkRankReduction_h
+
+#include "vtkTxkFiltersTextureModule.h"
+
+#ifndef __VTK_WRAP__
+
+#include "vtkType.h"
+
+#include <vector>
+
+class vtkInformation;
+class vtkMultiProcessController;
+
+namespace vtkTxk
+{
+
+class VTKTXKFILTERSTEXTURE_EXPORT RankReduction
+{
+public:
+  /// Serial: every reduction returns its input.
+  RankReduction() = default;
+
+  /// Reduces over vtkMultiProcessController::GetGlobalController() when the request in
+  /// outputInfo (a filter's output information during RequestData) is one piece of several and
+  /// the controller has more than one process. A plain VTK pipeline (one piece) stays serial even
+  /// inside pvbatch, so a script that runs it on one rank only never waits for the others.
+  static RankReduction ForRequest(vtkInformation* outputInfo);
+
+  /// Reduces over the given controller (nullptr or one process: serial).
+  static RankReduction ForController(vtkMultiProcessController* controller);
+
+  bool IsDistributed() const { return this->Controller != nullptr; }
+  int NumberOfRanks() const;
+  int LocalRank() const;
+
+  /// Element-wise sums, added in rank order so that every rank gets the same bits.
+  void Sum(double* values, vtkIdType count) const;
+  /// Element-wise minimum and maximum (exact).
+  void Min(double* values, vtkIdType count) const;
+  void Max(double* values, vtkIdType count) const;
+  /// Union of (xmin, xmax, ymin, ymax, zmin, zmax) boxes; an empty box (min > max) adds nothing.
+  void MergeBounds(double bounds[6]) const;
+  /// True on every rank when it is true on any rank (for errors that must stop all pieces).
+  bool Any(bool value) const;
+  /// Every rank's count values, rank 0 first: for accumulators that merge with += (such as
+  /// txk::MomentAccumulator's saved states), merged in this order on every rank.
+  std::vector<double> GatherAll(const double* values, vtkIdType count) const;
+
+private:
+  vtkMultiProcessController* Controller = nullptr;
+};
+
+} // namespace vtkTxk
+
+#endif // __VTK_WRAP__
+#endif
