@@ -271,6 +271,15 @@
         </EnumerationDomain>
         <Documentation>How the isotropic mip methods turn the footprint into a level of detail.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ProbeWeights" command="SetProbeWeights" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Box"/>
+          <Entry value="1" text="Gaussian"/>
+        </EnumerationDomain>
+        <Documentation>How the Anisotropic method weights its probes along the footprint: Box (equal
+        weights, best against a box-filtered pixel) or Gaussian (best against a Gaussian pixel filter).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ApplicationMode" command="SetApplicationMode" number_of_elements="1"
                          default_values="0">
         <EnumerationDomain name="enum">

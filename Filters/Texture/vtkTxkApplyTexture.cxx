@@ -489,7 +489,8 @@ int vtkTxkApplyTexture::RequestData(
   }
 
   const txk::SampleOptions options = vtkTxk::MakeSampleOptions(this->FilterMethod, this->WrapU,
-    this->WrapV, this->BorderColor, this->LodRule, this->LodBias, this->MaxAnisotropy);
+    this->WrapV, this->BorderColor, this->LodRule, this->LodBias, this->MaxAnisotropy,
+    this->ProbeWeights);
   const int channels = pyramid->Level(0).Channels();
   const bool apply = this->ApplicationMode != APPLY_NONE;
   const int outComponents = apply ? 4 : channels;
@@ -618,6 +619,7 @@ void vtkTxkApplyTexture::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LodBias: " << this->LodBias << '\n';
   os << indent << "MaxAnisotropy: " << this->MaxAnisotropy << '\n';
   os << indent << "LodRule: " << this->LodRule << '\n';
+  os << indent << "ProbeWeights: " << (this->ProbeWeights == 1 ? "Gaussian" : "Box") << '\n';
   os << indent << "ApplicationMode: " << this->ApplicationMode << '\n';
   os << indent << "BlendColor: " << this->BlendColor[0] << ' ' << this->BlendColor[1] << ' '
      << this->BlendColor[2] << '\n';

@@ -169,6 +169,19 @@ public:
   vtkGetMacro(LodRule, int);
   ///@}
 
+  /// Weights of the ANISOTROPIC method's probes, numbered as txk::ProbeWeighting.
+  enum ProbeWeightings
+  {
+    PROBES_BOX = 0,     // equal weights over the footprint: best against a box-filtered pixel
+    PROBES_GAUSSIAN = 1 // Gaussian weights of the box's variance: best against a Gaussian pixel filter
+  };
+
+  ///@{
+  /// How the ANISOTROPIC method weights its probes (default PROBES_BOX).
+  vtkSetClampMacro(ProbeWeights, int, PROBES_BOX, PROBES_GAUSSIAN);
+  vtkGetMacro(ProbeWeights, int);
+  ///@}
+
   ///@{
   /// How the texel meets the surface colour (default APPLY_NONE: the texel itself).
   vtkSetClampMacro(ApplicationMode, int, APPLY_NONE, ADD);
@@ -278,6 +291,7 @@ protected:
   double LodBias = 0.0;
   int MaxAnisotropy = 16;
   int LodRule = 0;
+  int ProbeWeights = 0;
   int ApplicationMode = APPLY_NONE;
   double BlendColor[3] = { 1.0, 1.0, 1.0 };
   double SurfaceColor[4] = { 1.0, 1.0, 1.0, 1.0 };

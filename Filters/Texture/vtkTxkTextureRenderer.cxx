@@ -383,7 +383,8 @@ int vtkTxkTextureRenderer::RequestData(
   }
 
   const txk::SampleOptions options = vtkTxk::MakeSampleOptions(this->FilterMethod, this->WrapU,
-    this->WrapV, this->BorderColor, this->LodRule, this->LodBias, this->MaxAnisotropy);
+    this->WrapV, this->BorderColor, this->LodRule, this->LodBias, this->MaxAnisotropy,
+    this->ProbeWeights);
   const int channels = pyramid->Level(0).Channels();
   const bool bytes = this->OutputEncoding == 1;
   const bool srgb = bytes && space != vtkTxk::TextureColorSpace::Data;
@@ -555,6 +556,7 @@ void vtkTxkTextureRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LodBias: " << this->LodBias << '\n';
   os << indent << "MaxAnisotropy: " << this->MaxAnisotropy << '\n';
   os << indent << "LodRule: " << this->LodRule << '\n';
+  os << indent << "ProbeWeights: " << (this->ProbeWeights == 1 ? "Gaussian" : "Box") << '\n';
   os << indent << "TextureColorSpace: " << this->TextureColorSpace << '\n';
   os << indent << "ApplicationMode: " << this->ApplicationMode << '\n';
   os << indent << "SurfaceColor: " << this->SurfaceColor[0] << ' ' << this->SurfaceColor[1] << ' '

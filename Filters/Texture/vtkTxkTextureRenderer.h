@@ -122,6 +122,12 @@ public:
   vtkGetMacro(MaxAnisotropy, int);
   vtkSetClampMacro(LodRule, int, 0, 4);
   vtkGetMacro(LodRule, int);
+  ///@}
+
+  ///@{
+  /// Weights of the anisotropic method's probes: 0 box (default), 1 Gaussian (see vtkTxkApplyTexture).
+  vtkSetClampMacro(ProbeWeights, int, 0, 1);
+  vtkGetMacro(ProbeWeights, int);
   vtkSetClampMacro(TextureColorSpace, int, 0, 3);
   vtkGetMacro(TextureColorSpace, int);
   ///@}
@@ -186,6 +192,7 @@ protected:
   double LodBias = 0.0;
   int MaxAnisotropy = 16;
   int LodRule = 0;
+  int ProbeWeights = 0;
   int TextureColorSpace = 0;
   int ApplicationMode = 2;
   double SurfaceColor[4] = { 1.0, 1.0, 1.0, 1.0 };

@@ -19,7 +19,7 @@ namespace vtkTxk
 {
 
 txk::SampleOptions MakeSampleOptions(int filterMethod, int wrapU, int wrapV, const double border[4],
-  int lodRule, double lodBias, int maxAnisotropy)
+  int lodRule, double lodBias, int maxAnisotropy, int probeWeights)
 {
   txk::SampleOptions options;
   options.Method = static_cast<txk::FilterMethod>(filterMethod);
@@ -32,6 +32,7 @@ txk::SampleOptions MakeSampleOptions(int filterMethod, int wrapU, int wrapV, con
   options.Rule = static_cast<txk::LodRule>(lodRule);
   options.LodBias = lodBias;
   options.MaxAnisotropy = std::max(1, maxAnisotropy);
+  options.ProbeWeights = probeWeights == 1 ? txk::ProbeWeighting::Gaussian : txk::ProbeWeighting::Box;
   return options;
 }
 

@@ -20,7 +20,7 @@ namespace vtkTxk
 {
 /// The kernel's options from the filters' properties (enumerations numbered as in the kernel).
 txk::SampleOptions MakeSampleOptions(int filterMethod, int wrapU, int wrapV, const double border[4],
-  int lodRule, double lodBias, int maxAnisotropy);
+  int lodRule, double lodBias, int maxAnisotropy, int probeWeights = 0);
 
 /// Names of the enumerations, for PrintSelf and messages.
 const char* FilterMethodName(int filterMethod);

@@ -26,7 +26,7 @@ texkit_add_vtk_gtest(TestTxkSeamSplitter
 texkit_add_vtk_gtest(TestTxkTwoStageTextureMap
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkApplyTexture
-  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
+  Texkit::FiltersTexture Texkit::Kernel VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkMappingFastPaths
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkPyramidFile

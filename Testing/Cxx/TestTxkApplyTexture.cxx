@@ -5,6 +5,9 @@
 #include "vtkTxkApplyTexture.h"
 #include "vtkTxkTextureRenderer.h"
 
+#include "txk/MipPyramid.h"
+#include "txk/TextureSampler.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkFieldData.h"
@@ -409,6 +412,79 @@ TEST(TxkApplyTexture, DerivativeArraysSelectTheMipLevel)
     EXPECT_EQ(fd->GetArray("TextureLevels")->GetComponent(0, 0), 4);
     EXPECT_GE(fd->GetArray("TextureLevelsBuilt")->GetComponent(0, 0), 1 + std::log2(texels));
   }
+}
+
+// ProbeWeights reaches the kernel: each weighting gives exactly what txk::Sample gives with it, and the
+// two differ on a sinusoid seen through a footprint 12 texels long.
+TEST(TxkApplyTexture, AnisotropicProbeWeightsAreTheKernels)
+{
+  constexpr int n = 32;
+  auto value = [](int x, int, int) { return 127.5 + 127.0 * std::sin(2.0 * 3.14159265358979 * x / 9.0); };
+  auto texture = ByteImage(n, n, 1, value);
+  std::vector<std::uint8_t> bytes(n * n);
+  for (int y = 0; y < n; ++y)
+  {
+    for (int x = 0; x < n; ++x)
+    {
+      bytes[y * n + x] = static_cast<std::uint8_t>(value(x, y, 0));
+    }
+  }
+  const txk::MipPyramid pyramid(txk::TextureImage::FromUInt8(bytes.data(), n, n, 1, txk::ColorEncoding::Linear));
+
+  std::vector<std::pair<double, double>> uvs;
+  for (int i = 0; i < 16; ++i)
+  {
+    uvs.push_back({ (i + 0.3) / 16.0, 0.5 });
+  }
+  auto mesh = PointsWithUV(uvs);
+  vtkNew<vtkFloatArray> dx, dy;
+  dx->SetName("dUVdx");
+  dy->SetName("dUVdy");
+  dx->SetNumberOfComponents(2);
+  dy->SetNumberOfComponents(2);
+  for (std::size_t i = 0; i < uvs.size(); ++i)
+  {
+    dx->InsertNextTuple2(12.0 / n, 0.0);
+    dy->InsertNextTuple2(0.0, 1.0 / n);
+  }
+  mesh->GetPointData()->AddArray(dx);
+  mesh->GetPointData()->AddArray(dy);
+
+  std::vector<float> results[2];
+  for (const int weights : { vtkTxkApplyTexture::PROBES_BOX, vtkTxkApplyTexture::PROBES_GAUSSIAN })
+  {
+    vtkNew<vtkTxkApplyTexture> apply;
+    apply->SetInputData(mesh);
+    apply->SetTextureData(texture);
+    apply->SetFilterMethod(vtkTxkApplyTexture::ANISOTROPIC);
+    apply->SetTextureColorSpace(vtkTxkApplyTexture::DATA);
+    apply->SetFootprintSource(vtkTxkApplyTexture::FOOTPRINT_DERIVATIVE_ARRAYS);
+    apply->SetProbeWeights(weights);
+    apply->Update();
+    vtkDataArray* colors = Result(apply->GetOutput());
+    ASSERT_NE(colors, nullptr);
+
+    txk::SampleOptions options;
+    options.Method = txk::FilterMethod::Anisotropic;
+    options.ProbeWeights =
+      weights == vtkTxkApplyTexture::PROBES_GAUSSIAN ? txk::ProbeWeighting::Gaussian : txk::ProbeWeighting::Box;
+    for (std::size_t i = 0; i < uvs.size(); ++i)
+    {
+      txk::Footprint footprint;
+      footprint.dUVdx = { 12.0 / n, 0.0 };
+      footprint.dUVdy = { 0.0, 1.0 / n };
+      float expected = 0.0f;
+      txk::Sample(pyramid, options, { uvs[i].first, uvs[i].second }, footprint, &expected);
+      EXPECT_FLOAT_EQ(colors->GetComponent(i, 0), expected) << "weights " << weights << ", point " << i;
+      results[weights].push_back(static_cast<float>(colors->GetComponent(i, 0)));
+    }
+  }
+  double largestDifference = 0.0;
+  for (std::size_t i = 0; i < uvs.size(); ++i)
+  {
+    largestDifference = std::max(largestDifference, std::abs(double(results[0][i]) - results[1][i]));
+  }
+  EXPECT_GT(largestDifference, 1e-3);
 }
 
 // A plane z = 0 of 8 x 8 quads over [0, 1]^2 whose vertices sit on texel centres of a 16-texel
