@@ -9,6 +9,7 @@ vtk_module_add_module(Texkit::FiltersTexture
     vtkTxkApplyTexture
     vtkTxkTextureRenderer
   HEADERS
+    vtkTxkPieceRequests.h
     vtkTxkRankReduction.h
   PRIVATE_HEADERS
     vtkTxkArrayChecks.h
@@ -27,5 +28,6 @@ vtk_module_add_module(Texkit::FiltersTexture
     vtkTxkSeamSplitter.cxx
     vtkTxkPointDuplicator.cxx
     vtkTxkAutomaticFrame.cxx
+    vtkTxkPieceRequests.cxx
     vtkTxkRankReduction.cxx)
 vtk_module_link(Texkit::FiltersTexture PRIVATE Texkit::Kernel)

@@ -1,4 +1,5 @@
 #include "vtkTxkApplyTexture.h"
+#include "vtkTxkPieceRequests.h"
 
 #include "vtkTxkArrayChecks.h"
 #include "vtkTxkRankReduction.h"
@@ -312,32 +313,7 @@ int vtkTxkApplyTexture::RequestDataObject(
 int vtkTxkApplyTexture::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The dataset follows the requested piece; the texture is always needed whole.
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkInformation* dataInfo = inputVector[0]->GetInformationObject(0);
-  if (dataInfo)
-  {
-    dataInfo->CopyEntry(outInfo, vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
-    dataInfo->CopyEntry(outInfo, vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
-    dataInfo->CopyEntry(outInfo, vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
-    if (dataInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-    {
-      dataInfo->CopyEntry(outInfo, vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT());
-    }
-  }
-  vtkInformation* textureInfo = inputVector[1]->GetInformationObject(0);
-  if (textureInfo)
-  {
-    // One piece of one, or a reader that streams would give each piece part of the texture.
-    textureInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-    textureInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-    textureInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
-    if (textureInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-    {
-      textureInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-        textureInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-    }
-  }
+  vtkTxk::RequestPieceAndWholeTexture(inputVector, outputVector);
   return 1;
 }
 

@@ -1,4 +1,5 @@
 #include "vtkTxkProbeVolumeTexture.h"
+#include "vtkTxkPieceRequests.h"
 
 #include "vtkTxkVolumeConversion.h"
 
@@ -67,30 +68,7 @@ int vtkTxkProbeVolumeTexture::FillInputPortInformation(int port, vtkInformation*
 int vtkTxkProbeVolumeTexture::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // The sample points follow the requested piece; the volume is always needed whole.
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkInformation* dataInfo = inputVector[0]->GetInformationObject(0);
-  if (dataInfo)
-  {
-    dataInfo->CopyEntry(outInfo, vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
-    dataInfo->CopyEntry(outInfo, vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
-    dataInfo->CopyEntry(outInfo, vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS());
-    if (dataInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-    {
-      dataInfo->CopyEntry(outInfo, vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT());
-    }
-  }
-  vtkInformation* volumeInfo = inputVector[1]->GetInformationObject(0);
-  if (volumeInfo)
-  {
-    volumeInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-    volumeInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-    if (volumeInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-    {
-      volumeInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-        volumeInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-    }
-  }
+  vtkTxk::RequestPieceAndWholeTexture(inputVector, outputVector);
   return 1;
 }
 
