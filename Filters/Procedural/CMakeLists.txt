@@ -1,6 +1,7 @@
 vtk_module_add_module(Texkit::FiltersProcedural
   CLASSES
     vtkTxkSolidTexture
+    vtkTxkNoiseTexture
     vtkTxkProceduralTexture
     vtkTxkHypertexture
     vtkTxkSolidTextureSource

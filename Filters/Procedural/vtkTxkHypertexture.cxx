@@ -14,7 +14,6 @@ vtkStandardNewMacro(vtkTxkHypertexture);
 
 struct vtkTxkHypertexture::Internals
 {
-  vtkTxk::ColorPoints Colors;
   std::unique_ptr<txk::Hypertexture> Kernel;
   txk::ColorSpline Spline;
   bool Applying = false; // SetPreset sets many parameters: rebuild once at the end
@@ -78,29 +77,9 @@ void vtkTxkHypertexture::SetPreset(int preset)
   this->Lacunarity = p.Noise.Lacunarity;
   this->Gain = p.Noise.Gain;
   this->Frequency = p.Noise.Frequency;
-  this->Impl->Colors.Points.clear();
+  this->ClearColorPointsQuietly();
   this->Impl->Applying = false;
   this->Modified();
-}
-
-void vtkTxkHypertexture::AddColorPoint(double t, double r, double g, double b, double a)
-{
-  this->Impl->Colors.Points.push_back({ t, r, g, b, a });
-  this->Modified();
-}
-
-void vtkTxkHypertexture::RemoveAllColorPoints()
-{
-  if (!this->Impl->Colors.Points.empty())
-  {
-    this->Impl->Colors.Points.clear();
-    this->Modified();
-  }
-}
-
-int vtkTxkHypertexture::GetNumberOfColorPoints() const
-{
-  return static_cast<int>(this->Impl->Colors.Points.size());
 }
 
 namespace
@@ -140,9 +119,9 @@ void vtkTxkHypertexture::ParametersChanged()
   }
   auto& impl = *this->Impl;
   impl.Spline =
-    impl.Colors.ToSpline(this->Preset == FIRE ? txk::FireColors() : txk::CloudColors());
+    this->GetColorPoints().ToSpline(this->Preset == FIRE ? txk::FireColors() : txk::CloudColors());
   impl.Kernel = std::make_unique<txk::Hypertexture>(
-    static_cast<std::uint64_t>(static_cast<std::uint32_t>(this->Seed)), TXK_HYPERTEXTURE_PARAMETERS);
+    this->SeedBits(), TXK_HYPERTEXTURE_PARAMETERS);
 }
 
 std::string vtkTxkHypertexture::GetParameterError() const
@@ -157,9 +136,9 @@ std::string vtkTxkHypertexture::GetParameterError() const
     return "Shape is " + std::to_string(this->Shape) + "; it must be 0 (SOFT_SPHERE) or 1 (EVERYWHERE).";
   }
   error = TXK_HYPERTEXTURE_PARAMETERS.Validate();
-  if (error.empty() && !this->Impl->Colors.Points.empty())
+  if (error.empty() && !this->GetColorPoints().Points.empty())
   {
-    error = this->Impl->Colors.ToSpline(txk::CloudColors()).Validate();
+    error = this->GetColorPoints().ToSpline(txk::CloudColors()).Validate();
   }
   return error;
 }
@@ -172,7 +151,7 @@ void vtkTxkHypertexture::GetScalarRange(double range[2]) const
 
 double vtkTxkHypertexture::EvaluateTextureScalar(const double point[3], double footprint) const
 {
-  return this->Impl->Kernel->Density(Vec(point), this->BandLimit ? footprint : 0.0);
+  return this->Impl->Kernel->Density(Vec(point), this->BandLimited(footprint));
 }
 
 void vtkTxkHypertexture::EvaluateTextureRGBA(const double point[3], double footprint, float rgba[4]) const
@@ -194,7 +173,7 @@ double vtkTxkHypertexture::ModulateDensity(
   {
     return 0.0;
   }
-  return this->Impl->Kernel->Modulate(Vec(p), baseDensity, this->BandLimit ? f : 0.0);
+  return this->Impl->Kernel->Modulate(Vec(p), baseDensity, this->BandLimited(f));
 }
 
 void vtkTxkHypertexture::PrintSelf(ostream& os, vtkIndent indent)
@@ -211,8 +190,4 @@ void vtkTxkHypertexture::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Displacement: " << this->Displacement[0] << ' ' << this->Displacement[1] << ' '
      << this->Displacement[2] << '\n';
   os << indent << "DensityGain: " << this->DensityGain << "\n" << indent << "DensityBias: " << this->DensityBias << '\n';
-  os << indent << "Seed: " << this->Seed << "\n" << indent << "Octaves: " << this->Octaves << '\n';
-  os << indent << "Lacunarity: " << this->Lacunarity << "\n" << indent << "Gain: " << this->Gain << '\n';
-  os << indent << "Frequency: " << this->Frequency << "\n" << indent << "BandLimit: " << this->BandLimit << '\n';
-  this->Impl->Colors.Print(os, "  ");
 }

@@ -13,20 +13,21 @@
  *
  * SetPreset(CLOUD / FOG / FIRE) sets every shape and noise parameter to a preset (and clears
  * the colour points, so the preset's colours apply); change any of them afterwards.
- * BandLimit (default on) fades octaves finer than about twice the footprint (the voxel spacing
- * when the texture is sampled into a volume).
+ * The noise parameters, BandLimit and the colour points are vtkTxkNoiseTexture's; BandLimit
+ * fades octaves finer than about twice the footprint (the voxel spacing when the texture is
+ * sampled into a volume).
  */
 #ifndef vtkTxkHypertexture_h
 #define vtkTxkHypertexture_h
 
 #include "vtkTxkFiltersProceduralModule.h"
-#include "vtkTxkSolidTexture.h"
+#include "vtkTxkNoiseTexture.h"
 
-class VTKTXKFILTERSPROCEDURAL_EXPORT vtkTxkHypertexture : public vtkTxkSolidTexture
+class VTKTXKFILTERSPROCEDURAL_EXPORT vtkTxkHypertexture : public vtkTxkNoiseTexture
 {
 public:
   static vtkTxkHypertexture* New();
-  vtkTypeMacro(vtkTxkHypertexture, vtkTxkSolidTexture);
+  vtkTypeMacro(vtkTxkHypertexture, vtkTxkNoiseTexture);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum Presets
@@ -77,30 +78,6 @@ public:
   vtkGetMacro(DensityBias, double);
   ///@}
 
-  ///@{
-  /// Noise parameters (see vtkTxkProceduralTexture).
-  vtkSetMacro(Seed, int);
-  vtkGetMacro(Seed, int);
-  vtkSetMacro(Octaves, int);
-  vtkGetMacro(Octaves, int);
-  vtkSetMacro(Lacunarity, double);
-  vtkGetMacro(Lacunarity, double);
-  vtkSetMacro(Gain, double);
-  vtkGetMacro(Gain, double);
-  vtkSetMacro(Frequency, double);
-  vtkGetMacro(Frequency, double);
-  vtkSetMacro(BandLimit, bool);
-  vtkGetMacro(BandLimit, bool);
-  vtkBooleanMacro(BandLimit, bool);
-  ///@}
-
-  ///@{
-  /// Colour spline over the density (none = the preset's colours).
-  void AddColorPoint(double t, double r, double g, double b, double a = 1.0);
-  void RemoveAllColorPoints();
-  int GetNumberOfColorPoints() const;
-  ///@}
-
   /// The modulated density for a caller-supplied base density (clamped to [0, 1], NaN = 0) at a
   /// point in data coordinates. Thread-safe like EvaluateScalar.
   double ModulateDensity(const double point[3], double baseDensity, double footprint) const;
@@ -128,12 +105,6 @@ protected:
   double Displacement[3] = { 0.0, 0.0, 0.0 };
   double DensityGain = 0.5;
   double DensityBias = 0.5;
-  int Seed = 0;
-  int Octaves = 5;
-  double Lacunarity = 2.0;
-  double Gain = 0.5;
-  double Frequency = 2.0;
-  bool BandLimit = true;
 
 private:
   struct Internals;

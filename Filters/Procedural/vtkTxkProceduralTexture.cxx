@@ -16,7 +16,6 @@ vtkStandardNewMacro(vtkTxkProceduralTexture);
 
 struct vtkTxkProceduralTexture::Internals
 {
-  vtkTxk::ColorPoints Colors;
   // Rebuilt by ParametersChanged from the parameters (clamped to usable values).
   std::unique_ptr<txk::FractalNoise> Noise;
   std::unique_ptr<txk::WoodPattern> Wood;
@@ -26,11 +25,6 @@ struct vtkTxkProceduralTexture::Internals
 
 namespace
 {
-std::uint64_t SeedBits(int seed)
-{
-  return static_cast<std::uint64_t>(static_cast<std::uint32_t>(seed));
-}
-
 glm::dvec3 Vec(const double v[3])
 {
   return { v[0], v[1], v[2] };
@@ -56,26 +50,6 @@ vtkTxkProceduralTexture::~vtkTxkProceduralTexture()
   delete this->Impl;
 }
 
-void vtkTxkProceduralTexture::AddColorPoint(double t, double r, double g, double b, double a)
-{
-  this->Impl->Colors.Points.push_back({ t, r, g, b, a });
-  this->Modified();
-}
-
-void vtkTxkProceduralTexture::RemoveAllColorPoints()
-{
-  if (!this->Impl->Colors.Points.empty())
-  {
-    this->Impl->Colors.Points.clear();
-    this->Modified();
-  }
-}
-
-int vtkTxkProceduralTexture::GetNumberOfColorPoints() const
-{
-  return static_cast<int>(this->Impl->Colors.Points.size());
-}
-
 void vtkTxkProceduralTexture::ParametersChanged()
 {
   if (!this->Impl)
@@ -84,7 +58,7 @@ void vtkTxkProceduralTexture::ParametersChanged()
   }
   auto& impl = *this->Impl;
   const txk::FractalParameters fractal{ this->Octaves, this->Lacunarity, this->Gain, this->Frequency };
-  const std::uint64_t seed = SeedBits(this->Seed);
+  const std::uint64_t seed = this->SeedBits();
   impl.Noise.reset();
   impl.Wood.reset();
   impl.Marble.reset();
@@ -92,7 +66,7 @@ void vtkTxkProceduralTexture::ParametersChanged()
   {
     case WOOD:
     {
-      impl.Spline = impl.Colors.ToSpline(txk::DefaultWoodColors());
+      impl.Spline = this->GetColorPoints().ToSpline(txk::DefaultWoodColors());
       txk::WoodParameters wood;
       wood.Center = Vec(this->WoodCenter);
       wood.Axis = Vec(this->WoodAxis);
@@ -107,7 +81,7 @@ void vtkTxkProceduralTexture::ParametersChanged()
     }
     case MARBLE:
     {
-      impl.Spline = impl.Colors.ToSpline(txk::DefaultMarbleColors());
+      impl.Spline = this->GetColorPoints().ToSpline(txk::DefaultMarbleColors());
       txk::MarbleParameters marble;
       marble.Direction = Vec(this->MarbleDirection);
       marble.StripeFrequency = this->StripeFrequency;
@@ -118,7 +92,7 @@ void vtkTxkProceduralTexture::ParametersChanged()
     }
     default: // NOISE, FBM, TURBULENCE; an invalid Pattern also lands here (and is reported)
     {
-      impl.Spline = impl.Colors.ToSpline(txk::GreyRamp());
+      impl.Spline = this->GetColorPoints().ToSpline(txk::GreyRamp());
       txk::FractalParameters parameters = fractal;
       if (this->Pattern == NOISE)
       {
@@ -168,9 +142,9 @@ std::string vtkTxkProceduralTexture::GetParameterError() const
   {
     error = fractal.Validate();
   }
-  if (error.empty() && !this->Impl->Colors.Points.empty())
+  if (error.empty() && !this->GetColorPoints().Points.empty())
   {
-    error = this->Impl->Colors.ToSpline(txk::GreyRamp()).Validate();
+    error = this->GetColorPoints().ToSpline(txk::GreyRamp()).Validate();
   }
   return error;
 }
@@ -191,7 +165,7 @@ void vtkTxkProceduralTexture::EvaluateTextureRGBA(
 {
   const auto& impl = *this->Impl;
   const glm::dvec3 p = Vec(point);
-  const double f = this->BandLimit ? footprint : 0.0;
+  const double f = this->BandLimited(footprint);
   if (impl.Wood)
   {
     StoreColor(impl.Wood->Evaluate(p, f).Color, rgba);
@@ -223,7 +197,7 @@ double vtkTxkProceduralTexture::EvaluateTextureScalar(const double point[3], dou
 {
   const auto& impl = *this->Impl;
   const glm::dvec3 p = Vec(point);
-  const double f = this->BandLimit ? footprint : 0.0;
+  const double f = this->BandLimited(footprint);
   if (impl.Wood)
   {
     return impl.Wood->Evaluate(p, f).Parameter;
@@ -241,9 +215,6 @@ void vtkTxkProceduralTexture::PrintSelf(ostream& os, vtkIndent indent)
   static const char* const names[] = { "NOISE", "FBM", "TURBULENCE", "WOOD", "MARBLE" };
   os << indent << "Pattern: "
      << (this->Pattern >= NOISE && this->Pattern <= MARBLE ? names[this->Pattern] : "invalid") << '\n';
-  os << indent << "Seed: " << this->Seed << "\n" << indent << "Octaves: " << this->Octaves << '\n';
-  os << indent << "Lacunarity: " << this->Lacunarity << "\n" << indent << "Gain: " << this->Gain << '\n';
-  os << indent << "Frequency: " << this->Frequency << "\n" << indent << "BandLimit: " << this->BandLimit << '\n';
   os << indent << "WoodCenter: " << this->WoodCenter[0] << ' ' << this->WoodCenter[1] << ' '
      << this->WoodCenter[2] << '\n';
   os << indent << "WoodAxis: " << this->WoodAxis[0] << ' ' << this->WoodAxis[1] << ' ' << this->WoodAxis[2] << '\n';
@@ -254,5 +225,4 @@ void vtkTxkProceduralTexture::PrintSelf(ostream& os, vtkIndent indent)
      << this->MarbleDirection[2] << '\n';
   os << indent << "StripeFrequency: " << this->StripeFrequency << "\n"
      << indent << "MarbleStrength: " << this->MarbleStrength << '\n';
-  this->Impl->Colors.Print(os, "  ");
 }

@@ -14,12 +14,10 @@
  * - MARBLE: stripes ½ + ½·sin(2π·StripeFrequency·(p·MarbleDirection) + MarbleStrength·turb(p)).
  * For WOOD and MARBLE the scalar is the spline parameter t in [0, 1].
  *
- * The colour spline has the control points given by AddColorPoint; without any, a default for
- * the pattern is used (browns for wood, white and grey-green veined marble, a grey ramp
- * otherwise). Colours are linear RGBA.
- *
- * BandLimit (default on) fades every octave, ring and stripe whose wavelength is below about
- * twice the footprint to its mean instead of aliasing it; off, the footprint is ignored.
+ * The noise parameters (Seed, Octaves, Lacunarity, Gain, Frequency), BandLimit and the colour
+ * points are vtkTxkNoiseTexture's. BandLimit fades every octave, ring and stripe below about
+ * twice the footprint. Without colour points, a default spline for the pattern is used (browns
+ * for wood, white and grey-green veined marble, a grey ramp otherwise). Colours are linear RGBA.
  *
  * Parameter errors (GetParameterError): Octaves outside 1..16, Lacunarity <= 1, Gain outside
  * (0, 1], Frequency <= 0, a zero axis or direction, a non-positive ring spacing, a colour point
@@ -29,13 +27,13 @@
 #define vtkTxkProceduralTexture_h
 
 #include "vtkTxkFiltersProceduralModule.h"
-#include "vtkTxkSolidTexture.h"
+#include "vtkTxkNoiseTexture.h"
 
-class VTKTXKFILTERSPROCEDURAL_EXPORT vtkTxkProceduralTexture : public vtkTxkSolidTexture
+class VTKTXKFILTERSPROCEDURAL_EXPORT vtkTxkProceduralTexture : public vtkTxkNoiseTexture
 {
 public:
   static vtkTxkProceduralTexture* New();
-  vtkTypeMacro(vtkTxkProceduralTexture, vtkTxkSolidTexture);
+  vtkTypeMacro(vtkTxkProceduralTexture, vtkTxkNoiseTexture);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum Patterns
@@ -56,29 +54,6 @@ public:
   void SetPatternToTurbulence() { this->SetPattern(TURBULENCE); }
   void SetPatternToWood() { this->SetPattern(WOOD); }
   void SetPatternToMarble() { this->SetPattern(MARBLE); }
-  ///@}
-
-  ///@{
-  /// Noise parameters: Seed (default 0; each seed gives a different, reproducible texture),
-  /// Octaves (default 5, 1..16), Lacunarity (2), Gain (0.5), Frequency of octave 0 (1, in
-  /// cycles of the noise lattice per texture unit).
-  vtkSetMacro(Seed, int);
-  vtkGetMacro(Seed, int);
-  vtkSetMacro(Octaves, int);
-  vtkGetMacro(Octaves, int);
-  vtkSetMacro(Lacunarity, double);
-  vtkGetMacro(Lacunarity, double);
-  vtkSetMacro(Gain, double);
-  vtkGetMacro(Gain, double);
-  vtkSetMacro(Frequency, double);
-  vtkGetMacro(Frequency, double);
-  ///@}
-
-  ///@{
-  /// Fade detail finer than about twice the footprint (default on).
-  vtkSetMacro(BandLimit, bool);
-  vtkGetMacro(BandLimit, bool);
-  vtkBooleanMacro(BandLimit, bool);
   ///@}
 
   ///@{
@@ -113,14 +88,6 @@ public:
   vtkGetMacro(MarbleStrength, double);
   ///@}
 
-  ///@{
-  /// The colour spline: control points (t, linear r, g, b, a in [0, 1]). None = the pattern's
-  /// default spline.
-  void AddColorPoint(double t, double r, double g, double b, double a = 1.0);
-  void RemoveAllColorPoints();
-  int GetNumberOfColorPoints() const;
-  ///@}
-
   /// The spline colour for a pattern parameter t (the spline actually used, defaults included).
   void EvaluateColorSpline(double t, float rgba[4]) const;
 
@@ -136,12 +103,6 @@ protected:
   void ParametersChanged() override;
 
   int Pattern = MARBLE;
-  int Seed = 0;
-  int Octaves = 5;
-  double Lacunarity = 2.0;
-  double Gain = 0.5;
-  double Frequency = 1.0;
-  bool BandLimit = true;
   double WoodCenter[3] = { 0.0, 0.0, 0.0 };
   double WoodAxis[3] = { 0.0, 0.0, 1.0 };
   double RingSpacing = 0.1;
