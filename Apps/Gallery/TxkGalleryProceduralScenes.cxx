@@ -179,24 +179,6 @@ bool SphereMarble(vtkRenderWindow* window, const std::string&, std::string*)
 
 // ---- the minified marble plane: a pinhole camera 1 unit above z = 0, pitched down 10°, 60° fov
 
-void ShowPicture(vtkRenderWindow* window, vtkImageData* picture)
-{
-  int dims[3];
-  picture->GetDimensions(dims);
-  vtkNew<vtkImageMapper> mapper;
-  mapper->SetInputData(picture);
-  mapper->SetColorWindow(255.0);
-  mapper->SetColorLevel(127.5);
-  vtkNew<vtkActor2D> actor;
-  actor->SetMapper(mapper);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddActor2D(actor);
-  renderer->SetBackground(0, 0, 0);
-  window->AddRenderer(renderer);
-  window->SetSize(dims[0], dims[1]);
-  window->SetMultiSamples(0);
-}
-
 // Ray through pixel (x, y) (y up, pixel units) hits z = 0 at p; false for sky.
 bool PlaneHit(double x, double y, int width, int height, double p[3])
 {

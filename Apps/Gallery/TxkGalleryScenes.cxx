@@ -402,26 +402,6 @@ bool TwoStageWusonReflectedRay(vtkRenderWindow* window, const std::string& dataD
 
 // ---- 2D image textures filtered by Texkit (vtkTxkTextureRenderer, software rendered) ----
 
-// Shows a picture made by vtkTxkTextureRenderer pixel for pixel: a 2D image mapper draws it 1:1, so
-// the window holds exactly the renderer's deterministic image.
-void ShowPicture(vtkRenderWindow* window, vtkImageData* picture)
-{
-  int dims[3];
-  picture->GetDimensions(dims);
-  vtkNew<vtkImageMapper> mapper;
-  mapper->SetInputData(picture);
-  mapper->SetColorWindow(255.0);
-  mapper->SetColorLevel(127.5);
-  vtkNew<vtkActor2D> actor;
-  actor->SetMapper(mapper);
-  actor->SetPosition(0, 0);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddActor2D(actor);
-  renderer->SetBackground(0, 0, 0);
-  window->AddRenderer(renderer);
-  window->SetSize(dims[0], dims[1]);
-  window->SetMultiSamples(0);
-}
 
 // The classic benchmark: an infinitely repeating 1024 x 1024 checkerboard of 16 x 16 squares
 // (64 texels each, one repeat per 4 world units) seen from 1 unit above the plane, pitched down
@@ -679,6 +659,25 @@ bool ApplyAdd(vtkRenderWindow* w, const std::string& d, std::string* e)
 }
 
 } // namespace
+
+void ShowPicture(vtkRenderWindow* window, vtkImageData* picture)
+{
+  int dims[3];
+  picture->GetDimensions(dims);
+  vtkNew<vtkImageMapper> mapper;
+  mapper->SetInputData(picture);
+  mapper->SetColorWindow(255.0);
+  mapper->SetColorLevel(127.5);
+  vtkNew<vtkActor2D> actor;
+  actor->SetMapper(mapper);
+  actor->SetPosition(0, 0);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor2D(actor);
+  renderer->SetBackground(0, 0, 0);
+  window->AddRenderer(renderer);
+  window->SetSize(dims[0], dims[1]);
+  window->SetMultiSamples(0);
+}
 
 std::vector<Scene> SurfaceScenes()
 {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+class vtkImageData;
 class vtkRenderWindow;
 
 namespace txkgallery
@@ -32,6 +33,10 @@ const std::vector<Scene>& AllScenes();
 
 // The scene with that name, or nullptr.
 const Scene* FindScene(const std::string& name);
+
+// Shows a picture made in software (e.g. by vtkTxkTextureRenderer) pixel for pixel: a 2D image
+// mapper draws it 1:1 into a window of its size, so the window holds exactly that image.
+void ShowPicture(vtkRenderWindow* window, vtkImageData* picture);
 
 // Window size every scene is rendered at.
 constexpr int SceneWidth = 480;
