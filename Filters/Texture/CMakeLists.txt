@@ -19,6 +19,7 @@ vtk_module_add_module(Texkit::FiltersTexture
     vtkTxkTextureSampling.h
     vtkTxkSeamSplitter.h
     vtkTxkPointDuplicator.h
+    vtkTxkCellStreams.h
     vtkTxkAutomaticFrame.h
   SOURCES
     vtkTxkArrayChecks.cxx

@@ -1,5 +1,7 @@
 #include "vtkTxkPointDuplicator.h"
 
+#include "vtkTxkCellStreams.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -49,28 +51,6 @@ void AppendCellArray(vtkCellArray* cells, vtkTxk::DuplicableCells& out)
   {
     append(cells->GetOffsetsArray32()->GetPointer(0), cells->GetConnectivityArray32()->GetPointer(0),
       numCells);
-  }
-}
-
-// Points and curves carry no area to smear a texture over.
-bool IsBelowTwoDimensions(unsigned char type)
-{
-  switch (type)
-  {
-    case VTK_EMPTY_CELL:
-    case VTK_VERTEX:
-    case VTK_POLY_VERTEX:
-    case VTK_LINE:
-    case VTK_POLY_LINE:
-    case VTK_QUADRATIC_EDGE:
-    case VTK_CUBIC_LINE:
-    case VTK_PARAMETRIC_CURVE:
-    case VTK_HIGHER_ORDER_EDGE:
-    case VTK_LAGRANGE_CURVE:
-    case VTK_BEZIER_CURVE:
-      return true;
-    default:
-      return false;
   }
 }
 
@@ -127,45 +107,6 @@ vtkSmartPointer<vtkCellArray> MakeCells(const std::vector<vtkIdType>& offsets, s
   return cells;
 }
 
-// Polyhedron face streams with the point ids of their cells renumbered (nullptr: no polyhedra).
-vtkSmartPointer<vtkIdTypeArray> RenumberFaces(vtkUnstructuredGrid* grid,
-  const vtkTxk::DuplicableCells& cells, const std::vector<vtkIdType>& connectivity)
-{
-  vtkIdTypeArray* faces = grid->GetFaces();
-  vtkIdTypeArray* locations = grid->GetFaceLocations();
-  if (!faces || !locations)
-  {
-    return nullptr;
-  }
-  auto renumbered = vtkSmartPointer<vtkIdTypeArray>::New();
-  renumbered->DeepCopy(faces);
-  for (vtkIdType cell = 0; cell < cells.NumberOfCells(); ++cell)
-  {
-    const vtkIdType location = locations->GetValue(cell);
-    const auto first = cells.Connectivity.begin() + cells.Offsets[cell];
-    const auto last = cells.Connectivity.begin() + cells.Offsets[cell + 1];
-    if (location < 0 || std::equal(first, last, connectivity.begin() + cells.Offsets[cell]))
-    {
-      continue;
-    }
-    vtkIdType* stream = renumbered->GetPointer(location);
-    const vtkIdType numFaces = *stream++;
-    for (vtkIdType face = 0; face < numFaces; ++face)
-    {
-      const vtkIdType numFacePoints = *stream++;
-      for (vtkIdType j = 0; j < numFacePoints; ++j, ++stream)
-      {
-        const auto found = std::find(first, last, *stream);
-        if (found != last)
-        {
-          *stream = connectivity[found - cells.Connectivity.begin()];
-        }
-      }
-    }
-  }
-  return renumbered;
-}
-
 } // namespace
 
 namespace vtkTxk
@@ -208,7 +149,7 @@ bool GatherDuplicableCells(vtkPointSet* mesh, DuplicableCells& cells, std::strin
     cells.KeepCell.resize(static_cast<std::size_t>(numCells));
     for (vtkIdType cell = 0; cell < numCells; ++cell)
     {
-      cells.KeepCell[cell] = IsBelowTwoDimensions(grid->GetCellType(cell)) ? 1 : 0;
+      cells.KeepCell[cell] = vtkTxk::IsBelowTwoDimensions(grid->GetCellType(cell)) ? 1 : 0;
     }
     return true;
   }
@@ -288,7 +229,8 @@ void ReplaceCells(
   {
     return;
   }
-  vtkSmartPointer<vtkIdTypeArray> faces = RenumberFaces(grid, cells, connectivity);
+  vtkSmartPointer<vtkIdTypeArray> faces = vtkTxk::RenumberPolyhedronFaces(
+    grid, cells.NumberOfCells(), cells.Offsets.data(), cells.Connectivity.data(), connectivity.data());
   vtkSmartPointer<vtkUnsignedCharArray> types = grid->GetCellTypesArray();
   vtkSmartPointer<vtkIdTypeArray> locations = grid->GetFaceLocations();
   vtkSmartPointer<vtkCellArray> newCells = MakeCells(cells.Offsets, 0, numCells, connectivity);

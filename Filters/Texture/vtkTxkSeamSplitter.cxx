@@ -1,5 +1,6 @@
 #include "vtkTxkSeamSplitter.h"
 
+#include "vtkTxkCellStreams.h"
 #include "vtkTxkLargeArray.h"
 
 #include "vtkArrayDispatch.h"
@@ -293,69 +294,6 @@ vtkSmartPointer<vtkCellArray> MakeCells32(const CellLists& lists, vtkTypeInt32Ar
   return cells;
 }
 
-// Points and curves carry no area to smear a texture over: they are left as they are.
-bool IsBelowTwoDimensions(unsigned char type)
-{
-  switch (type)
-  {
-    case VTK_EMPTY_CELL:
-    case VTK_VERTEX:
-    case VTK_POLY_VERTEX:
-    case VTK_LINE:
-    case VTK_POLY_LINE:
-    case VTK_QUADRATIC_EDGE:
-    case VTK_CUBIC_LINE:
-    case VTK_PARAMETRIC_CURVE:
-    case VTK_HIGHER_ORDER_EDGE:
-    case VTK_LAGRANGE_CURVE:
-    case VTK_BEZIER_CURVE:
-      return true;
-    default:
-      return false;
-  }
-}
-
-// The polyhedron face streams renumbered like the cells' point lists (nullptr when there are none).
-vtkSmartPointer<vtkIdTypeArray> RenumberFaces(
-  vtkUnstructuredGrid* grid, const CellLists& lists, const txk::SeamIndex* newConnectivity)
-{
-  vtkIdTypeArray* faces = grid->GetFaces();
-  vtkIdTypeArray* locations = grid->GetFaceLocations();
-  if (!faces || !locations)
-  {
-    return nullptr;
-  }
-  auto renumbered = vtkSmartPointer<vtkIdTypeArray>::New();
-  renumbered->DeepCopy(faces);
-  for (txk::SeamIndex cell = 0; cell < lists.NumberOfCells; ++cell)
-  {
-    const vtkIdType location = locations->GetValue(cell);
-    const txk::SeamIndex first = lists.Offsets[cell];
-    const txk::SeamIndex last = lists.Offsets[cell + 1];
-    if (location < 0 ||
-      std::equal(lists.Connectivity + first, lists.Connectivity + last, newConnectivity + first))
-    {
-      continue;
-    }
-    vtkIdType* stream = renumbered->GetPointer(location);
-    const vtkIdType numFaces = *stream++;
-    for (vtkIdType face = 0; face < numFaces; ++face)
-    {
-      const vtkIdType numFacePoints = *stream++;
-      for (vtkIdType j = 0; j < numFacePoints; ++j, ++stream)
-      {
-        const txk::SeamIndex* found =
-          std::find(lists.Connectivity + first, lists.Connectivity + last, *stream);
-        if (found != lists.Connectivity + last)
-        {
-          *stream = newConnectivity[found - lists.Connectivity];
-        }
-      }
-    }
-  }
-  return renumbered;
-}
-
 bool Fail(std::string* error, const std::string& message)
 {
   if (error)
@@ -445,14 +383,14 @@ bool SplitSeamsAndPoles(vtkPointSet* mesh, const std::vector<unsigned char>& isP
     lists.Borrow(grid->GetCells());
     if (grid->GetFaces())
     {
-      lists.Widen(); // RenumberFaces reads 64-bit lists
+      lists.Widen(); // RenumberPolyhedronFaces reads 64-bit lists
     }
     const unsigned char* types = grid->GetCellTypesArray()->GetPointer(0);
     keepCell.resize(static_cast<std::size_t>(lists.NumberOfCells));
     vtkSMPTools::For(0, lists.NumberOfCells, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType cell = begin; cell < end; ++cell)
       {
-        keepCell[cell] = IsBelowTwoDimensions(types[cell]) ? 1 : 0;
+        keepCell[cell] = vtkTxk::IsBelowTwoDimensions(types[cell]) ? 1 : 0;
       }
     });
   }
@@ -546,7 +484,8 @@ bool SplitSeamsAndPoles(vtkPointSet* mesh, const std::vector<unsigned char>& isP
   }
   else
   {
-    vtkSmartPointer<vtkIdTypeArray> faces = RenumberFaces(grid, lists, connectivity->GetPointer(0));
+    vtkSmartPointer<vtkIdTypeArray> faces = vtkTxk::RenumberPolyhedronFaces(
+      grid, lists.NumberOfCells, lists.Offsets, lists.Connectivity, connectivity->GetPointer(0));
     vtkSmartPointer<vtkUnsignedCharArray> types = grid->GetCellTypesArray();
     vtkSmartPointer<vtkIdTypeArray> locations = grid->GetFaceLocations();
     if (faces)
