@@ -1,9 +1,10 @@
 #include "txk/ChartSplit.h"
 
+#include "FailureLocation.h"
+
 #include <algorithm>
 #include <array>
 #include <mutex>
-#include <sstream>
 
 namespace txk
 {
@@ -79,22 +80,7 @@ std::string Describe(ChartSplitError error)
 
 std::string Describe(const ChartSplitFailure& failure)
 {
-  std::ostringstream text;
-  text << Describe(failure.Error);
-  if (failure.Cell >= 0)
-  {
-    text << " (cell " << failure.Cell;
-    if (failure.Point >= 0)
-    {
-      text << ", point " << failure.Point;
-    }
-    text << ')';
-  }
-  else if (failure.Point >= 0)
-  {
-    text << " (point " << failure.Point << ')';
-  }
-  return text.str();
+  return Describe(failure.Error) + FailureLocation(failure.Cell, failure.Point);
 }
 
 std::optional<ChartSplitResult> SplitCharts(

@@ -1,10 +1,11 @@
 #include "txk/SeamSplit.h"
 
+#include "FailureLocation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <mutex>
-#include <sstream>
 #include <utility>
 
 namespace txk
@@ -82,18 +83,7 @@ std::string Describe(SeamSplitError error)
 
 std::string Describe(const SeamSplitFailure& failure)
 {
-  std::ostringstream text;
-  text << Describe(failure.Error);
-  if (failure.Cell >= 0)
-  {
-    text << " (cell " << failure.Cell;
-    if (failure.Point >= 0)
-    {
-      text << ", point " << failure.Point;
-    }
-    text << ')';
-  }
-  return text.str();
+  return Describe(failure.Error) + FailureLocation(failure.Cell, failure.Point);
 }
 
 std::optional<SeamSplitResult> SplitSeamsAndPoles(
