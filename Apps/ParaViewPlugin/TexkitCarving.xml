@@ -52,6 +52,20 @@
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
         <Documentation>The density volume (one scalar component).</Documentation>
       </InputProperty>
+      <InputProperty name="Mask" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>Optional mask on the density's grid (same extent, origin and spacing; one
+        scalar component): voxels where it is 0 are cut away, e.g. a segmentation.</Documentation>
+        <Hints>
+          <Optional/>
+        </Hints>
+      </InputProperty>
       <ProxyProperty name="SolidTexture" command="SetSolidTexture">
         <ProxyListDomain name="proxy_list">
           <Proxy group="txk_solid_textures" name="ProceduralTexture"/>

@@ -4,7 +4,7 @@ import sys
 
 import numpy as np
 from paraview import servermanager
-from paraview.simple import LoadPlugin
+from paraview.simple import Calculator, LoadPlugin
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction, vtkPlane
 
@@ -86,6 +86,20 @@ carve.CarvingFunction = "None"
 carve.UpdatePipeline()
 carve.UpdatePropertyInformation()
 check(carve.GetPropertyValue("NumberOfEvaluatedVoxels") > evaluated, "without the cut more voxels are evaluated")
+
+# ---- the optional mask (input port 1): a segmentation that keeps only the brain (density 0.2) ----
+brain = Calculator(Input=phantom, ResultArrayName="brain",  # noqa: F821
+                   Function="(abs(%s - 0.2) < 0.01) * 1" % image.GetPointData().GetScalars().GetName())
+masked = TxkCarveVolume(Input=phantom, Mask=brain)  # noqa: F821
+masked.SolidTexture = "Procedural Texture"
+masked.OpacityFunction = "PiecewiseFunction"
+masked.OpacityFunction.Points = [0.1, 0.0, 0.5, 0.0, 0.3, 1.0, 0.5, 0.0]
+masked.CarvingFunction = "None"
+masked.UpdatePipeline()
+alpha = vtk_to_numpy(servermanager.Fetch(masked).GetPointData().GetScalars())[:, 3].reshape(33, 33, 33)
+check(alpha[np.abs(density - 0.2) >= 0.01].max() == 0,
+      "the mask cuts away every voxel outside the brain")
+check(alpha[np.abs(density - 0.2) < 0.01].min() > 0, "the brain itself stays (opacity of density 0.2)")
 
 # ---- carve surface, coloured by the apply-solid-texture proxy ----
 surface = TxkCarveSurface(Input=phantom, IsoValue=0.6)  # noqa: F821
