@@ -230,6 +230,7 @@ int vtkTxkProbeVolumeTexture::RequestData(
   fd->AddArray(levels);
   AddLevelArray(fd, "TxkPyramidBricksBuilt", pyramid, &txk::VolumeLevelStats::BricksBuilt);
   AddLevelArray(fd, "TxkPyramidActiveBricks", pyramid, &txk::VolumeLevelStats::ActiveBricks);
+  AddLevelArray(fd, "TxkPyramidTileBricks", pyramid, &txk::VolumeLevelStats::TileBricks);
   AddLevelArray(fd, "TxkPyramidVoxelsBuilt", pyramid, &txk::VolumeLevelStats::VoxelsBuilt);
   AddLevelArray(fd, "TxkPyramidBytes", pyramid, &txk::VolumeLevelStats::Bytes);
   return 1;

@@ -31,8 +31,11 @@
  * The output is a shallow copy of input 0 with one more float point array, OutputArrayName
  * (default "VolumeTexture", as many components as the volume), and field data:
  * "TxkPyramidLevels" (1 value), and per level (one tuple per level, level 0 first)
- * "TxkPyramidBricksBuilt", "TxkPyramidActiveBricks", "TxkPyramidVoxelsBuilt" and
- * "TxkPyramidBytes" (level 0: the source volume).
+ * "TxkPyramidBricksBuilt", "TxkPyramidActiveBricks", "TxkPyramidTileBricks" (inactive bricks of
+ * one non-background value, such as a level set's inside, shared and not stored),
+ * "TxkPyramidVoxelsBuilt" and "TxkPyramidBytes" (level 0: the source volume). A sparse volume's
+ * inactive tiles (the field array "TxkTiles" of vtkTxkOpenVDBReader's sparse output) read their own
+ * value, as in OpenVDB.
  *
  * Bad input gives one error message and an empty output: no or empty volume, scalars with more
  * than 4 components or non-finite values, an inconsistent sparse volume, NaN/infinite points,

@@ -10,6 +10,7 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -130,6 +131,54 @@ bool CheckArray(vtkDataArray* scalars, const std::string& where, std::string* er
   {
     return Fail(error, where + "'s scalars " + Describe(scalars) + " have " + std::to_string(c) +
         " components; a volume texture has 1 to 4");
+  }
+  return true;
+}
+// Gives the inactive bricks under each tile of `tiles` (see the header) the tile's value; lo is
+// the index of the volume's voxel (0,0,0).
+bool ApplyTiles(vtkDataArray* tiles, const int lo[3], int c, txk::SparseVolume& sparse, std::string* error)
+{
+  if (tiles->GetNumberOfComponents() != 6 + c)
+  {
+    return Fail(error, std::string("the field array '") + TilesArrayName + "' has " +
+        std::to_string(tiles->GetNumberOfComponents()) + " components; tiles of " + std::to_string(c) +
+        "-component bricks need " + std::to_string(6 + c) + " (index box, value)");
+  }
+  const glm::ivec3 grid = sparse.BrickGridDims();
+  const auto floorBrick = [](long long v) { return static_cast<int>(v >= 0 ? v / txk::BrickSide : -((-v + txk::BrickSide - 1) / txk::BrickSide)); };
+  for (vtkIdType t = 0; t < tiles->GetNumberOfTuples(); ++t)
+  {
+    double tuple[10];
+    tiles->GetTuple(t, tuple);
+    float value[4] = { 0, 0, 0, 0 };
+    glm::ivec3 first, last;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double low = tuple[a], high = tuple[3 + a];
+      if (!(std::fabs(low) < 1e9 && std::fabs(high) < 1e9) || low != std::floor(low) || high != std::floor(high) ||
+        high < low || std::fmod(low, txk::BrickSide) != 0.0 || std::fmod(high + 1.0, txk::BrickSide) != 0.0)
+      {
+        return Fail(error, "tile " + std::to_string(t) + " of '" + TilesArrayName +
+            "' is not a box of whole 8x8x8 bricks (its index box must start at a multiple of 8 and end just before one)");
+      }
+      first[a] = std::max(0, floorBrick(static_cast<long long>(low) - lo[a]));
+      last[a] = std::min(grid[a] - 1, floorBrick(static_cast<long long>(high) - lo[a]));
+    }
+    for (int ch = 0; ch < c; ++ch)
+    {
+      value[ch] = static_cast<float>(tuple[6 + ch]);
+      if (!std::isfinite(value[ch]))
+      {
+        return Fail(error, "tile " + std::to_string(t) + " of '" + TilesArrayName + "' has a non-finite value");
+      }
+    }
+    for (int z = first.z; z <= last.z; ++z)
+      for (int y = first.y; y <= last.y; ++y)
+        for (int x = first.x; x <= last.x; ++x)
+          if (!sparse.IsBrickActive({ x, y, z }))
+          {
+            sparse.SetTile({ x, y, z }, value);
+          }
   }
   return true;
 }
@@ -341,6 +390,13 @@ KernelVolume VolumeFromBricks(vtkMultiBlockDataSet* bricks, std::string* error)
           }
         }
       }
+    }
+  }
+  if (vtkDataArray* tiles = bricks->GetFieldData()->GetArray(TilesArrayName))
+  {
+    if (!ApplyTiles(tiles, lo, c, *sparse, error))
+    {
+      return result;
     }
   }
   result.Sparse = sparse;

@@ -5,8 +5,12 @@
 // bricks of one grid (same origin, spacing and direction matrix; disjoint extents whose first
 // point is a multiple of 8 in index space; the same point-scalars array: name, 1..4 components),
 // and a field-data vtkDoubleArray "TxkBackground" on the multiblock, one tuple with one value per
-// component (missing: 0). Index space is VTK's structured index (extents); the volume's voxel
-// (0,0,0) is the first point of the union of the extents.
+// component (missing: 0). Optionally a field-data vtkDataArray "TxkTiles" lists inactive tiles of
+// their own value (OpenVDB's, e.g. a level set's inside at -background): per tuple an index box
+// (xmin, ymin, zmin, xmax, ymax, zmax, inclusive, xmin a multiple of 8 and xmax + 1 too) and the
+// value's components; the inactive bricks under a tile read its value. Index space is VTK's
+// structured index (extents); the volume's voxel (0,0,0) is the first point of the union of the
+// extents.
 #ifndef vtkTxkVolumeConversion_h
 #define vtkTxkVolumeConversion_h
 
@@ -26,6 +30,8 @@ namespace vtkTxk
 
 /// Name of the field-data array with a sparse volume's background value.
 constexpr const char* BackgroundArrayName = "TxkBackground";
+/// Name of the field-data array with a sparse volume's inactive tiles (box, value).
+constexpr const char* TilesArrayName = "TxkTiles";
 
 /// A kernel volume made from a VTK data object: exactly one of the two is set.
 struct KernelVolume
@@ -42,7 +48,7 @@ KernelVolume VolumeFromImage(vtkImageData* image, std::string* error);
 
 /// The bricked multiblock as a sparse volume (see above); nothing, with a sentence in *error, for
 /// no bricks, leaves that are not vtkImageData, bricks of different grids or arrays, unaligned
-/// extents, more than 4 components or non-finite values.
+/// extents or tiles, more than 4 components or non-finite values.
 KernelVolume VolumeFromBricks(vtkMultiBlockDataSet* bricks, std::string* error);
 
 /// Either of the above, by type; anything else is an error.

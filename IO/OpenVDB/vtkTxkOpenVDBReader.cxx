@@ -263,6 +263,41 @@ void CopyBricks(const GridT& grid, const txkvdb::ImageGeometry& geometry, const 
   *voxelsCopied = static_cast<vtkIdType>(local) * Dim * Dim * Dim;
 }
 
+// The grid's inactive tiles whose value is not the background (the inside of a level set, at minus
+// the background), as the double array "TxkTiles": per tile its index box (inclusive, 8-aligned)
+// then its value. OpenVDB reads these values wherever no leaf is; the sparse form's bricks do not
+// cover them, so the consumer gives the bricks under each tile its value.
+template <typename GridT>
+vtkSmartPointer<vtkDoubleArray> InactiveTiles(const GridT& grid, const int* region)
+{
+  using TreeT = typename GridT::TreeType;
+  const int n = openvdb::VecTraits<typename GridT::ValueType>::Size;
+  auto tiles = vtkSmartPointer<vtkDoubleArray>::New();
+  tiles->SetName("TxkTiles");
+  tiles->SetNumberOfComponents(6 + n);
+  typename TreeT::ValueOffCIter tile = grid.tree().cbeginValueOff();
+  tile.setMaxDepth(TreeT::ValueOffCIter::LEAF_DEPTH - 1); // tiles only, not the voxels of leaves
+  for (; tile; ++tile)
+  {
+    if (tile.getValue() == grid.background())
+    {
+      continue;
+    }
+    openvdb::CoordBBox box;
+    tile.getBoundingBox(box);
+    if (region && !Overlaps(box, region))
+    {
+      continue;
+    }
+    double tuple[9] = { static_cast<double>(box.min().x()), static_cast<double>(box.min().y()),
+      static_cast<double>(box.min().z()), static_cast<double>(box.max().x()),
+      static_cast<double>(box.max().y()), static_cast<double>(box.max().z()), 0.0, 0.0, 0.0 };
+    Components(tile.getValue(), tuple + 6);
+    tiles->InsertNextTuple(tuple);
+  }
+  return tiles;
+}
+
 // The world-space box that covers an index box under the grid's transform.
 openvdb::BBoxd WorldBoxOf(const openvdb::math::Transform& transform, const int extent[6])
 {
@@ -626,6 +661,7 @@ int vtkTxkOpenVDBReader::RequestData(
   vtkIdType leafNodes = 0;
   vtkIdType voxelsCopied = 0;
   vtkSmartPointer<vtkDoubleArray> background;
+  vtkSmartPointer<vtkDoubleArray> tiles;
   try
   {
     const auto read = [&](const auto& typed) {
@@ -651,6 +687,7 @@ int vtkTxkOpenVDBReader::RequestData(
           : 0;
         CopyBricks(typed, geometry, name, this->UseRegion ? this->Region : nullptr, piece, pieces,
           blocks, &voxelsCopied);
+        tiles = InactiveTiles(typed, this->UseRegion ? this->Region : nullptr);
       }
     };
     if (auto f = openvdb::GridBase::grid<openvdb::FloatGrid>(grid))
@@ -694,6 +731,10 @@ int vtkTxkOpenVDBReader::RequestData(
 
   vtkFieldData* fieldData = output->GetFieldData();
   fieldData->AddArray(background);
+  if (tiles)
+  {
+    fieldData->AddArray(tiles);
+  }
   AddCount(fieldData, "TxkLeafNodesRead", leafNodes);
   AddCount(fieldData, "TxkVoxelsCopied", voxelsCopied);
   AddName(fieldData, this->ChosenGrid);

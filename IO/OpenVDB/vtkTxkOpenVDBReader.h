@@ -18,9 +18,12 @@
  * at multiples of 8) that holds an active voxel, and one per 8x8x8 block of an active tile; every
  * block has the same origin, spacing and direction, and the multiblock's field data holds the
  * background as the double array "TxkBackground". Each brick also has the point array "TxkActive"
- * (unsigned char, 1 for an active voxel), so that the writer can give the voxels back their state;
- * inactive tiles (such as the inside of a level set, at minus the background) are not in the
- * sparse form. With UseRegion on, only bricks overlapping the Region are kept. When the pipeline
+ * (unsigned char, 1 for an active voxel), so that the writer can give the voxels back their state.
+ * Inactive tiles whose value is not the background (such as the inside of a level set, at minus
+ * the background) are listed in the field-data double array "TxkTiles", one tuple per tile: its
+ * index box (xmin, ymin, zmin, xmax, ymax, zmax, inclusive, at multiples of 8) and its value (1 or 3
+ * components), so that a sparse volume made from the bricks reads those values where OpenVDB does
+ * (vtkTxkProbeVolumeTexture gives the bricks under each tile its value). With UseRegion on, only bricks overlapping the Region are kept. When the pipeline
  * asks for piece p of n (as a parallel ParaView does), every piece has all the block slots and
  * piece p fills a contiguous p-th share of them; the others are empty (nullptr).
  *

@@ -70,6 +70,29 @@ inline float& ComponentOf(openvdb::Vec3s& value, int c) { return value[c]; }
 inline float ComponentOf(const float& value, int) { return value; }
 inline float ComponentOf(const openvdb::Vec3s& value, int c) { return value[c]; }
 
+// Inactive tiles of their own value (the reader's "TxkTiles": index box, then the value), set
+// before the bricks' voxels so that a level set's inside is written back as OpenVDB had it.
+template <typename GridT>
+void FillTiles(GridT& grid, vtkDataArray* tiles)
+{
+  using ValueT = typename GridT::ValueType;
+  constexpr int N = openvdb::VecTraits<ValueT>::Size;
+  for (vtkIdType t = 0; tiles && t < tiles->GetNumberOfTuples(); ++t)
+  {
+    double tuple[9];
+    tiles->GetTuple(t, tuple);
+    ValueT value;
+    for (int c = 0; c < N; ++c)
+    {
+      ComponentOf(value, c) = static_cast<float>(tuple[6 + c]);
+    }
+    const openvdb::CoordBBox box(openvdb::Coord(static_cast<int>(tuple[0]), static_cast<int>(tuple[1]),
+                                   static_cast<int>(tuple[2])),
+      openvdb::Coord(static_cast<int>(tuple[3]), static_cast<int>(tuple[4]), static_cast<int>(tuple[5])));
+    grid.tree().fill(box, value, false);
+  }
+}
+
 // Sets the voxels that differ from the background by more than the tolerance; returns false with
 // the first non-finite voxel in *bad.
 template <typename GridT>
@@ -276,6 +299,38 @@ void vtkTxkOpenVDBWriter::WriteData()
     }
   }
 
+  // The reader's inactive tiles, checked before anything is written.
+  vtkDataArray* tiles = composite && composite->GetFieldData()
+    ? composite->GetFieldData()->GetArray("TxkTiles")
+    : nullptr;
+  for (vtkIdType t = 0; tiles && t < tiles->GetNumberOfTuples(); ++t)
+  {
+    if (tiles->GetNumberOfComponents() != 6 + components)
+    {
+      vtkErrorMacro("The input's TxkTiles has " << tiles->GetNumberOfComponents() << " components; tiles of "
+                                                << components << "-component values need " << 6 + components
+                                                << " (index box, value).");
+      return;
+    }
+    double tuple[9];
+    tiles->GetTuple(t, tuple);
+    bool valid = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      valid = valid && std::fabs(tuple[a]) < 1e9 && std::fabs(tuple[3 + a]) < 1e9 &&
+        tuple[a] == std::floor(tuple[a]) && tuple[3 + a] == std::floor(tuple[3 + a]) && tuple[a] <= tuple[3 + a];
+    }
+    for (int c = 0; c < components; ++c)
+    {
+      valid = valid && std::isfinite(tuple[6 + c]);
+    }
+    if (!valid)
+    {
+      vtkErrorMacro("Tile " << t << " of the input's TxkTiles is not an integer index box with a finite value.");
+      return;
+    }
+  }
+
   std::string why;
   openvdb::math::Transform::Ptr transform;
   if (!txkvdb::TransformFromGeometry(geometry, &transform, &why))
@@ -296,6 +351,7 @@ void vtkTxkOpenVDBWriter::WriteData()
     if (components == 1)
     {
       auto typed = openvdb::FloatGrid::create(static_cast<float>(background[0]));
+      FillTiles(*typed, tiles);
       ok = Fill(*typed, bricks, this->Tolerance, &bad);
       grid = typed;
     }
@@ -303,6 +359,7 @@ void vtkTxkOpenVDBWriter::WriteData()
     {
       auto typed = openvdb::Vec3SGrid::create(openvdb::Vec3s(static_cast<float>(background[0]),
         static_cast<float>(background[1]), static_cast<float>(background[2])));
+      FillTiles(*typed, tiles);
       ok = Fill(*typed, bricks, this->Tolerance, &bad);
       grid = typed;
     }

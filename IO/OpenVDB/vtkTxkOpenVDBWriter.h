@@ -15,7 +15,8 @@
  * gives its voxels that state instead: active where it is nonzero, inactive elsewhere, keeping
  * their value (such as minus the background inside a level set).
  * For a multiblock input whose field data has the array "TxkBackground", that array is the
- * background; otherwise the Background property is (each component of a Vec3f grid).
+ * background; otherwise the Background property is (each component of a Vec3f grid). Its array
+ * "TxkTiles" (the reader's inactive tiles: index box, then value) is written as inactive tiles.
  *
  * The grid is named GridName, or after the array when GridName is empty. An input without a
  * suitable array, with NaN or infinite values, with 2 or 4+ components, with bricks of different

@@ -19,8 +19,8 @@
 // their memory is reported. Every method's largest difference from the reference (plain loop on
 // dense, OpenVDB on the shell) is printed beside its speed.
 // Pyramids: txk::VolumePyramid (BuildLevel(all)) against openvdb::tools::MultiResGrid with the same
-// number of levels, on both scenes, time and memory of levels >= 1 (MultiResGrid on all cores and
-// on one TBB thread); then a lazy build: a MipTrilinear query set confined to a 16^3 region at a
+// number of levels, on both scenes, time and memory of levels >= 1 (each on one thread and on all
+// cores; Texkit's threaded build is checked bit-identical to its one-thread build); then a lazy build: a MipTrilinear query set confined to a 16^3 region at a
 // footprint of 4 voxels, which builds only the bricks it touches.
 //
 //   TxkVolumeBenchmark [--size 256] [--lookups 4000000] [--repeat 3] [--threads N] [--csv file]
@@ -170,6 +170,7 @@ struct Row
 };
 
 std::vector<Row> Rows;
+bool PyramidMismatch = false; // a threaded pyramid build differed from the one-thread build
 
 void Report(const Row& row)
 {
@@ -289,6 +290,29 @@ Scene MakeShell(int size)
       for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 8; ++x)
           brick[x + 8 * y + 64 * z] = leaf->getValue((x << 6) | (y << 3) | z); // leaves are z-fastest
+  }
+  // Inactive tiles keep their own value (a level set's inside is -background), as OpenVDB reads them.
+  const glm::ivec3 bricks = sparse->BrickGridDims();
+  auto tile = scene.Vdb->tree().cbeginValueOff();
+  tile.setMaxDepth(openvdb::FloatTree::ValueOffCIter::LEAF_DEPTH - 1); // tiles, not leaf voxels
+  for (; tile; ++tile)
+  {
+    const float value = tile.getValue();
+    if (value == background)
+      continue;
+    openvdb::CoordBBox box;
+    tile.getBoundingBox(box);
+    // Bricks of the tile inside the domain (floor division: tiles below `low` have negative bricks).
+    const auto brickOf = [&](const openvdb::Coord& c) {
+      const openvdb::Coord d = c - low;
+      return glm::ivec3(d.x() >> 3, d.y() >> 3, d.z() >> 3);
+    };
+    const glm::ivec3 lo = glm::max(brickOf(box.min()), glm::ivec3(0));
+    const glm::ivec3 hi = glm::min(brickOf(box.max()), bricks - 1);
+    for (int z = lo.z; z <= hi.z; ++z)
+      for (int y = lo.y; y <= hi.y; ++y)
+        for (int x = lo.x; x <= hi.x; ++x)
+          sparse->SetTile({ x, y, z }, &value);
   }
   scene.TxkSparse = sparse;
   scene.TxkDense = std::make_shared<txk::DenseVolume>(
@@ -487,23 +511,38 @@ void RunPyramids(const Options& options, Scene& scene)
   const int levels = txk::VolumeMipLevelCount(dims);
   const bool shell = scene.Name == "shell";
   std::printf("\n%s pyramid, %d levels over %d x %d x %d:\n", scene.Name.c_str(), levels, dims.x, dims.y, dims.z);
-  // Round-robin again: Texkit, MultiResGrid on all cores, MultiResGrid on one TBB thread.
-  double buildBest[3] = { 1e300, 1e300, 1e300 };
-  std::size_t buildBytes[3] = { 0, 0, 0 };
+  // Round-robin again: Texkit on one thread and on all cores, MultiResGrid on all cores and on one
+  // TBB thread. Texkit's builds must be bit-identical whatever the thread count (checked here too).
+  double buildBest[4] = { 1e300, 1e300, 1e300, 1e300 };
+  std::size_t buildBytes[4] = { 0, 0, 0, 0 };
+  bool identical = true;
   for (int r = 0; r < options.Repeat; ++r)
   {
+    std::unique_ptr<txk::VolumePyramid> built[2];
+    for (int v = 0; v < 2; ++v)
     {
       const auto start = Clock::now();
-      std::unique_ptr<txk::VolumePyramid> pyramid = shell
-        ? std::make_unique<txk::VolumePyramid>(scene.TxkSparse)
-        : std::make_unique<txk::VolumePyramid>(scene.TxkDense);
-      pyramid->BuildLevel(pyramid->NumberOfLevels() - 1);
-      buildBest[0] = std::min(buildBest[0], Seconds(start, Clock::now()));
-      buildBytes[0] = pyramid->BuiltBytes();
+      built[v] = shell ? std::make_unique<txk::VolumePyramid>(scene.TxkSparse)
+                       : std::make_unique<txk::VolumePyramid>(scene.TxkDense);
+      built[v]->BuildLevel(built[v]->NumberOfLevels() - 1, v == 0 ? 1 : options.Threads);
+      buildBest[v] = std::min(buildBest[v], Seconds(start, Clock::now()));
+      buildBytes[v] = built[v]->BuiltBytes();
     }
-    for (int v = 1; v <= 2; ++v)
+    if (r == 0)
     {
-      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, v == 1 ? options.Threads : 1);
+      for (int k = 1; k < built[0]->NumberOfLevels() && identical; ++k)
+      {
+        txk::VolumePyramid::Accessor a(*built[0], k), b(*built[1], k);
+        const glm::ivec3 d = a.Dims();
+        for (int z = 0; z < d.z && identical; ++z)
+          for (int y = 0; y < d.y && identical; ++y)
+            for (int x = 0; x < d.x && identical; ++x)
+              identical = std::memcmp(a.Voxel(x, y, z), b.Voxel(x, y, z), sizeof(float)) == 0;
+      }
+    }
+    for (int v = 2; v <= 3; ++v)
+    {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, v == 2 ? options.Threads : 1);
       const auto start = Clock::now();
       openvdb::tools::MultiResGrid<openvdb::FloatTree> multires(levels, *scene.Vdb);
       buildBest[v] = std::min(buildBest[v], Seconds(start, Clock::now()));
@@ -512,20 +551,18 @@ void RunPyramids(const Options& options, Scene& scene)
         buildBytes[v] += multires.constTree(k).memUsage();
     }
   }
+  for (int v = 0; v < 4; ++v)
   {
-    Row row{ "pyramid", scene.Name, "build", std::string("texkit ") + (shell ? "sparse" : "dense"), 1, 0, buildBest[0],
-      0.0, 0.0, buildBytes[0] };
+    const int threads = (v == 0 || v == 3) ? 1 : options.Threads;
+    const std::string method = v < 2 ? std::string("texkit ") + (shell ? "sparse" : "dense") : "openvdb MultiResGrid";
+    Row row{ "pyramid", scene.Name, "build", method, threads, 0, buildBest[v], 0.0, 0.0, buildBytes[v] };
     Rows.push_back(row);
-    std::printf("  %-28s  1 thr %8.3f s  %8.1f MB (levels >= 1)\n", row.Method.c_str(), buildBest[0], buildBytes[0] / 1048576.0);
-  }
-  for (int v = 1; v <= 2; ++v)
-  {
-    const int threads = v == 1 ? options.Threads : 1;
-    Row row{ "pyramid", scene.Name, "build", "openvdb MultiResGrid", threads, 0, buildBest[v], 0.0, 0.0, buildBytes[v] };
-    Rows.push_back(row);
-    std::printf("  %-28s %2d thr %8.3f s  %8.1f MB (levels >= 1)\n", row.Method.c_str(), threads, buildBest[v],
+    std::printf("  %-28s %2d thr %8.4f s  %8.1f MB (levels >= 1)\n", row.Method.c_str(), threads, buildBest[v],
       buildBytes[v] / 1048576.0);
   }
+  std::printf("  texkit 1-thread and %d-thread pyramids bit-identical: %s\n", options.Threads, identical ? "yes" : "NO");
+  if (!identical)
+    PyramidMismatch = true;
   if (shell)
   {
     return;
@@ -615,12 +652,12 @@ void CheckTargets(const Options& options)
     }
   for (const char* scene : { "dense", "shell" })
   {
-    const Row* texkit = Find("pyramid", scene, "build", std::string("texkit ") + (std::string(scene) == "shell" ? "sparse" : "dense"), 1);
     for (int threads : { 1, options.Threads })
     {
+      const Row* texkit = Find("pyramid", scene, "build", std::string("texkit ") + (std::string(scene) == "shell" ? "sparse" : "dense"), threads);
       const Row* vdb = Find("pyramid", scene, "build", "openvdb MultiResGrid", threads);
       if (texkit && vdb)
-        std::printf("  %s pyramid: MultiResGrid (%d thr) / texkit (1 thr) = %.2fx (target >= 2x): %s\n", scene,
+        std::printf("  %s pyramid: MultiResGrid / texkit, both %d thr = %.2fx (target >= 2x): %s\n", scene,
           threads, vdb->Seconds / texkit->Seconds, vdb->Seconds / texkit->Seconds >= 2.0 ? "met" : "NOT met");
     }
   }
@@ -702,5 +739,5 @@ int main(int argc, char** argv)
   CheckTargets(options);
   if (!options.Csv.empty())
     WriteCsv(options.Csv);
-  return CheckAccuracy() ? 0 : 1;
+  return CheckAccuracy() && !PyramidMismatch ? 0 : 1;
 }

@@ -33,6 +33,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -424,6 +425,93 @@ TEST_F(OpenVDBTest, SparseRoundTripOfALevelSet)
     ASSERT_EQ(again->tree().getValue(it.getCoord()), *it);
   }
   EXPECT_DOUBLE_EQ(again->voxelSize().x(), 0.5);
+  // Inactive values too, inside (the TxkTiles, at -background) and out: every voxel reads the same.
+  openvdb::CoordBBox box = sphere->evalActiveVoxelBoundingBox();
+  box.expand(4);
+  std::size_t inside = 0, differ = 0;
+  for (auto ijk = box.begin(); ijk; ++ijk)
+  {
+    const float v = sphere->tree().getValue(*ijk);
+    differ += again->tree().getValue(*ijk) != v;
+    inside += v == -sphere->background();
+  }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_GT(inside, 1000u);
+}
+
+// The inside of a level set is made of inactive tiles at -background, not leaves: the sparse form
+// lists them in "TxkTiles", so bricks + tiles + background give every voxel the value OpenVDB reads.
+TEST_F(OpenVDBTest, SparseFormListsTheInactiveTilesInsideALevelSet)
+{
+  auto sphere = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(
+    24.0f, openvdb::Vec3f(0.3f, -1.0f, 2.0f), 1.0f, 3.0f);
+  sphere->setName("ball");
+  const std::string path = TempPath("ball.vdb");
+  openvdb::io::File(path).write({ sphere });
+  vtkNew<vtkTxkOpenVDBReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->SetOutputModeToSparse();
+  reader->Update();
+  auto blocks = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  ASSERT_NE(blocks, nullptr);
+  vtkDataArray* tiles = blocks->GetFieldData()->GetArray("TxkTiles");
+  ASSERT_NE(tiles, nullptr);
+  ASSERT_EQ(tiles->GetNumberOfComponents(), 7);
+  ASSERT_GT(tiles->GetNumberOfTuples(), 0);
+  const float background = sphere->background();
+  // What the sparse form says each voxel holds.
+  std::map<std::vector<int>, vtkImageData*> brickAt;
+  int lo[3] = { 1 << 30, 1 << 30, 1 << 30 }, hi[3] = { -(1 << 30), -(1 << 30), -(1 << 30) };
+  for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
+  {
+    auto brick = vtkImageData::SafeDownCast(blocks->GetBlock(b));
+    const int* e = brick->GetExtent();
+    brickAt[{ e[0], e[2], e[4] }] = brick;
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], e[2 * a]);
+      hi[a] = std::max(hi[a], e[2 * a + 1]);
+    }
+  }
+  for (vtkIdType t = 0; t < tiles->GetNumberOfTuples(); ++t)
+  {
+    EXPECT_EQ(tiles->GetComponent(t, 6), -background) << t;
+    for (int a = 0; a < 3; ++a)
+    {
+      EXPECT_EQ(std::fmod(tiles->GetComponent(t, a), 8.0), 0.0);
+      EXPECT_EQ(std::fmod(tiles->GetComponent(t, 3 + a) + 1.0, 8.0), 0.0);
+    }
+  }
+  const auto fromSparseForm = [&](int i, int j, int k) -> double {
+    const auto floor8 = [](int v) { return v >= 0 ? v / 8 * 8 : -((-v + 7) / 8 * 8); };
+    const auto found = brickAt.find({ floor8(i), floor8(j), floor8(k) });
+    if (found != brickAt.end())
+    {
+      int ijk[3] = { i, j, k };
+      return found->second->GetPointData()->GetScalars()->GetComponent(found->second->ComputePointId(ijk), 0);
+    }
+    for (vtkIdType t = 0; t < tiles->GetNumberOfTuples(); ++t)
+    {
+      const double* box = tiles->GetTuple(t);
+      if (i >= box[0] && i <= box[3] && j >= box[1] && j <= box[4] && k >= box[2] && k <= box[5])
+      {
+        return box[6];
+      }
+    }
+    return background;
+  };
+  auto accessor = sphere->getConstAccessor();
+  std::size_t mismatches = 0, inside = 0;
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i)
+      {
+        const float expected = accessor.getValue(openvdb::Coord(i, j, k));
+        mismatches += fromSparseForm(i, j, k) != expected;
+        inside += expected == -background;
+      }
+  EXPECT_EQ(mismatches, 0u);
+  EXPECT_GT(inside, 20000u); // the ball's inside, about 4/3 pi 21^3 voxels
 }
 
 // In parallel, each piece fills its own share of the brick slots; together they are the whole grid.

@@ -29,6 +29,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -534,6 +535,108 @@ TEST(TxkProbeVolumeTexture, BadInputGivesOneErrorAndAnEmptyOutput)
     auto out = Probe(f, points, image);
     EXPECT_TRUE(catcher.Errors().empty()) << catcher.AllErrors();
     EXPECT_EQ(out->GetNumberOfPoints(), 20);
+  }
+}
+
+// A level-set-like volume: bricks x in [8,16) read -3 (the inside), the background is 3. The
+// sparse form leaves that brick out and lists it as an inactive tile, as vtkTxkOpenVDBReader does.
+TEST(TxkProbeVolumeTexture, TilesGiveInactiveBricksTheirValue)
+{
+  auto image = Volume<vtkFloatArray>(24, 16, 8, 1, false);
+  image->SetExtent(0, 23, 0, 15, 0, 7);
+  vtkDataArray* values = image->GetPointData()->GetScalars();
+  auto withoutInside = vtkSmartPointer<vtkImageData>::New();
+  withoutInside->DeepCopy(image);
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 16; ++j)
+      for (int i = 8; i < 16; ++i)
+      {
+        values->SetComponent((k * 16 + j) * 24 + i, 0, -3.0);
+        withoutInside->GetPointData()->GetScalars()->SetComponent((k * 16 + j) * 24 + i, 0, 3.0);
+      }
+  auto bricks = Bricks(withoutInside, 3.0, true);
+  ASSERT_EQ(bricks->GetNumberOfBlocks(), 4u); // the 2 x 2 bricks of x in [0,8) and [16,24)
+  // Own field data (a shallow copy would share the bricks' field data object).
+  const auto copyOf = [&]() {
+    auto blocks = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+    blocks->ShallowCopy(bricks);
+    vtkNew<vtkFieldData> fieldData;
+    fieldData->DeepCopy(bricks->GetFieldData());
+    blocks->SetFieldData(fieldData);
+    return blocks;
+  };
+  auto tiled = copyOf();
+  vtkNew<vtkDoubleArray> tiles;
+  tiles->SetName("TxkTiles");
+  tiles->SetNumberOfComponents(7);
+  const double tile[7] = { 8, 0, 0, 15, 15, 7, -3.0 }; // one 8x16x8 tile: two bricks
+  tiles->InsertNextTuple(tile);
+  const double outside[7] = { -64, -64, -64, -57, -57, -57, 9.0 }; // off the domain: ignored
+  tiles->InsertNextTuple(outside);
+  tiled->GetFieldData()->AddArray(tiles);
+
+  auto points = Points(image, 800, 0.5, 21);
+  for (int method : { vtkTxkProbeVolumeTexture::NEAREST, vtkTxkProbeVolumeTexture::TRILINEAR,
+         vtkTxkProbeVolumeTexture::MIP_TRILINEAR })
+  {
+    vtkNew<vtkTxkProbeVolumeTexture> dense, sparse, untiled;
+    for (vtkTxkProbeVolumeTexture* f : { dense.Get(), sparse.Get(), untiled.Get() })
+    {
+      f->SetMethod(method);
+      f->SetSampleSpacing(method == vtkTxkProbeVolumeTexture::MIP_TRILINEAR ? 1.5 : 1.0);
+    }
+    auto a = Probe(dense, points, image);
+    auto b = Probe(sparse, points, tiled);
+    auto c = Probe(untiled, points, bricks);
+    ASSERT_NE(Result(b), nullptr);
+    int differ = 0;
+    for (vtkIdType id = 0; id < points->GetNumberOfPoints(); ++id)
+    {
+      if (method != vtkTxkProbeVolumeTexture::MIP_TRILINEAR)
+      {
+        // level 0: the tiled sparse volume is the dense image
+        ASSERT_EQ(Result(a)->GetComponent(id, 0), Result(b)->GetComponent(id, 0)) << method << " " << id;
+      }
+      differ += Result(b)->GetComponent(id, 0) != Result(c)->GetComponent(id, 0);
+    }
+    EXPECT_GT(differ, 100) << method; // without the tiles, the inside would read +3
+  }
+  // On the mip levels the inside stays -3 (inactive children of one value keep it).
+  vtkNew<vtkPoints> centre;
+  centre->InsertNextPoint(image->GetOrigin()[0] + 11.5 * image->GetSpacing()[0],
+    image->GetOrigin()[1] + 7.5 * image->GetSpacing()[1], image->GetOrigin()[2] + 3.5 * image->GetSpacing()[2]);
+  vtkNew<vtkPolyData> one;
+  one->SetPoints(centre);
+  vtkNew<vtkTxkProbeVolumeTexture> mip;
+  mip->SetMethod(vtkTxkProbeVolumeTexture::MIP_TRILINEAR);
+  mip->SetSampleSpacing(2.0 * image->GetSpacing()[0]); // level 1 along x
+  auto probed = Probe(mip, one, tiled);
+  EXPECT_FLOAT_EQ(Result(probed)->GetComponent(0, 0), -3.0);
+  auto* tileBricks = vtkIdTypeArray::SafeDownCast(probed->GetFieldData()->GetArray("TxkPyramidTileBricks"));
+  ASSERT_NE(tileBricks, nullptr);
+  EXPECT_EQ(tileBricks->GetValue(0), 2); // level 0: the two bricks under the tile
+
+  // Bad tile lists: one error each, empty output.
+  const auto withTiles = [&](int components, const std::vector<double>& tuple) {
+    auto blocks = copyOf();
+    vtkNew<vtkDoubleArray> array;
+    array->SetName("TxkTiles");
+    array->SetNumberOfComponents(components);
+    array->InsertNextTuple(tuple.data());
+    blocks->GetFieldData()->AddArray(array);
+    return blocks;
+  };
+  {
+    vtkNew<vtkTxkProbeVolumeTexture> f;
+    ExpectOneError(f, points, withTiles(6, { 8, 0, 0, 15, 15, 7 }), "components");
+  }
+  {
+    vtkNew<vtkTxkProbeVolumeTexture> f;
+    ExpectOneError(f, points, withTiles(7, { 9, 0, 0, 15, 15, 7, -3 }), "whole 8x8x8 bricks");
+  }
+  {
+    vtkNew<vtkTxkProbeVolumeTexture> f;
+    ExpectOneError(f, points, withTiles(7, { 8, 0, 0, 15, 15, 7, std::nan("") }), "non-finite");
   }
 }
 

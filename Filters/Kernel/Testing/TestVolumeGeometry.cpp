@@ -130,8 +130,8 @@ TEST(SparseVolume, InactiveBricksHoldNothingAndReadAsBackground)
   EXPECT_EQ(v.NumberOfActiveBricks(), 1u);
   EXPECT_TRUE(v.IsBrickActive({ 2, 1, 0 }));
   EXPECT_FALSE(v.IsBrickActive({ 0, 0, 0 }));
-  // one stored brick + the shared background brick + 6 table pointers
-  EXPECT_EQ(v.MemoryBytes(), 2 * 512 * 2 * sizeof(float) + 6 * sizeof(void*));
+  // one stored brick + the shared background brick + 6 table pointers and brick states
+  EXPECT_EQ(v.MemoryBytes(), 2 * 512 * 2 * sizeof(float) + 6 * (sizeof(void*) + sizeof(txk::BrickState)));
 }
 
 TEST(SparseVolume, FromDenseKeepsOnlyBricksThatDifferAndRoundTrips)

@@ -1,9 +1,13 @@
+#include "txk/MipTaps.h"
 #include "txk/VolumeMipSampler.h"
 #include "txk/VolumePyramid.h"
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <random>
@@ -344,3 +348,200 @@ TEST(VolumePyramid, FarFromOriginSamplesLikeNearOrigin)
 }
 
 } // namespace
+
+namespace
+{
+// A level-set-like sparse grid: background `outside`, a shell of active bricks (values = signed
+// distance to a sphere), the bricks inside the shell tiles of -outside; a few active bricks hold
+// the background's value too, so level 1 gets masked bricks.
+std::shared_ptr<txk::SparseVolume> LevelSetShell(const glm::ivec3& dims, float outside)
+{
+  auto sparse = std::make_shared<txk::SparseVolume>(dims, 1, &outside);
+  const glm::dvec3 centre = glm::dvec3(dims) * 0.5;
+  const double radius = 0.35 * std::min(dims.x, std::min(dims.y, dims.z));
+  const glm::ivec3 grid = sparse->BrickGridDims();
+  const float inside = -outside;
+  for (int z = 0; z < grid.z; ++z)
+    for (int y = 0; y < grid.y; ++y)
+      for (int x = 0; x < grid.x; ++x)
+      {
+        const glm::dvec3 middle = glm::dvec3(x, y, z) * 8.0 + 3.5;
+        const double r = glm::length(middle - centre);
+        if (r < radius - 9.0)
+        {
+          sparse->SetTile({ x, y, z }, &inside);
+        }
+        else if (r < radius + 9.0)
+        {
+          float* brick = sparse->ActivateBrick({ x, y, z });
+          for (int v = 0; v < txk::BrickVoxels; ++v)
+          {
+            const glm::dvec3 p = glm::dvec3(x * 8 + (v & 7), y * 8 + ((v >> 3) & 7), z * 8 + (v >> 6));
+            brick[v] = static_cast<float>(std::clamp(glm::length(p - centre) - radius, -3.0, 3.0));
+          }
+        }
+      }
+  return sparse;
+}
+
+// Every voxel of every level >= 1, read through the accessors.
+std::vector<float> AllLevels(const txk::VolumePyramid& p)
+{
+  std::vector<float> values;
+  for (int k = 1; k < p.NumberOfLevels(); ++k)
+  {
+    txk::VolumePyramid::Accessor a(p, k);
+    const glm::ivec3 d = a.Dims();
+    for (int z = 0; z < d.z; ++z)
+      for (int y = 0; y < d.y; ++y)
+        for (int x = 0; x < d.x; ++x)
+          for (int c = 0; c < p.Channels(); ++c)
+            values.push_back(a.Voxel(x, y, z)[c]);
+  }
+  return values;
+}
+
+void ExpectSameStats(const txk::VolumePyramid& a, const txk::VolumePyramid& b)
+{
+  for (int k = 0; k < a.NumberOfLevels(); ++k)
+  {
+    const txk::VolumeLevelStats sa = a.LevelStats(k), sb = b.LevelStats(k);
+    EXPECT_EQ(sa.BricksBuilt, sb.BricksBuilt) << k;
+    EXPECT_EQ(sa.ActiveBricks, sb.ActiveBricks) << k;
+    EXPECT_EQ(sa.TileBricks, sb.TileBricks) << k;
+    EXPECT_EQ(sa.VoxelsBuilt, sb.VoxelsBuilt) << k;
+    EXPECT_EQ(sa.Bytes, sb.Bytes) << k;
+  }
+}
+
+// The documented rule, computed voxel by voxel from the child level: the weighted mean over the
+// active children; without any, their common value or else their weighted mean.
+void ExpectLevelFollowsTheRule(const txk::VolumePyramid& p, int k, const std::vector<bool>& childActive,
+  std::vector<bool>* parentActive)
+{
+  txk::VolumePyramid::Accessor child(p, k - 1), parent(p, k);
+  const glm::ivec3 cd = child.Dims(), pd = parent.Dims();
+  std::vector<txk::MipTaps> taps[3];
+  for (int a = 0; a < 3; ++a)
+    taps[a] = txk::MipAxisTaps(cd[a]);
+  parentActive->assign(static_cast<std::size_t>(pd.x) * pd.y * pd.z, false);
+  for (int z = 0; z < pd.z; ++z)
+    for (int y = 0; y < pd.y; ++y)
+      for (int x = 0; x < pd.x; ++x)
+      {
+        double sum = 0, weight = 0, all = 0, allWeight = 0;
+        bool uniform = true;
+        float first = 0;
+        bool haveFirst = false;
+        for (int dz = 0; dz < taps[2][z].Count; ++dz)
+          for (int dy = 0; dy < taps[1][y].Count; ++dy)
+            for (int dx = 0; dx < taps[0][x].Count; ++dx)
+            {
+              const int cx = taps[0][x].First + dx, cy = taps[1][y].First + dy, cz = taps[2][z].First + dz;
+              const double w = taps[2][z].Weight[dz] * taps[1][y].Weight[dy] * taps[0][x].Weight[dx];
+              const float v = child.Voxel(cx, cy, cz)[0];
+              if (childActive[(static_cast<std::size_t>(cz) * cd.y + cy) * cd.x + cx])
+              {
+                sum += w * v;
+                weight += w;
+                continue;
+              }
+              all += w * v;
+              allWeight += w;
+              uniform = uniform && (!haveFirst || v == first);
+              first = haveFirst ? first : v;
+              haveFirst = true;
+            }
+        const float got = parent.Voxel(x, y, z)[0];
+        (*parentActive)[(static_cast<std::size_t>(z) * pd.y + y) * pd.x + x] = weight > 0;
+        const double expected = weight > 0 ? sum / weight : (uniform ? first : all / allWeight);
+        ASSERT_NEAR(got, expected, 1e-6) << "level " << k << " at " << x << " " << y << " " << z;
+        if (weight == 0 && uniform)
+        {
+          ASSERT_EQ(got, first); // exactly the shared value, no rounding
+        }
+      }
+}
+} // namespace
+
+TEST(VolumePyramid, ThreadedBuildIsBitIdenticalToOneThreadAndToLazyBuilds)
+{
+  // Even sides (the in-place path) and odd ones (the gathering path), sparse with tiles and dense.
+  for (const glm::ivec3 dims : { glm::ivec3(96, 80, 64), glm::ivec3(83, 71, 50) })
+  {
+    auto shell = LevelSetShell(dims, 3.0f);
+    const txk::VolumePyramid one(shell), four(shell), lazy(shell);
+    one.BuildLevel(one.NumberOfLevels() - 1, 1);
+    four.BuildLevel(four.NumberOfLevels() - 1, 4);
+    const std::vector<float> a = AllLevels(one), b = AllLevels(four), c = AllLevels(lazy);
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0) << dims.x;
+    EXPECT_EQ(std::memcmp(a.data(), c.data(), a.size() * sizeof(float)), 0) << dims.x;
+    ExpectSameStats(one, four);
+    EXPECT_GT(shell->NumberOfTileBricks(), 0u);
+  }
+  auto dense = Random({ 70, 64, 41 }, 3, 12);
+  const txk::VolumePyramid one(dense), two(dense);
+  one.BuildLevel(one.NumberOfLevels() - 1);
+  two.BuildLevel(two.NumberOfLevels() - 1, 2);
+  const std::vector<float> a = AllLevels(one), b = AllLevels(two);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0);
+  ExpectSameStats(one, two);
+}
+
+TEST(VolumePyramid, LevelSetInsideTilesStayInsideOnEveryLevel)
+{
+  auto shell = LevelSetShell({ 96, 96, 96 }, 3.0f);
+  ASSERT_GT(shell->NumberOfTileBricks(), 0u);
+  const txk::VolumePyramid p(shell);
+  p.BuildLevel(p.NumberOfLevels() - 1, 2);
+  // Every level follows the rule from its child level (level 0: active bricks are all active).
+  std::vector<bool> active(96 * 96 * 96);
+  for (int z = 0; z < 96; ++z)
+    for (int y = 0; y < 96; ++y)
+      for (int x = 0; x < 96; ++x)
+        active[(static_cast<std::size_t>(z) * 96 + y) * 96 + x] = shell->IsBrickActive({ x / 8, y / 8, z / 8 });
+  for (int k = 1; k < p.NumberOfLevels(); ++k)
+  {
+    std::vector<bool> parents;
+    ExpectLevelFollowsTheRule(p, k, active, &parents);
+    active = parents;
+  }
+  // The centre reads -background on every level where it is still inside the band's hole, the
+  // corner +background; the interior is not stored.
+  for (int k = 1; k <= 2; ++k)
+  {
+    txk::VolumePyramid::Accessor a(p, k);
+    const int n = a.Dims().x;
+    EXPECT_EQ(a.Voxel(n / 2, n / 2, n / 2)[0], -3.0f) << k;
+    EXPECT_EQ(a.Voxel(0, 0, 0)[0], 3.0f) << k;
+  }
+  EXPECT_GT(p.LevelStats(1).TileBricks, 0u);
+  EXPECT_LT(p.LevelStats(1).ActiveBricks, 6u * 6 * 6);
+  // Trilinear at level 0 inside the hole: -background, as OpenVDB reads a level set's inside.
+  txk::SparseVolume::Accessor a(*shell);
+  float inside = 0.0f;
+  txk::SampleTrilinear(a, txk::VolumeSampleOptions{}, { 47.3, 48.1, 47.9 }, &inside);
+  EXPECT_EQ(inside, -3.0f);
+}
+
+TEST(VolumePyramid, ParentOverTilesOfDifferentValuesKeepsTheLevelMean)
+{
+  // 17 voxels along x (3-tap parents straddle bricks): tiles of 1 and 5, then the background 0.
+  const float background = 0.0f, one = 1.0f, five = 5.0f;
+  auto sparse = std::make_shared<txk::SparseVolume>(glm::ivec3(17, 8, 8), 1, &background);
+  ASSERT_TRUE(sparse->SetTile({ 0, 0, 0 }, &one));
+  ASSERT_TRUE(sparse->SetTile({ 1, 0, 0 }, &five));
+  const txk::VolumePyramid p(sparse);
+  txk::VolumePyramid::Accessor l1(p, 1);
+  ASSERT_EQ(l1.Dims(), glm::ivec3(8, 4, 4));
+  EXPECT_EQ(l1.Voxel(1, 2, 3)[0], 1.0f);                        // children 2..4: all 1
+  EXPECT_NEAR(l1.Voxel(3, 0, 0)[0], (5 * 1 + 8 * 1 + 4 * 5) / 17.0, 1e-6); // children 6, 7 | 8
+  EXPECT_EQ(l1.Voxel(5, 1, 1)[0], 5.0f);
+  EXPECT_NEAR(l1.Voxel(7, 0, 0)[0], (1 * 5 + 8 * 5 + 8 * 0) / 17.0, 1e-6); // children 14, 15 | 16
+  for (int k = 1; k < p.NumberOfLevels(); ++k)
+  {
+    EXPECT_NEAR(LevelMean(p, k, 0), LevelMean(p, 0, 0), 1e-6) << k;
+  }
+  EXPECT_EQ(p.LevelStats(1).ActiveBricks, 0u);
+}

@@ -171,4 +171,59 @@ TEST(VolumeSampler, SparseAccessorMatchesDenseEverywhere)
   }
 }
 
+TEST(VolumeSampler, SparseTilesReadTheirOwnValue)
+{
+  // Background 3, brick (1,0,0) a tile of -3 (a level set's inside), brick (0,0,0) active.
+  const float background[2] = { 3.0f, 30.0f };
+  const float inside[2] = { -3.0f, -30.0f };
+  txk::SparseVolume sparse({ 24, 8, 8 }, 2, background);
+  const std::size_t empty = sparse.MemoryBytes();
+  ASSERT_TRUE(sparse.SetTile({ 1, 0, 0 }, inside));
+  EXPECT_EQ(sparse.StateOf({ 1, 0, 0 }), txk::BrickState::Tile);
+  EXPECT_FALSE(sparse.IsBrickActive({ 1, 0, 0 }));
+  EXPECT_EQ(sparse.NumberOfTileBricks(), 1u);
+  EXPECT_EQ(sparse.NumberOfActiveBricks(), 0u);
+  // One constant brick per distinct value, however many tiles share it.
+  const std::size_t oneTile = sparse.MemoryBytes();
+  EXPECT_EQ(oneTile - empty, txk::BrickVoxels * 2 * sizeof(float));
+  ASSERT_TRUE(sparse.SetTile({ 2, 0, 0 }, inside));
+  EXPECT_EQ(sparse.MemoryBytes(), oneTile);
+  EXPECT_EQ(sparse.NumberOfTileBricks(), 2u);
+  // Refused: outside the grid, NaN; the background value makes it a background brick again.
+  EXPECT_FALSE(sparse.SetTile({ 3, 0, 0 }, inside));
+  EXPECT_FALSE(sparse.SetTile({ -1, 0, 0 }, inside));
+  const float nan[2] = { std::numeric_limits<float>::quiet_NaN(), 0.0f };
+  EXPECT_FALSE(sparse.SetTile({ 0, 0, 0 }, nan));
+  ASSERT_TRUE(sparse.SetTile({ 2, 0, 0 }, background));
+  EXPECT_EQ(sparse.StateOf({ 2, 0, 0 }), txk::BrickState::Background);
+  EXPECT_EQ(sparse.NumberOfTileBricks(), 1u);
+  float* active = sparse.ActivateBrick({ 0, 0, 0 });
+  for (int v = 0; v < txk::BrickVoxels; ++v)
+  {
+    active[2 * v] = 1.0f;
+    active[2 * v + 1] = 10.0f;
+  }
+  EXPECT_FALSE(sparse.SetTile({ 0, 0, 0 }, inside)); // active bricks keep their voxels
+  EXPECT_EQ(sparse.Voxel(0, 0, 0)[0], 1.0f);
+  EXPECT_EQ(sparse.Voxel(12, 5, 7)[0], -3.0f);
+  EXPECT_EQ(sparse.Voxel(12, 5, 7)[1], -30.0f);
+  EXPECT_EQ(sparse.Voxel(20, 5, 7)[1], 30.0f);
+  // Trilinear across the active brick / tile face: the lerp of 1 and -3; inside the tile exactly -3.
+  txk::SparseVolume::Accessor a(sparse);
+  float out[2];
+  txk::SampleTrilinear(a, txk::VolumeSampleOptions{}, { 7.25, 3.5, 3.5 }, out);
+  EXPECT_FLOAT_EQ(out[0], 1.0f + 0.25f * (-3.0f - 1.0f));
+  txk::SampleTrilinear(a, txk::VolumeSampleOptions{}, { 10.5, 3.5, 3.5 }, out);
+  EXPECT_EQ(out[0], -3.0f);
+  EXPECT_EQ(out[1], -30.0f);
+  // Activating a tile starts from the tile's value; the dense form agrees voxel by voxel.
+  float* former = sparse.ActivateBrick({ 1, 0, 0 });
+  EXPECT_EQ(former[2 * 77], -3.0f);
+  EXPECT_EQ(sparse.NumberOfTileBricks(), 0u);
+  EXPECT_EQ(sparse.NumberOfActiveBricks(), 2u);
+  const txk::DenseVolume dense = sparse.ToDense();
+  EXPECT_EQ(dense.Voxel(12, 5, 7)[0], -3.0f);
+  EXPECT_EQ(dense.Voxel(20, 5, 7)[0], 3.0f);
+}
+
 } // namespace

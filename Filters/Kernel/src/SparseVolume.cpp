@@ -30,8 +30,9 @@ SparseVolume::SparseVolume(
     std::memcpy(this->BackgroundBrick.get() + static_cast<std::size_t>(v) * channels,
       this->BackgroundValue, sizeof(float) * channels);
   }
-  this->Table.assign(
-    static_cast<std::size_t>(this->Grid.x) * this->Grid.y * this->Grid.z, this->BackgroundBrick.get());
+  const std::size_t slots = static_cast<std::size_t>(this->Grid.x) * this->Grid.y * this->Grid.z;
+  this->Table.assign(slots, this->BackgroundBrick.get());
+  this->States.assign(slots, BrickState::Background);
 }
 
 float* SparseVolume::ActivateBrick(const glm::ivec3& b)
@@ -41,19 +42,72 @@ float* SparseVolume::ActivateBrick(const glm::ivec3& b)
   {
     return nullptr;
   }
-  const std::size_t slot =
-    (static_cast<std::size_t>(b.z) * this->Grid.y + b.y) * this->Grid.x + b.x;
-  if (this->Table[slot] != this->BackgroundBrick.get())
+  const std::size_t slot = this->Slot(b);
+  if (this->States[slot] == BrickState::Active)
   {
     return const_cast<float*>(this->Table[slot]); // our own storage
   }
   const std::size_t n = static_cast<std::size_t>(BrickVoxels) * this->C;
   std::unique_ptr<float[]> brick(new float[n]);
-  std::memcpy(brick.get(), this->BackgroundBrick.get(), n * sizeof(float));
+  std::memcpy(brick.get(), this->Table[slot], n * sizeof(float)); // background or tile value
   float* values = brick.get();
   this->Bricks.push_back(std::move(brick));
+  this->TileCount -= this->States[slot] == BrickState::Tile ? 1 : 0;
   this->Table[slot] = values;
+  this->States[slot] = BrickState::Active;
   return values;
+}
+
+bool SparseVolume::SetTile(const glm::ivec3& b, const float* value)
+{
+  if (b.x < 0 || b.y < 0 || b.z < 0 || b.x >= this->Grid.x || b.y >= this->Grid.y ||
+    b.z >= this->Grid.z || !value)
+  {
+    return false;
+  }
+  const std::size_t slot = this->Slot(b);
+  if (this->States[slot] == BrickState::Active)
+  {
+    return false;
+  }
+  for (int ch = 0; ch < this->C; ++ch)
+  {
+    if (std::isnan(value[ch]))
+    {
+      return false;
+    }
+  }
+  const std::size_t bytes = sizeof(float) * this->C;
+  this->TileCount -= this->States[slot] == BrickState::Tile ? 1 : 0;
+  if (std::memcmp(value, this->BackgroundValue, bytes) == 0)
+  {
+    this->Table[slot] = this->BackgroundBrick.get();
+    this->States[slot] = BrickState::Background;
+    return true;
+  }
+  const float* constant = nullptr;
+  for (const auto& tile : this->TileBricks)
+  {
+    if (std::memcmp(tile.get(), value, bytes) == 0)
+    {
+      constant = tile.get();
+      break;
+    }
+  }
+  if (!constant)
+  {
+    std::unique_ptr<float[]> tile(new float[static_cast<std::size_t>(BrickVoxels) * this->C]);
+    for (int v = 0; v < BrickVoxels; ++v)
+    {
+      std::memcpy(tile.get() + static_cast<std::size_t>(v) * this->C, value, bytes);
+    }
+    constant = tile.get();
+    this->TileBricks.push_back(std::move(tile));
+  }
+  this->Table[slot] = constant;
+  this->States[slot] = BrickState::Tile;
+  ++this->TileCount;
+  return true;
 }
 
 SparseVolume SparseVolume::FromDense(
@@ -131,7 +185,8 @@ DenseVolume SparseVolume::ToDense() const
 std::size_t SparseVolume::MemoryBytes() const
 {
   const std::size_t brick = static_cast<std::size_t>(BrickVoxels) * this->C * sizeof(float);
-  return (this->Bricks.size() + 1) * brick + this->Table.size() * sizeof(const float*);
+  return (this->Bricks.size() + 1 + this->TileBricks.size()) * brick +
+    this->Table.size() * (sizeof(const float*) + sizeof(BrickState));
 }
 
 } // namespace txk

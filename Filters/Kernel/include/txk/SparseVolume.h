@@ -1,15 +1,16 @@
-// A sparse 3D volume: bricks of 8x8x8 voxels, only the active ones stored, every other voxel has
-// the background value. The layout follows OpenVDB's leaf nodes (8^3, x fastest inside a brick
+// A sparse 3D volume: bricks of 8x8x8 voxels, only the active ones stored; every other brick is
+// inactive and reads one constant value, the background or its own tile value (OpenVDB's inactive
+// tiles: the inside of a level set reads -background). The layout follows OpenVDB's leaf nodes (8^3, x fastest inside a brick
 // here, as in vtkImageData), so a .vdb leaf or a vtkImageData brick is one memcpy.
 //
 // Voxel (i, j, k), 0 <= i < Dims.x ..., lies in brick (i/8, j/8, k/8) at offset
 // (i%8) + 8·(j%8) + 64·(k%8). Bricks are found through a flat coarse 3D table of brick pointers
 // (ceil(Dims/8) entries, 8 bytes each: 4 KB per 512 bricks of the domain, i.e. 1/2048 of the
-// dense float size). Inactive entries point at one shared background brick, so a lookup never
-// branches on activity. Bricks on the far faces of the domain may reach past Dims; those voxels
+// dense float size). Inactive entries point at one shared constant brick per value (the
+// background brick, or the brick of their tile value), so a lookup never branches on activity. Bricks on the far faces of the domain may reach past Dims; those voxels
 // are never read.
 //
-// Construction (ActivateBrick) is single-threaded; everything const is thread-safe.
+// Construction (ActivateBrick, SetTile) is single-threaded; everything const is thread-safe.
 #ifndef txk_SparseVolume_h
 #define txk_SparseVolume_h
 
@@ -60,6 +61,14 @@ inline void BrickCorners(
 }
 } // namespace detail
 
+// What a brick of a SparseVolume holds.
+enum class BrickState : unsigned char
+{
+  Background, // inactive, every voxel the background
+  Tile,       // inactive, every voxel the brick's own constant value
+  Active,     // stored voxels
+};
+
 class SparseVolume
 {
 public:
@@ -85,20 +94,25 @@ public:
   glm::ivec3 BrickGridDims() const { return this->Grid; }
 
   // Makes brick b (0 <= b < BrickGridDims()) active and returns its BrickVoxels·Channels() floats
-  // (x fastest, channels interleaved), filled with the background the first time. Calling it again
-  // for an active brick returns the same storage. Nullptr for b outside the grid.
+  // (x fastest, channels interleaved), filled the first time with the value the brick had (the
+  // background or its tile value). Calling it again for an active brick returns the same storage.
+  // Nullptr for b outside the grid.
   float* ActivateBrick(const glm::ivec3& b);
 
+  // Makes the inactive brick b read `value` (Channels() floats) everywhere; a value equal to the
+  // background makes it a background brick again. Bricks of equal tile values share one constant
+  // brick. False (and nothing changed) for b outside the grid, an active brick or a NaN value.
+  bool SetTile(const glm::ivec3& b, const float* value);
+
+  BrickState StateOf(const glm::ivec3& b) const { return this->States[this->Slot(b)]; }
   bool IsBrickActive(const glm::ivec3& b) const
   {
-    return this->BrickAt(b) != this->BackgroundBrick.get();
+    return this->StateOf(b) == BrickState::Active;
   }
-  // Brick b's values (the shared background brick when b is inactive); b must be in the grid.
-  const float* BrickAt(const glm::ivec3& b) const
-  {
-    return this->Table[(static_cast<std::size_t>(b.z) * this->Grid.y + b.y) * this->Grid.x + b.x];
-  }
+  // Brick b's values (a shared constant brick when b is inactive); b must be in the grid.
+  const float* BrickAt(const glm::ivec3& b) const { return this->Table[this->Slot(b)]; }
   std::size_t NumberOfActiveBricks() const { return this->Bricks.size(); }
+  std::size_t NumberOfTileBricks() const { return this->TileCount; }
 
   // The Channels() floats of voxel (i, j, k), 0 <= i < Dims.x ...; no bounds checks.
   const float* Voxel(int i, int j, int k) const
@@ -115,7 +129,7 @@ public:
   // The volume written densely (for tests and for densifying a region).
   DenseVolume ToDense() const;
 
-  // Active bricks + table + background brick.
+  // Active bricks + table and states + the constant bricks (background and tile values).
   std::size_t MemoryBytes() const;
 
   // The sampler's view (see VolumeSampler.h). Caches the last brick it looked up, so one per
@@ -178,6 +192,11 @@ public:
   };
 
 private:
+  std::size_t Slot(const glm::ivec3& b) const
+  {
+    return (static_cast<std::size_t>(b.z) * this->Grid.y + b.y) * this->Grid.x + b.x;
+  }
+
   glm::ivec3 Size{ 0 };
   glm::ivec3 Grid{ 0 };
   int C = 0;
@@ -186,6 +205,10 @@ private:
   std::unique_ptr<float[]> BackgroundBrick;
   std::vector<std::unique_ptr<float[]>> Bricks; // active bricks, in activation order
   std::vector<const float*> Table;              // coarse 3D table, x fastest
+  std::vector<BrickState> States;               // per table entry
+  // One constant brick per distinct tile value (few: a level set has one, -background).
+  std::vector<std::unique_ptr<float[]>> TileBricks;
+  std::size_t TileCount = 0; // bricks in the Tile state
 };
 
 } // namespace txk

@@ -13,10 +13,14 @@
 //
 // Sparse-aware: only active voxels carry weight. A voxel of level 0 is active when its brick is
 // (every voxel of a dense volume is); a parent is the weighted average over its active children
-// (weights renormalised), active when it has any, and the background otherwise. A parent brick
-// with no active voxel is not stored (it points at the background brick), so the pyramid of a
-// sparse grid stays sparse and the background never bleeds into active data while averaging.
-// (Trilinear lookups next to the active region still blend with the background, as on level 0.)
+// (weights renormalised), active when it has any. A parent with no active child is inactive and
+// keeps the inactive children's value: exactly their value when they all hold the same one (the
+// background, or a tile value such as a level set's -background inside), else their weighted
+// mean (where tiles of different values meet, so each level keeps its child level's mean there).
+// A parent brick with no active voxel and one value is not stored (it points at a shared constant
+// brick: the background's or that value's), so the pyramid of a sparse grid stays sparse and
+// inactive values never bleed into active data while averaging. (Trilinear lookups next to the
+// active region still blend with the inactive values, as on level 0 and in OpenVDB.)
 //
 // Index spaces: level k's voxels are cell-centred on the same domain as level 0's: level-0
 // index x maps to level-k index (x + 0.5) · n_k / n_0 - 0.5 per axis (LevelIndex).
@@ -46,6 +50,7 @@ struct VolumeLevelStats
   glm::ivec3 BrickGrid{ 0 };   // bricks on this level's domain
   std::size_t BricksBuilt = 0; // bricks computed so far (level 0: its active bricks)
   std::size_t ActiveBricks = 0; // of those, the ones with active voxels (stored)
+  std::size_t TileBricks = 0;   // of those, inactive ones of one non-background value (not stored)
   std::size_t VoxelsBuilt = 0; // in-domain voxels of the computed bricks
   std::size_t Bytes = 0;       // memory of the stored bricks (level 0: the source's own bytes)
 };
@@ -71,9 +76,11 @@ public:
   // Level-k continuous index of the level-0 continuous index x.
   glm::dvec3 LevelIndex(int k, const glm::dvec3& x) const;
 
-  // Computes every brick of levels 1..k not built yet (one thread). For benchmarks and for
-  // callers that want the whole pyramid; lookups never need it.
-  void BuildLevel(int k) const;
+  // Computes every brick of levels 1..k not built yet, level by level, on `threads` threads
+  // (std::thread; 1: the calling thread only). Every brick is computed from its finished child
+  // bricks by the same arithmetic, so the result is bit-identical for any number of threads and to
+  // lazy builds. For benchmarks and for callers that want the whole pyramid; lookups never need it.
+  void BuildLevel(int k, int threads = 1) const;
 
   VolumeLevelStats LevelStats(int k) const;
   // Bytes of the levels >= 1 built so far.
@@ -184,6 +191,9 @@ private:
   // Brick b of level k >= 0 (built if needed); the background brick when inactive.
   const float* BrickValues(int k, const glm::ivec3& b) const;
   void BuildBrick(int k, std::size_t brick) const;
+  void ComputeBrick(int k, std::size_t brick) const;
+  // The shared brick whose voxels all hold value (the background brick for the background).
+  const float* ConstantBrick(const float* value, bool* created) const;
 
   std::shared_ptr<const DenseVolume> Dense;
   std::shared_ptr<const SparseVolume> Sparse;
@@ -192,6 +202,8 @@ private:
   float BackgroundValue[4] = { 0, 0, 0, 0 };
   std::unique_ptr<float[]> BackgroundBrick;
   std::vector<std::unique_ptr<Level>> Levels;
+  mutable std::mutex ConstantLock; // guards ConstantBricks (bricks are built from several threads)
+  mutable std::vector<std::unique_ptr<float[]>> ConstantBricks;
 };
 
 } // namespace txk
