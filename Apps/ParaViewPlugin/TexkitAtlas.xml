@@ -12,7 +12,8 @@
         ChartId, L2Stretch, LinfStretch, ConformalDistortion and AreaDistortion, and field data with
         the totals (normalized stretch, utilization, chart count, flipped triangles, overlaps).
         Polygons are triangulated; degenerate and repeated triangles are dropped; non-manifold
-        edges and vertices are cut.
+        edges and vertices are cut. On several ranks every rank gathers all pieces (each rank then
+        holds the whole surface), computes the same atlas and keeps its own piece's triangles.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

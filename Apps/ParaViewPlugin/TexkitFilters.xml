@@ -117,7 +117,9 @@
           <Entry value="2" text="Centroid Ray"/>
           <Entry value="3" text="Reflected Ray"/>
         </EnumerationDomain>
-        <Documentation>How points are carried to the intermediate surface.</Documentation>
+        <Documentation>How points are carried to the intermediate surface. Object Normal and
+          Reflected Ray on several ranks ask the input for one ghost level (removed again), so
+          that normals computed on a piece boundary match a serial run.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AutomaticPlacement" command="SetAutomaticPlacement" number_of_elements="1"
                          default_values="1">
@@ -335,7 +337,9 @@
           <Entry value="2" text="Mapping Jacobian"/>
           <Entry value="3" text="Mesh 1-ring"/>
         </EnumerationDomain>
-        <Documentation>Where the texture-coordinate derivatives of one sample come from.</Documentation>
+        <Documentation>Where the texture-coordinate derivatives of one sample come from. Mesh
+          1-ring on several ranks asks its input for one ghost level (and removes it again), so
+          that points on a piece boundary get the same footprint as in a serial run.</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="DUVDXArrayName" command="SetDUVDXArrayName" number_of_elements="1"
                             default_values="dUVdx">

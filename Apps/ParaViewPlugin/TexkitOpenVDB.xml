@@ -59,6 +59,7 @@
           <DataType value="vtkImageData"/>
           <DataType value="vtkMultiBlockDataSet"/>
         </DataTypeDomain>
+        <Documentation>The image data (or multiblock of sparse image bricks) to write.</Documentation>
       </InputProperty>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" panel_visibility="never">
         <Documentation>The .vdb file to write.</Documentation>

@@ -2,9 +2,11 @@
 
 #include "vtkTxkArrayChecks.h"
 #include "vtkTxkPointDuplicator.h"
+#include "vtkTxkRankReduction.h"
 
 #include "txk/Atlas.h"
 
+#include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -23,7 +25,10 @@
 #include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
 #include "vtkTypeInt64Array.h"
+#include "vtkUnsignedCharArray.h"
 
+#include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -47,6 +52,147 @@ vtkSmartPointer<vtkFloatArray> NewFloatArray(const char* name, vtkIdType size)
   array->SetName(name);
   array->SetNumberOfValues(size);
   return array;
+}
+
+// The rank that owns each cell of the gathered surface (distributed runs only).
+constexpr const char* OwnerArrayName = "vtkTxkAtlasOwnerRank";
+
+// The polygons and strips of a polydata (no verts or lines), all its points, their point data and
+// the polygons' and strips' cell data.
+vtkSmartPointer<vtkPolyData> SurfaceCells(vtkPolyData* input)
+{
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(input->GetPoints());
+  surface->SetPolys(input->GetPolys());
+  surface->SetStrips(input->GetStrips());
+  surface->GetPointData()->PassData(input->GetPointData());
+  // Cell data of polys and strips only: skip the verts' and lines' tuples.
+  const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  const vtkIdType count = input->GetNumberOfPolys() + input->GetNumberOfStrips();
+  vtkNew<vtkIdList> ids;
+  ids->SetNumberOfIds(count);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    ids->SetId(i, first + i);
+  }
+  vtkNew<vtkCellData> cellData;
+  cellData->ShallowCopy(input->GetCellData());
+  vtkTxk::ExtendAttributes(cellData, 0, ids);
+  surface->GetCellData()->ShallowCopy(cellData);
+  return surface;
+}
+
+// One point per position (exact coordinates; the first copy's point data), cells renumbered.
+vtkSmartPointer<vtkPolyData> MergeCoincidentPoints(vtkPolyData* mesh)
+{
+  const vtkIdType numPoints = mesh->GetNumberOfPoints();
+  std::map<std::array<double, 3>, vtkIdType> firstAt;
+  std::vector<vtkIdType> merged(static_cast<std::size_t>(numPoints));
+  vtkNew<vtkIdList> kept;
+  for (vtkIdType p = 0; p < numPoints; ++p)
+  {
+    std::array<double, 3> x;
+    mesh->GetPoint(p, x.data());
+    const auto found = firstAt.emplace(x, kept->GetNumberOfIds());
+    if (found.second)
+    {
+      kept->InsertNextId(p);
+    }
+    merged[p] = found.first->second;
+  }
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataType(mesh->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(kept->GetNumberOfIds());
+  for (vtkIdType k = 0; k < kept->GetNumberOfIds(); ++k)
+  {
+    points->SetPoint(k, mesh->GetPoint(kept->GetId(k)));
+  }
+  result->SetPoints(points);
+  result->GetPointData()->ShallowCopy(mesh->GetPointData());
+  vtkTxk::ExtendAttributes(result->GetPointData(), 0, kept);
+  auto renumber = [&merged](vtkCellArray* cells) {
+    auto copy = vtkSmartPointer<vtkCellArray>::New();
+    vtkIdType npts = 0;
+    const vtkIdType* pts = nullptr;
+    std::vector<vtkIdType> ids;
+    for (cells->InitTraversal(); cells->GetNextCell(npts, pts);)
+    {
+      ids.assign(pts, pts + npts);
+      for (vtkIdType& id : ids)
+      {
+        id = merged[id];
+      }
+      copy->InsertNextCell(npts, ids.data());
+    }
+    return copy;
+  };
+  result->SetPolys(renumber(mesh->GetPolys()));
+  result->SetStrips(renumber(mesh->GetStrips()));
+  result->GetCellData()->ShallowCopy(mesh->GetCellData()); // polys then strips, as in mesh
+  return result;
+}
+
+// Distributed: every rank's polygons and strips (ghost cells dropped, so that each cell comes
+// once; tagged with their rank), appended in rank order, coincident points merged: the same
+// surface, to the bit, on every rank. Collective.
+vtkSmartPointer<vtkPolyData> GatherSurface(vtkPolyData* input, const vtkTxk::RankReduction& ranks)
+{
+  vtkSmartPointer<vtkPolyData> piece = input && input->GetNumberOfPoints() > 0
+    ? SurfaceCells(input)
+    : vtkSmartPointer<vtkPolyData>::New();
+  if (piece->GetCellGhostArray())
+  {
+    piece->RemoveGhostCells();
+    piece->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  }
+  piece->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  vtkNew<vtkIntArray> owner;
+  owner->SetName(OwnerArrayName);
+  owner->SetNumberOfValues(piece->GetNumberOfCells());
+  owner->FillValue(ranks.LocalRank());
+  piece->GetCellData()->AddArray(owner);
+
+  vtkNew<vtkAppendPolyData> append;
+  for (const auto& object : ranks.GatherAllData(piece))
+  {
+    auto* other = vtkPolyData::SafeDownCast(object);
+    if (other && other->GetNumberOfCells() > 0)
+    {
+      append->AddInputData(other); // empty pieces would drop every array from the append
+    }
+  }
+  if (append->GetNumberOfInputConnections(0) == 0)
+  {
+    return vtkSmartPointer<vtkPolyData>::New();
+  }
+  append->Update();
+  return MergeCoincidentPoints(append->GetOutput());
+}
+
+// Keeps the cells this rank owns (and the points they use) and drops the owner array.
+void KeepOwnCells(vtkPolyData* output, int rank)
+{
+  auto* owner = vtkIntArray::SafeDownCast(output->GetCellData()->GetArray(OwnerArrayName));
+  if (!owner)
+  {
+    return;
+  }
+  vtkNew<vtkUnsignedCharArray> others;
+  others->SetName(vtkDataSetAttributes::GhostArrayName());
+  others->SetNumberOfValues(owner->GetNumberOfValues());
+  for (vtkIdType c = 0; c < owner->GetNumberOfValues(); ++c)
+  {
+    others->SetValue(c, owner->GetValue(c) == rank ? 0 : vtkDataSetAttributes::DUPLICATECELL);
+  }
+  output->GetCellData()->AddArray(others);
+  vtkNew<vtkFieldData> field; // a copy: removing the ghost cells empties the field data
+  field->ShallowCopy(output->GetFieldData());
+  output->RemoveGhostCells(); // also drops the points only other ranks' cells use
+  output->SetFieldData(field);
+  output->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  output->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  output->GetCellData()->RemoveArray(OwnerArrayName);
 }
 
 } // namespace
@@ -78,16 +224,40 @@ void vtkTxkTextureAtlas::PrintSelf(ostream& os, vtkIndent indent)
 int vtkTxkTextureAtlas::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* piece = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->L2Stretch = this->LinfStretch = this->Utilization = 0.0;
   this->NumberOfCharts = 0;
   this->NumberOfFlippedTriangles = this->NumberOfOverlaps = 0;
   output->Initialize();
+  // One piece of several: the atlas is made of every rank's piece (see the class documentation);
+  // errors about the whole surface are reported by rank 0 only, a bad piece by its own rank.
+  const vtkTxk::RankReduction ranks =
+    vtkTxk::RankReduction::ForRequest(outputVector->GetInformationObject(0));
+  const bool reportWhole = ranks.LocalRank() == 0;
+  vtkSmartPointer<vtkPolyData> input = piece;
+  if (ranks.IsDistributed())
+  {
+    const vtkIdType badPoint = piece && piece->GetPoints()
+      ? vtkTxk::FindFirstNonFiniteTuple(piece->GetPoints()->GetData())
+      : -1;
+    if (badPoint >= 0)
+    {
+      vtkErrorMacro("Point " << badPoint << " of this rank's piece of the input is NaN or infinite.");
+    }
+    if (ranks.Any(badPoint >= 0))
+    {
+      return 1;
+    }
+    input = GatherSurface(piece, ranks);
+  }
   if (!input || input->GetNumberOfPoints() == 0 ||
     input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
   {
-    vtkErrorMacro("The input has no polygons or triangle strips: there is nothing to make an atlas of.");
+    if (reportWhole)
+    {
+      vtkErrorMacro("The input has no polygons or triangle strips: there is nothing to make an atlas of.");
+    }
     return 1;
   }
   vtkIdType badPoint = vtkTxk::FindFirstNonFiniteTuple(input->GetPoints()->GetData());
@@ -98,26 +268,7 @@ int vtkTxkTextureAtlas::RequestData(
   }
 
   // Triangulate polygons and strips (cell data follow their triangles); verts and lines go.
-  vtkNew<vtkPolyData> surface;
-  surface->SetPoints(input->GetPoints());
-  surface->SetPolys(input->GetPolys());
-  surface->SetStrips(input->GetStrips());
-  surface->GetPointData()->PassData(input->GetPointData());
-  {
-    // Cell data of polys and strips only: skip the verts' and lines' tuples.
-    const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
-    const vtkIdType count = input->GetNumberOfPolys() + input->GetNumberOfStrips();
-    vtkNew<vtkIdList> ids;
-    ids->SetNumberOfIds(count);
-    for (vtkIdType i = 0; i < count; ++i)
-    {
-      ids->SetId(i, first + i);
-    }
-    vtkNew<vtkCellData> cellData;
-    cellData->ShallowCopy(input->GetCellData());
-    vtkTxk::ExtendAttributes(cellData, 0, ids);
-    surface->GetCellData()->ShallowCopy(cellData);
-  }
+  vtkSmartPointer<vtkPolyData> surface = SurfaceCells(input);
   vtkNew<vtkTriangleFilter> triangulate;
   triangulate->SetInputData(surface);
   triangulate->PassVertsOff();
@@ -162,8 +313,11 @@ int vtkTxkTextureAtlas::RequestData(
     vtkDataArray* material = triangles->GetCellData()->GetArray(this->MaterialArrayName);
     if (!material || material->GetNumberOfComponents() != 1)
     {
-      vtkErrorMacro("The material array '" << this->MaterialArrayName
-                                           << "' is not a one-component cell array of the input.");
+      if (reportWhole)
+      {
+        vtkErrorMacro("The material array '" << this->MaterialArrayName
+                                             << "' is not a one-component cell array of the input.");
+      }
       return 1;
     }
     groups.resize(static_cast<std::size_t>(mesh.NumberOfTriangles));
@@ -186,7 +340,10 @@ int vtkTxkTextureAtlas::RequestData(
   const txk::AtlasResult result = txk::ComputeAtlas(mesh, options);
   if (!result.Success)
   {
-    vtkErrorMacro("No atlas: " << result.Error << ".");
+    if (reportWhole)
+    {
+      vtkErrorMacro("No atlas: " << result.Error << ".");
+    }
     return 1;
   }
 
@@ -282,9 +439,9 @@ int vtkTxkTextureAtlas::RequestData(
   // Totals and per-chart measures.
   const txk::AtlasEvaluation& e = result.Evaluation;
   vtkNew<vtkFieldData> field;
-  if (input->GetFieldData())
+  if (piece && piece->GetFieldData())
   {
-    field->ShallowCopy(input->GetFieldData());
+    field->ShallowCopy(piece->GetFieldData());
   }
   AddFieldValue(field, "AtlasL2Stretch", e.L2);
   AddFieldValue(field, "AtlasLinfStretch", e.Linf);
@@ -328,6 +485,10 @@ int vtkTxkTextureAtlas::RequestData(
     field->AddArray(entry.first);
   }
   output->SetFieldData(field);
+  if (ranks.IsDistributed())
+  {
+    KeepOwnCells(output, ranks.LocalRank()); // the totals above are the whole atlas's
+  }
 
   this->L2Stretch = e.L2;
   this->LinfStretch = e.Linf;

@@ -35,6 +35,19 @@
  * "AtlasOverlappingTrianglePairs", "AtlasGutterTexels", "AtlasTexelsPerUnit", the repair counts)
  * and per-chart arrays (one tuple per chart: "ChartL2Stretch", "ChartLinfStretch",
  * "ChartConformalDistortion", "ChartAreaDistortion", "ChartSurfaceArea", "ChartTriangleCount").
+ *
+ * Distributed runs (one piece of several, pvbatch with MPI): every rank sends its polygons and
+ * strips (ghost cells dropped, so each cell comes once) to every rank, the pieces are appended in
+ * rank order and their coincident points (exactly equal coordinates) merged, and every rank
+ * computes the same atlas of that whole surface; each rank then keeps the triangles of its own
+ * piece, with their texture coordinates and chart ids, and the field data of the whole atlas.
+ * The atlas is the serial atlas of the pieces' union in rank order: it equals the serial run's
+ * when the serial cell order is the pieces' order (as for ParaView's structured sources cut into
+ * slabs); for pieces redistributed in another order the charts may be numbered and grown
+ * differently, though still the same on every rank. Memory: every rank holds the whole surface
+ * twice (the gathered pieces and the merged copy) besides the atlas's own work, and the atlas is
+ * computed once per rank, so it gains no speed from the ranks. Ghost levels asked for downstream
+ * are not given.
  */
 #ifndef vtkTxkTextureAtlas_h
 #define vtkTxkTextureAtlas_h

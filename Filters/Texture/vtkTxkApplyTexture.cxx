@@ -314,6 +314,12 @@ int vtkTxkApplyTexture::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkTxk::RequestPieceAndWholeTexture(inputVector, outputVector);
+  if (this->FootprintSource == FOOTPRINT_MESH)
+  {
+    // A point's 1-ring on a piece boundary reaches into the next piece: ask for its cells.
+    vtkTxk::RequestNeighbourGhostLevel(
+      inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0));
+  }
   return 1;
 }
 
@@ -439,6 +445,12 @@ int vtkTxkApplyTexture::RequestData(
     return 1;
   }
 
+  if (this->FootprintSource == FOOTPRINT_MESH &&
+    vtkTxk::MissesNeighbourGhostLevel(input, outputVector->GetInformationObject(0)))
+  {
+    vtkWarningMacro("The input brought no ghost cells: 1-ring footprints on this piece's boundary "
+                    "see only this piece (add a Ghost Cells Generator upstream).");
+  }
   std::unique_ptr<CellPoints> cells;
   if (atCells || this->FootprintSource == FOOTPRINT_MESH)
   {
@@ -578,6 +590,10 @@ int vtkTxkApplyTexture::RequestData(
   else
   {
     output->GetPointData()->AddArray(result);
+  }
+  if (this->FootprintSource == FOOTPRINT_MESH)
+  {
+    vtkTxk::RemoveNeighbourGhostLevel(output, outputVector->GetInformationObject(0));
   }
   vtkTxk::ReportPyramid(
     output->GetFieldData(), *pyramid, this->TextureCache->Pyramids.GetFileName());

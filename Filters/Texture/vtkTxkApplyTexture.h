@@ -26,7 +26,11 @@
  *   is ⟂ to the point normals when there are some, else the one spanned by the gradients of u and v;
  * - FOOTPRINT_MESH: the uv extent of each point's 1-ring (the points of its cells), divided by the
  *   ring's world size (twice the mean distance to its neighbours) and multiplied by SampleSpacing
- *   (SampleSpacing <= 0: the mean neighbour distance, one sample per vertex).
+ *   (SampleSpacing <= 0: the mean neighbour distance, one sample per vertex). When the request
+ *   is one piece of several (pvbatch with MPI), the filter asks its input for one ghost level more,
+ *   so that a point on a piece boundary gets its whole 1-ring as in a serial run, and removes
+ *   those ghost cells from a vtkPolyData or vtkUnstructuredGrid output asked for none. An input
+ *   that cannot make ghost cells needs a Ghost Cells Generator upstream.
  * Cell samples use the mean of their points' footprints.
  *
  * The texture's mip pyramid is made once and kept while the image is unchanged (same object, same

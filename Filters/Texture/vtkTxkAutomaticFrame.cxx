@@ -12,6 +12,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -362,14 +363,16 @@ bool AllFinite(const double* values, int count)
   return std::all_of(values, values + count, [](double x) { return std::isfinite(x); });
 }
 
-// The points whose weight belongs to another piece: ghost points, and for a structured piece
-// (with the whole extent known) the points on its upper faces inside the whole extent, which the
-// next piece also has. Empty when every point counts.
+// The points whose weight belongs to another piece: ghost points; without ghost marks, points
+// whose global id a lower rank (or an earlier point) also has; and for a structured piece (with
+// the whole extent known) the points on its upper faces inside the whole extent, which the next
+// piece also has. Empty when every point counts. Collective in a distributed scope (every rank
+// calls it, also with an empty or null piece).
 std::vector<unsigned char> SharedPoints(vtkDataSet* input, const FrameScope& scope)
 {
-  const vtkIdType numPoints = input->GetNumberOfPoints();
+  const vtkIdType numPoints = input ? input->GetNumberOfPoints() : 0;
   std::vector<unsigned char> shared;
-  vtkUnsignedCharArray* ghosts = input->GetPointGhostArray();
+  vtkUnsignedCharArray* ghosts = input ? input->GetPointGhostArray() : nullptr;
   if (ghosts && ghosts->GetNumberOfTuples() == numPoints)
   {
     shared.assign(static_cast<std::size_t>(numPoints), 0);
@@ -395,6 +398,30 @@ std::vector<unsigned char> SharedPoints(vtkDataSet* input, const FrameScope& sco
   else
   {
     structured = false;
+  }
+  // Unstructured pieces without ghost marks share their boundary points unmarked (ParaView's
+  // contour of a partitioned image, say): global ids tell the copies apart. Without either, each
+  // piece counts its copy (the fallback; a Ghost Cells Generator or Global Point And Cell Ids
+  // filter upstream avoids it).
+  vtkDataArray* globalIds = input ? input->GetPointData()->GetGlobalIds() : nullptr;
+  const bool useGlobalIds = !structured && shared.empty() && numPoints > 0 && globalIds &&
+    globalIds->GetNumberOfComponents() == 1 && globalIds->GetNumberOfTuples() == numPoints;
+  if (scope.Ranks.Any(useGlobalIds))
+  {
+    std::vector<long long> ids;
+    if (useGlobalIds)
+    {
+      ids.resize(static_cast<std::size_t>(numPoints));
+      for (vtkIdType id = 0; id < numPoints; ++id)
+      {
+        ids[id] = static_cast<long long>(globalIds->GetComponent(id, 0));
+      }
+    }
+    std::vector<unsigned char> repeated = scope.Ranks.MarkRepeatedIds(ids);
+    if (useGlobalIds)
+    {
+      shared = std::move(repeated);
+    }
   }
   if (!structured || !scope.HasWholeExtent)
   {
@@ -512,9 +539,9 @@ AutomaticFrame ComputeAutomaticFrame(vtkDataSet* input, CenterRule rule, const F
   if (!frame.AreaWeighted)
   {
     moments = txk::MomentAccumulator();
+    const std::vector<unsigned char> shared = SharedPoints(input, scope);
     if (numPoints > 0)
     {
-      const std::vector<unsigned char> shared = SharedPoints(input, scope);
       moments = AccumulatePoints(input, txk::MomentAccumulator(),
         [&shared](txk::MomentAccumulator& acc, vtkIdType id, const glm::dvec3& p) {
           if (shared.empty() || !shared[id])

@@ -64,7 +64,11 @@ enum class CenterRule
 // Ghost cells (vtkDataSetAttributes::DUPLICATECELL) add no area; ghost points (DUPLICATEPOINT) and,
 // for structured pieces with a known whole extent, the points on a piece's upper faces that the
 // next piece also has add no weight to point-weighted moments, so a distributed dataset counts
-// everything once.
+// everything once. Unstructured pieces without ghost points that share points unmarked count each
+// point global id (vtkPointData::GetGlobalIds) once, on the lowest rank that has it (every rank
+// then holds all ranks' ids for the call: 8 bytes per point of the whole dataset); without global
+// ids either, a point that n pieces share weighs n times (add a Ghost Cells Generator or Global
+// Point And Cell Ids filter upstream).
 // In a distributed scope the moments, bounds and axis ranges of all ranks are reduced (moments as
 // saved accumulator states merged in rank order), so every rank returns the same frame; the call
 // is then collective, and ranks with an empty piece must make it too.

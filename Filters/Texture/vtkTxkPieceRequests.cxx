@@ -1,8 +1,17 @@
 #include "vtkTxkPieceRequests.h"
+#include "vtkTxkRankReduction.h"
 
+#include "vtkCellData.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
 
 namespace vtkTxk
 {
@@ -33,6 +42,76 @@ void RequestPieceAndWholeTexture(vtkInformationVector** inputVector, vtkInformat
       textureInfo->Set(Pipeline::UPDATE_EXTENT(), textureInfo->Get(Pipeline::WHOLE_EXTENT()), 6);
     }
   }
+}
+
+bool IsPieceOfSeveral(vtkInformation* outputInfo)
+{
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  return outputInfo && outputInfo->Has(Pipeline::UPDATE_NUMBER_OF_PIECES()) &&
+    outputInfo->Get(Pipeline::UPDATE_NUMBER_OF_PIECES()) > 1;
+}
+
+namespace
+{
+int RequestedGhostLevels(vtkInformation* info)
+{
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  return info && info->Has(Pipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    ? info->Get(Pipeline::UPDATE_NUMBER_OF_GHOST_LEVELS())
+    : 0;
+}
+}
+
+bool RequestNeighbourGhostLevel(vtkInformation* inputInfo, vtkInformation* outputInfo)
+{
+  if (!inputInfo || !IsPieceOfSeveral(outputInfo))
+  {
+    return false;
+  }
+  inputInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(),
+    RequestedGhostLevels(outputInfo) + 1);
+  return true;
+}
+
+bool MissesNeighbourGhostLevel(vtkDataSet* input, vtkInformation* outputInfo)
+{
+  return input && input->GetNumberOfCells() > 0 && !input->GetCellGhostArray() &&
+    RankReduction::ForRequest(outputInfo).IsDistributed();
+}
+
+void RemoveNeighbourGhostLevel(vtkDataSet* output, vtkInformation* outputInfo)
+{
+  if (!output || !IsPieceOfSeveral(outputInfo) || RequestedGhostLevels(outputInfo) > 0)
+  {
+    return;
+  }
+  vtkUnsignedCharArray* ghosts = output->GetCellGhostArray();
+  bool hasGhostCells = false;
+  for (vtkIdType id = 0; ghosts && id < ghosts->GetNumberOfTuples() && !hasGhostCells; ++id)
+  {
+    hasGhostCells = (ghosts->GetValue(id) & vtkDataSetAttributes::DUPLICATECELL) != 0;
+  }
+  if (!hasGhostCells)
+  {
+    return; // the input had no ghost cells to give: nothing was added
+  }
+  vtkNew<vtkFieldData> field; // a copy: removing the ghost cells empties the field data
+  field->ShallowCopy(output->GetFieldData());
+  if (auto* polyData = vtkPolyData::SafeDownCast(output))
+  {
+    polyData->RemoveGhostCells(); // also drops the points only ghost cells use
+  }
+  else if (auto* grid = vtkUnstructuredGrid::SafeDownCast(output))
+  {
+    grid->RemoveGhostCells();
+  }
+  else
+  {
+    return; // structured pieces keep their extent and ghost marks
+  }
+  output->SetFieldData(field);
+  output->GetCellData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
+  output->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
 }
 
 } // namespace vtkTxk

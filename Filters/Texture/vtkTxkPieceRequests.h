@@ -12,6 +12,8 @@
 
 #ifndef __VTK_WRAP__
 
+class vtkDataSet;
+class vtkInformation;
 class vtkInformationVector;
 
 namespace vtkTxk
@@ -19,6 +21,31 @@ namespace vtkTxk
 /// For RequestUpdateExtent: port 0 gets the output's request, port 1 the whole texture.
 VTKTXKFILTERSTEXTURE_EXPORT void RequestPieceAndWholeTexture(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+
+// Filters whose value at a point depends on the point's cells (1-ring footprints, computed
+// normals) see only their own piece's cells on a piece boundary. When the request is one piece of
+// several, they ask their input for one ghost level more than their output was asked for, compute
+// with the ghost cells, and give the output the ghost level it was asked for.
+
+/// True when outputInfo (during a request) asks for one piece of several.
+VTKTXKFILTERSTEXTURE_EXPORT bool IsPieceOfSeveral(vtkInformation* outputInfo);
+
+/// For RequestUpdateExtent, after the input's request was set: when IsPieceOfSeveral(outputInfo),
+/// asks inputInfo for one ghost level more than outputInfo. Returns whether it did.
+VTKTXKFILTERSTEXTURE_EXPORT bool RequestNeighbourGhostLevel(
+  vtkInformation* inputInfo, vtkInformation* outputInfo);
+
+/// For RequestData of a filter that called RequestNeighbourGhostLevel: true when the request is
+/// one piece of several of a distributed run (see vtkTxkRankReduction.h) and the input brought no
+/// ghost cells, so that neighbourhoods on the piece's boundary are cut (the filter warns then).
+VTKTXKFILTERSTEXTURE_EXPORT bool MissesNeighbourGhostLevel(vtkDataSet* input, vtkInformation* outputInfo);
+
+/// For RequestData of a filter that called RequestNeighbourGhostLevel: when its output was asked
+/// for no ghost level, removes the ghost cells (and the points only they use, and the ghost
+/// arrays) from a vtkPolyData or vtkUnstructuredGrid output, as vtkRemoveGhosts does. An output
+/// asked for ghost levels keeps all the ghost cells it got, marked (one level more than asked).
+/// Other dataset types are left as they are.
+VTKTXKFILTERSTEXTURE_EXPORT void RemoveNeighbourGhostLevel(vtkDataSet* output, vtkInformation* outputInfo);
 }
 
 #endif

@@ -1,6 +1,7 @@
 #include "vtkTxkRankReduction.h"
 
 #include "vtkCommunicator.h"
+#include "vtkDataObject.h"
 #include "vtkInformation.h"
 #include "vtkMultiProcessController.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -53,6 +54,76 @@ std::vector<double> RankReduction::GatherAll(const double* values, vtkIdType cou
   std::vector<double> all(static_cast<std::size_t>(count) * this->NumberOfRanks());
   this->Controller->AllGather(values, all.data(), count);
   return all;
+}
+
+std::vector<unsigned char> RankReduction::MarkRepeatedIds(const std::vector<long long>& ids) const
+{
+  const std::size_t count = ids.size();
+  std::vector<unsigned char> repeated(count, 0);
+  // Repeats on this rank: all but the first occurrence of each id.
+  std::vector<std::size_t> order(count);
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    order[k] = k;
+  }
+  std::stable_sort(order.begin(), order.end(),
+    [&ids](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
+  for (std::size_t k = 1; k < count; ++k)
+  {
+    if (ids[order[k]] == ids[order[k - 1]])
+    {
+      repeated[order[k]] = 1;
+    }
+  }
+  if (!this->Controller)
+  {
+    return repeated;
+  }
+  // Every rank's sorted ids; this rank looks its own up in those of the lower ranks.
+  std::vector<long long> sorted(count);
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    sorted[k] = ids[order[k]];
+  }
+  const int ranks = this->NumberOfRanks();
+  const vtkIdType localCount = static_cast<vtkIdType>(count);
+  std::vector<vtkIdType> counts(static_cast<std::size_t>(ranks), 0);
+  this->Controller->AllGather(&localCount, counts.data(), 1);
+  std::vector<vtkIdType> offsets(static_cast<std::size_t>(ranks), 0);
+  vtkIdType total = 0;
+  for (int rank = 0; rank < ranks; ++rank)
+  {
+    offsets[rank] = total;
+    total += counts[rank];
+  }
+  std::vector<long long> all(static_cast<std::size_t>(std::max<vtkIdType>(total, 1)));
+  this->Controller->AllGatherV(
+    sorted.data(), all.data(), localCount, counts.data(), offsets.data());
+  for (int rank = 0; rank < this->LocalRank(); ++rank)
+  {
+    const auto first = all.begin() + offsets[rank];
+    const auto last = first + counts[rank];
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      if (!repeated[k] && std::binary_search(first, last, ids[k]))
+      {
+        repeated[k] = 1;
+      }
+    }
+  }
+  return repeated;
+}
+
+std::vector<vtkSmartPointer<vtkDataObject>> RankReduction::GatherAllData(vtkDataObject* piece) const
+{
+  std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+  if (!this->Controller)
+  {
+    pieces.emplace_back(piece);
+    return pieces;
+  }
+  this->Controller->AllGather(piece, pieces);
+  return pieces;
 }
 
 void RankReduction::Sum(double* values, vtkIdType count) const

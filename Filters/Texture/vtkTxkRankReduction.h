@@ -18,10 +18,12 @@
 
 #ifndef __VTK_WRAP__
 
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <vector>
 
+class vtkDataObject;
 class vtkInformation;
 class vtkMultiProcessController;
 
@@ -59,6 +61,16 @@ public:
   /// Every rank's count values, rank 0 first: for accumulators that merge with += (such as
   /// txk::MomentAccumulator's saved states), merged in this order on every rank.
   std::vector<double> GatherAll(const double* values, vtkIdType count) const;
+  /// For global ids (vtkPointData::GetGlobalIds) of points that several pieces share: 1 for each
+  /// of this rank's ids that a lower rank also has, or that comes earlier on this rank, else 0,
+  /// so that every id is counted once, by the lowest rank that has it. Every rank receives every
+  /// rank's ids: memory of 8 bytes times the ids of all ranks, on each rank. Serial: only the
+  /// repeats on this rank are marked.
+  std::vector<unsigned char> MarkRepeatedIds(const std::vector<long long>& ids) const;
+  /// Every rank's data object (piece must not be null), rank 0 first: each rank receives a copy
+  /// of every rank's piece, so this costs the memory of the whole dataset on every rank. Serial:
+  /// piece itself.
+  std::vector<vtkSmartPointer<vtkDataObject>> GatherAllData(vtkDataObject* piece) const;
 
 private:
   vtkMultiProcessController* Controller = nullptr;

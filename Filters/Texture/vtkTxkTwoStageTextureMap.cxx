@@ -3,6 +3,7 @@
 #include "vtkTxkArrayChecks.h"
 #include "vtkTxkAutomaticFrame.h"
 #include "vtkTxkAxisMapping.h"
+#include "vtkTxkPieceRequests.h"
 #include "vtkTxkPointDuplicator.h"
 
 #include "vtkDataSet.h"
@@ -332,6 +333,18 @@ vtkTxkTwoStageTextureMap::~vtkTxkTwoStageTextureMap()
 {
 }
 
+int vtkTxkTwoStageTextureMap::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (this->Projection == OBJECT_NORMAL || this->Projection == REFLECTED_RAY)
+  {
+    // Normals computed on a piece boundary need the next piece's cells too.
+    vtkTxk::RequestNeighbourGhostLevel(
+      inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0));
+  }
+  return 1;
+}
+
 int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output)
 {
   const vtkIdType numPoints = input->GetNumberOfPoints();
@@ -407,6 +420,11 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
                                   << " has none: add them (e.g. with a normals filter) or use "
                                      "INTERMEDIATE_NORMAL or CENTROID_RAY.");
       return 1;
+    }
+    if (vtkTxk::MissesNeighbourGhostLevel(input, this->OutputInformation))
+    {
+      vtkWarningMacro("The input brought no ghost cells: normals on this piece's boundary see "
+                      "only this piece (add a Ghost Cells Generator upstream).");
     }
     vtkNew<vtkPolyData> copy;
     copy->ShallowCopy(polyData);
@@ -536,6 +554,10 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
     output->Initialize();
     vtkErrorMacro("Splitting the box faces failed: " << error);
     return 1;
+  }
+  if (needNormals)
+  {
+    vtkTxk::RemoveNeighbourGhostLevel(output, this->OutputInformation);
   }
   return 1;
 }

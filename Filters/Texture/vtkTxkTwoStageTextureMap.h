@@ -32,7 +32,11 @@
  *
  * Normals: OBJECT_NORMAL and REFLECTED_RAY use the input's point normals; a vtkPolyData without
  * them gets them from vtkPolyDataNormals (no splitting, so the points stay the same) and they are
- * passed to the output. Other datasets without normals are refused.
+ * passed to the output. Other datasets without normals are refused. When the request is one
+ * piece of several (pvbatch with MPI), these two projections ask the input for one ghost level
+ * more, so that normals computed at a piece boundary see the cells of both pieces, as in a serial
+ * run; the ghost cells are removed again from a vtkPolyData or vtkUnstructuredGrid output asked
+ * for none.
  *
  * AutomaticPlacement (default on) fits the intermediate surface around the input instead of
  * Center/Axis/ReferenceDirection/Radius/Height/Size: the frame's axes are the input's principal
@@ -179,6 +183,7 @@ protected:
   ~vtkTxkTwoStageTextureMap() override;
 
   int MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int IntermediateSurface = CYLINDER;
   int Projection = INTERMEDIATE_NORMAL;

@@ -33,7 +33,7 @@ texkit_add_vtk_gtest(TestTxkPyramidFile
   Texkit::FiltersTexture Texkit::IOImage VTK::CommonCore VTK::CommonDataModel OpenImageIO::OpenImageIO)
 texkit_add_vtk_gtest(TestTxkDistributedFrames
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::CommonTransforms VTK::FiltersCore
-  VTK::FiltersGeneral VTK::FiltersSources)
+  VTK::FiltersGeneral VTK::FiltersSources VTK::ImagingCore)
 texkit_add_vtk_gtest(TestTxkImageReaderExtent
   Texkit::IOImage VTK::CommonCore VTK::CommonDataModel OpenImageIO::OpenImageIO)
 texkit_add_vtk_gtest(TestTxkOpenVDB

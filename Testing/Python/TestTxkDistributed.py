@@ -13,6 +13,17 @@ cylinder reached by centroid rays) and vtkTxkApplyTexture on the sphere map must
 texture coordinates and colours in both runs, and the rendered images must match. ParaView's own
 TextureMapTo{Plane,Cylinder,Sphere} are measured the same way: the test asserts that they do
 differ in parallel, i.e. that the comparison would catch the bug it is there to prevent.
+
+Neighbourhoods: vtkTxkApplyTexture's 1-ring footprint (Mesh 1-ring, trilinear) and the two-stage
+map's object-normal and reflected-ray projections with normals it computes itself depend on the
+cells around each point. On 2 ranks they must agree with the serial run to 1e-12 (they ask for a
+ghost level); the same filters behind RemoveGhostInformation, which withholds the ghost cells,
+must differ, so that the comparison is shown to see what the ghost cells fix.
+
+Point-weighted moments: on the contour's edges (no 2D cells; boundary points on both pieces) the
+sphere map's centroid must agree to 1e-12 when the points have global ids (with or without ghost
+marks) and must differ without either. Atlas: vtkTxkTextureAtlas must give every triangle the
+same texture coordinates and chart id as serially, and every rank the serial totals.
 """
 import argparse
 import json
@@ -23,6 +34,12 @@ import sys
 import numpy as np
 
 TEXKIT_MAPS = ["txk_plane", "txk_cylinder", "txk_sphere_centroid", "txk_sphere_box", "txk_two_stage"]
+# Results that depend on each point's cells: (name, array) compared to NEIGHBOURHOOD_TOLERANCE, and
+# the same without ghost cells, which must differ by more than NEIGHBOURHOOD_VISIBLE.
+NEIGHBOURHOOD_RESULTS = [("txk_apply_ring", "TextureColor"), ("txk_two_stage_normal", "TCoords"),
+                         ("txk_two_stage_reflected", "TCoords")]
+NEIGHBOURHOOD_TOLERANCE = 1e-12
+NEIGHBOURHOOD_VISIBLE = 1e-6
 PARAVIEW_MAPS = ["pv_plane", "pv_cylinder", "pv_sphere"]
 # Float texture coordinates of identical doubles: any difference beyond float rounding of values
 # around 1 is a real one. (OutputPrecision is Double, so this is loose by far.)
@@ -68,10 +85,47 @@ def run_worker(plugin, prefix, data_dir):
     applied = TxkApplyTexture(Input=maps["txk_sphere_centroid"], Texture=texture,  # noqa: F821
                               FilterMethod="Bilinear", OutputEncoding="sRGB 8-bit")
 
+    # The neighbourhood-dependent results, with the ghost cells they ask for and without any.
+    # The cylinder is placed by hand: an automatic placement is reduced across ranks in another
+    # order of sums than serially (differences of 1e-15 that grazing normal rays magnify to 1e-10),
+    # and here only the neighbourhoods are to be compared.
+    def neighbourhood_filters(source):
+        two_stage = {}
+        for projection, key in (("Object Normal", "normal"), ("Reflected Ray", "reflected")):
+            two_stage[key] = TxkTwoStageTextureMap(  # noqa: F821
+                Input=source, IntermediateSurface="Cylinder", Projection=projection,
+                AutomaticPlacement=0, Center=[0.0, 0.0, 0.0], Axis=[0.0, 0.0, 1.0],
+                ReferenceDirection=[1.0, 0.0, 0.0], Radius=15.0, Height=20.0,
+                ViewPoint=[40.0, -30.0, 25.0], OutputPrecision="Double")
+        sphere = TxkTextureMapToSphere(  # noqa: F821
+            Input=source, AutomaticCenter="Area-Weighted Centroid", OutputPrecision="Double")
+        ring = TxkApplyTexture(Input=sphere, Texture=texture,  # noqa: F821
+                               FilterMethod="Trilinear (option 4)", FootprintSource="Mesh 1-ring",
+                               SampleSpacing=2.0, OutputEncoding="Linear float")
+        return {"txk_apply_ring": ring, "txk_two_stage_normal": two_stage["normal"],
+                "txk_two_stage_reflected": two_stage["reflected"]}
+
+    neighbourhood = neighbourhood_filters(contour)
+    without_ghosts = neighbourhood_filters(pv.RemoveGhostInformation(Input=contour))
+
+    # Point-weighted moments: the contour's edges have no 2D cells, and each piece has its copy of
+    # the points on the piece boundary; with global ids each point counts once.
+    # GenerateGlobalIds also marks the copies as ghosts; RemoveGhostInformation takes the marks
+    # away (and the duplicated boundary edges), so that only the global ids tell the copies apart.
+    edges = pv.ExtractEdges(Input=contour)
+    with_ids_and_ghosts = pv.GenerateGlobalIds(Input=edges)
+    with_ids = pv.RemoveGhostInformation(Input=with_ids_and_ghosts)
+    point_weighted = {
+        name: TxkTextureMapToSphere(  # noqa: F821
+            Input=source, AutomaticCenter="Area-Weighted Centroid", OutputPrecision="Double")
+        for name, source in (("txk_points_ids", with_ids), ("txk_points_ghosts", with_ids_and_ghosts),
+                             ("txk_points_noids", edges))
+    }
+
     result = {}
     summary = {"ranks": ranks}
 
-    def gather(name, proxy, arrays):
+    def gather(name, proxy, arrays, cell_arrays=()):
         # Polydata is gathered from every rank by Fetch (5.11 gathers only rank 0 for other types).
         tagged = pv.ProcessIdScalars(Input=proxy)
         data = servermanager.Fetch(tagged)
@@ -88,15 +142,53 @@ def run_worker(plugin, prefix, data_dir):
             if values is None:
                 raise RuntimeError(name + ": no point array " + array)
             result[name + ":" + array] = vtk_to_numpy(values).astype(np.float64)
+        for array in cell_arrays:
+            values = data.GetCellData().GetArray(array)
+            if values is None:
+                raise RuntimeError(name + ": no cell array " + array)
+            result[name + ":cell:" + array] = vtk_to_numpy(values).astype(np.float64)
         pid = vtk_to_numpy(data.GetPointData().GetArray("ProcessId"))
         summary[name] = {"points": int(data.GetNumberOfPoints()),
                          "cells": int(data.GetNumberOfCells()),
                          "pieces": sorted(int(p) for p in np.unique(pid))}
 
+    def gather_points(name, proxy, array):
+        # Every rank's points with their values (shared points once per piece that has them).
+        data = servermanager.Fetch(pv.ProcessIdScalars(Input=proxy))
+        if rank != 0:
+            return
+        result[name + ":points"] = vtk_to_numpy(data.GetPoints().GetData()).astype(np.float64)
+        values = data.GetPointData().GetArray(array)
+        if values is None:
+            raise RuntimeError(name + ": no point array " + array)
+        result[name + ":" + array] = vtk_to_numpy(values).astype(np.float64)
+        pd = data.GetPointData()
+        summary[name] = {"points": int(data.GetNumberOfPoints()), "cells": int(data.GetNumberOfCells()),
+                         "polygons": int(data.GetNumberOfPolys()),
+                         "global_ids": pd.GetGlobalIds() is not None,
+                         "point_ghosts": pd.GetArray("vtkGhostType") is not None}
+
     for name, proxy in maps.items():
         tcoords = "TCoords" if name.startswith("txk_") else "Texture Coordinates"
         gather(name, proxy, [tcoords])
+    for name, proxy in point_weighted.items():
+        gather_points(name, proxy, "TCoords")
+    # The atlas: made of every rank's piece, the same everywhere, each rank keeping its own cells.
+    atlas = TxkTextureAtlas(Input=contour, Resolution=512)  # noqa: F821
+    gather("txk_atlas", atlas, ["TCoords"], ["ChartId"])
+    # Each rank's piece carries the whole atlas's totals.
+    totals = []
+    for k in range(ranks):
+        piece = servermanager.Fetch(atlas, k)
+        if rank == 0:
+            field = piece.GetFieldData()
+            totals.append([field.GetArray(n).GetValue(0) if field.GetArray(n) else None
+                           for n in ("AtlasChartCount", "AtlasL2Stretch", "AtlasUtilization")])
+    summary["atlas_totals_per_rank"] = totals
     gather("txk_apply", applied, ["TextureColor"])
+    for name, array in NEIGHBOURHOOD_RESULTS:
+        gather(name, neighbourhood[name], [array])
+        gather(name + "_noghost", without_ghosts[name], [array])
     print("rank %d of %d: gathered" % (rank, ranks), flush=True)
 
     # The same view in both runs: the textured contour coloured by Texkit's sampled colours, and
@@ -165,6 +257,44 @@ def compare(serial, parallel, name, array):
     return {"triangles": len(a), "unmatched": missing, "max_difference": diff}
 
 
+def compare_cells(serial, parallel, name, array):
+    """Per triangle (keyed by its corner positions): a cell array's value."""
+    def table(data):
+        points = data[name + ":points"]
+        scale = max(1.0, float(np.abs(points).max()))
+        keys = np.round(points / scale * 1e9).astype(np.int64)
+        values = data[name + ":cell:" + array]
+        return {tuple(sorted(tuple(keys[p]) for p in tri)): values[c]
+                for c, tri in enumerate(data[name + ":triangles"])}
+
+    a, b = table(serial), table(parallel)
+    common = set(a) & set(b)
+    return {"triangles": len(a), "unmatched": len(set(a) ^ set(b)),
+            "max_difference": max((abs(a[k] - b[k]) for k in common), default=float("nan"))}
+
+
+def compare_points(serial, parallel, name, array):
+    """Every parallel point (all copies of a shared one) against the serial point at its position."""
+    def table(data):
+        points = data[name + ":points"]
+        scale = max(1.0, float(np.abs(points).max()))
+        keys = [tuple(k) for k in np.round(points / scale * 1e9).astype(np.int64)]
+        values = data[name + ":" + array]
+        return keys, values.reshape(len(keys), -1)
+
+    skeys, svalues = table(serial)
+    pkeys, pvalues = table(parallel)
+    first = {}
+    for k, key in enumerate(skeys):
+        first.setdefault(key, k)
+    matched = [(first[key], k) for k, key in enumerate(pkeys) if key in first]
+    missing = len(set(skeys) ^ set(pkeys))
+    diff = max((float(np.abs(svalues[a] - pvalues[b]).max()) for a, b in matched),
+               default=float("nan"))
+    return {"triangles": len(set(skeys)), "unmatched": missing, "max_difference": diff,
+            "points": len(pkeys)}
+
+
 def image_difference(first, second):
     from vtkmodules.vtkIOImage import vtkPNGReader
     from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -198,6 +328,7 @@ def run_driver(args):
         [args.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(args.np),
          args.pvbatch, "--symmetric", me, args.plugin, "--worker", parallel],
     ]
+    outputs = []
     for command in commands:
         # An Xvfb started without -noreset (xvfb-run's default) resets when its last client
         # disconnects; ParaView opens and closes a display while it starts, so its window may
@@ -217,6 +348,7 @@ def run_driver(args):
         if done.returncode != 0:
             print("FAILED: worker exited with", done.returncode)
             return 1
+        outputs.append(done.stdout)
 
     s, p = np.load(serial + ".npz"), np.load(parallel + ".npz")
     with open(serial + ".json") as f:
@@ -238,8 +370,15 @@ def run_driver(args):
         array = "TCoords" if name.startswith("txk_") else "Texture Coordinates"
         report[name] = compare(s, p, name, array)
     report["txk_apply"] = compare(s, p, "txk_apply", "TextureColor")
+    for name, array in NEIGHBOURHOOD_RESULTS:
+        report[name] = compare(s, p, name, array)
+        report[name + "_noghost"] = compare(s, p, name + "_noghost", array)
+    for name in ("txk_points_ids", "txk_points_ghosts", "txk_points_noids"):
+        report[name] = compare_points(s, p, name, "TCoords")
+    report["txk_atlas"] = compare(s, p, "txk_atlas", "TCoords")
+    report["txk_atlas_charts"] = compare_cells(s, p, "txk_atlas", "ChartId")
     for name, r in report.items():
-        print("%-20s triangles %6d unmatched %3d max |serial - parallel| %.3g"
+        print("%-20s triangles/points %6d unmatched %3d max |serial - parallel| %.3g"
               % (name, r["triangles"], r["unmatched"], r["max_difference"]), flush=True)
     for name in TEXKIT_MAPS:
         r = report[name]
@@ -248,6 +387,50 @@ def run_driver(args):
     r = report["txk_apply"]
     check(r["unmatched"] == 0 and r["max_difference"] <= COLOR_TOLERANCE,
           "txk_apply: the same sampled colours serially and on %d ranks" % args.np)
+    # Without ghost cells the neighbourhood filters say so, on several ranks only.
+    for what in ("1-ring footprints", "normals"):
+        warning = "brought no ghost cells: %s" % what
+        check(warning in outputs[1] and warning not in outputs[0],
+              "the %d-rank run (only) warns that the input %s" % (args.np, warning))
+    for name, _ in NEIGHBOURHOOD_RESULTS:
+        r = report[name]
+        check(r["unmatched"] == 0 and r["max_difference"] <= NEIGHBOURHOOD_TOLERANCE,
+              "%s: the same values serially and on %d ranks (max difference %.3g)"
+              % (name, args.np, r["max_difference"]))
+        r = report[name + "_noghost"]
+        check(r["unmatched"] == 0 and r["max_difference"] > NEIGHBOURHOOD_VISIBLE,
+              "%s without ghost cells differs on %d ranks (max difference %.3g), so the check sees it"
+              % (name, args.np, r["max_difference"]))
+    ids, noids = report["txk_points_ids"], report["txk_points_noids"]
+    inputs = {k: parallel_summary[k] for k in ("txk_points_ids", "txk_points_ghosts", "txk_points_noids")}
+    print("point-weighted inputs (parallel):", inputs)
+    check(all(v["polygons"] == 0 for v in inputs.values())
+          and inputs["txk_points_ids"]["global_ids"] and not inputs["txk_points_ids"]["point_ghosts"]
+          and inputs["txk_points_ghosts"]["point_ghosts"]
+          and not inputs["txk_points_noids"]["global_ids"] and not inputs["txk_points_noids"]["point_ghosts"],
+          "the point-weighted inputs have no polygons; global ids without ghost marks, with them, "
+          "and neither")
+    check(ids["points"] > ids["triangles"],
+          "the pieces share points (%d gathered points, %d distinct)" % (ids["points"], ids["triangles"]))
+    for name, what in (("txk_points_ids", "global ids"), ("txk_points_ghosts", "ghost points")):
+        r = report[name]
+        check(r["unmatched"] == 0 and r["max_difference"] <= NEIGHBOURHOOD_TOLERANCE,
+              "point-weighted centre with %s: the same texture coordinates on %d ranks "
+              "(max difference %.3g)" % (what, args.np, r["max_difference"]))
+    check(noids["unmatched"] == 0 and noids["max_difference"] > NEIGHBOURHOOD_VISIBLE,
+          "point-weighted centre without global ids counts shared points twice (max difference "
+          "%.3g), so the check sees it" % noids["max_difference"])
+    check(parallel_summary["txk_atlas"]["pieces"] == list(range(args.np)),
+          "every rank keeps a piece of the atlas")
+    totals = parallel_summary["atlas_totals_per_rank"] + serial_summary["atlas_totals_per_rank"]
+    print("atlas charts, L2 stretch, utilization per rank (then serial):", totals)
+    check(None not in totals[0] and all(t == totals[0] for t in totals),
+          "every rank's piece reports the serial atlas's chart count, stretch and utilization")
+    for name, what in (("txk_atlas", "texture coordinates"), ("txk_atlas_charts", "chart ids")):
+        r = report[name]
+        check(r["unmatched"] == 0 and r["max_difference"] == 0.0,
+              "atlas: the same %s per triangle serially and on %d ranks (max difference %.3g)"
+              % (what, args.np, r["max_difference"]))
     # The bug the test is there to catch: ParaView's own cylinder map moves by far more.
     check(report["pv_cylinder"]["max_difference"] > 0.01,
           "ParaView's TextureMaptoCylinder differs in parallel (so the comparison can see it)")
