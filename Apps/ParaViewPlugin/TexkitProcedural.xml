@@ -141,6 +141,10 @@
         </EnumerationDomain>
         <Documentation>What to store: display colour, linear colour, or the texture's scalar.</Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="OutputArrayName" command="SetOutputArrayName" number_of_elements="1"
+                            default_values="SolidTexture">
+        <Documentation>Name of the image's point array (the active scalars).</Documentation>
+      </StringVectorProperty>
       <Hints>
         <ShowInMenu category="Texkit"/>
       </Hints>
@@ -200,6 +204,10 @@
         </EnumerationDomain>
         <Documentation>Storage of the colour array.</Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="OutputArrayName" command="SetOutputArrayName" number_of_elements="1"
+                            default_values="SolidTextureColor">
+        <Documentation>Name of the colour array written.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="ComputeScalar" command="SetComputeScalar" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Also store the texture's scalar as SolidTextureScalar.</Documentation>

@@ -72,8 +72,6 @@ KNOWN_GAPS = {
                            "SetLacunarity", "SetNoiseAmplitude", "SetOctaves", "SetRadius",
                            "SetScale", "SetShape", "SetSoftness", "SetTurbulent"},
     "vtkTxkImageSolidTexture": {"SetTextureTransform", "SetImage", "SetWrapX", "SetWrapY", "SetWrapZ"},
-    "vtkTxkSolidTextureSource": {"SetOutputArrayName"},
-    "vtkTxkApplySolidTexture": {"SetOutputArrayName"},
 }
 # Property-name words that mark a choice among named modes: these need an enumeration domain.
 MODE_WORDS = ("Mode", "Method", "Wrap", "Precision", "Association", "Encoding", "ColorSpace",

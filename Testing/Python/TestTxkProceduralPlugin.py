@@ -92,6 +92,17 @@ check(np.array_equal(vtk_to_numpy(colors),
                      vtk_to_numpy(direct.GetOutput().GetPointData().GetArray("SolidTextureColor"))),
       "proxy colours equal the VTK class's colours")
 
+apply.OutputArrayName = "Marble"
+apply.UpdatePipeline()
+renamed = servermanager.Fetch(apply).GetPointData()
+check(renamed.GetArray("Marble") is not None and renamed.GetArray("SolidTextureColor") is None,
+      "OutputArrayName renames the colour array")
+apply.OutputArrayName = "SolidTextureColor"
+source.OutputArrayName = "Density"
+source.UpdatePipeline()
+check(servermanager.Fetch(source).GetPointData().GetScalars().GetName() == "Density",
+      "the source's OutputArrayName names its scalars")
+
 # Bad input through the proxy: one error (printed) and an empty output.
 apply.Texture.Octaves = 0
 apply.UpdatePipeline()
