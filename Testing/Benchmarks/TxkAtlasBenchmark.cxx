@@ -8,19 +8,25 @@
 //   build/bin/TxkAtlasBenchmark --csv atlas-benchmark.csv
 // Options: --smoke (two small inputs, for the bench-smoke test), --max-triangles N (skip larger
 // analytic inputs, default 1100000), --resolution R (default 1024), --mip-levels L (default 2:
-// a 4-texel gutter), --models DIR (default /usr/share/assimp/models), --csv FILE, --repeat N
-// (timed runs for inputs under 200k triangles, median reported; default 3).
+// a 4-texel gutter), --max-deviation DEGREES (the charts' normal limit, default the
+// library's), --models DIR (default /usr/share/assimp/models), --csv FILE, --repeat N
+// (timed runs for inputs under 200k triangles, median reported; default 3), --only TEXT (only
+// the inputs whose name contains TEXT, e.g. for a profile), --images DIR (writes each packed
+// atlas there as a PPM, one colour per chart).
 //
 // Inputs: PLY/Wuson.ply, OBJ/spider.obj, STL/sphereWithHole.stl and STL/3DSMaxExport.STL, read
 // with VTK's readers, exact duplicate points merged (vtkCleanPolyData, tolerance 0) and
 // triangulated; smooth UV spheres (rings r, 2r segments, 4r^2 - 2r triangles, poles as single
 // points) of about 10k, 100k, 211k (where xatlas crashes) and 1M triangles; bumpy spheres
 // (radius 1 + 0.05 sin(12 theta) sin(12 phi), the same tessellation) of about 100k and 1M.
-// Columns: triangles kept, seconds (one thread; charting / parameterization / packing /
-// evaluation), charts, normalized L2 and Linf stretch (Sander et al.), area-weighted conformal
-// (Gamma/gamma) and area (max(r, 1/r)) distortion, utilization of [0,1]^2, flipped triangles,
-// overlapping triangle pairs. Timing is never asserted; the program exits 3 when any input has a
-// flipped triangle or an overlap, 4 when an atlas fails.
+// Columns: triangles kept, seconds (one thread, wall clock; the median of --repeat runs), the
+// same run's CPU seconds (this thread's CPU clock: what to compare when the cores are shared),
+// the phases of the last run (charting / parameterization / packing / evaluation, wall clock),
+// charts, normalized L2 and Linf stretch (Sander et al.), area-weighted conformal (Gamma/gamma)
+// and area (max(r, 1/r)) distortion, utilization of [0,1]^2, flipped triangles, overlapping
+// triangle pairs. Then, per analytic family run at several sizes, the growth
+// exponent k of CPU seconds ~ triangles^k (pairwise and fitted). Timing is never asserted; the
+// program exits 3 when any input has a flipped triangle or an overlap, 4 when an atlas fails.
 #include "txk/Atlas.h"
 
 #include "vtkCellArray.h"
@@ -34,6 +40,8 @@
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
+
+#include <time.h> // clock_gettime
 
 #include <algorithm>
 #include <chrono>
@@ -175,6 +183,71 @@ bool ReadModel(const std::string& path, Mesh& mesh)
   return true;
 }
 
+// CPU seconds of this thread: unlike the wall clock, not inflated when other processes share
+// the cores (the machine's 2 cores are often busy with builds).
+double ThreadSeconds()
+{
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+// Writes the packed atlas as a binary PPM (one colour per chart, gutter and free texels black),
+// to look at how the charts nest.
+void WriteAtlasImage(const std::string& path, const txk::AtlasResult& result, int resolution)
+{
+  std::vector<unsigned char> image(3 * static_cast<std::size_t>(resolution) * resolution, 0);
+  const std::size_t numTriangles = result.ChartOfTriangle.size();
+  for (std::size_t t = 0; t < numTriangles; ++t)
+  {
+    const std::int32_t chart = result.ChartOfTriangle[t];
+    if (chart < 0)
+    {
+      continue;
+    }
+    const unsigned hash = static_cast<unsigned>(chart) * 2654435761U;
+    const unsigned char colour[3] = { static_cast<unsigned char>(64 + (hash >> 8) % 192),
+      static_cast<unsigned char>(64 + (hash >> 16) % 192),
+      static_cast<unsigned char>(64 + (hash >> 24) % 192) };
+    double x[3], y[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const txk::SeamIndex v = result.Triangles[3 * t + k];
+      x[k] = result.UV[2 * v] * resolution;
+      y[k] = result.UV[2 * v + 1] * resolution;
+    }
+    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({ x[0], x[1], x[2] }))));
+    const int x1 = std::min(resolution - 1, static_cast<int>(std::ceil(std::max({ x[0], x[1], x[2] }))));
+    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({ y[0], y[1], y[2] }))));
+    const int y1 = std::min(resolution - 1, static_cast<int>(std::ceil(std::max({ y[0], y[1], y[2] }))));
+    const double area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
+    for (int py = y0; py <= y1; ++py)
+    {
+      for (int px = x0; px <= x1; ++px)
+      {
+        const double cx = px + 0.5, cy = py + 0.5;
+        bool inside = true;
+        for (int k = 0; k < 3; ++k)
+        {
+          const int a = k, b = (k + 1) % 3;
+          const double edge = (x[b] - x[a]) * (cy - y[a]) - (y[b] - y[a]) * (cx - x[a]);
+          inside = inside && edge * area >= 0.0;
+        }
+        if (inside)
+        {
+          unsigned char* out = &image[3 * (static_cast<std::size_t>(resolution - 1 - py) * resolution + px)];
+          out[0] = colour[0];
+          out[1] = colour[1];
+          out[2] = colour[2];
+        }
+      }
+    }
+  }
+  std::ofstream file(path, std::ios::binary);
+  file << "P6\n" << resolution << " " << resolution << "\n255\n";
+  file.write(reinterpret_cast<const char*>(image.data()), static_cast<std::streamsize>(image.size()));
+}
+
 double Median(std::vector<double> values)
 {
   std::sort(values.begin(), values.end());
@@ -190,6 +263,8 @@ int main(int argc, char* argv[])
   int repeat = 3;
   std::string models = "/usr/share/assimp/models";
   std::string csvPath;
+  std::string only; // run only the inputs whose name contains this
+  std::string imageDir; // when set, each input's packed atlas is written there as a PPM
   txk::AtlasOptions options;
   for (int i = 1; i < argc; ++i)
   {
@@ -218,6 +293,10 @@ int main(int argc, char* argv[])
     {
       options.MipLevels = std::stoi(next());
     }
+    else if (arg == "--max-deviation")
+    {
+      options.MaxNormalDeviationDegrees = std::stod(next());
+    }
     else if (arg == "--models")
     {
       models = next();
@@ -225,6 +304,14 @@ int main(int argc, char* argv[])
     else if (arg == "--csv")
     {
       csvPath = next();
+    }
+    else if (arg == "--images")
+    {
+      imageDir = next();
+    }
+    else if (arg == "--only")
+    {
+      only = next();
     }
     else if (arg == "--repeat")
     {
@@ -278,17 +365,28 @@ int main(int argc, char* argv[])
   if (!csvPath.empty())
   {
     csv.open(csvPath);
-    csv << "input,triangles,seconds,chart_s,parameterize_s,pack_s,evaluate_s,charts,l2,linf,"
+    csv << "input,triangles,seconds,cpu_seconds,chart_s,parameterize_s,pack_s,evaluate_s,charts,l2,linf,"
            "conformal,area,utilization,flipped,overlaps,gutter,resolution,xatlas\n";
   }
   std::printf("Texture atlas, %dx%d, gutter %.0f texels (%d mip levels), one thread\n",
     options.Resolution, options.Resolution, txk::AtlasGutterTexels(options), options.MipLevels);
-  std::printf("%-20s %9s %8s %28s %6s %6s %7s %6s %6s %6s %5s %5s  %s\n", "input", "triangles",
-    "seconds", "(chart/param/pack/eval)", "charts", "L2", "Linf", "confor", "area", "util%",
+  std::printf("%-20s %9s %8s %8s %28s %6s %6s %7s %6s %6s %6s %5s %5s  %s\n", "input",
+    "triangles", "seconds", "cpu s", "(chart/param/pack/eval)", "charts", "L2", "Linf", "confor", "area", "util%",
     "flip", "ovl", "xatlas (ANCHORS.md)");
   int status = 0;
+  // (input name, triangles, CPU seconds) of every run, for the growth summary.
+  struct Timing
+  {
+    std::string Name;
+    double Triangles, Seconds;
+  };
+  std::vector<Timing> timings;
   for (const Input& input : inputs)
   {
+    if (!only.empty() && input.Name.find(only) == std::string::npos)
+    {
+      continue;
+    }
     Mesh mesh;
     if (!input.File.empty())
     {
@@ -310,12 +408,14 @@ int main(int argc, char* argv[])
     view.NumberOfTriangles = static_cast<txk::SeamIndex>(mesh.Triangles.size() / 3);
     view.Triangles = mesh.Triangles.data();
     const int runs = view.NumberOfTriangles < 200000 ? repeat : 1;
-    std::vector<double> seconds;
+    std::vector<double> seconds, cpuSeconds;
     txk::AtlasResult result;
     for (int run = 0; run < runs; ++run)
     {
       const auto start = std::chrono::steady_clock::now();
+      const double cpuStart = ThreadSeconds();
       result = txk::ComputeAtlas(view, options);
+      cpuSeconds.push_back(ThreadSeconds() - cpuStart);
       seconds.push_back(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
@@ -329,34 +429,89 @@ int main(int argc, char* argv[])
     const txk::AtlasEvaluation& e = result.Evaluation;
     const long long kept = static_cast<long long>(e.Triangles.size());
     const double time = Median(seconds);
+    const double cpuTime = Median(cpuSeconds);
+    timings.push_back({ mesh.Name, static_cast<double>(kept), cpuTime });
     char phases[64];
     std::snprintf(phases, sizeof(phases), "%.3f/%.3f/%.3f/%.3f", result.ChartSeconds,
       result.ParameterizeSeconds, result.PackSeconds, result.EvaluateSeconds);
-    std::printf("%-20s %9lld %8.3f %28s %6d %6.3f %7.3f %6.3f %6.3f %6.1f %5lld %5lld  %s\n",
-      mesh.Name.c_str(), kept, time, phases, result.NumberOfCharts, e.L2, e.Linf, e.Conformal,
+    std::printf("%-20s %9lld %8.3f %8.3f %28s %6d %6.3f %7.3f %6.3f %6.3f %6.1f %5lld %5lld  %s\n",
+      mesh.Name.c_str(), kept, time, cpuTime, phases, result.NumberOfCharts, e.L2, e.Linf, e.Conformal,
       e.Area, 100.0 * e.Utilization, static_cast<long long>(e.Flipped),
       static_cast<long long>(e.OverlappingPairs), input.Anchor.c_str());
     std::printf("%-20s   repair: %lld bad, %lld degenerate, %lld duplicate; %lld non-manifold and %lld "
-                "inconsistent edges; splits: %lld disk, %lld flip/overlap; %lld planar fallbacks\n",
+                "inconsistent edges; splits: %lld disk, %lld flip/overlap, %lld low fill; %lld planar fallbacks\n",
       "", static_cast<long long>(result.DroppedBadIndex),
       static_cast<long long>(result.DroppedDegenerate), static_cast<long long>(result.DroppedDuplicate),
       static_cast<long long>(result.NonManifoldEdges), static_cast<long long>(result.InconsistentEdges),
       static_cast<long long>(result.DiskSplits), static_cast<long long>(result.FlipSplits),
+      static_cast<long long>(result.FillSplits),
       static_cast<long long>(result.PlanarFallbacks));
     std::fflush(stdout);
     if (csv)
     {
-      csv << mesh.Name << "," << kept << "," << time << "," << result.ChartSeconds << ","
+      csv << mesh.Name << "," << kept << "," << time << "," << cpuTime << "," << result.ChartSeconds << ","
           << result.ParameterizeSeconds << "," << result.PackSeconds << ","
           << result.EvaluateSeconds << "," << result.NumberOfCharts << "," << e.L2 << "," << e.Linf
           << "," << e.Conformal << "," << e.Area << "," << e.Utilization << "," << e.Flipped << ","
           << e.OverlappingPairs << "," << result.GutterTexels << "," << options.Resolution << ",\""
           << input.Anchor << "\"\n";
     }
+    if (!imageDir.empty())
+    {
+      std::string file = mesh.Name + "-" + std::to_string(kept) + ".ppm";
+      std::replace(file.begin(), file.end(), ' ', '_');
+      WriteAtlasImage(imageDir + "/" + file, result, options.Resolution);
+    }
     if (e.Flipped != 0 || e.OverlappingPairs != 0)
     {
       status = status == 0 ? 3 : status;
     }
+  }
+  // Growth: for every analytic family run at 2 or more sizes, the exponent k of
+  // seconds ~ triangles^k between consecutive sizes and fitted over all of them (least squares
+  // in log-log; CPU seconds). k near 1 is linear; n log n gives about 1.1 over these sizes.
+  std::vector<std::string> families;
+  for (const Timing& t : timings)
+  {
+    if (std::find(families.begin(), families.end(), t.Name) == families.end())
+    {
+      families.push_back(t.Name);
+    }
+  }
+  for (const std::string& family : families)
+  {
+    std::vector<Timing> runs;
+    for (const Timing& t : timings)
+    {
+      if (t.Name == family && t.Seconds > 0.0)
+      {
+        runs.push_back(t);
+      }
+    }
+    if (runs.size() < 2)
+    {
+      continue;
+    }
+    std::printf("growth %-14s", family.c_str());
+    double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+    for (std::size_t i = 0; i < runs.size(); ++i)
+    {
+      const double x = std::log(runs[i].Triangles), y = std::log(runs[i].Seconds);
+      sx += x;
+      sy += y;
+      sxx += x * x;
+      sxy += x * y;
+      std::printf(" %.0fk: %.3f s (%.2f us/triangle)", runs[i].Triangles / 1000.0, runs[i].Seconds,
+        1e6 * runs[i].Seconds / runs[i].Triangles);
+      if (i > 0)
+      {
+        std::printf(" k=%.2f", std::log(runs[i].Seconds / runs[i - 1].Seconds) /
+            std::log(runs[i].Triangles / runs[i - 1].Triangles));
+      }
+      std::printf(";");
+    }
+    const double n = static_cast<double>(runs.size());
+    std::printf(" fitted k=%.2f\n", (n * sxy - sx * sy) / (n * sxx - sx * sx));
   }
   return status;
 }

@@ -331,28 +331,18 @@ double SegmentDistance(const double* a, const double* b, const double* c, const 
   return std::min({ pointToSegment(a, c, d), pointToSegment(b, c, d), pointToSegment(c, a, b),
     pointToSegment(d, a, b) });
 }
-} // namespace
 
-// Round charts nest into each other's holes with the raster packer: every pair of triangles of
-// different charts must still be the full gutter apart (not only their bounding boxes), and
-// every chart half the gutter from the border.
-TEST(Atlas, RasterPackingKeepsTheGutterBetweenNestedCharts)
+// The smallest distance, in texels, between edges of triangles of different charts (charts do
+// not overlap, so it is reached between edges); also checks every vertex is half the gutter
+// inside the border.
+double ClosestChartDistance(const txk::AtlasResult& result, int resolution, double gutter)
 {
-  const Mesh mesh = UVSphere(12, 24, 0.1);
-  txk::AtlasOptions options;
-  options.Resolution = 256;
-  options.MipLevels = 2;
-  options.MaxNormalDeviationDegrees = 25.0;
-  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
-  ExpectValidAtlas(mesh, result);
-  ASSERT_GE(result.NumberOfCharts, 6);
-  const double gutter = 4.0;
   std::vector<double> texels(result.UV.size());
   for (std::size_t i = 0; i < texels.size(); ++i)
   {
-    texels[i] = result.UV[i] * options.Resolution;
+    texels[i] = result.UV[i] * resolution;
     EXPECT_GE(texels[i], 0.5 * gutter - 1e-6);
-    EXPECT_LE(texels[i], options.Resolution - 0.5 * gutter + 1e-6);
+    EXPECT_LE(texels[i], resolution - 0.5 * gutter + 1e-6);
   }
   double closest = std::numeric_limits<double>::infinity();
   const std::size_t n = result.Triangles.size() / 3;
@@ -378,11 +368,221 @@ TEST(Atlas, RasterPackingKeepsTheGutterBetweenNestedCharts)
       }
     }
   }
+  return closest;
+}
+
+// Appends a copy of `part` moved by (dx, dy, dz): a separate component.
+void AppendMoved(Mesh& mesh, const Mesh& part, double dx, double dy, double dz)
+{
+  const auto base = static_cast<txk::SeamIndex>(mesh.Points.size() / 3);
+  for (std::size_t p = 0; p < part.Points.size(); p += 3)
+  {
+    mesh.AddPoint(part.Points[p] + dx, part.Points[p + 1] + dy, part.Points[p + 2] + dz);
+  }
+  for (txk::SeamIndex id : part.Triangles)
+  {
+    mesh.Triangles.push_back(id + base);
+  }
+}
+} // namespace
+
+// Round charts nest into each other's holes with the raster packer: every pair of triangles of
+// different charts must still be the full gutter apart (not only their bounding boxes), and
+// every chart half the gutter from the border.
+TEST(Atlas, RasterPackingKeepsTheGutterBetweenNestedCharts)
+{
+  const Mesh mesh = UVSphere(12, 24, 0.1);
+  txk::AtlasOptions options;
+  options.Resolution = 256;
+  options.MipLevels = 2;
+  options.MaxNormalDeviationDegrees = 25.0;
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, result);
+  ASSERT_GE(result.NumberOfCharts, 6);
+  const double gutter = 4.0;
+  const double closest = ClosestChartDistance(result, options.Resolution, gutter);
   EXPECT_GE(closest, gutter - 1e-6);
   // Not much more than the gutter either: the packer nests charts closely.
   EXPECT_LT(closest, 3.0 * gutter);
   // 256 texels with a 4-texel gutter around some 20 charts: the gutter takes a large share.
   EXPECT_GT(result.Evaluation.Utilization, 0.3);
+}
+
+// Sixteen equal squares (separate components): the best packing is a 4 x 4 grid, where each
+// square is (256 - 4 * 4) / 4 = 60 texels wide, covering 16 * 60^2 / 256^2 = 87.9% of the
+// atlas. The coarse-to-fine scale search must get close to it and keep the gutter.
+TEST(Atlas, EqualSquaresPackNearlyTight)
+{
+  const Mesh square = PlanarSquare(2);
+  Mesh mesh;
+  for (int k = 0; k < 16; ++k)
+  {
+    AppendMoved(mesh, square, 3.0 * (k % 4), 3.0 * (k / 4), 0.0);
+  }
+  txk::AtlasOptions options;
+  options.Resolution = 256;
+  options.MipLevels = 2;
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.NumberOfCharts, 16);
+  EXPECT_GE(ClosestChartDistance(result, options.Resolution, 4.0), 4.0 - 1e-6);
+  EXPECT_LE(result.Evaluation.Utilization, 16.0 * 60.0 * 60.0 / (256.0 * 256.0) + 1e-9);
+  EXPECT_GT(result.Evaluation.Utilization, 0.80);
+}
+
+// L-shaped strips in four orientations nest only when the packer turns them: every quarter
+// turn must keep the gutter (turned masks are the upright mask's bits turned, with the chart
+// moved to match), and the packing must be the same on every run (the jittered orders use a
+// fixed seed).
+TEST(Atlas, TurnedChartsKeepTheGutterAndPackingIsReproducible)
+{
+  Mesh shape;
+  // An L of three unit squares in the plane: (0,0), (1,0), (0,1), counter-clockwise.
+  const double corners[8][2] = { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 0, 1 }, { 1, 1 }, { 2, 1 },
+    { 0, 2 }, { 1, 2 } };
+  for (const auto& c : corners)
+  {
+    shape.AddPoint(c[0], c[1], 0.0);
+  }
+  shape.AddTriangle(0, 1, 4);
+  shape.AddTriangle(0, 4, 3);
+  shape.AddTriangle(1, 2, 5);
+  shape.AddTriangle(1, 5, 4);
+  shape.AddTriangle(3, 4, 7);
+  shape.AddTriangle(3, 7, 6);
+  Mesh mesh;
+  for (int k = 0; k < 12; ++k)
+  {
+    // Turned copies in the plane z = 0 (a turn about z keeps the orientation), of two sizes.
+    const double angle = 0.5 * Pi * (k % 4) + 0.1 * k;
+    const double size = k % 3 == 0 ? 2.0 : 1.0;
+    Mesh turned;
+    for (std::size_t p = 0; p < shape.Points.size(); p += 3)
+    {
+      const double x = size * shape.Points[p], y = size * shape.Points[p + 1];
+      turned.AddPoint(std::cos(angle) * x - std::sin(angle) * y, std::sin(angle) * x + std::cos(angle) * y, 0.0);
+    }
+    turned.Triangles = shape.Triangles;
+    AppendMoved(mesh, turned, 10.0 * k, 0.0, 0.0);
+  }
+  txk::AtlasOptions options;
+  options.Resolution = 256;
+  options.MipLevels = 2;
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.NumberOfCharts, 12);
+  const double closest = ClosestChartDistance(result, options.Resolution, 4.0);
+  EXPECT_GE(closest, 4.0 - 1e-6);
+  EXPECT_LT(closest, 6.0); // nested closely, not merely apart
+  // The packer turned the Ls differently: the direction of each L's foot (input point 0 to 2)
+  // in the atlas falls in at least two of the four quadrants.
+  std::set<int> quadrants;
+  for (int k = 0; k < 12; ++k)
+  {
+    double corner[2] = { 0, 0 }, foot[2] = { 0, 0 };
+    for (std::size_t v = 0; v < result.VertexSource.size(); ++v)
+    {
+      if (result.VertexSource[v] == 8 * k || result.VertexSource[v] == 8 * k + 2)
+      {
+        double* target = result.VertexSource[v] == 8 * k ? corner : foot;
+        target[0] = result.UV[2 * v];
+        target[1] = result.UV[2 * v + 1];
+      }
+    }
+    const double angle = std::atan2(foot[1] - corner[1], foot[0] - corner[0]);
+    quadrants.insert(static_cast<int>(std::floor((angle + Pi / 4) / (Pi / 2))) & 3);
+  }
+  EXPECT_GE(quadrants.size(), 2U);
+  // Twelve Ls of 3 or 12 unit squares with a 4-texel gutter in 256^2: well over half covered.
+  EXPECT_GT(result.Evaluation.Utilization, 0.5);
+  const txk::AtlasResult again = txk::ComputeAtlas(mesh.View(), options);
+  ASSERT_TRUE(again.Success);
+  EXPECT_EQ(again.UV, result.UV);
+}
+
+// Extremes of the packer: a thousand one-triangle charts far from the origin (no neighbours:
+// every chart is a single triangle, each its own boundary) at the smallest resolution that
+// holds them, at a resolution above the 1024-cell working grid (4 texels per cell), and the
+// smallest resolution allowed, where the charts cannot fit and the error is clean.
+TEST(Atlas, ManyTinyChartsAtExtremeResolutions)
+{
+  Mesh mesh;
+  for (int k = 0; k < 1000; ++k)
+  {
+    const double x = 1e6 + 2.0 * (k % 40), y = -1e6 + 2.0 * (k / 40);
+    const txk::SeamIndex a = mesh.AddPoint(x, y, 5e5);
+    const txk::SeamIndex b = mesh.AddPoint(x + 1.0 + 0.01 * (k % 7), y, 5e5);
+    const txk::SeamIndex c = mesh.AddPoint(x + 0.3, y + 0.8, 5e5);
+    mesh.AddTriangle(a, b, c);
+  }
+  txk::AtlasOptions options;
+  options.MipLevels = 1; // a 2-texel gutter
+  for (const int resolution : { 4096, 256 })
+  {
+    options.Resolution = resolution;
+    const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
+    ExpectValidAtlas(mesh, result);
+    EXPECT_EQ(result.NumberOfCharts, 1000) << resolution;
+    // Each chart needs its triangle plus the gutter around it: at 256^2 (65 texels per chart,
+    // 2 of them gutter on every side) the triangles cover little (measured 20%), at 4096^2
+    // they are large against the gutter (measured 77%).
+    EXPECT_GT(result.Evaluation.Utilization, resolution == 256 ? 0.15 : 0.7) << resolution;
+  }
+  options.Resolution = 8;
+  const txk::AtlasResult tooSmall = txk::ComputeAtlas(mesh.View(), options);
+  EXPECT_FALSE(tooSmall.Success);
+  EXPECT_FALSE(tooSmall.Error.empty());
+}
+
+// A flat L-shaped strip, 1 wide with arms 20 long: one chart by its normals, but it fills
+// 2 x 20 / 20^2 = 10% of its smallest rectangle, so it is split until the pieces fill better.
+TEST(Atlas, BentStripIsSplitForPacking)
+{
+  Mesh mesh;
+  auto quad = [&mesh](double x0, double y0, double x1, double y1) {
+    const txk::SeamIndex a = mesh.AddPoint(x0, y0, 0), b = mesh.AddPoint(x1, y0, 0),
+                         c = mesh.AddPoint(x1, y1, 0), d = mesh.AddPoint(x0, y1, 0);
+    mesh.AddTriangle(a, b, c);
+    mesh.AddTriangle(a, c, d);
+  };
+  // Unit squares along x from (0,0) to (20,1) and up along y from (0,1) to (1,20).
+  for (int k = 0; k < 20; ++k)
+  {
+    quad(k, 0, k + 1, 1);
+  }
+  for (int k = 1; k < 20; ++k)
+  {
+    quad(0, k, 1, k + 1);
+  }
+  // Merge the coincident corner points (the quads were made separately).
+  std::vector<txk::SeamIndex> canonical(mesh.Points.size() / 3);
+  std::vector<double> merged;
+  for (std::size_t p = 0; p < canonical.size(); ++p)
+  {
+    canonical[p] = -1;
+    for (std::size_t q = 0; q < merged.size() / 3; ++q)
+    {
+      if (merged[3 * q] == mesh.Points[3 * p] && merged[3 * q + 1] == mesh.Points[3 * p + 1])
+      {
+        canonical[p] = static_cast<txk::SeamIndex>(q);
+      }
+    }
+    if (canonical[p] < 0)
+    {
+      canonical[p] = static_cast<txk::SeamIndex>(merged.size() / 3);
+      merged.insert(merged.end(), mesh.Points.begin() + 3 * p, mesh.Points.begin() + 3 * p + 3);
+    }
+  }
+  mesh.Points = merged;
+  for (txk::SeamIndex& id : mesh.Triangles)
+  {
+    id = canonical[id];
+  }
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
+  ExpectValidAtlas(mesh, result);
+  EXPECT_GE(result.FillSplits, 1);
+  EXPECT_GE(result.NumberOfCharts, 2);
+  EXPECT_LT(result.Evaluation.L2, 1.0 + 1e-6); // planar pieces: no stretch
 }
 
 TEST(Atlas, GutterGrowsWithMipLevelsAndSeparatesCharts)

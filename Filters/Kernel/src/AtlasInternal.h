@@ -29,6 +29,10 @@ struct FlatChart
 double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
   bool rotate, std::string* error);
 
+// The chart's uv area over the area of the smallest rectangle around it (1 for a rectangle):
+// charts that fill little of their rectangle (bent strips, rings) pack badly.
+double RectangleFill(const FlatChart& chart);
+
 // Pairs of triangles whose uv interiors intersect (see EvaluateAtlas). When pairs is not null
 // the overlapping pairs are appended to it.
 SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,

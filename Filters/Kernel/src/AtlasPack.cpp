@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 namespace txk
@@ -123,65 +124,306 @@ Point2 AlignChart(FlatChart& chart, bool rotate)
   return { maxU - minU, maxV - minV };
 }
 
-// Chart point (x, y) in [0,w]x[0,h] turned by quarter turns (counter-clockwise).
-Point2 Turn(double x, double y, double w, double h, int quarter)
-{
-  switch (quarter)
-  {
-    case 1:
-      return { h - y, x };
-    case 2:
-      return { w - x, h - y };
-    case 3:
-      return { y, w - x };
-    default:
-      return { x, y };
-  }
-}
-
-// A chart rasterized at one scale and rotation on the working grid: per row of cells, the runs
-// of cells that its triangles, dilated by the margin, touch (a superset: no gutter is lost).
+// A chart's conservative cover on the working grid at one scale and quarter turn: one bit per
+// cell its triangles, dilated by the margin, touch (a superset: no gutter is lost), and per row
+// the runs of set cells, which is what Grid::Fit tests.
 struct Mask
 {
   int Width = 0, Height = 0; // cells
+  int Words = 0;             // 64-cell words per row
+  std::vector<std::uint64_t> Bits;
   std::vector<std::array<int, 2>> Runs; // [first, last] cell, row after row
   std::vector<int> RowStart;            // Height + 1 offsets into Runs
   std::vector<int> LongestRun;          // per row, in cells (0: empty row)
-  std::vector<int> TestOrder;           // rows by decreasing longest run: they reject first
+  std::vector<int> TestOrder;           // the rows to test first: they reject first
+
+  void Reset(int width, int height)
+  {
+    this->Width = width;
+    this->Height = height;
+    this->Words = (width + 63) / 64;
+    this->Bits.assign(static_cast<std::size_t>(this->Words) * height, 0);
+  }
+
+  // Sets cells first..last of a row.
+  void Set(int row, int first, int last)
+  {
+    std::uint64_t* bits = &this->Bits[static_cast<std::size_t>(row) * this->Words];
+    const int firstWord = first / 64, lastWord = last / 64;
+    const std::uint64_t head = ~std::uint64_t{ 0 } << (first % 64);
+    const std::uint64_t tail = ~std::uint64_t{ 0 } >> (63 - last % 64);
+    if (firstWord == lastWord)
+    {
+      bits[firstWord] |= head & tail;
+      return;
+    }
+    bits[firstWord] |= head;
+    for (int w = firstWord + 1; w < lastWord; ++w)
+    {
+      bits[w] = ~std::uint64_t{ 0 };
+    }
+    bits[lastWord] |= tail;
+  }
+
+  // Runs, longest runs and test order from the bits.
+  void BuildRuns()
+  {
+    this->Runs.clear();
+    this->RowStart.assign(static_cast<std::size_t>(this->Height) + 1, 0);
+    this->LongestRun.assign(static_cast<std::size_t>(this->Height), 0);
+    for (int row = 0; row < this->Height; ++row)
+    {
+      const std::uint64_t* bits = &this->Bits[static_cast<std::size_t>(row) * this->Words];
+      int runStart = -1;
+      for (int w = 0; w < this->Words; ++w)
+      {
+        std::uint64_t word = bits[w];
+        if (runStart < 0 && word == 0)
+        {
+          continue;
+        }
+        if (runStart >= 0 && word == ~std::uint64_t{ 0 })
+        {
+          continue;
+        }
+        // Walk the word's transitions between set and clear cells.
+        int bit = 0;
+        while (bit < 64)
+        {
+          if (runStart < 0)
+          {
+            const std::uint64_t rest = word >> bit;
+            if (rest == 0)
+            {
+              break;
+            }
+            bit += CountTrailingZeros(rest);
+            runStart = 64 * w + bit;
+          }
+          else
+          {
+            const std::uint64_t rest = ~word >> bit;
+            if (rest == 0)
+            {
+              break;
+            }
+            bit += CountTrailingZeros(rest);
+            this->AddRun(row, runStart, 64 * w + bit - 1);
+            runStart = -1;
+          }
+        }
+      }
+      if (runStart >= 0)
+      {
+        this->AddRun(row, runStart, std::min(64 * this->Words, this->Width) - 1);
+      }
+      this->RowStart[row + 1] = static_cast<int>(this->Runs.size());
+    }
+    // Test order: the widest row, then rows spread evenly over the height (halving strides):
+    // far-apart rows meet different obstacles, so a position fails after few rows.
+    this->TestOrder.clear();
+    int widest = 0;
+    for (int row = 0; row < this->Height; ++row)
+    {
+      if (this->LongestRun[row] > this->LongestRun[widest])
+      {
+        widest = row;
+      }
+    }
+    std::vector<char> added(static_cast<std::size_t>(this->Height), 0);
+    added[widest] = 1;
+    if (this->LongestRun[widest] > 0)
+    {
+      this->TestOrder.push_back(widest);
+    }
+    int stride = 1;
+    while (2 * stride < this->Height)
+    {
+      stride *= 2;
+    }
+    for (; stride >= 1; stride /= 2)
+    {
+      for (int row = 0; row < this->Height; row += stride)
+      {
+        if (!added[row] && this->LongestRun[row] > 0)
+        {
+          added[row] = 1;
+          this->TestOrder.push_back(row);
+        }
+      }
+    }
+  }
+
+  static int CountTrailingZeros(std::uint64_t v) { return __builtin_ctzll(v); }
+
+private:
+  void AddRun(int row, int first, int last)
+  {
+    this->Runs.push_back({ first, last });
+    this->LongestRun[row] = std::max(this->LongestRun[row], last - first + 1);
+  }
 };
 
-void RasterizeChart(const FlatChart& chart, Point2 extent, int quarter, double scale,
-  double margin, double cell, Mask& mask)
+// Where a point of the aligned chart (in [0,w]x[0,h] surface units) lands inside its mask, in
+// texels, for a scale, margin and quarter turn (counter-clockwise). The mask of quarter 0 spans
+// width x height cells of `cell` texels; turned masks are that mask's bits turned, so the turned
+// point is turned about the mask's cell box (the mask stays a superset of the dilated chart).
+struct MaskFrame
 {
-  const bool upright = quarter % 2 == 0;
-  const double width = (upright ? extent.X : extent.Y) * scale + 2.0 * margin;
-  const double height = (upright ? extent.Y : extent.X) * scale + 2.0 * margin;
-  mask.Width = static_cast<int>(std::floor(width / cell)) + 1;
-  mask.Height = static_cast<int>(std::floor(height / cell)) + 1;
-  // (row, first, last) of every triangle's dilated span in every row it reaches.
-  std::vector<std::array<int, 3>> spans;
-  spans.reserve(2 * chart.Triangles.size());
-  const double inf = std::numeric_limits<double>::infinity();
-  for (const auto& tri : chart.Triangles)
+  double Scale = 1.0, Margin = 0.0;
+  double BoxWidth = 0.0, BoxHeight = 0.0; // texels: quarter 0 mask's width and height in cells x cell
+  int Quarter = 0;
+
+  Point2 operator()(double x, double y) const
   {
+    const double px = x * this->Scale + this->Margin, py = y * this->Scale + this->Margin;
+    switch (this->Quarter)
+    {
+      case 1:
+        return { this->BoxHeight - py, px };
+      case 2:
+        return { this->BoxWidth - px, this->BoxHeight - py };
+      case 3:
+        return { py, this->BoxWidth - px };
+      default:
+        return { px, py };
+    }
+  }
+};
+
+// A chart's boundary: its edges used by one triangle, and the triangles having one.
+struct ChartOutline
+{
+  std::vector<std::uint8_t> OnBoundary; // per local triangle
+  std::vector<std::array<std::int32_t, 2>> Edges;
+  bool Manifold = true; // no edge used by more than two triangles: the edges bound the chart
+};
+
+ChartOutline FindOutline(const FlatChart& chart)
+{
+  struct Edge
+  {
+    std::int32_t Low, High;
+    std::size_t Triangle;
+  };
+  std::vector<Edge> edges;
+  edges.reserve(3 * chart.Triangles.size());
+  for (std::size_t t = 0; t < chart.Triangles.size(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t a = chart.Triangles[t][k], b = chart.Triangles[t][(k + 1) % 3];
+      edges.push_back({ std::min(a, b), std::max(a, b), t });
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
+    return x.Low != y.Low ? x.Low < y.Low : x.High < y.High;
+  });
+  ChartOutline outline;
+  outline.OnBoundary.assign(chart.Triangles.size(), 0);
+  for (std::size_t i = 0; i < edges.size();)
+  {
+    std::size_t j = i + 1;
+    while (j < edges.size() && edges[j].Low == edges[i].Low && edges[j].High == edges[i].High)
+    {
+      ++j;
+    }
+    if (j - i > 2)
+    {
+      outline.Manifold = false;
+    }
+    if (j - i != 2)
+    {
+      for (std::size_t k = i; k < j; ++k)
+      {
+        outline.OnBoundary[edges[k].Triangle] = 1;
+        outline.Edges.push_back({ edges[k].Low, edges[k].High });
+      }
+    }
+    i = j;
+  }
+  return outline;
+}
+
+// Rasterizes the chart (quarter 0) conservatively. A chart dilated by the margin is the chart
+// plus its boundary dilated by the margin; the boundary lies in the boundary triangles, which
+// are rasterized dilated, and every other cell the chart touches lies wholly inside it, so its
+// centre does: those are filled row by row between crossings of the boundary edges (even-odd;
+// the uv triangles do not overlap). So the cost grows with the boundary, not the triangles.
+void RasterizeChart(const FlatChart& chart, const ChartOutline& outline, Point2 extent,
+  double scale, double margin, double cell, Mask& mask, std::vector<std::pair<int, double>>& crossings)
+{
+  const double width = extent.X * scale + 2.0 * margin;
+  const double height = extent.Y * scale + 2.0 * margin;
+  mask.Reset(static_cast<int>(std::floor(width / cell)) + 1,
+    static_cast<int>(std::floor(height / cell)) + 1);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double inverseCell = 1.0 / cell;
+  const bool fillInterior = outline.Manifold && !outline.Edges.empty();
+  if (fillInterior)
+  {
+    crossings.clear();
+    for (const auto& edge : outline.Edges)
+    {
+      const double xa = chart.UV[2 * edge[0]] * scale + margin;
+      const double ya = chart.UV[2 * edge[0] + 1] * scale + margin;
+      const double xb = chart.UV[2 * edge[1]] * scale + margin;
+      const double yb = chart.UV[2 * edge[1] + 1] * scale + margin;
+      // Row centres y = (row + 1/2) cell with min(ya, yb) <= y < max(ya, yb): a shared end
+      // point is counted once.
+      const double low = std::min(ya, yb), high = std::max(ya, yb);
+      const int firstRow = std::max(0, static_cast<int>(std::ceil(low * inverseCell - 0.5)));
+      const int lastRow =
+        std::min(mask.Height - 1, static_cast<int>(std::ceil(high * inverseCell - 0.5)) - 1);
+      for (int row = firstRow; row <= lastRow; ++row)
+      {
+        const double y = (row + 0.5) * cell;
+        crossings.emplace_back(row, xa + (y - ya) * (xb - xa) / (yb - ya));
+      }
+    }
+    std::sort(crossings.begin(), crossings.end());
+    for (std::size_t i = 0; i + 1 < crossings.size(); i += 2)
+    {
+      if (crossings[i + 1].first != crossings[i].first)
+      {
+        // An odd count on a row (rounding at a vertex exactly on a centre line): resync.
+        --i;
+        continue;
+      }
+      const int row = crossings[i].first;
+      const int first = std::max(0, static_cast<int>(std::ceil(crossings[i].second * inverseCell - 0.5)));
+      const int last = std::min(mask.Width - 1,
+        static_cast<int>(std::floor(crossings[i + 1].second * inverseCell - 0.5)));
+      if (first <= last)
+      {
+        mask.Set(row, first, last);
+      }
+    }
+  }
+  for (std::size_t t = 0; t < chart.Triangles.size(); ++t)
+  {
+    if (fillInterior && !outline.OnBoundary[t])
+    {
+      continue;
+    }
+    const auto& tri = chart.Triangles[t];
+    const double dilation = outline.OnBoundary[t] ? margin : 0.0;
     Point2 p[3];
     double yMin = inf, yMax = -inf;
     for (int k = 0; k < 3; ++k)
     {
-      const Point2 t =
-        Turn(chart.UV[2 * tri[k]], chart.UV[2 * tri[k] + 1], extent.X, extent.Y, quarter);
-      p[k] = { t.X * scale + margin, t.Y * scale + margin };
+      p[k] = { chart.UV[2 * tri[k]] * scale + margin, chart.UV[2 * tri[k] + 1] * scale + margin };
       yMin = std::min(yMin, p[k].Y);
       yMax = std::max(yMax, p[k].Y);
     }
-    const int firstRow = std::max(0, static_cast<int>(std::floor((yMin - margin) / cell)));
+    const int firstRow = std::max(0, static_cast<int>(std::floor((yMin - dilation) * inverseCell)));
     const int lastRow =
-      std::min(mask.Height - 1, static_cast<int>(std::floor((yMax + margin) / cell)));
+      std::min(mask.Height - 1, static_cast<int>(std::floor((yMax + dilation) * inverseCell)));
     for (int row = firstRow; row <= lastRow; ++row)
     {
-      // The triangle clipped to the row's strip widened by the margin: its x extent is reached
-      // at vertices inside the strip or where edges cross the strip's lines.
-      const double y0 = row * cell - margin, y1 = (row + 1) * cell + margin;
+      // The triangle clipped to the row's strip widened by the dilation: its x extent is
+      // reached at vertices inside the strip or where edges cross the strip's lines.
+      const double y0 = row * cell - dilation, y1 = (row + 1) * cell + dilation;
       double xMin = inf, xMax = -inf;
       for (int k = 0; k < 3; ++k)
       {
@@ -206,261 +448,200 @@ void RasterizeChart(const FlatChart& chart, Point2 extent, int quarter, double s
       {
         continue;
       }
-      const int first = std::max(0, static_cast<int>(std::floor((xMin - margin) / cell)));
+      const int first = std::max(0, static_cast<int>(std::floor((xMin - dilation) * inverseCell)));
       const int last =
-        std::min(mask.Width - 1, static_cast<int>(std::floor((xMax + margin) / cell)));
-      spans.push_back({ row, first, last });
-    }
-  }
-  std::sort(spans.begin(), spans.end());
-  mask.Runs.clear();
-  mask.RowStart.assign(static_cast<std::size_t>(mask.Height) + 1, 0);
-  mask.LongestRun.assign(static_cast<std::size_t>(mask.Height), 0);
-  for (std::size_t i = 0; i < spans.size();)
-  {
-    const int row = spans[i][0];
-    int first = spans[i][1], last = spans[i][2];
-    std::size_t j = i + 1;
-    for (; j < spans.size() && spans[j][0] == row; ++j)
-    {
-      if (spans[j][1] <= last + 1)
+        std::min(mask.Width - 1, static_cast<int>(std::floor((xMax + dilation) * inverseCell)));
+      if (first <= last)
       {
-        last = std::max(last, spans[j][2]);
-        continue;
-      }
-      mask.Runs.push_back({ first, last });
-      mask.LongestRun[row] = std::max(mask.LongestRun[row], last - first + 1);
-      first = spans[j][1];
-      last = spans[j][2];
-    }
-    mask.Runs.push_back({ first, last });
-    mask.LongestRun[row] = std::max(mask.LongestRun[row], last - first + 1);
-    mask.RowStart[row + 1] = static_cast<int>(mask.Runs.size());
-    i = j;
-  }
-  for (int row = 1; row <= mask.Height; ++row)
-  {
-    mask.RowStart[row] = std::max(mask.RowStart[row], mask.RowStart[row - 1]);
-  }
-  // Test order: the widest row, then rows spread evenly over the height (halving strides):
-  // far-apart rows meet different obstacles, so a position fails after few rows.
-  mask.TestOrder.clear();
-  int widest = 0;
-  for (int row = 0; row < mask.Height; ++row)
-  {
-    if (mask.LongestRun[row] > mask.LongestRun[widest])
-    {
-      widest = row;
-    }
-  }
-  std::vector<char> added(static_cast<std::size_t>(mask.Height), 0);
-  added[widest] = 1;
-  if (mask.LongestRun[widest] > 0)
-  {
-    mask.TestOrder.push_back(widest);
-  }
-  int stride = 1;
-  while (2 * stride < mask.Height)
-  {
-    stride *= 2;
-  }
-  for (; stride >= 1; stride /= 2)
-  {
-    for (int row = 0; row < mask.Height; row += stride)
-    {
-      if (!added[row] && mask.LongestRun[row] > 0)
-      {
-        added[row] = 1;
-        mask.TestOrder.push_back(row);
+        mask.Set(row, first, last);
       }
     }
   }
 }
 
-// The working grid: one bit per cell (1: taken), 64 cells per word, and per row the longest
-// run of free cells (a cheap reject before any bit test).
+// The quarter-0 mask's bits turned by quarter turns (counter-clockwise): cell (x, y) of a
+// W x H mask goes to (H-1-y, x), (W-1-x, H-1-y) or (y, W-1-x), matching MaskFrame.
+void TurnMask(const Mask& source, int quarter, Mask& turned)
+{
+  const int w = source.Width, h = source.Height;
+  if (quarter % 2 == 0)
+  {
+    turned.Reset(w, h);
+  }
+  else
+  {
+    turned.Reset(h, w);
+  }
+  for (int row = 0; row < h; ++row)
+  {
+    for (int run = source.RowStart[row]; run < source.RowStart[row + 1]; ++run)
+    {
+      const int first = source.Runs[run][0], last = source.Runs[run][1];
+      switch (quarter)
+      {
+        case 1: // column h-1-row, rows first..last
+          for (int x = first; x <= last; ++x)
+          {
+            turned.Set(x, h - 1 - row, h - 1 - row);
+          }
+          break;
+        case 2:
+          turned.Set(h - 1 - row, w - 1 - last, w - 1 - first);
+          break;
+        case 3: // column row, rows w-1-last..w-1-first
+          for (int x = first; x <= last; ++x)
+          {
+            turned.Set(w - 1 - x, row, row);
+          }
+          break;
+        default:
+          turned.Set(row, first, last);
+          break;
+      }
+    }
+  }
+}
+
+// The working grid: per row, its free cells as sorted disjoint intervals, and the longest one
+// (a cheap reject). A mask's run of L cells starting `first` cells into the mask fits at column x
+// exactly when some free interval [a, b] with b - a + 1 >= L holds it, i.e. x in
+// [a - first, b - last]: intersecting these candidate intervals over the mask's runs gives every
+// column where the mask fits, at a cost that grows with the number of free intervals long enough
+// (few: packed rows keep only small holes) rather than with the grid's width.
 class Grid
 {
 public:
+  using Interval = std::array<int, 2>;
+
   // `size` columns and `rows` rows (rows > size: room above the square, to measure how much
   // too large a scale is).
   Grid(int size, int rows)
     : Size(size)
     , Rows(rows)
-    , Words((size + 63) / 64)
-    , Bits(static_cast<std::size_t>(Words) * rows, 0)
+    , Free(static_cast<std::size_t>(rows), std::vector<Interval>{ { 0, size - 1 } })
     , LongestFree(static_cast<std::size_t>(rows), size)
-    , Blocked(static_cast<std::size_t>(Words) + 1)
-    , Valid(static_cast<std::size_t>(Words) + 1)
   {
-    // Cells past the right border are taken.
-    if (size % 64 != 0)
-    {
-      const std::uint64_t tail = ~std::uint64_t{ 0 } << (size % 64);
-      for (int row = 0; row < rows; ++row)
-      {
-        Bits[static_cast<std::size_t>(row) * Words + Words - 1] = tail;
-      }
-    }
   }
 
-  // The leftmost column where the mask fits with its bottom row on `row`, or -1.
-  int Fit(const Mask& mask, int row)
+  // The leftmost column where the mask fits with its bottom row on `row`, or -1. The mask row
+  // that rejected a position moves to the front of its test order: it is likely to reject the
+  // next row too.
+  int Fit(Mask& mask, int row)
   {
-    const int positions = Size - mask.Width + 1;
-    for (const int r : mask.TestOrder)
+    auto reject = [&mask](std::size_t i) {
+      std::rotate(mask.TestOrder.begin(), mask.TestOrder.begin() + i, mask.TestOrder.begin() + i + 1);
+      return -1;
+    };
+    for (std::size_t i = 0; i < mask.TestOrder.size(); ++i)
     {
-      if (LongestFree[row + r] < mask.LongestRun[r])
+      const int r = mask.TestOrder[i];
+      if (this->LongestFree[row + r] < mask.LongestRun[r])
       {
-        return -1;
+        return reject(i);
       }
     }
-    // Valid: bit x set while the mask can still sit at column x.
-    int lowWord = 0, highWord = (positions - 1) / 64;
-    std::fill(Valid.begin(), Valid.end(), ~std::uint64_t{ 0 });
-    if (positions % 64 != 0)
+    this->Candidates.assign(1, { 0, this->Size - mask.Width });
+    for (std::size_t i = 0; i < mask.TestOrder.size(); ++i)
     {
-      Valid[highWord] = (std::uint64_t{ 1 } << (positions % 64)) - 1;
-    }
-    for (const int r : mask.TestOrder)
-    {
-      const std::uint64_t* bits = &Bits[static_cast<std::size_t>(row + r) * Words];
+      const int r = mask.TestOrder[i];
+      const std::vector<Interval>& free = this->Free[row + r];
       for (int run = mask.RowStart[r]; run < mask.RowStart[r + 1]; ++run)
       {
-        // Blocked(x) = OR of the cells x + first .. x + last: the row shifted by `first`, then
-        // ORed with itself shifted by 1, 2, 4, ... until the run's length is covered.
-        const int first = mask.Runs[run][0];
-        const int length = mask.Runs[run][1] - first + 1;
-        // Only words up to highWord matter, and they read at most `length` cells further.
-        const int lastWord = std::min(Words - 1, highWord + 1 + length / 64);
-        ShiftDown(bits, first, lowWord, lastWord);
-        for (int covered = 1; covered < length;)
+        const int first = mask.Runs[run][0], last = mask.Runs[run][1];
+        const int length = last - first + 1;
+        // Intersect the candidates with the columns this run allows (sorted and disjoint too).
+        // Only the free intervals that can reach a candidate matter: from the first one ending
+        // at or after the first candidate's run, up to the last candidate's run.
+        this->Next.clear();
+        std::size_t c = 0;
+        const int reachFirst = this->Candidates.front()[0] + last;
+        const int reachLast = this->Candidates.back()[1] + first;
+        auto f = std::lower_bound(free.begin(), free.end(), reachFirst,
+          [](const Interval& interval, int x) { return interval[1] < x; });
+        for (; f != free.end() && (*f)[0] <= reachLast; ++f)
         {
-          const int step = std::min(covered, length - covered);
-          const int wordStep = step / 64, bitStep = step % 64;
-          // In place from low to high words: every read is of a word not yet updated.
-          for (int w = lowWord; w <= lastWord; ++w)
+          if ((*f)[1] - (*f)[0] + 1 < length)
           {
-            const std::uint64_t low = BlockedWord(w + wordStep, lastWord);
-            const std::uint64_t high = BlockedWord(w + wordStep + 1, lastWord);
-            Blocked[w] |= bitStep ? (low >> bitStep) | (high << (64 - bitStep)) : low;
+            continue;
           }
-          covered += step;
+          const int from = (*f)[0] - first, to = (*f)[1] - last;
+          while (c < this->Candidates.size() && this->Candidates[c][1] < from)
+          {
+            ++c;
+          }
+          for (std::size_t k = c; k < this->Candidates.size() && this->Candidates[k][0] <= to; ++k)
+          {
+            const int low = std::max(from, this->Candidates[k][0]);
+            const int high = std::min(to, this->Candidates[k][1]);
+            if (low <= high)
+            {
+              this->Next.push_back({ low, high });
+            }
+          }
+          if (c == this->Candidates.size())
+          {
+            break;
+          }
         }
-        for (int w = lowWord; w <= highWord; ++w)
+        this->Candidates.swap(this->Next);
+        if (this->Candidates.empty())
         {
-          Valid[w] &= ~Blocked[w];
-        }
-        while (lowWord <= highWord && Valid[lowWord] == 0)
-        {
-          ++lowWord;
-        }
-        while (highWord >= lowWord && Valid[highWord] == 0)
-        {
-          --highWord;
-        }
-        if (lowWord > highWord)
-        {
-          return -1;
+          return reject(i);
         }
       }
     }
-    return 64 * lowWord + CountTrailingZeros(Valid[lowWord]);
+    return this->Candidates.front()[0];
   }
 
   void Place(const Mask& mask, int column, int row)
   {
     for (int r = 0; r < mask.Height; ++r)
     {
-      std::uint64_t* bits = &Bits[static_cast<std::size_t>(row + r) * Words];
-      for (int run = mask.RowStart[r]; run < mask.RowStart[r + 1]; ++run)
+      if (mask.RowStart[r] == mask.RowStart[r + 1])
       {
-        const int first = column + mask.Runs[run][0], last = column + mask.Runs[run][1];
-        for (int w = first / 64; w <= last / 64; ++w)
+        continue;
+      }
+      // Subtract the runs (sorted, disjoint) from the row's free intervals.
+      std::vector<Interval>& free = this->Free[row + r];
+      this->Next.clear();
+      int run = mask.RowStart[r];
+      for (const Interval& f : free)
+      {
+        int from = f[0];
+        while (run < mask.RowStart[r + 1] && column + mask.Runs[run][1] < from)
         {
-          const int from = std::max(first, 64 * w) - 64 * w, to = std::min(last, 64 * w + 63) - 64 * w;
-          const std::uint64_t upTo = to == 63 ? ~std::uint64_t{ 0 } : (std::uint64_t{ 1 } << (to + 1)) - 1;
-          bits[w] |= upTo & (~std::uint64_t{ 0 } << from);
+          ++run;
+        }
+        for (int k = run; k < mask.RowStart[r + 1] && column + mask.Runs[k][0] <= f[1]; ++k)
+        {
+          const int takenFirst = column + mask.Runs[k][0], takenLast = column + mask.Runs[k][1];
+          if (takenFirst > from)
+          {
+            this->Next.push_back({ from, takenFirst - 1 });
+          }
+          from = std::max(from, takenLast + 1);
+        }
+        if (from <= f[1])
+        {
+          this->Next.push_back({ from, f[1] });
         }
       }
-      if (mask.RowStart[r] < mask.RowStart[r + 1])
+      free.assign(this->Next.begin(), this->Next.end());
+      int longest = 0;
+      for (const Interval& f : free)
       {
-        UpdateLongestFree(row + r);
+        longest = std::max(longest, f[1] - f[0] + 1);
       }
+      this->LongestFree[row + r] = longest;
     }
   }
 
   int Size, Rows;
 
 private:
-  static int CountTrailingZeros(std::uint64_t v)
-  {
-    int n = 0;
-    while ((v & 1U) == 0)
-    {
-      v >>= 1;
-      ++n;
-    }
-    return n;
-  }
-
-  // Blocked[w] = the row's bits starting `shift` cells further right, for words from lowWord
-  // on; cells past the row are taken.
-  void ShiftDown(const std::uint64_t* bits, int shift, int lowWord, int lastWord)
-  {
-    const int wordShift = shift / 64, bitShift = shift % 64;
-    for (int w = lowWord; w <= lastWord; ++w)
-    {
-      const int source = w + wordShift;
-      const std::uint64_t low = source < Words ? bits[source] : ~std::uint64_t{ 0 };
-      const std::uint64_t high = source + 1 < Words ? bits[source + 1] : ~std::uint64_t{ 0 };
-      Blocked[w] = bitShift ? (low >> bitShift) | (high << (64 - bitShift)) : low;
-    }
-  }
-
-  // Words past lastWord are read as taken: a conservative answer for the words that read them.
-  std::uint64_t BlockedWord(int w, int lastWord) const
-  {
-    return w <= lastWord ? Blocked[w] : ~std::uint64_t{ 0 };
-  }
-
-  void UpdateLongestFree(int row)
-  {
-    const std::uint64_t* bits = &Bits[static_cast<std::size_t>(row) * Words];
-    int longest = 0, current = 0;
-    for (int w = 0; w < Words; ++w)
-    {
-      if (bits[w] == 0)
-      {
-        current += 64;
-        continue;
-      }
-      if (bits[w] == ~std::uint64_t{ 0 })
-      {
-        longest = std::max(longest, current);
-        current = 0;
-        continue;
-      }
-      for (int b = 0; b < 64; ++b)
-      {
-        if ((bits[w] >> b) & 1U)
-        {
-          longest = std::max(longest, current);
-          current = 0;
-        }
-        else
-        {
-          ++current;
-        }
-      }
-    }
-    LongestFree[row] = std::max(longest, current);
-  }
-
-  int Words;
-  std::vector<std::uint64_t> Bits;
+  std::vector<std::vector<Interval>> Free;
   std::vector<int> LongestFree;
-  std::vector<std::uint64_t> Blocked, Valid;
+  std::vector<Interval> Candidates, Next; // scratch
 };
 
 struct Placement
@@ -469,27 +650,71 @@ struct Placement
   int Column = 0, Row = 0; // cells
 };
 
+// One packing: the scale, the working grid's cell (texels) and every chart's placement.
+struct Packing
+{
+  double Scale = 0.0;
+  double Cell = 1.0;
+  std::vector<Placement> Placements;
+  std::vector<Point2> Boxes; // per chart, quarter 0 mask's cell box in texels (MaskFrame)
+};
+
 // Places the charts in `order`, each at the position and quarter turn with the lowest top
 // (then the leftmost), scanning rows from the bottom so that small charts fill the holes left
 // between big ones. The grid is gridSize cells wide and twice as high; returns the rows used
 // (the highest top), or -1 when a chart does not fit even so.
-int PackAtScale(const std::vector<FlatChart>& charts, const std::vector<Point2>& extents,
+// Every chart's masks at one scale and cell size, made when first needed: packings of other
+// orders at the same scale reuse them (rasterizing costs as much as the triangles).
+struct MaskCache
+{
+  double Scale = -1.0, Cell = -1.0;
+  std::vector<std::array<Mask, 4>> Masks;
+  std::vector<std::uint8_t> Ready;
+  std::vector<std::pair<int, double>> Crossings; // scratch
+};
+
+int PackAtScale(const std::vector<FlatChart>& charts,
+  const std::vector<ChartOutline>& outlines, const std::vector<Point2>& extents,
   const std::vector<std::size_t>& order, int gridSize, double cell, double margin, double scale,
-  bool rotate, std::vector<Placement>& placements)
+  bool rotate, MaskCache& cache, Packing& packing)
 {
   Grid grid(gridSize, 2 * gridSize);
-  placements.assign(charts.size(), {});
-  Mask masks[4];
+  packing.Scale = scale;
+  packing.Cell = cell;
+  packing.Placements.assign(charts.size(), {});
+  packing.Boxes.assign(charts.size(), {});
+  if (cache.Scale != scale || cache.Cell != cell)
+  {
+    cache.Scale = scale;
+    cache.Cell = cell;
+    cache.Masks.resize(charts.size());
+    cache.Ready.assign(charts.size(), 0);
+  }
+  const int quarters = rotate ? 4 : 1;
   int used = 0;
   for (const std::size_t c : order)
   {
     int bestTop = std::numeric_limits<int>::max();
     Placement best;
-    const int quarters = rotate ? 4 : 1;
+    std::array<Mask, 4>& masks = cache.Masks[c];
+    if (!cache.Ready[c])
+    {
+      RasterizeChart(
+        charts[c], outlines[c], extents[c], scale, margin, cell, masks[0], cache.Crossings);
+      masks[0].BuildRuns();
+      // A square-ish chart's half turn rarely fits where its upright mask does not, but an
+      // elongated one may find a hole: all four turns are tried.
+      for (int quarter = 1; quarter < quarters; ++quarter)
+      {
+        TurnMask(masks[0], quarter, masks[quarter]);
+        masks[quarter].BuildRuns();
+      }
+      cache.Ready[c] = 1;
+    }
+    packing.Boxes[c] = { masks[0].Width * cell, masks[0].Height * cell };
     for (int quarter = 0; quarter < quarters; ++quarter)
     {
       Mask& mask = masks[quarter];
-      RasterizeChart(charts[c], extents[c], quarter, scale, margin, cell, mask);
       if (mask.Width > grid.Size || mask.Height > grid.Rows)
       {
         continue;
@@ -510,13 +735,31 @@ int PackAtScale(const std::vector<FlatChart>& charts, const std::vector<Point2>&
       return -1;
     }
     grid.Place(masks[best.Quarter], best.Column, best.Row);
-    placements[c] = best;
-    used = std::max(used, best.Row + masks[best.Quarter].Height);
+    packing.Placements[c] = best;
+    used = std::max(used, bestTop);
   }
   return used;
 }
 
 } // namespace
+
+double RectangleFill(const FlatChart& chart)
+{
+  FlatChart aligned;
+  aligned.Triangles = chart.Triangles;
+  aligned.UV = chart.UV;
+  const Point2 extent = AlignChart(aligned, true);
+  double area = 0.0;
+  for (const auto& tri : chart.Triangles)
+  {
+    const double* uv = chart.UV.data();
+    area += 0.5 *
+      std::abs((uv[2 * tri[1]] - uv[2 * tri[0]]) * (uv[2 * tri[2] + 1] - uv[2 * tri[0] + 1]) -
+        (uv[2 * tri[1] + 1] - uv[2 * tri[0] + 1]) * (uv[2 * tri[2]] - uv[2 * tri[0]]));
+  }
+  const double box = extent.X * extent.Y;
+  return box > 0.0 ? area / box : 1.0;
+}
 
 double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
   bool rotate, std::string* error)
@@ -526,10 +769,12 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
     return 1.0;
   }
   std::vector<Point2> extents(charts.size());
+  std::vector<ChartOutline> outlines(charts.size());
   double area = 0.0;
   for (std::size_t c = 0; c < charts.size(); ++c)
   {
     extents[c] = AlignChart(charts[c], rotate);
+    outlines[c] = FindOutline(charts[c]);
     for (const auto& tri : charts[c].Triangles)
     {
       const double* uv = charts[c].UV.data();
@@ -538,61 +783,98 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
           (uv[2 * tri[1] + 1] - uv[2 * tri[0] + 1]) * (uv[2 * tri[2]] - uv[2 * tri[0]]));
     }
   }
-  // Largest first, so small charts fill the holes left: by the area of the rectangle around
-  // the chart, and (for few charts, where the greedy order matters most and packing is cheap)
-  // by its longest side too, keeping the better packing.
-  const int orderKinds = charts.size() <= 64 ? 2 : 1;
-  // The working grid: one cell per texel up to 1024 texels, coarser cells above (the packing's
-  // cost grows with the grid's area, its waste with the cell size).
-  const int gridSize = std::min(resolution, 1024);
-  const double cell = static_cast<double>(resolution) / gridSize;
   const double margin = 0.5 * gutterTexels;
   // The scale of a perfect packing bounds the search from above (and always fails: nothing
   // fills every texel); the first guess is the scale where the rectangles around the charts,
-  // with their gutters, fill 85% of the square; then geometric bisection.
+  // with their gutters, fill 85% of the square.
   const double upper = resolution / std::sqrt(area);
-  double firstGuess = 0.7 * upper;
-  {
-    // Solve sum (w s + g)(h s + g) = 0.85 R^2 for s (a quadratic with positive roots).
-    double a = 0.0, b = 0.0, c = -0.85 * resolution * static_cast<double>(resolution);
+  // Rectangles around the charts at a scale, each grown by `grow` texels (the gutter plus
+  // about a cell of rounding), filling `fill` of the square: solve
+  // sum (w s + grow)(h s + grow) = fill R^2 for s.
+  auto rectangleScale = [&](double grow, double fill) {
+    double a = 0.0, b = 0.0, c = -fill * resolution * static_cast<double>(resolution);
     for (const Point2& e : extents)
     {
       a += e.X * e.Y;
-      b += gutterTexels * (e.X + e.Y);
-      c += gutterTexels * gutterTexels;
+      b += grow * (e.X + e.Y);
+      c += grow * grow;
     }
-    if (a > 0.0 && c < 0.0)
-    {
-      firstGuess = (-b + std::sqrt(b * b - 4.0 * a * c)) / (2.0 * a);
-    }
-  }
-  std::vector<Placement> placements, bestPlacements;
-  double bestScale = 0.0;
-  for (int orderKind = 0; orderKind < orderKinds; ++orderKind)
+    return a > 0.0 && c < 0.0 ? (-b + std::sqrt(b * b - 4.0 * a * c)) / (2.0 * a) : 0.7 * upper;
+  };
+  // Coarse to fine: the scale is searched on coarse working grids (cheap: the cost of a packing
+  // grows with the grid's area) and refined on finer ones, ending with one cell per texel (up
+  // to 1024 texels; coarser above). A packing valid on a coarse grid is valid on every finer
+  // one (its cells nest), so the best packing found on any level is kept.
+  const int fineGrid = std::min(resolution, 1024);
+  int levels = 1;
+  while (levels < 4 && (fineGrid >> levels) >= 128)
   {
-    std::vector<std::size_t> order(charts.size());
-    std::iota(order.begin(), order.end(), std::size_t{ 0 });
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      if (orderKind == 1)
-      {
-        return std::max(extents[a].X, extents[a].Y) > std::max(extents[b].X, extents[b].Y);
-      }
-      return extents[a].X * extents[a].Y > extents[b].X * extents[b].Y;
-    });
-    // The second order only has to beat the first.
-    double low = bestScale, high = upper;
-    double scale = bestScale > 0.0 ? bestScale * 1.01 : std::min(0.95 * upper, firstGuess);
-    // Each packing's height predicts the next scale (the area used grows with the scale
-    // squared); geometric bisection when the prediction leaves the bracket.
-    for (int attempt = 0; attempt < 12 && high > low * 1.004; ++attempt)
+    ++levels;
+  }
+  // Largest first, so small charts fill the holes left. Greedy packings of a few large charts
+  // vary a lot with the order, so several orders are tried on the coarsest grid (cheap there)
+  // and the best one is refined: by the area of the rectangle around the chart, its longest
+  // side, its half perimeter, and (more of them the fewer the charts) rectangle areas jittered
+  // by up to 30% with a fixed seed, so results are reproducible.
+  const std::size_t numCharts = charts.size();
+  const std::size_t numOrders = std::clamp<std::size_t>(1024 / numCharts, 3, 64);
+  std::vector<std::vector<std::size_t>> orders(numOrders);
+  std::uint64_t seed = 0x9E3779B97F4A7C15ULL;
+  std::vector<double> key(numCharts);
+  for (std::size_t kind = 0; kind < numOrders; ++kind)
+  {
+    for (std::size_t c = 0; c < numCharts; ++c)
     {
-      const int used =
-        PackAtScale(charts, extents, order, gridSize, cell, margin, scale, rotate, placements);
+      const double w = extents[c].X, h = extents[c].Y;
+      switch (kind)
+      {
+        case 0:
+          key[c] = w * h;
+          break;
+        case 1:
+          key[c] = std::max(w, h);
+          break;
+        case 2:
+          key[c] = w + h;
+          break;
+        default:
+          seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+          key[c] = w * h * (0.85 + 0.3 * static_cast<double>(seed >> 11) * 0x1.0p-53);
+          break;
+      }
+    }
+    orders[kind].resize(numCharts);
+    std::iota(orders[kind].begin(), orders[kind].end(), std::size_t{ 0 });
+    std::stable_sort(orders[kind].begin(), orders[kind].end(),
+      [&key](std::size_t a, std::size_t b) { return key[a] > key[b]; });
+  }
+  Packing best, packing;
+  MaskCache cache;
+  std::size_t bestOrder = 0;
+  // Searches the scale on one grid with one order, from a first guess, keeping the best packing:
+  // the bracket [low, high] holds a scale that packs (on this or a coarser grid) and one that
+  // does not (on this one). A challenger only has to beat the best: it stops when its first
+  // try, just above the best scale, fails.
+  auto search = [&](int gridSize, std::size_t kind, double scale, int attempts, bool challenger) {
+    const double cell = static_cast<double>(resolution) / gridSize;
+    double low = best.Scale, high = upper;
+    int firstUsed = -1;
+    for (int attempt = 0; attempt < attempts && high > low * 1.004; ++attempt)
+    {
+      const int used = PackAtScale(charts, outlines, extents, orders[kind], gridSize, cell,
+        margin, scale, rotate, cache, packing);
+      if (attempt == 0)
+      {
+        firstUsed = used < 0 ? std::numeric_limits<int>::max() : used;
+      }
       if (used >= 0 && used <= gridSize)
       {
         low = scale;
-        bestScale = scale;
-        bestPlacements.swap(placements);
+        if (scale > best.Scale)
+        {
+          std::swap(best, packing);
+          bestOrder = kind;
+        }
         if (used >= 0.99 * gridSize)
         {
           break; // full to within a percent of the height
@@ -601,7 +883,13 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
       else
       {
         high = scale;
+        if (challenger && attempt == 0)
+        {
+          break;
+        }
       }
+      // Each packing's height predicts the next scale (the area used grows with the scale
+      // squared); geometric bisection when the prediction leaves the bracket.
       double next = used > 0 ? scale * std::sqrt(static_cast<double>(gridSize) / used) * 0.998
                              : 0.7 * scale;
       if (!(next > low && next < high))
@@ -614,8 +902,45 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
         break;
       }
     }
+    return firstUsed;
+  };
+  const int coarseGrid = fineGrid >> (levels - 1);
+  search(coarseGrid, 0,
+    std::min(0.95 * upper, rectangleScale(gutterTexels + static_cast<double>(resolution) / coarseGrid, 0.85)),
+    10, false);
+  // The challengers' first tries are all at the same scale, so the rows they used rank them.
+  std::vector<std::pair<int, std::size_t>> ranked;
+  const double probe = std::min(0.999 * upper, best.Scale * 1.005);
+  for (std::size_t kind = 1; kind < numOrders; ++kind)
+  {
+    ranked.emplace_back(search(coarseGrid, kind, probe, 10, true), kind);
   }
-  if (!(bestScale > 0.0))
+  std::sort(ranked.begin(), ranked.end());
+  // Finer grids cost more: the fewer the charts, the more tries and orders they get.
+  const auto budget = static_cast<int>(std::clamp<std::size_t>(512 / numCharts, 2, 6));
+  ranked.resize(std::min(ranked.size(), static_cast<std::size_t>(budget)));
+  for (int level = levels - 2; level >= 0; --level)
+  {
+    // Finer cells waste less: the first guess is the gain predicted from the rectangles around
+    // the charts with the old and the new rounding.
+    const int gridSize = fineGrid >> level;
+    const double cell = static_cast<double>(resolution) / gridSize;
+    const double guess = best.Scale * rectangleScale(gutterTexels + cell, 0.85) /
+      rectangleScale(gutterTexels + 2.0 * cell, 0.85);
+    const std::size_t leader = bestOrder;
+    search(gridSize, leader, std::min(0.999 * upper, guess), budget, false);
+    if (budget >= 4 && level > 0)
+    {
+      for (const auto& entry : ranked)
+      {
+        if (entry.second != leader)
+        {
+          search(gridSize, entry.second, std::min(0.999 * upper, best.Scale * 1.005), budget, true);
+        }
+      }
+    }
+  }
+  if (!(best.Scale > 0.0))
   {
     if (error)
     {
@@ -627,16 +952,21 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
   const double inverse = 1.0 / resolution;
   for (std::size_t c = 0; c < charts.size(); ++c)
   {
-    const Placement& place = bestPlacements[c];
+    const Placement& place = best.Placements[c];
+    MaskFrame frame;
+    frame.Scale = best.Scale;
+    frame.Margin = margin;
+    frame.BoxWidth = best.Boxes[c].X;
+    frame.BoxHeight = best.Boxes[c].Y;
+    frame.Quarter = place.Quarter;
     for (std::size_t i = 0; i < charts[c].UV.size() / 2; ++i)
     {
-      const Point2 t =
-        Turn(charts[c].UV[2 * i], charts[c].UV[2 * i + 1], extents[c].X, extents[c].Y, place.Quarter);
-      charts[c].UV[2 * i] = (place.Column * cell + t.X * bestScale + margin) * inverse;
-      charts[c].UV[2 * i + 1] = (place.Row * cell + t.Y * bestScale + margin) * inverse;
+      const Point2 t = frame(charts[c].UV[2 * i], charts[c].UV[2 * i + 1]);
+      charts[c].UV[2 * i] = (place.Column * best.Cell + t.X) * inverse;
+      charts[c].UV[2 * i + 1] = (place.Row * best.Cell + t.Y) * inverse;
     }
   }
-  return bestScale;
+  return best.Scale;
 }
 
 } // namespace atlas

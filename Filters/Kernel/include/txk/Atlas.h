@@ -30,18 +30,28 @@
 //     sparse Cholesky factorization (Eigen's SimplicialLDLT). A chart with a flipped or empty uv
 //     triangle, or with two of its uv triangles overlapping, is projected onto its best-fit plane
 //     when every triangle faces that plane within 60 degrees and the projection is clean, and is
-//     split in two (step 4) otherwise. The output therefore has no flipped triangle.
+//     split in two (step 4) otherwise. The output therefore has no flipped triangle. A chart
+//     of 8 or more triangles whose uv fills under 42% of its smallest rectangle (a bent strip,
+//     a ring, a ragged patch) is split in two as well, since it would waste the rest of the
+//     rectangle in the packing (at most twice as many such splits as there were charts).
 //  6. Packing. Every chart is scaled to its 3D area (one common texels-per-unit for the atlas),
 //     rotated to its minimum-area bounding rectangle, and placed by a raster packer: each chart
-//     is rasterized conservatively (every cell its triangles, dilated by half the gutter, touch)
-//     into a bit mask on a working grid (one cell per texel up to 1024 texels, coarser above),
-//     and charts, largest first, go where the mask fits with the lowest top (then leftmost),
-//     trying 4 rotations by 90 degrees (with 64 charts or fewer, also longest side first, the
-//     better packing kept); rows are scanned from the bottom, so small charts fill the holes
-//     between big ones. Fits are tested 64 cells at a time with bit operations, after
-//     a reject on each row's longest free run. The texels-per-unit is the largest one found (a
-//     few packings, each predicting the next scale from the height it used) that fits the
-//     charts into Resolution x Resolution texels.
+//     is rasterized conservatively into a bit mask on a working grid (every cell touched by its
+//     triangles; those on the chart's boundary dilated by half the gutter, since a chart
+//     dilated by d is the chart plus its boundary dilated by d), its three quarter turns are
+//     the mask's bits turned, and charts, largest first, go where a turn of the mask fits
+//     with the lowest top (then leftmost); rows are scanned from the bottom, so small charts
+//     fill the holes between big ones. Each grid row keeps its free cells as intervals: a
+//     mask row's run fits at the columns where a long enough free interval holds it, and
+//     intersecting those columns over the mask's runs finds the leftmost fit without testing
+//     columns one by one. The texels-per-unit is searched coarse to fine: on grids of up to
+//     8, 4, 2 and 1 texels per cell (the coarsest at least 128 cells wide; the finest one cell
+//     per texel up to 1024 texels, coarser above), each
+//     packing's height predicting the next scale; a packing valid on a coarse grid is valid
+//     on the finer ones, so the best is kept. Greedy packings of few charts depend much on
+//     their order, so several orders (rectangle area, longest side, half perimeter, and
+//     rectangle areas jittered with a fixed seed: up to 64 orders, more the fewer the charts)
+//     are ranked on the coarsest grid and the best ones refined.
 //     The gutter: any two charts are at least GutterTexels texels apart at level 0, and half that
 //     from the border. A level-k texel of a mip pyramid is a 2^k x 2^k block of level-0 texels,
 //     so charts g texels apart never share a texel at level k while g >= 2^k. With GutterTexels
@@ -182,6 +192,7 @@ struct AtlasResult
   SeamIndex DiskSplits = 0;           // charts split because they were not disks
   SeamIndex FlipSplits = 0;           // charts split because their LSCM had flips or overlaps
   SeamIndex PlanarFallbacks = 0;      // charts projected after their LSCM had flips or overlaps
+  SeamIndex FillSplits = 0;           // charts split because they filled under 42% of their rectangle
   SeamIndex UnreferencedPoints = 0;
 
   // The distortion of the kept triangles (Triangles in input order, dropped ones omitted:
