@@ -17,6 +17,8 @@
 //   --temp DIR (cached reference, default ./txk-renderer-benchmark), --csv FILE, --gl-plane H
 //   (half-size of the GL square and of the scored region, default 100 world units).
 // Timings are never asserted; the bench-smoke test only checks that a tiny run works.
+#include "TxkBenchmarkScore.h"
+
 #include "vtkTxkApplyTexture.h"
 #include "vtkTxkTextureRenderer.h"
 
@@ -162,18 +164,9 @@ std::vector<float> Quantised(std::vector<float> v)
 void Score(const std::vector<float>& image, const std::vector<float>& reference,
   const std::vector<char>& valid, double& psnr, double& maxError)
 {
-  double se = 0;
-  std::size_t count = 0;
-  maxError = 0;
-  for (std::size_t i = 0; i < valid.size(); ++i)
-    if (valid[i])
-    {
-      const double e = double(image[i]) - reference[i];
-      se += e * e;
-      maxError = std::max(maxError, std::abs(e));
-      ++count;
-    }
-  psnr = count && se > 0 ? 10 * std::log10(double(count) / se) : 99.0;
+  const txkbench::ImageScore score = txkbench::ScoreImage(image, reference, valid, 1);
+  psnr = score.Psnr;
+  maxError = score.MaxError;
 }
 
 double MedianMs(int repeat, const std::function<void()>& frame)

@@ -9,7 +9,9 @@
 // Options: --size N (pixels per image side, default 512), --repeat R (timed runs per order,
 // median reported, default 5), --threads T (the "all cores" column, default all), --scenes a,b,c,
 // --photo FILE (scene c, default assimp's 3DS/IMAGE2.jpg), --temp DIR (texture files and cached
-// references, default ./txk-texture-benchmark), --csv FILE, --plot FILE.png, --montage FILE.png.
+// references, default ./txk-texture-benchmark), --csv FILE, --plot FILE.png, --montage FILE.png,
+// --clock wall|cpu (the one-thread columns in wall time, the default, or in the thread's CPU
+// time: steadier on a loaded machine), --methods SUBSTR,... (only the rows naming one).
 //
 // Scenes (all seen through a pinhole camera above a textured plane; uv and their exact per-pixel
 // derivatives come from ray differentials; pixels whose 1-pixel filter support sees the sky are
@@ -34,9 +36,13 @@
 // most accurate one here; on the anisotropic rows it blends the probes' levels linearly in
 // width; "gauss-probes" is ProbeWeighting::Gaussian, the probe weighting that matches the
 // Gaussian reference). The target lines compare each OIIO mode with Texkit's most accurate
-// variant of it, under each reference.
+// variant of it, under each reference; the anisotropic summary lines compare Texkit's most
+// accurate anisotropic row with OIIO's anisotropic mode and with Texkit's most accurate trilinear
+// row, chosen separately under each reference (the rows are named).
 // The whole-picture comparison with VTK's vtkTexture is TxkRendererBenchmark.cxx.
 // Timings are never asserted; the bench-smoke test only checks that a tiny run works.
+#include "TxkBenchmarkScore.h"
+
 #include "txk/Footprint.h"
 #include "txk/MipPyramid.h"
 #include "txk/TextureImage.h"
@@ -58,6 +64,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -92,6 +99,7 @@ struct Options
   std::string Photo = DefaultPhoto;
   std::string Temp = "txk-texture-benchmark";
   std::string Csv, Plot, Montage;
+  bool CpuTime = false; // one-thread columns in the thread's CPU time instead of wall time
 };
 
 // ---- scenes ----
@@ -204,6 +212,19 @@ bool Photo(const std::string& file, txk::TextureImage& out)
       &pixels[static_cast<std::size_t>(side - 1 - y) * side * 3], side * 3);
   out = txk::TextureImage::FromUInt8(flipped.data(), side, side, 3, txk::ColorEncoding::SRGB);
   return true;
+}
+
+// Now, in ns, for the one-thread columns: wall time, or with cpuTime the calling thread's CPU
+// time, which a machine shared with other jobs inflates far less (caches are still shared).
+double OneThreadNs(bool cpuTime)
+{
+  if (cpuTime)
+  {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return 1e9 * double(t.tv_sec) + double(t.tv_nsec);
+  }
+  return std::chrono::duration<double, std::nano>(Clock::now().time_since_epoch()).count();
 }
 
 // ---- threads ----
@@ -496,23 +517,9 @@ double Median(std::vector<double> v)
 void Score(const Scene& s, const std::vector<float>& image, const std::vector<float>& ref,
   double& psnr, double& maxError)
 {
-  double se = 0;
-  std::size_t count = 0;
-  maxError = 0;
-  for (std::size_t i = 0; i < s.Valid.size(); ++i)
-  {
-    if (!s.Valid[i])
-      continue;
-    for (int ch = 0; ch < s.Channels; ++ch)
-    {
-      const double e = double(image[i * s.Channels + ch]) - ref[i * s.Channels + ch];
-      se += e * e;
-      maxError = std::max(maxError, std::abs(e));
-      ++count;
-    }
-  }
-  const double mse = count ? se / count : 0;
-  psnr = mse > 0 ? 10 * std::log10(1.0 / mse) : 99.0;
+  const txkbench::ImageScore score = txkbench::ScoreImage(image, ref, s.Valid, s.Channels);
+  psnr = score.Psnr;
+  maxError = score.MaxError;
 }
 
 // ---- images ----
@@ -657,7 +664,7 @@ int Usage(const char* argv0)
 {
   std::cerr << "usage: " << argv0
             << " [--size N] [--repeat R] [--threads T] [--scenes a,b,c] [--methods SUBSTR,...] [--photo FILE] [--temp DIR]"
-               " [--csv FILE] [--plot FILE.png] [--montage FILE.png]\n";
+               " [--csv FILE] [--plot FILE.png] [--montage FILE.png] [--clock wall|cpu]\n";
   return 2;
 }
 } // namespace
@@ -691,6 +698,12 @@ int main(int argc, char** argv)
       opt.Plot = v;
     else if (a == "--montage")
       opt.Montage = v;
+    else if (a == "--clock")
+    {
+      if (v != "wall" && v != "cpu")
+        return Usage(argv[0]);
+      opt.CpuTime = v == "cpu";
+    }
     else
       return Usage(argv[0]);
   }
@@ -833,13 +846,13 @@ int main(int argc, char** argv)
       std::vector<float> scratch(r.Image.size());
       for (int k = 0; k < opt.Repeat; ++k)
       {
-        auto t0 = Clock::now();
+        const double t0 = OneThreadNs(opt.CpuTime);
         runner->Run(s, s.Scanline.data(), s.Scanline.size(), r.Image.data());
-        auto t1 = Clock::now();
+        const double t1 = OneThreadNs(opt.CpuTime);
         runner->Run(s, s.Random.data(), s.Random.size(), scratch.data());
-        auto t2 = Clock::now();
-        coherent.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / lookups);
-        random.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count() / lookups);
+        const double t2 = OneThreadNs(opt.CpuTime);
+        coherent.push_back((t1 - t0) / lookups);
+        random.push_back((t2 - t1) / lookups);
       }
       // All cores: one runner per thread, interleaved rows.
       std::vector<std::unique_ptr<Runner>> runners;
@@ -928,26 +941,44 @@ int main(int argc, char** argv)
         mode, upGauss, Met(upGauss >= 4), bestGauss->PsnrGauss, o->PsnrGauss,
         Met(bestGauss->PsnrGauss >= o->PsnrGauss - Tie), bestGauss->Method.c_str());
     }
-    const Result* an = find(key, "txk", "anisotropic 16");
+    // Texkit's most accurate row matching an OIIO mode under one reference (null if none ran).
+    auto best = [&](const char* mode, bool gauss) {
+      const Result* b = nullptr;
+      for (const Result& r : results)
+        if (r.Scene == key && r.Engine == "txk" && r.Match == mode &&
+          (!b || (gauss ? r.PsnrGauss > b->PsnrGauss : r.PsnrArea > b->PsnrArea)))
+          b = &r;
+      return b;
+    };
+    const Result* anArea = best("anisotropic", false);
+    const Result* anGauss = best("anisotropic", true);
+    const Result* triArea = best("trilinear", false);
+    const Result* triGauss = best("trilinear", true);
     const Result* oa = find(key, "oiio", "anisotropic");
-    const Result* tri = find(key, "txk", "mip4 trilinear lecture-d");
     const Result* ewa = find(key, "txk", "ewa 16");
-    if (an && oa && tri && ewa)
+    const bool a = key == "a"; // the dB targets are set for scene a
+    if (anArea && anGauss && oa)
     {
-      const double lps = 1e3 / an->NsCoherent;
-      const bool a = key == "a"; // the dB targets are set for scene a
-      std::printf("  %-12s anisotropic 16 - OIIO anisotropic: %+6.2f dB area%s, %+6.2f dB gauss%s\n",
-        sp->Name.c_str(), an->PsnrArea - oa->PsnrArea, a ? Target(an->PsnrArea - oa->PsnrArea >= 5) : "",
-        an->PsnrGauss - oa->PsnrGauss, a ? Target(an->PsnrGauss - oa->PsnrGauss >= 5) : "");
-      std::printf("  %-12s anisotropic 16 - txk trilinear:    %+6.2f dB area%s, %+6.2f dB gauss%s; "
-                  "%.2f M lookups/s (>= 4: %s)\n",
-        sp->Name.c_str(), an->PsnrArea - tri->PsnrArea, a ? Target(an->PsnrArea - tri->PsnrArea >= 10) : "",
-        an->PsnrGauss - tri->PsnrGauss, a ? Target(an->PsnrGauss - tri->PsnrGauss >= 10) : "", lps,
-        Met(lps >= 4));
-      std::printf("  %-12s ewa 16 - OIIO anisotropic:         %+6.2f dB area (%s), %+6.2f dB gauss (%s)\n",
+      const double upArea = anArea->PsnrArea - oa->PsnrArea, upGauss = anGauss->PsnrGauss - oa->PsnrGauss;
+      std::printf("  %-12s best anisotropic - OIIO anisotropic: %+6.2f dB area%s [txk %s], %+6.2f dB gauss%s [txk %s]\n",
+        sp->Name.c_str(), upArea, a ? Target(upArea >= 5) : "", anArea->Method.c_str(), upGauss,
+        a ? Target(upGauss >= 5) : "", anGauss->Method.c_str());
+    }
+    if (anArea && anGauss && triArea && triGauss)
+    {
+      const double upArea = anArea->PsnrArea - triArea->PsnrArea;
+      const double upGauss = anGauss->PsnrGauss - triGauss->PsnrGauss;
+      const double lpsArea = 1e3 / anArea->NsCoherent, lpsGauss = 1e3 / anGauss->NsCoherent;
+      std::printf("  %-12s best anisotropic - best trilinear:   %+6.2f dB area%s [%s - %s], %+6.2f dB gauss%s [%s - %s]; "
+                  "%.2f / %.2f M lookups/s (>= 4: %s)\n",
+        sp->Name.c_str(), upArea, a ? Target(upArea >= 10) : "", anArea->Method.c_str(),
+        triArea->Method.c_str(), upGauss, a ? Target(upGauss >= 10) : "", anGauss->Method.c_str(),
+        triGauss->Method.c_str(), lpsArea, lpsGauss, Met(std::min(lpsArea, lpsGauss) >= 4));
+    }
+    if (ewa && oa)
+      std::printf("  %-12s ewa 16 - OIIO anisotropic:           %+6.2f dB area (%s), %+6.2f dB gauss (%s)\n",
         sp->Name.c_str(), ewa->PsnrArea - oa->PsnrArea, Met(ewa->PsnrArea - oa->PsnrArea >= 1),
         ewa->PsnrGauss - oa->PsnrGauss, Met(ewa->PsnrGauss - oa->PsnrGauss >= 1));
-    }
     // Which method ranks first under each reference.
     const Result* firstArea = nullptr;
     const Result* firstGauss = nullptr;

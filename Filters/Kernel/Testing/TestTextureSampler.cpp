@@ -261,7 +261,7 @@ TEST(TextureSampler, WidthBlendRulesLerpTheLevelsLinearlyInTheWidth)
   // also with a bias: trilinear equals the lerp of the two bilinear levels it names.
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> uni(-0.4, 0.4);
-  for (txk::LodRule rule : { txk::LodRule::LectureMaxAxis, txk::LodRule::AreaRoot,
+  for (txk::LodRule rule : { txk::LodRule::LectureMaxAxis, txk::LodRule::MajorAxis, txk::LodRule::AreaRoot,
          txk::LodRule::LectureWidthBlend, txk::LodRule::AxisWidthBlend })
   {
     for (int i = 0; i < 200; ++i)
@@ -280,6 +280,76 @@ TEST(TextureSampler, WidthBlendRulesLerpTheLevelsLinearlyInTheWidth)
       for (int ch = 0; ch < 3; ++ch)
       {
         EXPECT_NEAR(got[ch], fine[ch] + w * (coarse[ch] - fine[ch]), 2e-6) << i;
+      }
+    }
+  }
+}
+
+const txk::LodRule AllRules[] = { txk::LodRule::LectureMaxAxis, txk::LodRule::MajorAxis,
+  txk::LodRule::AreaRoot, txk::LodRule::LectureWidthBlend, txk::LodRule::AxisWidthBlend };
+
+TEST(TextureSampler, NearestLevelIsTheRoundedLevelOfDetailForEveryRule)
+{
+  const txk::MipPyramid p(Random(64, 32, 1, 31));
+  const glm::dvec2 uv{ 0.3141, 0.5926 };
+  std::vector<Value> bilinear, point;
+  for (int k = 0; k < p.NumberOfLevels(); ++k)
+  {
+    const txk::MipPyramid level(txk::TextureImage(p.Level(k)));
+    bilinear.push_back(Sample(level, Options(FilterMethod::Bilinear), uv));
+    point.push_back(Sample(level, Options(FilterMethod::Point), uv));
+  }
+  std::mt19937 rng(32);
+  std::uniform_real_distribution<double> uni(-0.3, 0.3);
+  for (txk::LodRule rule : AllRules)
+  {
+    for (int i = 0; i < 300; ++i)
+    {
+      const auto f = Fp(uni(rng), uni(rng), uni(rng), uni(rng));
+      const double bias = i % 2 == 0 ? 0.0 : uni(rng) * 6;
+      const int expected =
+        static_cast<int>(std::floor(txk::LevelOfDetail(f, 64, 32, rule, bias) + 0.5));
+      auto o = Options(FilterMethod::MipNearestLevelBilinear);
+      o.Rule = rule;
+      o.LodBias = bias;
+      EXPECT_EQ(Sample(p, o, uv, f)[0], bilinear[expected][0]) << static_cast<int>(rule) << " " << i;
+      o.Method = FilterMethod::MipNearestLevelPoint;
+      EXPECT_EQ(Sample(p, o, uv, f)[0], point[expected][0]) << static_cast<int>(rule) << " " << i;
+    }
+  }
+}
+
+TEST(TextureSampler, NaNComponentsCountAsZeroAndInfiniteOnesGiveTheAverageForEveryRule)
+{
+  const txk::MipPyramid p(Random(32, 32, 1, 33));
+  const double mean = Mean(p.Level(0), 0);
+  const glm::dvec2 uv{ 0.62, 0.27 };
+  for (txk::LodRule rule : AllRules)
+  {
+    for (FilterMethod m : { FilterMethod::MipNearestLevelPoint, FilterMethod::MipBothLevelsPoint,
+           FilterMethod::MipNearestLevelBilinear, FilterMethod::Trilinear, FilterMethod::Anisotropic,
+           FilterMethod::EWA })
+    {
+      auto o = Options(m);
+      o.Rule = rule;
+      EXPECT_EQ(Sample(p, o, uv, Fp(nan, 3.0 / 32, 2.0 / 32, nan))[0],
+        Sample(p, o, uv, Fp(0, 3.0 / 32, 2.0 / 32, 0))[0])
+        << Name(m) << " " << static_cast<int>(rule);
+      EXPECT_EQ(Sample(p, o, uv, Fp(nan, nan, nan, nan))[0], Sample(p, o, uv, Fp(0, 0, 0, 0))[0])
+        << Name(m) << " " << static_cast<int>(rule);
+      // Zero derivatives: level 0 (EWA: the Gaussian of the texel square around uv).
+      if (m != FilterMethod::EWA)
+      {
+        const FilterMethod level0 = m == FilterMethod::MipNearestLevelPoint || m == FilterMethod::MipBothLevelsPoint
+          ? FilterMethod::Point
+          : FilterMethod::Bilinear;
+        EXPECT_EQ(Sample(p, o, uv, Fp(0, 0, 0, 0))[0], Sample(p, Options(level0), uv)[0]) << Name(m);
+      }
+      // One infinite component, even next to zeros (inf·0 and inf - inf inside the rules).
+      for (const auto& f : { Fp(inf, 0, 0, 0), Fp(0, 0, 0, -inf), Fp(inf, inf, inf, inf),
+             Fp(inf, 0, nan, 1.0 / 32) })
+      {
+        EXPECT_NEAR(Sample(p, o, uv, f)[0], mean, 1e-6) << Name(m) << " " << static_cast<int>(rule);
       }
     }
   }
@@ -580,6 +650,40 @@ TEST(TextureSampler, AnisotropicIsTheMeanOfTrilinearProbesAlongTheMajorAxis)
   EXPECT_NEAR(Sample(p, clamped, uv, Fp(1.0 / 64, 0, 0, 1.0))[0], expected, 1e-6);
 }
 
+TEST(TextureSampler, AnisotropicOnAnIsotropicFootprintIsExactlyOneTrilinearProbe)
+{
+  const txk::MipPyramid p(Random(128, 128, 2, 34));
+  std::mt19937 rng(35);
+  std::uniform_real_distribution<double> angle(0.0, 6.283185307179586), scale(0.0, 6.0), uni(0.0, 1.0);
+  // Rotated and scaled squares: Major = Minor exactly in theory, within rounding in practice.
+  // Every rule whose d is the footprint's radius there (AxisWidthBlend's d is not: it is the
+  // largest component) gives the probe's LOD, with the probe's level blend.
+  for (txk::LodRule rule : { txk::LodRule::LectureMaxAxis, txk::LodRule::MajorAxis,
+         txk::LodRule::AreaRoot, txk::LodRule::LectureWidthBlend })
+  {
+    for (int i = 0; i < 100; ++i)
+    {
+      const double a = std::exp2(scale(rng) - 1.0) / 128, t = angle(rng);
+      const auto f = Fp(a * std::cos(t), a * std::sin(t), -a * std::sin(t), a * std::cos(t));
+      const glm::dvec2 uv{ uni(rng), uni(rng) };
+      auto tri = Options(FilterMethod::Trilinear);
+      tri.Rule = rule;
+      const Value expected = Sample(p, tri, uv, f);
+      for (txk::ProbeWeighting weights : { txk::ProbeWeighting::Box, txk::ProbeWeighting::Gaussian })
+      {
+        auto o = Options(FilterMethod::Anisotropic);
+        o.Rule = rule;
+        o.ProbeWeights = weights;
+        const Value got = Sample(p, o, uv, f);
+        for (int ch = 0; ch < 2; ++ch)
+        {
+          EXPECT_NEAR(got[ch], expected[ch], 1e-6) << static_cast<int>(rule) << " " << i;
+        }
+      }
+    }
+  }
+}
+
 TEST(TextureSampler, AnisotropicWidthBlendRulesBlendTheProbeLevelsLinearlyInWidth)
 {
   const txk::MipPyramid p(Random(64, 64, 1, 21));
@@ -751,6 +855,44 @@ TEST(TextureSampler, EWAOfAConstantIsTheConstant)
       {
         EXPECT_NEAR(v[ch], 0.1f * (ch + 1), 1e-6) << Name(m);
       }
+    }
+  }
+}
+
+// The exact Gaussian-weighted average (sigma in texels, along u) of a texture of constant texel
+// squares whose values depend on the column only: what TxkTextureBenchmark's Gaussian reference
+// computes, here in closed form with erf.
+double GaussianOfTexelSquares(const std::function<double(int)>& column, double centre, double sigma)
+{
+  double sum = 0;
+  for (int i = static_cast<int>(centre - 12 * sigma) - 2; i <= static_cast<int>(centre + 12 * sigma) + 2; ++i)
+  {
+    const double a = (i - centre) / (sigma * std::sqrt(2.0)), b = (i + 1 - centre) / (sigma * std::sqrt(2.0));
+    sum += column(i) * 0.5 * (std::erf(b) - std::erf(a));
+  }
+  return sum;
+}
+
+TEST(TextureSampler, EWAHasThePixelGaussiansVarianceInTexelSpace)
+{
+  // A cosine along u, period 16 texels, constant along v: the Gaussian pixel filter of sigma
+  // 1/sqrt(12) pixel mapped through the footprint attenuates it by a known amount.
+  constexpr double Period = 16;
+  auto column = [](int i) { return 0.5 + 0.5 * std::cos(6.283185307179586 * (i + 0.5) / Period); };
+  const txk::MipPyramid p(Image(64, 64, 1, [&](int x, int, int) { return float(column(x)); }));
+  for (double pixelTexels : { 1.0, 2.0, 6.0 })
+  {
+    // pixelTexels texels per pixel along u (sigma = pixelTexels/sqrt(12)), one along v.
+    const auto f = Fp(pixelTexels / 64, 0, 0, 1.0 / 64);
+    for (double centre : { 0.0, 2.0, 5.3, 8.0 })
+    {
+      const double exact = GaussianOfTexelSquares(
+        [&](int i) { return column(((i % 64) + 64) % 64); }, centre, pixelTexels / std::sqrt(12.0));
+      const float got = Sample(p, Options(FilterMethod::EWA), { centre / 64, 32.5 / 64 }, f)[0];
+      // Within 2e-3 of the exact value (the cut-off at 3 sigma and the texel squares' Gaussian
+      // approximation); at 2 and 6 texels per pixel a Gaussian of twice the variance would miss
+      // the exact values by 6e-3 to 8e-2.
+      EXPECT_NEAR(got, exact, 2e-3) << pixelTexels << " " << centre;
     }
   }
 }

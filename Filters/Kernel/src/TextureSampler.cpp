@@ -223,41 +223,34 @@ TXK_HOT LevelPair PairFor(double lod, int levels)
   return pair;
 }
 
-TXK_HOT int NearestLevel(double lod)
-{
-  return static_cast<int>(lod + 0.5); // lod >= 0: round half up
-}
-
 TXK_HOT double SafeBias(double bias)
 {
   return std::isfinite(bias) ? bias : 0.0;
 }
 
-// log2(x) for finite x > 0 to about 1e-8 (exact at powers of two), without the library call:
-// x = 2^e · m with m in [√½, √2), log2(m) = 2/ln2 · atanh(t), t = (m-1)/(m+1), |t| < 0.172.
-// Anything else goes to std::log2 (0 -> -inf, inf -> inf, subnormals).
+// log2(x) for the LODs, within 4e-7 (exact at powers of two), without the library call and
+// without a data-dependent branch: x = 2^e · m with m in [1, 2), log2(m) = t·P(t) with t = m - 1
+// and P a degree-6 least-squares fit over Chebyshev nodes (fitted for Texkit, P(1) = 1 so that
+// the LOD is continuous across powers of two). Zero, subnormals, inf and negative numbers go to
+// std::log2 (0 -> -inf, inf -> inf).
 TXK_HOT double FastLog2(double x)
 {
   std::uint64_t bits;
   std::memcpy(&bits, &x, sizeof bits);
-  const int biased = static_cast<int>((bits >> 52) & 0x7ff);
-  if (biased == 0 || biased == 0x7ff || (bits >> 63) != 0)
+  const int biased = static_cast<int>(bits >> 52); // includes the sign bit: negative x is >= 0x800
+  if (biased == 0 || biased >= 0x7ff)
   {
     return std::log2(x);
   }
-  int e = biased - 1023;
   bits = (bits & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL; // m in [1, 2)
   double m;
   std::memcpy(&m, &bits, sizeof m);
-  if (m > 1.4142135623730951)
-  {
-    m *= 0.5;
-    ++e;
-  }
-  const double t = (m - 1.0) / (m + 1.0);
-  const double t2 = t * t;
-  const double series = t * (2.0 + t2 * (2.0 / 3 + t2 * (2.0 / 5 + t2 * (2.0 / 7 + t2 * (2.0 / 9)))));
-  return e + series * 1.4426950408889634; // ln(m) · 1/ln2
+  const double t = m - 1.0, t2 = t * t, t4 = t2 * t2;
+  // Estrin's scheme: three short chains instead of one of seven multiply-adds.
+  const double low = 1.4426627646241632 - 0.7204878271500493 * t;
+  const double mid = 0.47291558103406395 - 0.3239718194977484 * t;
+  const double high = (0.191330313582602 - 0.07731441525765065 * t) + 0.014865402664962724 * t2;
+  return (biased - 1023) + t * (low + t2 * mid + t4 * high);
 }
 
 // Trilinear (or its one-level form) at a given LOD into acc with a weight.
@@ -270,6 +263,29 @@ TXK_HOT void TrilinearAdd(const Context& ctx, const Level& fine, const Level& co
   {
     BilinearAdd<C, RepeatMask>(ctx, coarse, uv, weight * pair.T, acc);
   }
+}
+
+// The footprint's texel-space edges on level 0, ex = (Ux, Vx), ey = (Uy, Vy), with NaN components
+// counted as 0 (Footprint.h).
+struct TexelJacobian
+{
+  double Ux, Vx, Uy, Vy;
+};
+
+TXK_HOT double ZeroIfNaN(double x)
+{
+  return x == x ? x : 0.0;
+}
+
+TXK_HOT TexelJacobian JacobianOf(const Level& base, const Footprint& f)
+{
+  TexelJacobian j{ f.dUVdx.x * base.DWidth, f.dUVdx.y * base.DHeight, f.dUVdy.x * base.DWidth,
+    f.dUVdy.y * base.DHeight };
+  if (std::isnan(j.Ux + j.Vx + j.Uy + j.Vy)) // rare: one test instead of four
+  {
+    j = { ZeroIfNaN(j.Ux), ZeroIfNaN(j.Vx), ZeroIfNaN(j.Uy), ZeroIfNaN(j.Vy) };
+  }
+  return j;
 }
 
 // ---- Anisotropic ----
@@ -300,6 +316,70 @@ TXK_HOT LevelPair WidthBlendPair(double d, double bias, int levels)
   return { e, t > 0.0f ? e + 1 : e, t }; // m = 1: one level only (as PairFor)
 }
 
+// What an isotropic LOD rule measures of the footprint: the width d for the width-blend rules
+// (levels lerped linearly in d), d² for the others (levels lerped by the fraction of
+// log2(d) = log2(d²)/2, so no square root). Every rule is one small expression of the Jacobian:
+// LevelOfDetail (Footprint.h) without its calls. An infinite component gives an infinite d (the
+// coarsest level), as in FootprintWidth; inf - inf, the only NaN left once NaN components are 0,
+// counts as infinite.
+struct RuleMeasure
+{
+  double Value; // d or d², >= 0 or +inf
+  bool WidthBlend;
+};
+
+TXK_HOT RuleMeasure MeasureFor(const TexelJacobian& j, LodRule rule)
+{
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const double ex2 = j.Ux * j.Ux + j.Vx * j.Vx;
+  const double ey2 = j.Uy * j.Uy + j.Vy * j.Vy;
+  switch (rule)
+  {
+    case LodRule::AxisWidthBlend:
+      return { std::max(std::max(std::abs(j.Ux), std::abs(j.Vx)),
+                 std::max(std::abs(j.Uy), std::abs(j.Vy))),
+        true };
+    case LodRule::LectureWidthBlend:
+      return { std::sqrt(ex2 > ey2 ? ex2 : ey2), true };
+    case LodRule::AreaRoot:
+    {
+      const double d2 = std::abs(j.Ux * j.Vy - j.Vx * j.Uy);
+      return { d2 == d2 ? d2 : inf, false };
+    }
+    case LodRule::MajorAxis:
+    {
+      // The large eigenvalue of J Jᵀ (as EllipseAxes).
+      const double m00 = j.Ux * j.Ux + j.Uy * j.Uy, m11 = j.Vx * j.Vx + j.Vy * j.Vy;
+      const double m01 = j.Ux * j.Vx + j.Uy * j.Vy, half = 0.5 * (m00 - m11);
+      const double d2 = 0.5 * (m00 + m11) + std::sqrt(half * half + m01 * m01);
+      return { d2 == d2 ? d2 : inf, false };
+    }
+    default: // LectureMaxAxis
+      return { ex2 > ey2 ? ex2 : ey2, false };
+  }
+}
+
+// The two levels (and the coarser one's weight) of a rule's measure.
+TXK_HOT LevelPair MeasurePair(const RuleMeasure& measure, double bias, int levels)
+{
+  if (measure.WidthBlend)
+  {
+    return WidthBlendPair(measure.Value, bias, levels);
+  }
+  return PairFor(
+    std::clamp(0.5 * FastLog2(measure.Value) + bias, 0.0, static_cast<double>(levels - 1)), levels);
+}
+
+// How many box probes an anisotropic lookup takes: N = ceil(Major/Minor - ProbeCountSlack),
+// clamped to [1, MaxAnisotropy], each probe as wide as the N-th part of the major axis and never
+// narrower than the minor one. The slack only absorbs rounding, so that an isotropic footprint
+// (whose computed ratio may come out as 1 + 1e-16) is one trilinear probe. A larger slack (one
+// probe of width Major for footprints up to 1 + slack times longer than wide) was measured on
+// TxkTextureBenchmark's zone plate (b, ratios mostly 1-1.4): 0.1, 0.25 and 0.5 lost 0.3, 1.4 and
+// 1.4 dB against the box reference for 10-20 % less time, and left the anisotropic method below
+// OpenImageIO's there; two probes of width Minor approximate the pixel's box better than one.
+constexpr double ProbeCountSlack = 1e-3;
+
 // Gaussian-weighted probes (ProbeWeighting::Gaussian). Along the major axis the target is a
 // Gaussian of the one-pixel box's variance, sigma² = Major²/12; the probes' own filter (a level-k
 // bilinear tap is a 2^k box convolved with a 2^k tent) already adds about ProbeVariance·width²
@@ -311,87 +391,119 @@ TXK_HOT LevelPair WidthBlendPair(double d, double bias, int levels)
 // measured lower or slower).
 constexpr double GaussianProbeReach = 2.5;
 constexpr double GaussianProbeVariance = 0.1;
+constexpr int GaussianProbeMaxHalf = 64;
 
-template <int C, bool RepeatMask>
-void GaussianProbesAdd(const Context& ctx, const glm::dvec2& uv, const FootprintAxes& axes,
-  double width, const Level& fine, const Level& coarse, const LevelPair& pair, float* acc)
+// Probe i of 2h + 1 sits at i·reach·sigma/h, so its normalised weight depends on h and |i| only:
+// all of them, computed once. Row h - 1 holds the weights of |i| = 0 .. h.
+struct GaussianProbeWeights
 {
-  const Level& base = ctx.At(0);
-  const double sigma2 =
-    axes.Major * axes.Major / 12.0 - GaussianProbeVariance * width * width;
-  // width > 0 here unless Major is 0 too (then sigma2 = 0): no division by 0.
-  const int half = sigma2 > 0.0
-    ? static_cast<int>(std::min(64.0, std::ceil(GaussianProbeReach * std::sqrt(sigma2) / width)))
-    : 0;
-  if (half == 0)
-  {
-    TrilinearAdd<C, RepeatMask>(ctx, fine, coarse, pair, uv, 1.0f, acc);
-    return;
-  }
-  const double sigma = std::sqrt(sigma2);
-  const double spacing = GaussianProbeReach * sigma / half; // texels, <= width
-  const glm::dvec2 step{ axes.MajorDirection.x * spacing / base.DWidth,
-    axes.MajorDirection.y * spacing / base.DHeight };
-  float weights[2 * 64 + 1];
-  double total = 0.0;
+  float W[GaussianProbeMaxHalf][GaussianProbeMaxHalf + 1];
+};
+
+const GaussianProbeWeights& ProbeWeightTable()
+{
+  static const GaussianProbeWeights table = [] {
+    GaussianProbeWeights t{};
+    for (int h = 1; h <= GaussianProbeMaxHalf; ++h)
+    {
+      double w[GaussianProbeMaxHalf + 1];
+      double total = 0.0;
+      for (int i = 0; i <= h; ++i)
+      {
+        const double x = GaussianProbeReach * i / h; // in sigmas
+        w[i] = std::exp(-0.5 * x * x);
+        total += i == 0 ? w[i] : 2.0 * w[i];
+      }
+      for (int i = 0; i <= h; ++i)
+      {
+        t.W[h - 1][i] = static_cast<float>(w[i] / total);
+      }
+    }
+    return t;
+  }();
+  return table;
+}
+
+// acc += weight · Σ_i w_i · bilinear at centre + i·step (uv), |i| <= half: the Gaussian probes on
+// one level, weights from the table.
+template <int C, bool RepeatMask>
+inline void BilinearGaussianLineAdd(const Context& ctx, const Level& level, const glm::dvec2& centre,
+  const glm::dvec2& step, int half, const float* weights, float weight, float* acc)
+{
+  const double x0 = centre.x * level.DWidth - 0.5, y0 = centre.y * level.DHeight - 0.5;
+  const double dx = step.x * level.DWidth, dy = step.y * level.DHeight;
   for (int i = -half; i <= half; ++i)
   {
-    const double x = i * spacing / sigma;
-    const double w = std::exp(-0.5 * x * x);
-    weights[i + half] = static_cast<float>(w);
-    total += w;
-  }
-  const glm::dvec2 first = uv - step * static_cast<double>(half);
-  for (int i = 0; i <= 2 * half; ++i)
-  {
-    const float w = static_cast<float>(weights[i] / total);
-    TrilinearAdd<C, RepeatMask>(ctx, fine, coarse, pair, first + step * static_cast<double>(i), w, acc);
+    BilinearAtTexel<C, RepeatMask>(
+      ctx, level, x0 + i * dx, y0 + i * dy, weight * weights[i < 0 ? -i : i], acc);
   }
 }
 
 template <int C, bool RepeatMask>
 void AnisotropicAdd(const Context& ctx, const SampleOptions& options, const glm::dvec2& uv,
-  const Footprint& footprint, float* acc)
+  const Footprint& raw, float* acc)
 {
   const Level& base = ctx.At(0);
-  const FootprintAxes axes =
-    EllipseAxes(footprint, static_cast<int>(base.Width), static_cast<int>(base.Height));
+  const TexelJacobian j = JacobianOf(base, raw);
+  const FootprintAxes axes = EllipseAxes(glm::dvec2{ j.Ux, j.Vx }, glm::dvec2{ j.Uy, j.Vy });
   if (!axes.Finite())
   {
     BilinearAdd<C>(ctx, ctx.At(ctx.Levels - 1), uv, 1.0f, acc);
     return;
   }
   const int maxAniso = std::clamp(options.MaxAnisotropy, 1, 64);
-  int probes = 1;
-  if (axes.Minor * maxAniso <= axes.Major)
-  {
-    probes = axes.Major > 0.0 ? maxAniso : 1;
-  }
-  else
-  {
-    probes = std::max(1, static_cast<int>(std::ceil(axes.Major / axes.Minor)));
-  }
-  const double width = std::max(axes.Minor, axes.Major / maxAniso);
+  // Major <= Minor · ratio; ratio is inf for Minor = 0 (then clamped), NaN only for Major = 0.
+  const double ratio = axes.Major / axes.Minor;
+  const int probes = ratio - ProbeCountSlack > maxAniso
+    ? maxAniso
+    : std::max(1, static_cast<int>(std::ceil(ratio - ProbeCountSlack))); // NaN -> 1
+  const double width = std::max(axes.Minor, axes.Major / probes);
   // The width-blend rules also blend the probes' levels linearly in width (sharper, see
   // LodRule::LectureWidthBlend); the other rules by log2(width).
+  const RuleMeasure measure{ width, true };
   const bool widthBlend =
     options.Rule == LodRule::LectureWidthBlend || options.Rule == LodRule::AxisWidthBlend;
-  const LevelPair pair = widthBlend
-    ? WidthBlendPair(width, SafeBias(options.LodBias), ctx.Levels)
-    : PairFor(std::clamp(FastLog2(width) + SafeBias(options.LodBias), 0.0, double(ctx.Levels - 1)),
-        ctx.Levels);
+  const LevelPair pair = MeasurePair(widthBlend ? measure : RuleMeasure{ width * width, false },
+    SafeBias(options.LodBias), ctx.Levels);
   const Level& fine = ctx.At(pair.Fine);
   const Level& coarse = ctx.At(pair.Coarse);
+  if (probes == 1 && (options.ProbeWeights == ProbeWeighting::Box ||
+                       axes.Major * axes.Major <= 12.0 * GaussianProbeVariance * width * width))
+  {
+    // One probe (both weightings: the Gaussian's sigma² below is <= 0 then): plain trilinear, no
+    // probe line to set up.
+    TrilinearAdd<C, RepeatMask>(ctx, fine, coarse, pair, uv, 1.0f, acc);
+    return;
+  }
+  if (options.ProbeWeights == ProbeWeighting::Gaussian)
+  {
+    const double sigma2 = axes.Major * axes.Major / 12.0 - GaussianProbeVariance * width * width;
+    // width > 0 here unless Major is 0 too (then sigma2 = 0): no division by 0.
+    const int half = sigma2 > 0.0
+      ? static_cast<int>(std::min<double>(GaussianProbeMaxHalf,
+          std::ceil(GaussianProbeReach * std::sqrt(sigma2) / width)))
+      : 0;
+    if (half <= 0)
+    {
+      TrilinearAdd<C, RepeatMask>(ctx, fine, coarse, pair, uv, 1.0f, acc);
+      return;
+    }
+    const double spacing = GaussianProbeReach * std::sqrt(sigma2) / half; // texels, <= width
+    const glm::dvec2 step{ axes.MajorDirection.x * spacing / base.DWidth,
+      axes.MajorDirection.y * spacing / base.DHeight };
+    const float* weights = ProbeWeightTable().W[half - 1];
+    BilinearGaussianLineAdd<C, RepeatMask>(ctx, fine, uv, step, half, weights, 1.0f - pair.T, acc);
+    if (pair.T > 0.0f)
+    {
+      BilinearGaussianLineAdd<C, RepeatMask>(ctx, coarse, uv, step, half, weights, pair.T, acc);
+    }
+    return;
+  }
   // Probe spacing in uv: Major texels along the axis, split into `probes` equal parts.
   const double spacing = axes.Major / probes;
   const glm::dvec2 step{ axes.MajorDirection.x * spacing / base.DWidth,
     axes.MajorDirection.y * spacing / base.DHeight };
   const glm::dvec2 first = uv - step * (0.5 * (probes - 1));
-  if (options.ProbeWeights == ProbeWeighting::Gaussian)
-  {
-    GaussianProbesAdd<C, RepeatMask>(ctx, uv, axes, width, fine, coarse, pair, acc);
-    return;
-  }
   const float weight = 1.0f / static_cast<float>(probes);
   // Level by level (the same as trilinear per probe, with better locality).
   BilinearLineAdd<C, RepeatMask>(ctx, fine, first, step, probes, weight * (1.0f - pair.T), acc);
@@ -402,19 +514,56 @@ void AnisotropicAdd(const Context& ctx, const SampleOptions& options, const glm:
 }
 
 // ---- EWA ----
-constexpr int GaussianTableSize = 1024;
-constexpr double GaussianAlpha = 2.0;
+// The pixel filter EWA approximates: a Gaussian of variance EWAPixelVariance per screen axis (the
+// one-pixel box's 1/12: sigma = 1/√12 px, as TxkTextureBenchmark's Gaussian reference), mapped to
+// texel space: Σ = EWAPixelVariance · J Jᵀ = EWAPixelVariance (Major² e1 e1ᵀ + Minor² e2 e2ᵀ), the
+// minor axis widened to >= Major/MaxAnisotropy. One level is read: the finest one where the minor
+// sigma spans at least EWAMinorSigma of its texels, so that a lookup touches about
+// π·EWACutoffSigmas²·(2..4)·EWAMinorSigma²·anisotropy texels. A texel is a square of constant
+// value, so its exact weight is the Gaussian's integral over its square, close to the Gaussian
+// widened by the square's own variance, EWAReconstructionVariance = 1/12 texel². That term also
+// keeps magnified lookups smooth with no holes, and as the footprint shrinks to a point the lookup
+// tends to the texel under uv, as the exact box average does. Weights are truncated at
+// EWACutoffSigmas sigmas, shifted to reach 0 there (continuous) and renormalised; the nominal
+// variance is scaled so that the cut, shifted weight keeps the wanted variance.
+// Measured on TxkTextureBenchmark (dB against the area / Gaussian references, scenes a / b / c):
+// with all of the above 31.2 / 42.0, 31.5 / 41.0, 44.6 / 52.8. The cut-off at 3 sigmas (the Gaussian
+// reference's own) against 2.5 gained 1.8-2.6 / 6-8 dB on every scene for 20-50 % more time;
+// EWAMinorSigma 0.4 against 0.5 gave the same dB in 20-30 % less time, 0.3 lost 3 dB on the zone
+// plate (its coarser levels have lost the fine rings); blending the next coarser level as well
+// (pbrt's trilinear EWA) cost 50 % more time for +0.1 to -0.4 dB; without the variance scaling the
+// scores were 29.5 / 41.4, 28.8 / 39.6, 42.6 / 52.9 (a reconstruction term of 0.11 made up for it
+// partly, 0.06 or 0.1 with the scaling scored lower).
+constexpr double EWAPixelVariance = 1.0 / 12.0;
+constexpr double EWAMinorSigma = 0.4;
+constexpr double EWAReconstructionVariance = 1.0 / 12.0;
+constexpr double EWACutoffSigmas = 3.0;
 
-// exp(-α r²) - exp(-α) for r² in [0, 1], sampled at r² = i / GaussianTableSize, plus a guard.
+// The variance per axis of the weight exp(-r²/2) - exp(-c²/2) on the disc r < c (2D), as a
+// fraction of the untruncated Gaussian's: cutting and shifting narrow the filter (0.880 at c = 3),
+// so the Gaussian's nominal variance is divided by this to keep the wanted one.
+inline double CutGaussianVarianceFactor(double c)
+{
+  const double e = std::exp(-0.5 * c * c), c2 = c * c;
+  const double weightedR2 = 0.5 * (2.0 - (c2 + 2.0) * e - 0.25 * c2 * c2 * e); // ∫ w r³/2 dr
+  const double weight = 1.0 - e - 0.5 * c2 * e;                                 // ∫ w r dr
+  return weightedR2 / weight;
+}
+const double EWAVarianceScale = 1.0 / CutGaussianVarianceFactor(EWACutoffSigmas);
+constexpr int GaussianTableSize = 1024;
+
+// exp(-α u) - exp(-α) for u = r²/cutoff² in [0, 1] (α = cutoff²/2, so that the weight is
+// exp(-r²/2) in sigmas), sampled at u = i / GaussianTableSize, plus a guard.
 const std::array<float, GaussianTableSize + 2>& GaussianTable()
 {
   static const std::array<float, GaussianTableSize + 2> table = [] {
     std::array<float, GaussianTableSize + 2> t{};
-    const double floor = std::exp(-GaussianAlpha);
+    const double alpha = 0.5 * EWACutoffSigmas * EWACutoffSigmas;
+    const double floor = std::exp(-alpha);
     for (int i = 0; i <= GaussianTableSize; ++i)
     {
-      const double r2 = static_cast<double>(i) / GaussianTableSize;
-      t[i] = static_cast<float>(std::exp(-GaussianAlpha * r2) - floor);
+      const double u = static_cast<double>(i) / GaussianTableSize;
+      t[i] = static_cast<float>(std::exp(-alpha * u) - floor);
     }
     t[GaussianTableSize + 1] = 0.0f;
     return t;
@@ -430,8 +579,9 @@ inline float GaussianWeight(const float* table, double r2)
   return table[i] + f * (table[i + 1] - table[i]);
 }
 
-// Normalised EWA over one level; the ellipse is given by its covariance in level-0 texels.
-// Returns false if no texel got weight (cannot happen with semi-axes >= 1, kept as a guard).
+// Normalised EWA over level k; the Gaussian's covariance is given in level-0 texels.
+// Returns false if no texel got weight (cannot happen with variances >= the reconstruction term,
+// kept as a guard).
 template <int C>
 bool EWALevel(const Context& ctx, int k, const glm::dvec2& uv, double c00, double c01,
   double c11, float* out)
@@ -444,25 +594,28 @@ bool EWALevel(const Context& ctx, int k, const glm::dvec2& uv, double c00, doubl
     std::copy(level.Data, level.Data + C, out); // every texel the ellipse can touch is this one
     return true;
   }
-  // The covariance in this level's texels.
+  // The covariance in this level's texels, plus the texel square's own variance.
   const double sx = level.DWidth / base.DWidth;
   const double sy = level.DHeight / base.DHeight;
-  c00 *= sx * sx;
-  c01 *= sx * sy;
-  c11 *= sy * sy;
-  // Widen to >= 1 texel per semi-axis (no holes when magnifying) and bound the work (only the
-  // coarsest level can get large ellipses: elsewhere the LOD keeps them to a few texels).
-  const double maxVariance = coarsest ? 64.0 : 262144.0;
+  c00 = EWAVarianceScale * (c00 * sx * sx + EWAReconstructionVariance);
+  c01 *= EWAVarianceScale * sx * sy;
+  c11 = EWAVarianceScale * (c11 * sy * sy + EWAReconstructionVariance);
+  // Bound the variances below (rounding only: both are >= the reconstruction term) and above (the
+  // work; only the coarsest level can get large ones: elsewhere the level choice keeps the minor
+  // sigma within 2·EWAMinorSigma texels).
+  const double maxVariance = coarsest ? 16.0 : 65536.0;
   const double half = 0.5 * (c00 - c11);
   const double root = std::sqrt(half * half + c01 * c01);
   const double mean = 0.5 * (c00 + c11);
-  const double l1 = std::clamp(mean + root, 1.0, maxVariance);
-  const double l2 = std::clamp(mean - root, 1.0, maxVariance);
+  const double cut2 = EWACutoffSigmas * EWACutoffSigmas;
+  // Eigenvalues scaled so that r = 1 is the cut-off.
+  const double l1 = cut2 * std::clamp(mean + root, EWAReconstructionVariance, maxVariance);
+  const double l2 = cut2 * std::clamp(mean - root, EWAReconstructionVariance, maxVariance);
   glm::dvec2 v1 = half >= 0.0 ? glm::dvec2{ half + root, c01 } : glm::dvec2{ c01, root - half };
   const double n1 = std::sqrt(v1.x * v1.x + v1.y * v1.y);
   v1 = n1 > 0.0 ? v1 / n1 : glm::dvec2{ 1.0, 0.0 };
   const glm::dvec2 v2{ -v1.y, v1.x };
-  // Covariance after widening (for the row extent) and its inverse, the quadratic form r².
+  // The cut-off ellipse's covariance (for the row extent) and its inverse, the quadratic form r².
   const double e11 = l1 * v1.y * v1.y + l2 * v2.y * v2.y;
   const double qa = v1.x * v1.x / l1 + v2.x * v2.x / l2;
   const double qb = v1.x * v1.y / l1 + v2.x * v2.y / l2;
@@ -491,6 +644,8 @@ bool EWALevel(const Context& ctx, int k, const glm::dvec2& uv, double c00, doubl
     const int colFirst = static_cast<int>(std::ceil(fx + (-b - s) / qa));
     const int colLast = static_cast<int>(std::floor(fx + (-b + s) / qa));
     const std::int64_t y = WrapFast(by + j, level.Height, level.MaskY, ctx.WrapV);
+    float rowSum[C] = {};
+    float rowWeight = 0.0f;
     for (int i = colFirst; i <= colLast; ++i)
     {
       const double dx = i - fx;
@@ -505,10 +660,16 @@ bool EWALevel(const Context& ctx, int k, const glm::dvec2& uv, double c00, doubl
         (x | y) < 0 ? ctx.Border : level.Data + (y * level.Width + x) * C;
       for (int ch = 0; ch < C; ++ch)
       {
-        sum[ch] += static_cast<double>(w) * texel[ch];
+        rowSum[ch] += w * texel[ch];
       }
-      weightSum += w;
+      rowWeight += w;
     }
+    // Rows in float, the total in double: a row holds at most a few hundred texels.
+    for (int ch = 0; ch < C; ++ch)
+    {
+      sum[ch] += rowSum[ch];
+    }
+    weightSum += rowWeight;
   }
   if (!(weightSum > 0.0))
   {
@@ -523,11 +684,11 @@ bool EWALevel(const Context& ctx, int k, const glm::dvec2& uv, double c00, doubl
 
 template <int C>
 void EWAAdd(const Context& ctx, const SampleOptions& options, const glm::dvec2& uv,
-  const Footprint& footprint, float* acc)
+  const Footprint& raw, float* acc)
 {
   const Level& base = ctx.At(0);
-  const FootprintAxes axes =
-    EllipseAxes(footprint, static_cast<int>(base.Width), static_cast<int>(base.Height));
+  const TexelJacobian j = JacobianOf(base, raw);
+  const FootprintAxes axes = EllipseAxes(glm::dvec2{ j.Ux, j.Vx }, glm::dvec2{ j.Uy, j.Vy });
   if (!axes.Finite() || axes.Major > 1e150)
   {
     BilinearAdd<C>(ctx, ctx.At(ctx.Levels - 1), uv, 1.0f, acc);
@@ -535,34 +696,31 @@ void EWAAdd(const Context& ctx, const SampleOptions& options, const glm::dvec2& 
   }
   const int maxAniso = std::clamp(options.MaxAnisotropy, 1, 64);
   const double major = axes.Major;
-  const double minor = std::max(axes.Minor, major / maxAniso);
-  const double lod =
-    std::clamp(std::log2(minor) + SafeBias(options.LodBias), 0.0, double(ctx.Levels - 1));
-  const LevelPair pair = PairFor(lod, ctx.Levels);
-  // Covariance of the ellipse in level-0 texels: major² e1 e1ᵀ + minor² e2 e2ᵀ.
+  const double minor = std::max(axes.Minor, major / maxAniso); // widened, never shortened
+  // The finest level where the minor sigma spans >= EWAMinorSigma texels (log2(0) = -inf: 0).
+  const double minorSigma = std::sqrt(EWAPixelVariance) * minor;
+  const double lod = std::clamp(
+    std::log2(minorSigma / EWAMinorSigma) + SafeBias(options.LodBias), 0.0, double(ctx.Levels - 1));
+  // Σ in level-0 texels.
   const glm::dvec2 e1 = axes.MajorDirection;
   const glm::dvec2 e2{ -e1.y, e1.x };
-  const double a2 = major * major;
-  const double b2 = minor * minor;
+  const double a2 = EWAPixelVariance * major * major;
+  const double b2 = EWAPixelVariance * minor * minor;
   const double c00 = a2 * e1.x * e1.x + b2 * e2.x * e2.x;
   const double c01 = a2 * e1.x * e1.y + b2 * e2.x * e2.y;
   const double c11 = a2 * e1.y * e1.y + b2 * e2.y * e2.y;
-  float fine[C];
-  if (!EWALevel<C>(ctx, pair.Fine, uv, c00, c01, c11, fine))
+  // A Gaussian wider than the texture along both of its axes (sigma >= the side) averages the
+  // periods of a repeating texture alike: its average (to about 1 % of the contrast, from the
+  // cut-off), i.e. the coarsest level, far cheaper.
+  const bool wholeTexture = c00 >= base.DWidth * base.DWidth && c11 >= base.DHeight * base.DHeight;
+  const int level = wholeTexture ? ctx.Levels - 1 : static_cast<int>(lod); // lod >= 0: floor
+  float value[C];
+  if (!EWALevel<C>(ctx, level, uv, c00, c01, c11, value))
   {
-    BilinearAdd<C>(ctx, ctx.At(pair.Fine), uv, 1.0f, acc);
+    BilinearAdd<C>(ctx, ctx.At(level), uv, 1.0f, acc);
     return;
   }
-  float coarse[C];
-  if (pair.T > 0.0f && EWALevel<C>(ctx, pair.Coarse, uv, c00, c01, c11, coarse))
-  {
-    for (int ch = 0; ch < C; ++ch)
-    {
-      acc[ch] += fine[ch] + pair.T * (coarse[ch] - fine[ch]);
-    }
-    return;
-  }
-  Accumulate<C>(acc, fine, 1.0f);
+  Accumulate<C>(acc, value, 1.0f);
 }
 
 // ---- Area ----
@@ -836,127 +994,45 @@ void AreaAdd(const Context& ctx, const glm::dvec2& uv, const Footprint& footprin
 
 // ---- dispatch ----
 
-// The lecture's d² = max(|ex|², |ey|²) in level-0 texels², NaN if a derivative is NaN.
-TXK_HOT double LectureWidthSquared(const Level& base, const Footprint& f)
+// The nearest level of a rule's measure, the level of the larger lerp weight: for the width-blend
+// rules the coarser level from m >= 1.5; for the others
+// round(log2(d²·4^bias)/2) half up straight from the exponent e of d²·4^bias = m·2^e
+// (m in [1, 2)): floor((e + 1) / 2), no logarithm.
+TXK_HOT int MeasureNearestLevel(const RuleMeasure& measure, double bias, int levels)
 {
-  const double ux = f.dUVdx.x * base.DWidth, vx = f.dUVdx.y * base.DHeight;
-  const double uy = f.dUVdy.x * base.DWidth, vy = f.dUVdy.y * base.DHeight;
-  const double ex = ux * ux + vx * vx, ey = uy * uy + vy * vy;
-  if (std::isnan(ex + ey))
+  if (measure.WidthBlend)
   {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  return ex > ey ? ex : ey;
-}
-
-// The binary exponent of a finite x > 0 (x = m·2^e, m in [1, 2)) and m; false for 0, subnormal,
-// inf (or NaN, negative).
-TXK_HOT bool Exponent(double x, int& e, double& m)
-{
-  std::uint64_t bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  const int biased = static_cast<int>(bits >> 52); // sign 0 for x >= 0
-  if (biased == 0 || biased >= 0x7ff)
-  {
-    return false;
-  }
-  e = biased - 1023;
-  bits = (bits & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL;
-  std::memcpy(&m, &bits, sizeof m);
-  return true;
-}
-
-// AxisWidthBlend's d = max |component| of the texel-space edges, NaN if a derivative is NaN.
-TXK_HOT double AxisWidth(const Level& base, const Footprint& f)
-{
-  const double ux = std::abs(f.dUVdx.x * base.DWidth), vx = std::abs(f.dUVdx.y * base.DHeight);
-  const double uy = std::abs(f.dUVdy.x * base.DWidth), vy = std::abs(f.dUVdy.y * base.DHeight);
-  if (std::isnan(ux + vx + uy + vy))
-  {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-  const double a = ux > vx ? ux : vx, b = uy > vy ? uy : vy;
-  return a > b ? a : b;
-}
-
-// LevelOfDetail (Footprint.h) for the level-0 size, without its per-call overheads: the lecture's
-// and the area-root rules straight from the derivatives, the others through Footprint.cpp (as are
-// NaN derivatives, which count as 0 there, and inf - inf determinants).
-TXK_HOT double IsotropicLod(const Context& ctx, const SampleOptions& options, const Footprint& raw)
-{
-  const Level& base = ctx.At(0);
-  // Both fast rules give d² (log2(d) = log2(d²)/2; log2(0) = -inf, clamped to level 0).
-  double d2 = std::numeric_limits<double>::quiet_NaN();
-  if (options.Rule == LodRule::LectureMaxAxis)
-  {
-    d2 = LectureWidthSquared(base, raw);
-  }
-  else if (options.Rule == LodRule::AreaRoot)
-  {
-    // d² = |det J| in texels².
-    d2 = std::abs((raw.dUVdx.x * base.DWidth) * (raw.dUVdy.y * base.DHeight) -
-      (raw.dUVdx.y * base.DHeight) * (raw.dUVdy.x * base.DWidth));
-  }
-  if (!std::isnan(d2))
-  {
-    return std::clamp(0.5 * FastLog2(d2) + SafeBias(options.LodBias), 0.0,
-      static_cast<double>(ctx.Levels - 1));
-  }
-  return LevelOfDetail(raw, static_cast<int>(base.Width), static_cast<int>(base.Height),
-    options.Rule, options.LodBias);
-}
-
-// The width d of the width-blend rules, NaN for the other rules or NaN derivatives.
-TXK_HOT double BlendWidth(const Context& ctx, const SampleOptions& options, const Footprint& raw)
-{
-  if (options.Rule == LodRule::AxisWidthBlend)
-  {
-    return AxisWidth(ctx.At(0), raw);
-  }
-  if (options.Rule == LodRule::LectureWidthBlend)
-  {
-    return std::sqrt(LectureWidthSquared(ctx.At(0), raw));
-  }
-  return std::numeric_limits<double>::quiet_NaN();
-}
-
-// The two levels (and the coarser one's weight) of the isotropic rules.
-TXK_HOT LevelPair IsotropicPair(const Context& ctx, const SampleOptions& options, const Footprint& raw)
-{
-  const double d = BlendWidth(ctx, options, raw);
-  if (!std::isnan(d))
-  {
-    return WidthBlendPair(d, SafeBias(options.LodBias), ctx.Levels);
-  }
-  return PairFor(IsotropicLod(ctx, options, raw), ctx.Levels);
-}
-
-// The nearest level of the isotropic rules: round(lod) half up. For the lecture's rule without a
-// bias straight from the exponent of d² = m·2^e: round(log2(d²)/2) = floor((e + 1) / 2); for the
-// width-blend rules the level of the larger weight (the coarser one from m >= 1.5).
-TXK_HOT int IsotropicNearestLevel(const Context& ctx, const SampleOptions& options, const Footprint& raw)
-{
-  if (options.Rule == LodRule::LectureMaxAxis && options.LodBias == 0.0)
-  {
-    const double d2 = LectureWidthSquared(ctx.At(0), raw);
-    int e;
-    double m;
-    if (Exponent(d2, e, m))
-    {
-      return std::clamp((e + 1) >> 1, 0, ctx.Levels - 1); // >> 1 floors negative e too
-    }
-    if (d2 >= 0.0) // not NaN: 0, subnormal or inf
-    {
-      return d2 > 1.0 ? ctx.Levels - 1 : 0;
-    }
-  }
-  const double d = BlendWidth(ctx, options, raw);
-  if (!std::isnan(d))
-  {
-    const LevelPair pair = WidthBlendPair(d, SafeBias(options.LodBias), ctx.Levels);
+    const LevelPair pair = WidthBlendPair(measure.Value, bias, levels);
     return pair.T >= 0.5f ? pair.Coarse : pair.Fine;
   }
-  return NearestLevel(IsotropicLod(ctx, options, raw));
+  double scaled = measure.Value;
+  if (bias != 0.0 && scaled > 0.0 && !std::isinf(scaled)) // the bias does not move 0 or inf
+  {
+    scaled *= std::exp2(2.0 * bias);
+  }
+  std::uint64_t bits;
+  std::memcpy(&bits, &scaled, sizeof bits);
+  const int biased = static_cast<int>((bits >> 52) & 0x7ff); // scaled >= 0 (a -0 counts as 0)
+  if (biased == 0)
+  {
+    return 0; // 0 and subnormals: far below one texel
+  }
+  return std::clamp((biased - 1023 + 1) >> 1, 0, levels - 1); // >> 1 floors negative e too; inf: e = 1024
+}
+
+TXK_HOT RuleMeasure IsotropicMeasure(const Context& ctx, const SampleOptions& options, const Footprint& raw)
+{
+  return MeasureFor(JacobianOf(ctx.At(0), raw), options.Rule);
+}
+
+TXK_HOT LevelPair IsotropicPair(const Context& ctx, const SampleOptions& options, const Footprint& raw)
+{
+  return MeasurePair(IsotropicMeasure(ctx, options, raw), SafeBias(options.LodBias), ctx.Levels);
+}
+
+TXK_HOT int IsotropicNearestLevel(const Context& ctx, const SampleOptions& options, const Footprint& raw)
+{
+  return MeasureNearestLevel(IsotropicMeasure(ctx, options, raw), SafeBias(options.LodBias), ctx.Levels);
 }
 
 // One method for C channels, fully inlined: Sample() calls exactly one of these.
@@ -999,11 +1075,11 @@ void SampleMethod(const Context& ctx, const SampleOptions& options, const glm::d
   }
   else if constexpr (M == FilterMethod::Anisotropic)
   {
-    AnisotropicAdd<C, RepeatMask>(ctx, options, uv, SanitizeFootprint(rawFootprint), acc);
+    AnisotropicAdd<C, RepeatMask>(ctx, options, uv, rawFootprint, acc);
   }
   else if constexpr (M == FilterMethod::EWA)
   {
-    EWAAdd<C>(ctx, options, uv, SanitizeFootprint(rawFootprint), acc);
+    EWAAdd<C>(ctx, options, uv, rawFootprint, acc);
   }
   else
   {

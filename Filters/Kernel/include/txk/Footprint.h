@@ -14,6 +14,10 @@
 
 #include <glm/vec2.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace txk
 {
 
@@ -67,9 +71,40 @@ struct FootprintAxes
   glm::dvec2 MajorDirection{ 1.0, 0.0 }; // unit vector in texel space
   double Major = 0.0;                    // semi-axis lengths in texels, Major >= Minor >= 0
   double Minor = 0.0;
-  bool Finite() const;
+  bool Finite() const
+  {
+    return std::isfinite(this->Major) && std::isfinite(this->Minor) &&
+      std::isfinite(this->MajorDirection.x) && std::isfinite(this->MajorDirection.y);
+  }
 };
-FootprintAxes EllipseAxes(const glm::dvec2& ex, const glm::dvec2& ey);
+
+// Inline: the anisotropic lookups call it once per sample.
+inline FootprintAxes EllipseAxes(const glm::dvec2& ex, const glm::dvec2& ey)
+{
+  FootprintAxes axes;
+  // The ellipse {J p : |p| = 1} has the semi-axes sqrt(eigenvalues of M = J Jᵀ).
+  const double m00 = ex.x * ex.x + ey.x * ey.x;
+  const double m01 = ex.x * ex.y + ey.x * ey.y;
+  const double m11 = ex.y * ex.y + ey.y * ey.y;
+  const double half = 0.5 * (m00 - m11);
+  const double root = std::sqrt(half * half + m01 * m01);
+  const double large = 0.5 * (m00 + m11) + root;
+  if (!std::isfinite(large) || !std::isfinite(root))
+  {
+    axes.Major = axes.Minor = std::numeric_limits<double>::infinity();
+    return axes;
+  }
+  axes.Major = std::sqrt(large);
+  // The small eigenvalue from det(M) = det(J)², which has no cancellation.
+  const double det = std::abs(ex.x * ey.y - ex.y * ey.x);
+  axes.Minor = axes.Major > 0.0 ? std::min(det / axes.Major, axes.Major) : 0.0;
+  // Eigenvector of the large eigenvalue; (half + root, m01) is never (0, 0) unless M is a
+  // multiple of the identity, where any direction will do.
+  const glm::dvec2 v = half >= 0.0 ? glm::dvec2{ half + root, m01 } : glm::dvec2{ m01, root - half };
+  const double n = std::sqrt(v.x * v.x + v.y * v.y);
+  axes.MajorDirection = n > 0.0 ? v * (1.0 / n) : (half >= 0.0 ? glm::dvec2{ 1.0, 0.0 } : glm::dvec2{ 0.0, 1.0 });
+  return axes;
+}
 FootprintAxes EllipseAxes(const Footprint& footprint, int width, int height);
 
 // The width d in texels that a rule gives (may be +inf; never NaN).

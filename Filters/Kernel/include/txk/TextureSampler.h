@@ -13,31 +13,37 @@
 //  MipNearestLevelBilinear  Bilinear on level round(lod)                    (3)
 //  Trilinear                Bilinear on both adjacent levels, lerp by frac(lod)  (4)
 //  Anisotropic              N = min(ceil(Major/Minor), MaxAnisotropy) trilinear probes with equal
-//                           weights, spaced evenly over the major axis (probe i at offset
-//                           ((i+0.5)/N - 0.5)·Major along it, Major
+//                           weights (a ratio within 1e-3 of an integer rounds down, so an isotropic
+//                           footprint is exactly one trilinear probe), spaced evenly over the major
+//                           axis (probe i at offset ((i+0.5)/N - 0.5)·Major along it, Major
 //                           being the pixel's length along that axis), all at the LOD of
-//                           max(Minor, Major/MaxAnisotropy) + bias: when the anisotropy is
+//                           max(Minor, Major/N) + bias: when the anisotropy is
 //                           clamped the probes get wider instead of the footprint shorter.
 //                           With Rule = LectureWidthBlend or AxisWidthBlend the probes' two
 //                           levels are blended linearly in width (as those rules do; sharper),
 //                           otherwise by log2(width). ProbeWeights = Gaussian instead puts
 //                           2h+1 probes (h <= 64), at most `width` texels apart, over ±2.5 sigma
-//                           with Gaussian weights, sigma² = Major²/12 - 0.1·width² (the one-pixel
-//                           box's variance less what the probes' own filter adds): the pixel
-//                           filtered by a Gaussian of the box's variance (one probe when
+//                           with Gaussian weights (precomputed per h), sigma² = Major²/12 - 0.1·width²
+//                           (the one-pixel box's variance less what the probes' own filter adds): the
+//                           pixel filtered by a Gaussian of the box's variance (one probe when
 //                           sigma² <= 0). On TxkTextureBenchmark's Gaussian reference (sigma =
 //                           1/sqrt(12) px) it scores 40.4 / 21.15 / 42.3 dB on scenes a / b / c
-//                           (box probes: 30.2 / 20.8 / 39.8) at about half the box's speed; on
+//                           (box probes: 30.2 / 20.8 / 39.8) in 1.0-1.5 times the box's time; on
 //                           the box reference the box probes win (43.5 against 30.2 dB on a).
-//  EWA                      Heckbert's elliptical weighted average over the footprint ellipse with
-//                           a Gaussian weight exp(-2 r²) (r = 1 on the ellipse), shifted to reach 0
-//                           at the r = 1 cut-off so that weights are continuous, renormalised by
-//                           the sum of the weights. The minor semi-axis is widened to at least
-//                           Major/MaxAnisotropy; the level is log2(minor semi-axis) + bias (where the
-//                           minor semi-axis spans 1-2 texels) blended with the next coarser one by
-//                           the fraction; on each level both semi-axes are widened to >= 1 texel
-//                           so that magnification stays smooth with no holes. On the 1x1 level
-//                           the ellipse is capped at 8 texels (only the Border mode can tell).
+//  EWA                      Heckbert's elliptical weighted average with the pixel filter mapped to
+//                           texel space: a Gaussian of covariance J Jᵀ/12 (a screen-space Gaussian
+//                           of the one-pixel box's variance, sigma = 1/sqrt(12) px; the minor axis
+//                           widened to >= Major/MaxAnisotropy) plus the texel square's own 1/12
+//                           texel² on each axis (the exact weight of a constant square is the
+//                           Gaussian's integral over it), truncated at 3 sigma, shifted to reach 0
+//                           there (its variance scaled to make up for the cut), renormalised. One
+//                           level: the finest where the minor sigma
+//                           spans >= 0.4 of its texels (LOD bias added). Magnified lookups are
+//                           smooth with no holes and tend to the texel under uv (as the exact box
+//                           average does) as the footprint shrinks. A Gaussian wider than the
+//                           texture on both axes reads the 1x1 level (capped at sigma = 4 texels
+//                           there: only the Border mode can tell). See TextureSampler.cpp for the
+//                           measurements behind the constants.
 //  Area                     the reference: the exact coverage-weighted average of the level-0
 //                           texels under the footprint parallelogram (centre uv, edges dUVdx, dUVdy),
 //                           by clipping it against every texel square it touches, with the wrap
