@@ -56,6 +56,8 @@ vtkSmartPointer<vtkFloatArray> NewFloatArray(const char* name, vtkIdType size)
 
 // The rank that owns each cell of the gathered surface (distributed runs only).
 constexpr const char* OwnerArrayName = "vtkTxkAtlasOwnerRank";
+// The rank each point of the gathered surface came from (removed once the pieces are joined).
+constexpr const char* PointRankArrayName = "vtkTxkAtlasPointRank";
 
 // The polygons and strips of a polydata (no verts or lines), all its points, their point data and
 // the polygons' and strips' cell data.
@@ -82,18 +84,26 @@ vtkSmartPointer<vtkPolyData> SurfaceCells(vtkPolyData* input)
   return surface;
 }
 
-// One point per position (exact coordinates; the first copy's point data), cells renumbered.
-vtkSmartPointer<vtkPolyData> MergeCoincidentPoints(vtkPolyData* mesh)
+// The copies of one point that the pieces hold, joined again: the k-th point at a position on one
+// rank becomes the same point as the k-th point at that position on every other rank (exact
+// coordinates; the first copy's point data), cells renumbered. Coincident points within one piece
+// stay apart, as in a serial run (an input split at its seams keeps its seams).
+vtkSmartPointer<vtkPolyData> JoinPieceBoundaries(vtkPolyData* mesh)
 {
   const vtkIdType numPoints = mesh->GetNumberOfPoints();
-  std::map<std::array<double, 3>, vtkIdType> firstAt;
+  auto* rankOf = vtkIntArray::SafeDownCast(mesh->GetPointData()->GetArray(PointRankArrayName));
+  using Copy = std::pair<std::array<double, 3>, vtkIdType>; // position, k-th on its rank
+  std::map<Copy, vtkIdType> slot;
+  std::map<std::pair<std::array<double, 3>, int>, vtkIdType> copiesOnRank;
   std::vector<vtkIdType> merged(static_cast<std::size_t>(numPoints));
   vtkNew<vtkIdList> kept;
   for (vtkIdType p = 0; p < numPoints; ++p)
   {
     std::array<double, 3> x;
     mesh->GetPoint(p, x.data());
-    const auto found = firstAt.emplace(x, kept->GetNumberOfIds());
+    const int rank = rankOf ? rankOf->GetValue(p) : 0;
+    const vtkIdType k = copiesOnRank[{ x, rank }]++;
+    const auto found = slot.emplace(Copy{ x, k }, kept->GetNumberOfIds());
     if (found.second)
     {
       kept->InsertNextId(p);
@@ -110,6 +120,7 @@ vtkSmartPointer<vtkPolyData> MergeCoincidentPoints(vtkPolyData* mesh)
   }
   result->SetPoints(points);
   result->GetPointData()->ShallowCopy(mesh->GetPointData());
+  result->GetPointData()->RemoveArray(PointRankArrayName);
   vtkTxk::ExtendAttributes(result->GetPointData(), 0, kept);
   auto renumber = [&merged](vtkCellArray* cells) {
     auto copy = vtkSmartPointer<vtkCellArray>::New();
@@ -152,6 +163,11 @@ vtkSmartPointer<vtkPolyData> GatherSurface(vtkPolyData* input, const vtkTxk::Ran
   owner->SetNumberOfValues(piece->GetNumberOfCells());
   owner->FillValue(ranks.LocalRank());
   piece->GetCellData()->AddArray(owner);
+  vtkNew<vtkIntArray> pointRank;
+  pointRank->SetName(PointRankArrayName);
+  pointRank->SetNumberOfValues(piece->GetNumberOfPoints());
+  pointRank->FillValue(ranks.LocalRank());
+  piece->GetPointData()->AddArray(pointRank);
 
   vtkNew<vtkAppendPolyData> append;
   for (const auto& object : ranks.GatherAllData(piece))
@@ -167,7 +183,7 @@ vtkSmartPointer<vtkPolyData> GatherSurface(vtkPolyData* input, const vtkTxk::Ran
     return vtkSmartPointer<vtkPolyData>::New();
   }
   append->Update();
-  return MergeCoincidentPoints(append->GetOutput());
+  return JoinPieceBoundaries(append->GetOutput());
 }
 
 // Keeps the cells this rank owns (and the points they use) and drops the owner array.

@@ -38,7 +38,9 @@
  *
  * Distributed runs (one piece of several, pvbatch with MPI): every rank sends its polygons and
  * strips (ghost cells dropped, so each cell comes once) to every rank, the pieces are appended in
- * rank order and their coincident points (exactly equal coordinates) merged, and every rank
+ * rank order and the copies of their shared boundary points joined (the k-th point at a position
+ * on one rank with the k-th at that position on the others, exact coordinates; coincident points
+ * within one piece stay apart, as in a serial run), and every rank
  * computes the same atlas of that whole surface; each rank then keeps the triangles of its own
  * piece, with their texture coordinates and chart ids, and the field data of the whole atlas.
  * The atlas is the serial atlas of the pieces' union in rank order: it equals the serial run's

@@ -185,6 +185,16 @@ def run_worker(plugin, prefix, data_dir):
             totals.append([field.GetArray(n).GetValue(0) if field.GetArray(n) else None
                            for n in ("AtlasChartCount", "AtlasL2Stretch", "AtlasUtilization")])
     summary["atlas_totals_per_rank"] = totals
+    # An input with coincident but distinct points inside a piece (the sphere map's split seam): the
+    # gathered pieces are joined only where a point was copied to several pieces, so the atlas is
+    # still cut along the seam, as in the serial run.
+    seamed = TxkTextureMapToSphere(Input=contour, AutomaticCenter="Area-Weighted Centroid")  # noqa: F821
+    seamed_atlas = TxkTextureAtlas(Input=seamed, Resolution=512)  # noqa: F821
+    gather("txk_atlas_seamed", seamed_atlas, ["TCoords"], ["ChartId"])
+    seamed.UpdatePipeline()
+    contour.UpdatePipeline()
+    summary["seamed_extra_points"] = int(seamed.GetDataInformation().GetNumberOfPoints()
+                                         - contour.GetDataInformation().GetNumberOfPoints())
     gather("txk_apply", applied, ["TextureColor"])
     for name, array in NEIGHBOURHOOD_RESULTS:
         gather(name, neighbourhood[name], [array])
@@ -377,6 +387,8 @@ def run_driver(args):
         report[name] = compare_points(s, p, name, "TCoords")
     report["txk_atlas"] = compare(s, p, "txk_atlas", "TCoords")
     report["txk_atlas_charts"] = compare_cells(s, p, "txk_atlas", "ChartId")
+    report["txk_atlas_seamed"] = compare(s, p, "txk_atlas_seamed", "TCoords")
+    report["txk_atlas_seamed_charts"] = compare_cells(s, p, "txk_atlas_seamed", "ChartId")
     for name, r in report.items():
         print("%-20s triangles/points %6d unmatched %3d max |serial - parallel| %.3g"
               % (name, r["triangles"], r["unmatched"], r["max_difference"]), flush=True)
@@ -426,7 +438,11 @@ def run_driver(args):
     print("atlas charts, L2 stretch, utilization per rank (then serial):", totals)
     check(None not in totals[0] and all(t == totals[0] for t in totals),
           "every rank's piece reports the serial atlas's chart count, stretch and utilization")
-    for name, what in (("txk_atlas", "texture coordinates"), ("txk_atlas_charts", "chart ids")):
+    check(serial_summary["seamed_extra_points"] > 0,
+          "the sphere-mapped input has %d coincident seam copies" % serial_summary["seamed_extra_points"])
+    for name, what in (("txk_atlas", "texture coordinates"), ("txk_atlas_charts", "chart ids"),
+                       ("txk_atlas_seamed", "texture coordinates of a seamed input"),
+                       ("txk_atlas_seamed_charts", "chart ids of a seamed input")):
         r = report[name]
         check(r["unmatched"] == 0 and r["max_difference"] == 0.0,
               "atlas: the same %s per triangle serially and on %d ranks (max difference %.3g)"
