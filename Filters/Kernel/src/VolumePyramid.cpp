@@ -300,6 +300,22 @@ const float* VolumePyramid::ConstantBrick(const float* value, bool* created) con
   return this->ConstantBricks.back().get();
 }
 
+void VolumePyramid::StoreConstantBrick(Level& level, std::size_t slot, const float* value) const
+{
+  bool created = false;
+  const float* constant = this->ConstantBrick(value, &created);
+  if (constant != this->BackgroundBrick.get())
+  {
+    level.TileBricks.fetch_add(1, std::memory_order_relaxed);
+  }
+  if (created)
+  {
+    level.Bytes.fetch_add(sizeof(float) * BrickVoxels * this->C, std::memory_order_relaxed);
+  }
+  level.State[slot] = ChildConstant;
+  level.Table[slot].store(constant, std::memory_order_release);
+}
+
 void VolumePyramid::BuildBrick(int k, std::size_t slot) const
 {
   Level& level = *this->Levels[k];
@@ -384,18 +400,7 @@ void VolumePyramid::ComputeBrick(int k, std::size_t slot) const
   level.VoxelsBuilt.fetch_add(parentVoxels, std::memory_order_relaxed);
   if (oneConstant)
   {
-    bool created = false;
-    const float* constant = this->ConstantBrick(constantValue, &created);
-    if (constant != this->BackgroundBrick.get())
-    {
-      level.TileBricks.fetch_add(1, std::memory_order_relaxed);
-    }
-    if (created)
-    {
-      level.Bytes.fetch_add(sizeof(float) * BrickVoxels * c, std::memory_order_relaxed);
-    }
-    level.State[slot] = ChildConstant;
-    level.Table[slot].store(constant, std::memory_order_release);
+    this->StoreConstantBrick(level, slot, constantValue);
     return;
   }
 
@@ -573,18 +578,7 @@ void VolumePyramid::ComputeBrick(int k, std::size_t slot) const
           uniform = SameValue(brick.get() + static_cast<std::size_t>(SparseVolume::VoxelInBrick(x, y, z)) * c, first, c);
     if (uniform)
     {
-      bool created = false;
-      const float* constant = this->ConstantBrick(first, &created);
-      if (constant != this->BackgroundBrick.get())
-      {
-        level.TileBricks.fetch_add(1, std::memory_order_relaxed);
-      }
-      if (created)
-      {
-        level.Bytes.fetch_add(sizeof(float) * BrickVoxels * c, std::memory_order_relaxed);
-      }
-      level.State[slot] = ChildConstant;
-      level.Table[slot].store(constant, std::memory_order_release);
+      this->StoreConstantBrick(level, slot, first);
       return;
     }
   }

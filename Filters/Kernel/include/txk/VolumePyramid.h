@@ -194,6 +194,8 @@ private:
   void ComputeBrick(int k, std::size_t brick) const;
   // The shared brick whose voxels all hold value (the background brick for the background).
   const float* ConstantBrick(const float* value, bool* created) const;
+  // Makes brick `slot` of `level` the shared constant brick of value (stats, state and table).
+  void StoreConstantBrick(Level& level, std::size_t slot, const float* value) const;
 
   std::shared_ptr<const DenseVolume> Dense;
   std::shared_ptr<const SparseVolume> Sparse;
