@@ -34,6 +34,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -176,6 +177,30 @@ class OpenVDBTest : public ::testing::Test
 protected:
   static void SetUpTestSuite() { openvdb::initialize(); }
 };
+
+// A narrow-band level-set sphere (3 voxels of band) written to <name>.vdb and read back in the
+// sparse form; the reader owns the blocks.
+struct SparseLevelSet
+{
+  openvdb::FloatGrid::Ptr Grid;
+  vtkNew<vtkTxkOpenVDBReader> Reader;
+  vtkMultiBlockDataSet* Blocks = nullptr;
+};
+
+std::unique_ptr<SparseLevelSet> ReadSparseLevelSet(
+  float radius, const openvdb::Vec3f& centre, float voxelSize, const std::string& name)
+{
+  auto read = std::make_unique<SparseLevelSet>();
+  read->Grid = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(radius, centre, voxelSize, 3.0f);
+  read->Grid->setName(name);
+  const std::string path = TempPath(name + ".vdb");
+  openvdb::io::File(path).write({ read->Grid });
+  read->Reader->SetFileName(path.c_str());
+  read->Reader->SetOutputModeToSparse();
+  read->Reader->Update();
+  read->Blocks = vtkMultiBlockDataSet::SafeDownCast(read->Reader->GetOutputDataObject(0));
+  return read;
+}
 
 TEST_F(OpenVDBTest, DenseRoundTripKeepsGeometryAndValuesExactly)
 {
@@ -365,17 +390,9 @@ TEST_F(OpenVDBTest, Vec3RoundTripFromDoubles)
 // A narrow-band level set (what OpenVDB files usually hold): sparse bricks, back and forth.
 TEST_F(OpenVDBTest, SparseRoundTripOfALevelSet)
 {
-  auto sphere = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(
-    10.0f, openvdb::Vec3f(1.5f, -2.0f, 3.0f), 0.5f, 3.0f);
-  sphere->setName("sphere");
-  const std::string path = TempPath("sphere.vdb");
-  openvdb::io::File(path).write({ sphere });
-
-  vtkNew<vtkTxkOpenVDBReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->SetOutputModeToSparse();
-  reader->Update();
-  auto blocks = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  const auto read = ReadSparseLevelSet(10.0f, openvdb::Vec3f(1.5f, -2.0f, 3.0f), 0.5f, "sphere");
+  const openvdb::FloatGrid::Ptr& sphere = read->Grid;
+  vtkMultiBlockDataSet* blocks = read->Blocks;
   ASSERT_NE(blocks, nullptr);
   EXPECT_EQ(blocks->GetNumberOfBlocks(), sphere->tree().leafCount());
   vtkDataArray* background = blocks->GetFieldData()->GetArray("TxkBackground");
@@ -443,16 +460,9 @@ TEST_F(OpenVDBTest, SparseRoundTripOfALevelSet)
 // lists them in "TxkTiles", so bricks + tiles + background give every voxel the value OpenVDB reads.
 TEST_F(OpenVDBTest, SparseFormListsTheInactiveTilesInsideALevelSet)
 {
-  auto sphere = openvdb::tools::createLevelSetSphere<openvdb::FloatGrid>(
-    24.0f, openvdb::Vec3f(0.3f, -1.0f, 2.0f), 1.0f, 3.0f);
-  sphere->setName("ball");
-  const std::string path = TempPath("ball.vdb");
-  openvdb::io::File(path).write({ sphere });
-  vtkNew<vtkTxkOpenVDBReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->SetOutputModeToSparse();
-  reader->Update();
-  auto blocks = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  const auto read = ReadSparseLevelSet(24.0f, openvdb::Vec3f(0.3f, -1.0f, 2.0f), 1.0f, "ball");
+  const openvdb::FloatGrid::Ptr& sphere = read->Grid;
+  vtkMultiBlockDataSet* blocks = read->Blocks;
   ASSERT_NE(blocks, nullptr);
   vtkDataArray* tiles = blocks->GetFieldData()->GetArray("TxkTiles");
   ASSERT_NE(tiles, nullptr);
