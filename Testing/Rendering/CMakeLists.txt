@@ -2,7 +2,7 @@
 # A failing test leaves <scene>.png (what it rendered) and <scene>.diff.png in Testing/Temporary.
 add_executable(TestGalleryScene TestGalleryScene.cxx)
 target_link_libraries(TestGalleryScene PRIVATE
-  TexkitGalleryScenes VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::TestingRendering
+  TexkitGalleryScenes VTK::CommonCore VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2 VTK::TestingRendering
   VTK::InteractionStyle VTK::RenderingFreeType)
 vtk_module_autoinit(TARGETS TestGalleryScene MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::RenderingFreeType)
@@ -44,8 +44,13 @@ list(APPEND TEXKIT_IMAGE_SCENES
   procedural-marble-plane-point procedural-marble-plane-bandlimited
   procedural-hypertexture-cloud procedural-hypertexture-fire)
 foreach (scene IN LISTS TEXKIT_IMAGE_SCENES)
+  # Texkit's software-filtered pictures are deterministic: compare them pixel for pixel too.
+  set(exact)
+  if (scene MATCHES "^texture-" OR scene MATCHES "^procedural-marble-plane-")
+    set(exact --exact 2)
+  endif ()
   add_test(NAME "image.${scene}"
-    COMMAND TestGalleryScene "${scene}"
+    COMMAND TestGalleryScene "${scene}" ${exact}
       -D "${CMAKE_SOURCE_DIR}/Data"
       -V "${CMAKE_SOURCE_DIR}/Data/Baseline/${scene}.png"
       -T "${TEXKIT_TEST_TEMP_DIR}")
