@@ -10,18 +10,25 @@ set(_texkit_python_env
   "TEXKIT_DATA_DIR=${CMAKE_SOURCE_DIR}/Data"
   "TEXKIT_TEST_TEMP_DIR=${TEXKIT_TEST_TEMP_DIR}")
 
+# A pvpython test of the plugin: python.<name> runs <script> with the plugin's path and any ARGS;
+# X_DISPLAY for tests that render (one process at a time on the X server).
+function(texkit_add_plugin_test name script)
+  cmake_parse_arguments(PARSE_ARGV 2 _test "X_DISPLAY" "" "ARGS")
+  add_test(NAME python.${name}
+    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/${script}" "$<TARGET_FILE:Texkit>" ${_test_ARGS})
+  set_tests_properties(python.${name} PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
+  if (_test_X_DISPLAY)
+    set_tests_properties(python.${name} PROPERTIES RESOURCE_LOCK texkit-x-display)
+  endif ()
+endfunction()
+
 add_test(NAME python.txk-pipeline
   COMMAND "${_texkit_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkPipeline.py")
 set_tests_properties(python.txk-pipeline PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
 
 if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
-  add_test(NAME python.paraview-plugin
-    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkPlugin.py" "$<TARGET_FILE:Texkit>")
-  set_tests_properties(python.paraview-plugin PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
-  add_test(NAME python.paraview-plugin-mappings
-    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkPluginMappings.py" "$<TARGET_FILE:Texkit>")
-  set_tests_properties(python.paraview-plugin-mappings PROPERTIES LABELS python
-    ENVIRONMENT "${_texkit_python_env}")
+  texkit_add_plugin_test(paraview-plugin TestTxkPlugin.py)
+  texkit_add_plugin_test(paraview-plugin-mappings TestTxkPluginMappings.py)
 endif ()
 
 # The README's pvpython example, run as written (it renders, so it needs the X server ctest runs under).
@@ -37,13 +44,8 @@ endif ()
 # Issue 8: the plugin's proxies, bad use from Python, serial vs distributed runs, streamed reads,
 # and the apply-texture example against its baseline.
 if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
-  add_test(NAME python.paraview-plugin-proxies
-    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkPluginProxies.py" "$<TARGET_FILE:Texkit>"
-      "${CMAKE_SOURCE_DIR}/Apps/ParaViewPlugin")
-  set_tests_properties(python.paraview-plugin-proxies PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
-  add_test(NAME python.bad-use
-    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkBadUse.py" "$<TARGET_FILE:Texkit>")
-  set_tests_properties(python.bad-use PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
+  texkit_add_plugin_test(paraview-plugin-proxies TestTxkPluginProxies.py ARGS "${CMAKE_SOURCE_DIR}/Apps/ParaViewPlugin")
+  texkit_add_plugin_test(bad-use TestTxkBadUse.py)
   find_program(TEXKIT_PVBATCH NAMES pvbatch DOC "ParaView's batch interpreter (MPI)")
   find_program(TEXKIT_MPIRUN NAMES mpirun DOC "MPI launcher (Debian package openmpi-bin)")
   if (TEXKIT_PVBATCH AND TEXKIT_MPIRUN)
@@ -75,52 +77,20 @@ add_test(NAME python.streaming
   COMMAND "${_texkit_python}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkStreaming.py")
 set_tests_properties(python.streaming PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
 
-# OpenVDB writer and reader proxies: a grid written and read back, dense and sparse, and rendered.
+# The proxies of each topic against the VTK classes run with the same parameters.
 if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
-  add_test(NAME python.paraview-openvdb
-    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkOpenVDBPlugin.py" "$<TARGET_FILE:Texkit>")
-  set_tests_properties(python.paraview-openvdb PROPERTIES LABELS python RESOURCE_LOCK texkit-x-display
-    ENVIRONMENT "${_texkit_python_env}")
-endif ()
-
-# Volume textures: the TxkProbeVolumeTexture proxy against Resample With Dataset, mip report, wrap.
-if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
-  add_test(NAME python.paraview-volume-probe
-    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkVolumePlugin.py" "$<TARGET_FILE:Texkit>")
-  set_tests_properties(python.paraview-volume-probe PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
-endif ()
-
-# Procedural solid textures: texture proxies, source and apply filter against the VTK classes.
-if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
-  add_test(NAME python.paraview-procedural
-    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkProceduralPlugin.py" "$<TARGET_FILE:Texkit>")
-  set_tests_properties(python.paraview-procedural PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
-endif ()
-
-# Issue 6: a 3D image as a solid texture (ImageSolidTexture proxy) against the VTK classes.
-if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
-  add_test(NAME python.paraview-image-texture
-    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkImageTexturePlugin.py" "$<TARGET_FILE:Texkit>")
-  set_tests_properties(python.paraview-image-texture PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
-endif ()
-
-# Issue 7: the texture-atlas proxy.
-if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
-  add_test(NAME python.paraview-atlas
-    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkAtlasPlugin.py" "$<TARGET_FILE:Texkit>")
-  set_tests_properties(python.paraview-atlas PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
-endif ()
-
-# Issue 4: TxkApplyTexture's PyramidFileName with .tx files made by maketx, against the built pyramid.
-if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
-  add_test(NAME python.paraview-pyramid-file
-    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkPyramidFilePlugin.py" "$<TARGET_FILE:Texkit>")
-  set_tests_properties(python.paraview-pyramid-file PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
-endif ()
-
-# Issue 6, carving: the phantom, carve-volume and carve-surface proxies against the VTK classes.
-if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
-  add_test(NAME python.paraview-carving
-    COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkCarvingPlugin.py" "$<TARGET_FILE:Texkit>")
-  set_tests_properties(python.paraview-carving PROPERTIES LABELS python ENVIRONMENT "${_texkit_python_env}")
+  # OpenVDB writer and reader: a grid written and read back, dense and sparse, and rendered.
+  texkit_add_plugin_test(paraview-openvdb TestTxkOpenVDBPlugin.py X_DISPLAY)
+  # Volume textures: TxkProbeVolumeTexture against Resample With Dataset, mip report, wrap.
+  texkit_add_plugin_test(paraview-volume-probe TestTxkVolumePlugin.py)
+  # Procedural solid textures: texture proxies, source and apply filter.
+  texkit_add_plugin_test(paraview-procedural TestTxkProceduralPlugin.py)
+  # Issue 6: a 3D image as a solid texture (ImageSolidTexture proxy).
+  texkit_add_plugin_test(paraview-image-texture TestTxkImageTexturePlugin.py)
+  # Issue 7: the texture-atlas proxy.
+  texkit_add_plugin_test(paraview-atlas TestTxkAtlasPlugin.py)
+  # Issue 4: TxkApplyTexture's PyramidFileName with .tx files made by maketx, against the built pyramid.
+  texkit_add_plugin_test(paraview-pyramid-file TestTxkPyramidFilePlugin.py)
+  # Issue 6, carving: the phantom, carve-volume and carve-surface proxies.
+  texkit_add_plugin_test(paraview-carving TestTxkCarvingPlugin.py)
 endif ()
