@@ -650,6 +650,67 @@ TEST(TextureSampler, AnisotropicIsTheMeanOfTrilinearProbesAlongTheMajorAxis)
   EXPECT_NEAR(Sample(p, clamped, uv, Fp(1.0 / 64, 0, 0, 1.0))[0], expected, 1e-6);
 }
 
+TEST(TextureSampler, AnisotropicProbeLinesAtTheEdgesWrapLikeSingleProbes)
+{
+  // Probe lines wholly inside a level skip the wrapping; lines that cross an edge do not. Both
+  // must equal the mean of the probes taken one by one, for every wrap mode and a side that is
+  // not a power of two.
+  const txk::MipPyramid p(Random(48, 40, 2, 41));
+  const auto aniso = Fp(9.0 / 48, 0, 0, 3.0 / 40); // 3 probes 3 texels apart along u
+  const auto iso = Fp(3.0 / 48, 0, 0, 3.0 / 40);
+  for (WrapMode wrap : { WrapMode::Clamp, WrapMode::Repeat, WrapMode::Mirror, WrapMode::Border })
+  {
+    auto o = Options(FilterMethod::Anisotropic, wrap);
+    o.Border[0] = 0.25f;
+    o.Border[1] = 0.75f;
+    auto tri = Options(FilterMethod::Trilinear, wrap);
+    std::copy(o.Border, o.Border + 4, tri.Border);
+    for (double u : { 0.5, 0.02, 0.98, -0.01, 1.3 })
+    {
+      const glm::dvec2 uv{ u, 0.45 };
+      Value expected{};
+      for (int i = 0; i < 3; ++i)
+      {
+        const Value probe = Sample(p, tri, { u + (i - 1) * 3.0 / 48, 0.45 }, iso);
+        for (int ch = 0; ch < 2; ++ch)
+        {
+          expected[ch] += probe[ch] / 3;
+        }
+      }
+      const Value got = Sample(p, o, uv, aniso);
+      for (int ch = 0; ch < 2; ++ch)
+      {
+        EXPECT_NEAR(got[ch], expected[ch], 1e-6) << static_cast<int>(wrap) << " u " << u;
+      }
+    }
+  }
+}
+
+TEST(TextureSampler, AnisotropicGaussianProbesOfLowAnisotropyAreTwoProbesAtPlusMinusSigma)
+{
+  const txk::MipPyramid p(Random(64, 64, 1, 43));
+  auto gauss = Options(FilterMethod::Anisotropic);
+  gauss.ProbeWeights = txk::ProbeWeighting::Gaussian;
+  const glm::dvec2 uv{ 0.43, 0.52 };
+  // Major 1.5 x Minor (Minor 3.3 texels, along v): width = Minor, sigma'² = Major²/12 -
+  // 0.15·Minor² = 0.408 texel²; probes at ±sigma' along u, equal weights, each a trilinear
+  // probe of width 3.3 (levels 1 and 2 blended).
+  const double minor = 3.3, major = 1.5 * minor;
+  const double sigma = std::sqrt(major * major / 12 - 0.15 * minor * minor);
+  const auto iso = Fp(minor / 64, 0, 0, minor / 64);
+  const double expected = 0.5 *
+    (Sample(p, Options(FilterMethod::Trilinear), { uv.x - sigma / 64, uv.y }, iso)[0] +
+      Sample(p, Options(FilterMethod::Trilinear), { uv.x + sigma / 64, uv.y }, iso)[0]);
+  EXPECT_NEAR(Sample(p, gauss, uv, Fp(major / 64, 0, 0, minor / 64))[0], expected, 1e-6);
+  // Major 1.2 x Minor: nothing is left to the probe positions (1.44/12 < 0.15), one trilinear
+  // probe of width Minor, where the box weighting takes two.
+  const auto low = Fp(1.2 * minor / 64, 0, 0, minor / 64);
+  EXPECT_NEAR(Sample(p, gauss, uv, low)[0], Sample(p, Options(FilterMethod::Trilinear), uv, iso)[0], 1e-6);
+  EXPECT_GT(std::abs(Sample(p, Options(FilterMethod::Anisotropic), uv, low)[0] -
+              Sample(p, Options(FilterMethod::Trilinear), uv, iso)[0]),
+    1e-4);
+}
+
 TEST(TextureSampler, AnisotropicOnAnIsotropicFootprintIsExactlyOneTrilinearProbe)
 {
   const txk::MipPyramid p(Random(128, 128, 2, 34));

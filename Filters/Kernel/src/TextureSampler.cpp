@@ -135,7 +135,8 @@ TXK_HOT void PointAdd(const Context& ctx, const Level& level, const glm::dvec2& 
 
 // acc += weight · (the lecture's lerp of lerps around the texel centres).
 // Same, at texel-space coordinates (tx, ty) = uv · size - 0.5 (texel centres at integers).
-template <int C, bool RepeatMask>
+// Interior: the caller knows that all 4 texels lie inside the level (no wrap, no border).
+template <int C, bool RepeatMask, bool Interior = false>
 TXK_HOT void BilinearAtTexel(const Context& ctx, const Level& level, double tx, double ty,
   float weight, float* acc)
 {
@@ -148,7 +149,14 @@ TXK_HOT void BilinearAtTexel(const Context& ctx, const Level& level, double tx, 
   const float* t10;
   const float* t01;
   const float* t11;
-  if constexpr (RepeatMask)
+  if constexpr (Interior)
+  {
+    t00 = level.Data + (y0 * level.Width + x0) * C;
+    t10 = t00 + C;
+    t01 = t00 + level.Width * C;
+    t11 = t01 + C;
+  }
+  else if constexpr (RepeatMask)
   {
     const std::int64_t xa = x0 & level.MaskX, xb = (x0 + 1) & level.MaskX;
     const float* rowA = level.Data + (y0 & level.MaskY) * level.Width * C;
@@ -186,14 +194,31 @@ TXK_HOT void BilinearAdd(const Context& ctx, const Level& level, const glm::dvec
   BilinearAtTexel<C, RepeatMask>(ctx, level, uv.x * level.DWidth - 0.5, uv.y * level.DHeight - 0.5, weight, acc);
 }
 
+// Whether every bilinear tap on the segment between texel coordinates (xa, ya) and (xb, yb) reads
+// texels inside the level only, so that a probe line can skip the wrapping. The taps in between
+// are inside too: x + i·dx rounds monotonically in i. NaN and huge coordinates fail the test.
+TXK_HOT bool TapsInside(const Level& level, double xa, double ya, double xb, double yb)
+{
+  return std::min(xa, xb) >= 0.0 && std::min(ya, yb) >= 0.0 &&
+    std::max(xa, xb) < level.DWidth - 1.0 && std::max(ya, yb) < level.DHeight - 1.0;
+}
+
 // acc += weight · Σ bilinear at first + i·step (uv), i < count: the anisotropic probes on one
 // level, stepping in texel space.
 template <int C, bool RepeatMask>
-inline void BilinearLineAdd(const Context& ctx, const Level& level, const glm::dvec2& first,
+TXK_HOT void BilinearLineAdd(const Context& ctx, const Level& level, const glm::dvec2& first,
   const glm::dvec2& step, int count, float weight, float* acc)
 {
   const double x0 = first.x * level.DWidth - 0.5, y0 = first.y * level.DHeight - 0.5;
   const double dx = step.x * level.DWidth, dy = step.y * level.DHeight;
+  if (TapsInside(level, x0, y0, x0 + (count - 1) * dx, y0 + (count - 1) * dy))
+  {
+    for (int i = 0; i < count; ++i)
+    {
+      BilinearAtTexel<C, RepeatMask, true>(ctx, level, x0 + i * dx, y0 + i * dy, weight, acc);
+    }
+    return;
+  }
   for (int i = 0; i < count; ++i)
   {
     BilinearAtTexel<C, RepeatMask>(ctx, level, x0 + i * dx, y0 + i * dy, weight, acc);
@@ -389,8 +414,17 @@ constexpr double ProbeCountSlack = 1e-3;
 // level-k tap: the tent's tails are shared with the neighbouring probes) and the reach 2.5 were
 // the most accurate on TxkTextureBenchmark's Gaussian reference (0.25, 0.15, 0.05 and reach 3
 // measured lower or slower).
+//
+// Where that rule would take h = 1 (three probes, the outer two weighted 0.04: they realise only
+// half of sigma² and cost two taps more), two probes at ±sigma' with equal weights are taken
+// instead, sigma'² = Major²/12 - TwoProbeVariance·width² (the 2-point Gauss-Hermite rule has
+// sigma'² as its variance exactly; none left: one probe). TwoProbeVariance = 0.15 measured best on
+// the Gaussian reference among 0, 0.05, 0.1, 0.15, 0.2, 0.25 (scenes a / b / c: 41.07 / 21.15 /
+// 42.44 dB, against 40.39 / 21.15 / 42.31 with three probes, and 4 taps where those took 6 on
+// most of scene b's lookups).
 constexpr double GaussianProbeReach = 2.5;
 constexpr double GaussianProbeVariance = 0.1;
+constexpr double GaussianTwoProbeVariance = 0.15;
 constexpr int GaussianProbeMaxHalf = 64;
 
 // Probe i of 2h + 1 sits at i·reach·sigma/h, so its normalised weight depends on h and |i| only:
@@ -432,11 +466,81 @@ inline void BilinearGaussianLineAdd(const Context& ctx, const Level& level, cons
 {
   const double x0 = centre.x * level.DWidth - 0.5, y0 = centre.y * level.DHeight - 0.5;
   const double dx = step.x * level.DWidth, dy = step.y * level.DHeight;
+  if (TapsInside(level, x0 - half * dx, y0 - half * dy, x0 + half * dx, y0 + half * dy))
+  {
+    for (int i = -half; i <= half; ++i)
+    {
+      BilinearAtTexel<C, RepeatMask, true>(
+        ctx, level, x0 + i * dx, y0 + i * dy, weight * weights[i < 0 ? -i : i], acc);
+    }
+    return;
+  }
   for (int i = -half; i <= half; ++i)
   {
     BilinearAtTexel<C, RepeatMask>(
       ctx, level, x0 + i * dx, y0 + i * dy, weight * weights[i < 0 ? -i : i], acc);
   }
+}
+
+// ceil(x) for x in [0, 2^31) without the library call (std::ceil is one on plain x86-64).
+TXK_HOT int CeilSmall(double x)
+{
+  const int i = static_cast<int>(x);
+  return i + (static_cast<double>(i) < x ? 1 : 0);
+}
+
+// 1/p for the probe counts p = 1 .. 64 (index p), so that a lookup divides only where it must.
+struct Reciprocals
+{
+  double R[GaussianProbeMaxHalf + 1];
+  constexpr Reciprocals() : R{}
+  {
+    for (int p = 1; p <= GaussianProbeMaxHalf; ++p)
+    {
+      R[p] = 1.0 / p;
+    }
+  }
+};
+constexpr Reciprocals ProbeReciprocals{};
+
+// The probe count, the probes' width and the axis they step along, from the footprint ellipse
+// (Footprint.h's EllipseShape) with two square roots and two divisions: the lookup's time is
+// mostly this dependency chain before the first texel is read.
+struct ProbeLayout
+{
+  int Probes;                 // box probes, N above
+  double Major;               // texels
+  double Width;               // each probe's width, texels: max(Minor, Major/N)
+  glm::dvec2 StepPerMajor;    // the major axis' unit vector (level-0 texels)
+};
+
+TXK_HOT ProbeLayout LayoutProbes(const EllipseShape& e, int maxAniso)
+{
+  ProbeLayout layout;
+  // Major/Minor = Major²/(Major·Minor): inf for a flat footprint, NaN for a zero one. Ratios up
+  // to 2 (most footprints of a surface seen at a moderate angle) are told apart by products, off
+  // the chain of divisions.
+  if (e.Large <= (1.0 + ProbeCountSlack) * e.Det || !(e.Large > 0.0))
+  {
+    layout.Probes = 1;
+  }
+  else if (e.Large <= (2.0 + ProbeCountSlack) * e.Det)
+  {
+    layout.Probes = std::min(2, maxAniso);
+  }
+  else
+  {
+    const double ratio = e.Large / e.Det - ProbeCountSlack;
+    layout.Probes = ratio > maxAniso ? maxAniso : CeilSmall(ratio);
+  }
+  layout.Major = std::sqrt(e.Large);
+  // max(Minor, Major/N) = max(Det, Major²/N)/Major; the min keeps Minor <= Major under rounding.
+  // A NaN Det (overflowed products) leaves Major/N.
+  layout.Width = layout.Major > 0.0
+    ? std::min(std::max(e.Large * ProbeReciprocals.R[layout.Probes], e.Det) / layout.Major, layout.Major)
+    : 0.0;
+  layout.StepPerMajor = UnitVector(e.Direction);
+  return layout;
 }
 
 template <int C, bool RepeatMask>
@@ -445,52 +549,59 @@ void AnisotropicAdd(const Context& ctx, const SampleOptions& options, const glm:
 {
   const Level& base = ctx.At(0);
   const TexelJacobian j = JacobianOf(base, raw);
-  const FootprintAxes axes = EllipseAxes(glm::dvec2{ j.Ux, j.Vx }, glm::dvec2{ j.Uy, j.Vy });
-  if (!axes.Finite())
+  const EllipseShape shape = EllipseShapeOf(glm::dvec2{ j.Ux, j.Vx }, glm::dvec2{ j.Uy, j.Vy });
+  if (!shape.Finite())
   {
     BilinearAdd<C>(ctx, ctx.At(ctx.Levels - 1), uv, 1.0f, acc);
     return;
   }
-  const int maxAniso = std::clamp(options.MaxAnisotropy, 1, 64);
-  // Major <= Minor · ratio; ratio is inf for Minor = 0 (then clamped), NaN only for Major = 0.
-  const double ratio = axes.Major / axes.Minor;
-  const int probes = ratio - ProbeCountSlack > maxAniso
-    ? maxAniso
-    : std::max(1, static_cast<int>(std::ceil(ratio - ProbeCountSlack))); // NaN -> 1
-  const double width = std::max(axes.Minor, axes.Major / probes);
+  const ProbeLayout layout = LayoutProbes(shape, std::clamp(options.MaxAnisotropy, 1, 64));
+  const int probes = layout.Probes;
+  const double width = layout.Width;
   // The width-blend rules also blend the probes' levels linearly in width (sharper, see
   // LodRule::LectureWidthBlend); the other rules by log2(width).
-  const RuleMeasure measure{ width, true };
   const bool widthBlend =
     options.Rule == LodRule::LectureWidthBlend || options.Rule == LodRule::AxisWidthBlend;
-  const LevelPair pair = MeasurePair(widthBlend ? measure : RuleMeasure{ width * width, false },
+  const LevelPair pair = MeasurePair(widthBlend ? RuleMeasure{ width, true } : RuleMeasure{ width * width, false },
     SafeBias(options.LodBias), ctx.Levels);
   const Level& fine = ctx.At(pair.Fine);
   const Level& coarse = ctx.At(pair.Coarse);
-  if (probes == 1 && (options.ProbeWeights == ProbeWeighting::Box ||
-                       axes.Major * axes.Major <= 12.0 * GaussianProbeVariance * width * width))
+  if (probes == 1 && options.ProbeWeights == ProbeWeighting::Box)
   {
-    // One probe (both weightings: the Gaussian's sigma² below is <= 0 then): plain trilinear, no
-    // probe line to set up.
+    // One probe: plain trilinear, no probe line to set up.
     TrilinearAdd<C, RepeatMask>(ctx, fine, coarse, pair, uv, 1.0f, acc);
     return;
   }
+  // Probe spacing (level-0 texels) -> uv.
+  const auto toUV = [&](double spacing) {
+    return glm::dvec2{ layout.StepPerMajor.x * spacing * (1.0 / base.DWidth),
+      layout.StepPerMajor.y * spacing * (1.0 / base.DHeight) };
+  };
   if (options.ProbeWeights == ProbeWeighting::Gaussian)
   {
-    const double sigma2 = axes.Major * axes.Major / 12.0 - GaussianProbeVariance * width * width;
-    // width > 0 here unless Major is 0 too (then sigma2 = 0): no division by 0.
-    const int half = sigma2 > 0.0
-      ? static_cast<int>(std::min<double>(GaussianProbeMaxHalf,
-          std::ceil(GaussianProbeReach * std::sqrt(sigma2) / width)))
-      : 0;
-    if (half <= 0)
+    const double sigma2 = shape.Large / 12.0 - GaussianProbeVariance * width * width;
+    if (GaussianProbeReach * GaussianProbeReach * sigma2 <= width * width) // h <= 1 (or none)
     {
-      TrilinearAdd<C, RepeatMask>(ctx, fine, coarse, pair, uv, 1.0f, acc);
+      const double twoPoint2 = shape.Large / 12.0 - GaussianTwoProbeVariance * width * width;
+      if (!(twoPoint2 > 0.0))
+      {
+        TrilinearAdd<C, RepeatMask>(ctx, fine, coarse, pair, uv, 1.0f, acc);
+        return;
+      }
+      const glm::dvec2 step = toUV(2.0 * std::sqrt(twoPoint2));
+      const glm::dvec2 first = uv - 0.5 * step;
+      BilinearLineAdd<C, RepeatMask>(ctx, fine, first, step, 2, 0.5f * (1.0f - pair.T), acc);
+      if (pair.T > 0.0f)
+      {
+        BilinearLineAdd<C, RepeatMask>(ctx, coarse, first, step, 2, 0.5f * pair.T, acc);
+      }
       return;
     }
-    const double spacing = GaussianProbeReach * std::sqrt(sigma2) / half; // texels, <= width
-    const glm::dvec2 step{ axes.MajorDirection.x * spacing / base.DWidth,
-      axes.MajorDirection.y * spacing / base.DHeight };
+    // width > 0 and sigma2 > 0 here (the test above fails for width = 0 only if sigma2 > 0,
+    // which needs Major > 0 and so width > 0).
+    const double reach = GaussianProbeReach * std::sqrt(sigma2);
+    const int half = std::min(GaussianProbeMaxHalf, CeilSmall(std::min(reach / width, 64.0)));
+    const glm::dvec2 step = toUV(reach * ProbeReciprocals.R[half]); // <= width texels apart
     const float* weights = ProbeWeightTable().W[half - 1];
     BilinearGaussianLineAdd<C, RepeatMask>(ctx, fine, uv, step, half, weights, 1.0f - pair.T, acc);
     if (pair.T > 0.0f)
@@ -499,12 +610,10 @@ void AnisotropicAdd(const Context& ctx, const SampleOptions& options, const glm:
     }
     return;
   }
-  // Probe spacing in uv: Major texels along the axis, split into `probes` equal parts.
-  const double spacing = axes.Major / probes;
-  const glm::dvec2 step{ axes.MajorDirection.x * spacing / base.DWidth,
-    axes.MajorDirection.y * spacing / base.DHeight };
+  // Probe spacing: Major texels along the axis, split into `probes` equal parts.
+  const glm::dvec2 step = toUV(layout.Major * ProbeReciprocals.R[probes]);
   const glm::dvec2 first = uv - step * (0.5 * (probes - 1));
-  const float weight = 1.0f / static_cast<float>(probes);
+  const float weight = static_cast<float>(ProbeReciprocals.R[probes]);
   // Level by level (the same as trilinear per probe, with better locality).
   BilinearLineAdd<C, RepeatMask>(ctx, fine, first, step, probes, weight * (1.0f - pair.T), acc);
   if (pair.T > 0.0f)

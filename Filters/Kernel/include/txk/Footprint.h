@@ -78,31 +78,75 @@ struct FootprintAxes
   }
 };
 
-// Inline: the anisotropic lookups call it once per sample.
-inline FootprintAxes EllipseAxes(const glm::dvec2& ex, const glm::dvec2& ey)
+// The ellipse {J p : |p| = 1} before its axes are normalised: its semi-axes are the square roots
+// of the eigenvalues of M = J Jᵀ. What the anisotropic lookups need of it costs one root here
+// (Major/Minor = Large/Det needs no other); EllipseAxes takes the rest.
+struct EllipseShape
 {
-  FootprintAxes axes;
-  // The ellipse {J p : |p| = 1} has the semi-axes sqrt(eigenvalues of M = J Jᵀ).
+  double Large = 0.0;        // the large eigenvalue of M, Major²
+  double Det = 0.0;          // |det J| = Major · Minor
+  glm::dvec2 Direction{ 1.0, 0.0 }; // along the major axis, not normalised (never (0, 0))
+  bool Finite() const { return std::isfinite(this->Large); }
+};
+
+inline EllipseShape EllipseShapeOf(const glm::dvec2& ex, const glm::dvec2& ey)
+{
+  EllipseShape shape;
   const double m00 = ex.x * ex.x + ey.x * ey.x;
   const double m01 = ex.x * ex.y + ey.x * ey.y;
   const double m11 = ex.y * ex.y + ey.y * ey.y;
   const double half = 0.5 * (m00 - m11);
   const double root = std::sqrt(half * half + m01 * m01);
-  const double large = 0.5 * (m00 + m11) + root;
-  if (!std::isfinite(large) || !std::isfinite(root))
+  shape.Large = 0.5 * (m00 + m11) + root;
+  if (!std::isfinite(root))
+  {
+    shape.Large = std::numeric_limits<double>::infinity();
+    return shape;
+  }
+  // The small eigenvalue would cancel; det(M) = det(J)² does not.
+  shape.Det = std::abs(ex.x * ey.y - ex.y * ey.x);
+  // Eigenvector of the large eigenvalue; (half + root, m01) is (0, 0) only when M is a multiple
+  // of the identity, where any direction will do.
+  if (half >= 0.0)
+  {
+    if (half + root > 0.0 || m01 != 0.0)
+    {
+      shape.Direction = glm::dvec2{ half + root, m01 };
+    }
+  }
+  else
+  {
+    shape.Direction = glm::dvec2{ m01, root - half };
+  }
+  return shape;
+}
+
+// v / |v| for v != (0, 0), also when v's components underflow when squared.
+inline glm::dvec2 UnitVector(glm::dvec2 v)
+{
+  double n = std::sqrt(v.x * v.x + v.y * v.y);
+  if (!(n > 0.0))
+  {
+    const double largest = std::max(std::abs(v.x), std::abs(v.y));
+    v = glm::dvec2{ v.x / largest, v.y / largest };
+    n = std::sqrt(v.x * v.x + v.y * v.y);
+  }
+  return v * (1.0 / n);
+}
+
+// Inline: the EWA lookups call it once per sample.
+inline FootprintAxes EllipseAxes(const glm::dvec2& ex, const glm::dvec2& ey)
+{
+  FootprintAxes axes;
+  const EllipseShape shape = EllipseShapeOf(ex, ey);
+  if (!shape.Finite())
   {
     axes.Major = axes.Minor = std::numeric_limits<double>::infinity();
     return axes;
   }
-  axes.Major = std::sqrt(large);
-  // The small eigenvalue from det(M) = det(J)², which has no cancellation.
-  const double det = std::abs(ex.x * ey.y - ex.y * ey.x);
-  axes.Minor = axes.Major > 0.0 ? std::min(det / axes.Major, axes.Major) : 0.0;
-  // Eigenvector of the large eigenvalue; (half + root, m01) is never (0, 0) unless M is a
-  // multiple of the identity, where any direction will do.
-  const glm::dvec2 v = half >= 0.0 ? glm::dvec2{ half + root, m01 } : glm::dvec2{ m01, root - half };
-  const double n = std::sqrt(v.x * v.x + v.y * v.y);
-  axes.MajorDirection = n > 0.0 ? v * (1.0 / n) : (half >= 0.0 ? glm::dvec2{ 1.0, 0.0 } : glm::dvec2{ 0.0, 1.0 });
+  axes.Major = std::sqrt(shape.Large);
+  axes.Minor = axes.Major > 0.0 ? std::min(shape.Det / axes.Major, axes.Major) : 0.0;
+  axes.MajorDirection = UnitVector(shape.Direction);
   return axes;
 }
 FootprintAxes EllipseAxes(const Footprint& footprint, int width, int height);

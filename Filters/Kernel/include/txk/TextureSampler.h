@@ -25,11 +25,13 @@
 //                           2h+1 probes (h <= 64), at most `width` texels apart, over ±2.5 sigma
 //                           with Gaussian weights (precomputed per h), sigma² = Major²/12 - 0.1·width²
 //                           (the one-pixel box's variance less what the probes' own filter adds): the
-//                           pixel filtered by a Gaussian of the box's variance (one probe when
-//                           sigma² <= 0). On TxkTextureBenchmark's Gaussian reference (sigma =
-//                           1/sqrt(12) px) it scores 40.4 / 21.15 / 42.3 dB on scenes a / b / c
-//                           (box probes: 30.2 / 20.8 / 39.8) in 1.0-1.5 times the box's time; on
-//                           the box reference the box probes win (43.5 against 30.2 dB on a).
+//                           pixel filtered by a Gaussian of the box's variance. Where that gives
+//                           h = 1, two equal probes at ±sigma' instead, sigma'² = Major²/12 -
+//                           0.15·width² (one probe when sigma'² <= 0). On TxkTextureBenchmark's
+//                           Gaussian reference (sigma = 1/sqrt(12) px) it scores 41.1 / 21.15 /
+//                           42.4 dB on scenes a / b / c (box probes: 30.2 / 20.8 / 39.8) in 0.8-1.5
+//                           times the box's time; on the box reference the box probes win (43.5
+//                           against 30.4 dB on a).
 //  EWA                      Heckbert's elliptical weighted average with the pixel filter mapped to
 //                           texel space: a Gaussian of covariance J Jᵀ/12 (a screen-space Gaussian
 //                           of the one-pixel box's variance, sigma = 1/sqrt(12) px; the minor axis
