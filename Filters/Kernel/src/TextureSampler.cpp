@@ -141,8 +141,20 @@ TXK_HOT void BilinearAtTexel(const Context& ctx, const Level& level, double tx, 
   float weight, float* acc)
 {
   double fxd, fyd;
-  const std::int64_t x0 = SplitCoordinate(tx, fxd);
-  const std::int64_t y0 = SplitCoordinate(ty, fyd);
+  std::int64_t x0, y0;
+  if constexpr (Interior)
+  {
+    // 0 <= tx, ty < side - 1: the conversion is the floor.
+    x0 = static_cast<std::int64_t>(tx);
+    y0 = static_cast<std::int64_t>(ty);
+    fxd = tx - static_cast<double>(x0);
+    fyd = ty - static_cast<double>(y0);
+  }
+  else
+  {
+    x0 = SplitCoordinate(tx, fxd);
+    y0 = SplitCoordinate(ty, fyd);
+  }
   const float fx = static_cast<float>(fxd);
   const float fy = static_cast<float>(fyd);
   const float* t00;
