@@ -47,3 +47,9 @@ target_link_libraries(TexkitGalleryScenes PRIVATE Texkit::FiltersVolume
 target_sources(TexkitGalleryScenes PRIVATE TxkGalleryOpenVDBScenes.cxx)
 target_link_libraries(TexkitGalleryScenes PRIVATE Texkit::IOOpenVDB
   VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)
+
+# Bump, normal and displacement maps: a brick height field on a sphere, bumped and displaced
+# (TxkGalleryDetailScenes.cxx).
+target_sources(TexkitGalleryScenes PRIVATE TxkGalleryDetailScenes.cxx)
+target_link_libraries(TexkitGalleryScenes PRIVATE Texkit::FiltersTexture
+  VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)

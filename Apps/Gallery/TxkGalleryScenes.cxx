@@ -192,28 +192,10 @@ void LookFrom(vtkRenderWindow* window, double x, double y, double z, double upX,
   camera->Zoom(zoom);
 }
 
-// A globe with the latitude/longitude grid upright (v = 1 - phi/pi: B = -1, Phi0 = 180 degrees),
-// its polar axis up (y) and the seam (theta = 0) facing +z.
+// The gallery's 48 x 24 globe (UprightGlobe).
 vtkSmartPointer<vtkPolyData> LatLongGlobe(std::string* error)
 {
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(48);
-  sphere->SetPhiResolution(24);
-  vtkNew<vtkTxkTextureMapToSphere> map;
-  map->SetInputConnection(sphere->GetOutputPort());
-  map->SetAutomaticCenter(vtkTxkTextureMapToSphere::OFF);
-  map->SetPolarAxis(0.0, 1.0, 0.0);
-  map->SetReferenceDirection(0.0, 0.0, 1.0);
-  map->SetB(-1.0);
-  map->SetPhi0(180.0);
-  map->Update();
-  vtkSmartPointer<vtkPolyData> globe = map->GetPolyDataOutput();
-  if (globe->GetNumberOfPoints() == 0)
-  {
-    *error = "the sphere map produced no output";
-    return nullptr;
-  }
-  return globe;
+  return UprightGlobe(48, 24, error);
 }
 
 // A closed cylinder about y (radius 0.6, from y = -1 to 1) whose caps are fans around a centre
@@ -660,6 +642,28 @@ bool ApplyAdd(vtkRenderWindow* w, const std::string& d, std::string* e)
 
 } // namespace
 
+vtkSmartPointer<vtkPolyData> UprightGlobe(int thetaResolution, int phiResolution, std::string* error)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(thetaResolution);
+  sphere->SetPhiResolution(phiResolution);
+  vtkNew<vtkTxkTextureMapToSphere> map;
+  map->SetInputConnection(sphere->GetOutputPort());
+  map->SetAutomaticCenter(vtkTxkTextureMapToSphere::OFF);
+  map->SetPolarAxis(0.0, 1.0, 0.0);
+  map->SetReferenceDirection(0.0, 0.0, 1.0);
+  map->SetB(-1.0);
+  map->SetPhi0(180.0);
+  map->Update();
+  vtkSmartPointer<vtkPolyData> globe = map->GetPolyDataOutput();
+  if (globe->GetNumberOfPoints() == 0)
+  {
+    *error = "the sphere map produced no output";
+    return nullptr;
+  }
+  return globe;
+}
+
 void ShowPicture(vtkRenderWindow* window, vtkImageData* picture)
 {
   int dims[3];
@@ -743,7 +747,7 @@ const std::vector<Scene>& AllScenes()
   static const std::vector<Scene> scenes = []() {
     std::vector<Scene> all;
     for (const auto& topic : { SurfaceScenes(), AtlasScenes(), ProceduralScenes(), CarvingScenes(),
-           VolumeScenes(), OpenVDBScenes() })
+           VolumeScenes(), OpenVDBScenes(), DetailScenes() })
     {
       all.insert(all.end(), topic.begin(), topic.end());
     }

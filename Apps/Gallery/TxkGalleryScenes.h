@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "vtkSmartPointer.h"
+
 class vtkImageData;
+class vtkPolyData;
 class vtkRenderWindow;
 
 namespace txkgallery
@@ -27,6 +30,7 @@ std::vector<Scene> ProceduralScenes(); // TxkGalleryProceduralScenes.cxx
 std::vector<Scene> CarvingScenes(); // TxkGalleryCarvingScenes.cxx
 std::vector<Scene> OpenVDBScenes(); // TxkGalleryOpenVDBScenes.cxx
 std::vector<Scene> VolumeScenes(); // TxkGalleryVolumeScenes.cxx
+std::vector<Scene> DetailScenes(); // TxkGalleryDetailScenes.cxx
 
 // Every scene, in gallery order.
 const std::vector<Scene>& AllScenes();
@@ -37,6 +41,11 @@ const Scene* FindScene(const std::string& name);
 // Shows a picture made in software (e.g. by vtkTxkTextureRenderer) pixel for pixel: a 2D image
 // mapper draws it 1:1 into a window of its size, so the window holds exactly that image.
 void ShowPicture(vtkRenderWindow* window, vtkImageData* picture);
+
+// A vtkSphereSource globe (radius 0.5, with normals) with the latitude/longitude grid upright
+// (v = 1 - phi/pi: B = -1, Phi0 = 180 degrees), its polar axis up (y) and the seam (theta = 0)
+// facing +z; nullptr with a message in *error when the map gives no points.
+vtkSmartPointer<vtkPolyData> UprightGlobe(int thetaResolution, int phiResolution, std::string* error);
 
 // Window size every scene is rendered at.
 constexpr int SceneWidth = 480;

@@ -567,5 +567,157 @@
         <ShowInMenu category="Texkit"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="TxkDisplacementMap" class="vtkTxkDisplacementMap" label="Txk Displacement Map">
+      <Documentation short_help="Moves every point along its normal by a height read from an image texture."
+                     long_help="Displacement mapping: p' = p + Scale (h - MidLevel) n, with h filtered by Texkit's sampler at the point's texture coordinates.">
+        Moves every point of the surface (first input, with point normals and texture coordinates)
+        along its unit normal by Scale times (h - MidLevel), h being the first channel of the
+        texture (second input, read as data) filtered at one sample per vertex. The point array
+        Displacement holds the offsets; the normals are the input's (recompute them to shade).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The surface, with point normals and texture coordinates.</Documentation>
+      </InputProperty>
+      <InputProperty name="Texture" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>The height texture: a 2D image (first component used), e.g. from the Texkit image reader.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Scale" command="SetScale" number_of_elements="1" default_values="1">
+        <Documentation>World units per unit of texture value.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MidLevel" command="SetMidLevel" number_of_elements="1" default_values="0.5">
+        <Documentation>The texture value that does not move a point.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FilterMethod" command="SetFilterMethod" number_of_elements="1" default_values="5">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Point"/>
+          <Entry value="1" text="Bilinear"/>
+          <Entry value="2" text="Mip nearest level, point (option 1)"/>
+          <Entry value="3" text="Mip both levels, point (option 2)"/>
+          <Entry value="4" text="Mip nearest level, bilinear (option 3)"/>
+          <Entry value="5" text="Trilinear (option 4)"/>
+          <Entry value="6" text="Anisotropic"/>
+          <Entry value="7" text="EWA"/>
+          <Entry value="8" text="Area (reference)"/>
+        </EnumerationDomain>
+        <Documentation>How the texels under a sample are filtered.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="WrapU" command="SetWrapU" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Clamp"/>
+          <Entry value="1" text="Repeat"/>
+          <Entry value="2" text="Mirror"/>
+          <Entry value="3" text="Border"/>
+        </EnumerationDomain>
+        <Documentation>What happens outside [0, 1] in u.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="WrapV" command="SetWrapV" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Clamp"/>
+          <Entry value="1" text="Repeat"/>
+          <Entry value="2" text="Mirror"/>
+          <Entry value="3" text="Border"/>
+        </EnumerationDomain>
+        <Documentation>What happens outside [0, 1] in v.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LodBias" command="SetLodBias" number_of_elements="1" default_values="0">
+        <Documentation>Added to the level of detail: positive blurs, negative sharpens.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Texkit"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="TxkBumpMap" class="vtkTxkBumpMap" label="Txk Bump Map">
+      <Documentation short_help="Perturbs the point normals by a bump (height) map or a tangent-space normal map."
+                     long_help="Blinn's bump mapping from a height texture, or a tangent-space normal map, in each point's tangent frame from its triangles' texture coordinates.">
+        Replaces the point normals of the surface (first input, with point normals and texture
+        coordinates) by normals perturbed with the texture (second input, read as data). Height:
+        Blinn's bump mapping, heights Scale times the first channel, up = outwards, their
+        derivatives taken from the mip-mapped texture at one sample per vertex so that bumps finer
+        than the mesh fade. Normal map: RGB in [0, 1] decoded to [-1, 1], renormalized and mapped
+        by the orthonormal tangent frame (dP/du, its handedness from the texture layout).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The surface, with point normals and texture coordinates.</Documentation>
+      </InputProperty>
+      <InputProperty name="Texture" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>The height map (first component) or the RGB tangent-space normal map.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Mode" command="SetMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Height (bump map)"/>
+          <Entry value="1" text="Normal map"/>
+        </EnumerationDomain>
+        <Documentation>What the texture holds.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Scale" command="SetScale" number_of_elements="1" default_values="1">
+        <Documentation>World units per unit of height (Height mode only).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FilterMethod" command="SetFilterMethod" number_of_elements="1" default_values="5">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Point"/>
+          <Entry value="1" text="Bilinear"/>
+          <Entry value="2" text="Mip nearest level, point (option 1)"/>
+          <Entry value="3" text="Mip both levels, point (option 2)"/>
+          <Entry value="4" text="Mip nearest level, bilinear (option 3)"/>
+          <Entry value="5" text="Trilinear (option 4)"/>
+          <Entry value="6" text="Anisotropic"/>
+          <Entry value="7" text="EWA"/>
+          <Entry value="8" text="Area (reference)"/>
+        </EnumerationDomain>
+        <Documentation>How the texels under a sample are filtered.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="WrapU" command="SetWrapU" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Clamp"/>
+          <Entry value="1" text="Repeat"/>
+          <Entry value="2" text="Mirror"/>
+          <Entry value="3" text="Border"/>
+        </EnumerationDomain>
+        <Documentation>What happens outside [0, 1] in u.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="WrapV" command="SetWrapV" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Clamp"/>
+          <Entry value="1" text="Repeat"/>
+          <Entry value="2" text="Mirror"/>
+          <Entry value="3" text="Border"/>
+        </EnumerationDomain>
+        <Documentation>What happens outside [0, 1] in v.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LodBias" command="SetLodBias" number_of_elements="1" default_values="0">
+        <Documentation>Added to the level of detail: positive blurs, negative sharpens.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Texkit"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -19,6 +19,7 @@ add_library(txkKernel
   src/SeamSplit.cpp
   src/SolidPatterns.cpp
   src/SphereMapping.cpp
+  src/SurfaceDetail.cpp
   src/TextureApplication.cpp
   src/TextureImage.cpp
   src/TextureSampler.cpp

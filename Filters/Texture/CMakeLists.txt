@@ -8,6 +8,9 @@ vtk_module_add_module(Texkit::FiltersTexture
     vtkTxkTwoStageTextureMap
     vtkTxkApplyTexture
     vtkTxkTextureRenderer
+    vtkTxkSurfaceDetailFilter
+    vtkTxkDisplacementMap
+    vtkTxkBumpMap
   HEADERS
     vtkTxkPieceRequests.h
     vtkTxkRankReduction.h
@@ -21,6 +24,8 @@ vtk_module_add_module(Texkit::FiltersTexture
     vtkTxkPointDuplicator.h
     vtkTxkCellStreams.h
     vtkTxkAutomaticFrame.h
+    vtkTxkSurfaceDetailCache.h
+    vtkTxkSurfaceDetailInput.h
   SOURCES
     vtkTxkArrayChecks.cxx
     vtkTxkAxisMapping.cxx
@@ -30,5 +35,6 @@ vtk_module_add_module(Texkit::FiltersTexture
     vtkTxkPointDuplicator.cxx
     vtkTxkAutomaticFrame.cxx
     vtkTxkPieceRequests.cxx
-    vtkTxkRankReduction.cxx)
+    vtkTxkRankReduction.cxx
+    vtkTxkSurfaceDetailInput.cxx)
 vtk_module_link(Texkit::FiltersTexture PRIVATE Texkit::Kernel)

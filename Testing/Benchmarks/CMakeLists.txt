@@ -29,6 +29,13 @@ add_test(NAME bench-smoke.TxkProceduralBenchmark
     -P "${CMAKE_CURRENT_SOURCE_DIR}/RunProceduralBenchmarkSmoke.cmake")
 set_tests_properties(bench-smoke.TxkProceduralBenchmark PROPERTIES LABELS bench-smoke TIMEOUT 60)
 
+# Bump and normal maps against the analytic normal of a displaced plane, and ns per point
+# (TxkSurfaceDetailBenchmark.cxx).
+add_executable(TxkSurfaceDetailBenchmark TxkSurfaceDetailBenchmark.cxx)
+target_link_libraries(TxkSurfaceDetailBenchmark PRIVATE Texkit::Kernel)
+add_test(NAME bench-smoke.TxkSurfaceDetailBenchmark COMMAND TxkSurfaceDetailBenchmark --smoke)
+set_tests_properties(bench-smoke.TxkSurfaceDetailBenchmark PROPERTIES LABELS bench-smoke TIMEOUT 60)
+
 find_package(VTK QUIET COMPONENTS FiltersModeling FiltersTexture IOPLY)
 if (NOT VTK_FOUND)
   message(STATUS "Texkit: VTK has no FiltersModeling/FiltersTexture/IOPLY; TxkMappingBenchmark is not built.")

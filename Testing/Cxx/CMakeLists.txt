@@ -55,3 +55,5 @@ texkit_add_vtk_gtest(TestTxkTextureAtlas
 texkit_add_vtk_gtest(TestTxkImageSolidTexture
   Texkit::FiltersVolume Texkit::FiltersProcedural Texkit::FiltersCarving Texkit::IOOpenVDB
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::ImagingCore)
+texkit_add_vtk_gtest(TestTxkSurfaceDetail
+  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)

@@ -46,6 +46,7 @@ endif ()
 if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
   texkit_add_plugin_test(paraview-plugin-proxies TestTxkPluginProxies.py ARGS "${CMAKE_SOURCE_DIR}/Apps/ParaViewPlugin")
   texkit_add_plugin_test(bad-use TestTxkBadUse.py)
+  texkit_add_plugin_test(paraview-plugin-surface-detail TestTxkPluginSurfaceDetail.py)
   find_program(TEXKIT_PVBATCH NAMES pvbatch DOC "ParaView's batch interpreter (MPI)")
   find_program(TEXKIT_MPIRUN NAMES mpirun DOC "MPI launcher (Debian package openmpi-bin)")
   if (TEXKIT_PVBATCH AND TEXKIT_MPIRUN)
@@ -55,6 +56,13 @@ if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
         --out "${TEXKIT_TEST_TEMP_DIR}/distributed")
     set_tests_properties(python.distributed PROPERTIES LABELS python RESOURCE_LOCK texkit-x-display
       TIMEOUT 900 ENVIRONMENT "${_texkit_python_env}")
+    # Bump and displacement maps: serial and 2 ranks agree exactly with the ghost level they ask for.
+    add_test(NAME python.surface-detail-distributed
+      COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkSurfaceDetailDistributed.py"
+        "$<TARGET_FILE:Texkit>" --pvbatch "${TEXKIT_PVBATCH}" --mpirun "${TEXKIT_MPIRUN}" --np 2
+        --out "${TEXKIT_TEST_TEMP_DIR}")
+    set_tests_properties(python.surface-detail-distributed PROPERTIES LABELS python
+      RESOURCE_LOCK texkit-x-display TIMEOUT 600 ENVIRONMENT "${_texkit_python_env}")
   endif ()
   add_test(NAME python.example-apply-texture-methods
     COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_SOURCE_DIR}/Apps/Examples/Python/apply_texture_methods.py"

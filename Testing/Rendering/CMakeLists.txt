@@ -43,10 +43,15 @@ list(APPEND TEXKIT_IMAGE_SCENES
   procedural-wuson-wood procedural-wuson-marble procedural-sphere-marble
   procedural-marble-plane-point procedural-marble-plane-bandlimited
   procedural-hypertexture-cloud procedural-hypertexture-fire)
+# Bump and displacement maps: a brick height field on a lit sphere, bumped and displaced.
+list(APPEND TEXKIT_IMAGE_SCENES
+  detail-sphere-bump-bricks detail-sphere-displaced-bricks)
 foreach (scene IN LISTS TEXKIT_IMAGE_SCENES)
-  # Texkit's software-filtered pictures are deterministic: compare them pixel for pixel too.
+  # Texkit's software-filtered pictures are deterministic: compare them pixel for pixel too. So are
+  # the surface-detail scenes on Mesa's llvmpipe, and VTK's tolerant metric cannot tell their
+  # bumped sphere from the displaced one (it passes either against the other's baseline).
   set(exact)
-  if (scene MATCHES "^texture-" OR scene MATCHES "^procedural-marble-plane-")
+  if (scene MATCHES "^texture-" OR scene MATCHES "^procedural-marble-plane-" OR scene MATCHES "^detail-")
     set(exact --exact 2)
   endif ()
   add_test(NAME "image.${scene}"

@@ -2,9 +2,11 @@
 //   TestGalleryScene <scene> [--exact N] -D <Data> -V <baseline.png> -T <temporary folder>
 // Every scene goes through VTK's regression comparison (which forgives small shifts and local
 // averages, as GPU and Mesa differences need). Scenes drawn pixel for pixel from Texkit's own
-// software filtering (vtkTxkTextureRenderer, the procedural plane) are deterministic, so with
-// --exact N their pixels must also equal the baseline's within N levels of 255 in every channel:
-// VTK's tolerant metric alone passed a changed EWA filter (8 % of pixels more than 8 levels off).
+// software filtering (vtkTxkTextureRenderer, the procedural plane) are deterministic, and so are
+// the bump and displacement scenes on Mesa's llvmpipe, so with --exact N their pixels must also
+// equal the baseline's within N levels of 255 in every channel: VTK's tolerant metric alone passed
+// a changed EWA filter (8 % of pixels more than 8 levels off) and the bumped sphere against the
+// displaced one's baseline.
 #include "TxkGalleryScenes.h"
 
 #include "vtkImageData.h"
@@ -114,7 +116,7 @@ int main(int argc, char* argv[])
               << differing << " pixels differ (allowed: " << exactTolerance << ")\n";
     if (largest < 0 || largest > exactTolerance)
     {
-      std::cerr << scene->Name << ": the software-filtered image differs from its baseline by "
+      std::cerr << scene->Name << ": the image differs pixel for pixel from its baseline by "
                 << largest << " levels (more than " << exactTolerance << ")\n";
       return EXIT_FAILURE;
     }

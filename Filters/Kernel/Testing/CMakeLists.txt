@@ -12,6 +12,7 @@ add_executable(txkKernelTests
   TestSeamSplit.cpp
   TestSolidPatterns.cpp
   TestSphereMapping.cpp
+  TestSurfaceDetail.cpp
   TestTextureApplication.cpp
   TestTextureImage.cpp
   TestTextureSampler.cpp

@@ -1,0 +1,92 @@
+#include "vtkTxkDisplacementMap.h"
+
+#include "vtkTxkPieceRequests.h"
+#include "vtkTxkRankReduction.h"
+#include "vtkTxkSurfaceDetailCache.h"
+#include "vtkTxkSurfaceDetailInput.h"
+
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+
+#include "txk/SurfaceDetail.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkTxkDisplacementMap);
+
+int vtkTxkDisplacementMap::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkImageData* image = vtkImageData::GetData(inputVector[1]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize(); // every early return below leaves an empty output
+  if (!std::isfinite(this->Scale) || !std::isfinite(this->MidLevel))
+  {
+    vtkErrorMacro("Scale (" << this->Scale << ") and MidLevel (" << this->MidLevel
+                            << ") must be finite.");
+    return 1;
+  }
+  if (input->GetNumberOfPoints() == 0 &&
+    vtkTxk::RankReduction::ForRequest(outputVector->GetInformationObject(0)).IsDistributed())
+  {
+    output->ShallowCopy(input); // an empty piece of a distributed dataset is no error
+    return 1;
+  }
+  vtkTxk::SurfaceDetailInput surface;
+  std::string error;
+  if (!vtkTxk::ReadSurfaceDetailInput(input, image, this->TextureCache->Pyramids, 1, surface, &error))
+  {
+    vtkErrorMacro(<< error << ".");
+    return 1;
+  }
+  if (vtkTxk::MissesNeighbourGhostLevel(input, outputVector->GetInformationObject(0)))
+  {
+    vtkWarningMacro("The input brought no ghost cells: footprints and tangent frames on this "
+                    "piece's boundary see only this piece's cells. Add a Ghost Cells Generator.");
+  }
+  const std::vector<txk::Footprint> footprints = vtkTxk::VertexFootprints(surface);
+  const double border[4] = { 0, 0, 0, 0 };
+  const txk::SampleOptions options = vtkTxk::MakeSampleOptions(
+    this->FilterMethod, this->WrapU, this->WrapV, border, 0, this->LodBias, 16);
+
+  const vtkIdType numPoints = static_cast<vtkIdType>(surface.Points.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataType(input->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(numPoints);
+  vtkNew<vtkFloatArray> offsets;
+  offsets->SetName("Displacement");
+  offsets->SetNumberOfTuples(numPoints);
+  const txk::MipPyramid& pyramid = *surface.Pyramid;
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType id = begin; id < end; ++id)
+    {
+      const double h = txk::SampleHeight(pyramid, options, surface.UVs[id], footprints[id]);
+      const glm::dvec3 moved = txk::Displace(
+        surface.Points[id], surface.Normals[id], h, this->Scale, this->MidLevel);
+      points->SetPoint(id, moved.x, moved.y, moved.z);
+      // A zero normal moves nothing: report what really happened.
+      offsets->SetValue(id, moved == surface.Points[id] ? 0.0f
+                                                       : static_cast<float>(this->Scale * (h - this->MidLevel)));
+    }
+  });
+  output->ShallowCopy(input);
+  output->SetPoints(points);
+  output->GetPointData()->AddArray(offsets);
+  vtkTxk::RemoveNeighbourGhostLevel(output, outputVector->GetInformationObject(0));
+  return 1;
+}
+
+void vtkTxkDisplacementMap::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MidLevel: " << this->MidLevel << '\n';
+}
