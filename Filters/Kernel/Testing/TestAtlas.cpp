@@ -851,3 +851,195 @@ TEST(AtlasEvaluation, CountsFlipsOverlapsAndClipsUtilization)
   const txk::AtlasEvaluation clipped = txk::EvaluateAtlas(3, points2, uv3, 1, tris2, nullptr);
   EXPECT_NEAR(clipped.Utilization, 0.5 - 0.125, 1e-12);
 }
+
+namespace
+{
+// An open prism of `sides` flat sides (a low-poly leg) along z, `rings` rows of quads long.
+Mesh Prism(int sides, int rings, double radius, double length)
+{
+  Mesh mesh;
+  for (int r = 0; r <= rings; ++r)
+  {
+    for (int s = 0; s < sides; ++s)
+    {
+      const double phi = 2 * Pi * s / sides;
+      mesh.AddPoint(radius * std::cos(phi), radius * std::sin(phi), length * r / rings);
+    }
+  }
+  for (int r = 0; r < rings; ++r)
+  {
+    for (int s = 0; s < sides; ++s)
+    {
+      const txk::SeamIndex a = r * sides + s, b = r * sides + (s + 1) % sides, c = a + sides,
+                           d = b + sides;
+      mesh.AddTriangle(a, b, d);
+      mesh.AddTriangle(a, d, c);
+    }
+  }
+  return mesh;
+}
+} // namespace
+
+// Eight thin hexagonal legs: region growing gives one strip per side (their normals are 60
+// degrees apart), each only a few texels wide against a 4-texel gutter. Merging neighbouring
+// strips unrolls part of each leg into one wider strip (a prism is developable, so without
+// stretch); it must never flip or overlap a triangle and never close a leg into a ring (not a
+// disk). Here the merged charts pack much denser (measured: 16 charts covering 73% against 26
+// covering 58%), so the coarse comparison must pick them.
+TEST(Atlas, ThinStripsMergeIntoWiderChartsWithoutFlips)
+{
+  const Mesh leg = Prism(6, 8, 0.05, 2.0);
+  Mesh mesh;
+  for (int k = 0; k < 8; ++k)
+  {
+    AppendMoved(mesh, leg, 1.0 * k, 0.0, 0.0);
+  }
+  txk::AtlasOptions options;
+  options.Resolution = 256;
+  options.MergeFlattenedCharts = false;
+  const txk::AtlasResult apart = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, apart);
+  EXPECT_EQ(apart.FlatMerges, 0);
+  options.MergeFlattenedCharts = true;
+  const txk::AtlasResult merged = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, merged);
+  EXPECT_GT(merged.FlatMerges, 0);
+  EXPECT_LT(merged.NumberOfCharts, apart.NumberOfCharts);
+  // At most five of a leg's six sides in one chart: all six would be a ring.
+  EXPECT_GE(merged.NumberOfCharts, 2 * 8);
+  EXPECT_GE(merged.Evaluation.Utilization, apart.Evaluation.Utilization);
+  EXPECT_GE(merged.TexelsPerUnit, apart.TexelsPerUnit);
+  // Flat sides unrolled: no stretch in any chart.
+  EXPECT_LT(merged.Evaluation.L2, 1.0 + 1e-6);
+  for (const auto& chart : merged.Evaluation.Charts)
+  {
+    EXPECT_LE(chart.L2, options.MergeMaxStretch);
+    EXPECT_LE(chart.Linf, options.MergeMaxLinf);
+  }
+  EXPECT_GE(ClosestChartDistance(merged, options.Resolution, 4.0), 4.0 - 1e-6);
+}
+
+// A curved, bumpy surface at a resolution where its charts are small against the gutter:
+// merges are tried on curved unions; every union kept must be free of flips and overlaps and
+// within the stretch limits.
+TEST(Atlas, MergingCurvedChartsNeverFlipsOrStretches)
+{
+  const Mesh mesh = UVSphere(24, 48, 0.1);
+  txk::AtlasOptions options;
+  options.Resolution = 128;
+  options.MaxNormalDeviationDegrees = 25.0;
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, result);
+  options.MergeFlattenedCharts = false;
+  const txk::AtlasResult apart = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, apart);
+  // Measured: 90 charts covering 29% apart, 12 covering 43% merged.
+  EXPECT_GT(result.FlatMerges, 0);
+  EXPECT_LT(result.NumberOfCharts, apart.NumberOfCharts);
+  EXPECT_GT(result.TexelsPerUnit, apart.TexelsPerUnit);
+  EXPECT_GT(result.Evaluation.Utilization, apart.Evaluation.Utilization);
+  for (const auto& chart : result.Evaluation.Charts)
+  {
+    EXPECT_LE(chart.Linf, options.MergeMaxLinf + 1e-9);
+  }
+  EXPECT_LT(result.Evaluation.L2, 1.1);
+}
+
+// A flat chevron of two long quads (4 triangles, under the 8 of the general low-fill rule):
+// large enough in texels, so it is split into its two straight arms, and the arms are not
+// merged back (their union's rectangle costs more than the two thin ones).
+TEST(Atlas, SmallBentStripIsSplitWhenLargeInTexels)
+{
+  Mesh mesh;
+  const txk::SeamIndex o = mesh.AddPoint(0, 0, 0), a = mesh.AddPoint(10, 0, 0),
+                       b = mesh.AddPoint(10, 1, 0), c = mesh.AddPoint(1, 1, 0),
+                       d = mesh.AddPoint(1, 10, 0), e = mesh.AddPoint(0, 10, 0);
+  mesh.AddTriangle(o, a, b);
+  mesh.AddTriangle(o, b, c);
+  mesh.AddTriangle(o, c, d);
+  mesh.AddTriangle(o, d, e);
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
+  ExpectValidAtlas(mesh, result);
+  EXPECT_GE(result.FillSplits, 1);
+  EXPECT_EQ(result.NumberOfCharts, 2);
+  EXPECT_LT(result.Evaluation.L2, 1.0 + 1e-6);
+  // The same chevron a thousand times smaller in a mesh with a large square: a few texels
+  // at most, where a split would only add gutter, so it stays whole.
+  Mesh tiny = PlanarSquare(4);
+  Mesh chevron = mesh;
+  for (double& x : chevron.Points)
+  {
+    x *= 1e-3;
+  }
+  AppendMoved(tiny, chevron, 5.0, 0.0, 0.0);
+  const txk::AtlasResult small = txk::ComputeAtlas(tiny.View());
+  ExpectValidAtlas(tiny, small);
+  EXPECT_EQ(small.FillSplits, 0);
+  EXPECT_EQ(small.NumberOfCharts, 2);
+}
+
+// L-shaped charts at a resolution where their masks span several 64-cell words and rows of
+// 64 (the quarter turns are made by 64 x 64 bit-block transposes): every turn keeps the
+// gutter, the turns are used, and the packing is reproducible.
+TEST(Atlas, TurnedMasksWiderThanAWordKeepTheGutter)
+{
+  Mesh shape;
+  const double corners[8][2] = { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 0, 1 }, { 1, 1 }, { 2, 1 },
+    { 0, 2 }, { 1, 2 } };
+  for (const auto& c : corners)
+  {
+    shape.AddPoint(c[0], c[1], 0.0);
+  }
+  shape.AddTriangle(0, 1, 4);
+  shape.AddTriangle(0, 4, 3);
+  shape.AddTriangle(1, 2, 5);
+  shape.AddTriangle(1, 5, 4);
+  shape.AddTriangle(3, 4, 7);
+  shape.AddTriangle(3, 7, 6);
+  Mesh mesh;
+  for (int k = 0; k < 6; ++k)
+  {
+    const double angle = 0.5 * Pi * (k % 4) + 0.05 * k;
+    Mesh turned;
+    for (std::size_t p = 0; p < shape.Points.size(); p += 3)
+    {
+      const double x = shape.Points[p], y = shape.Points[p + 1];
+      turned.AddPoint(std::cos(angle) * x - std::sin(angle) * y, std::sin(angle) * x + std::cos(angle) * y, 0.0);
+    }
+    turned.Triangles = shape.Triangles;
+    AppendMoved(mesh, turned, 10.0 * k, 0.0, 0.0);
+  }
+  txk::AtlasOptions options;
+  options.Resolution = 1024;
+  options.MipLevels = 3; // an 8-texel gutter
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.NumberOfCharts, 6);
+  // Each L is some 400 texels across (measured): its masks span several words and 64-row
+  // blocks.
+  EXPECT_GT(result.TexelsPerUnit * 2.0, 128.0);
+  const double closest = ClosestChartDistance(result, options.Resolution, 8.0);
+  EXPECT_GE(closest, 8.0 - 1e-6);
+  EXPECT_LT(closest, 12.0);
+  std::set<int> quadrants;
+  for (int k = 0; k < 6; ++k)
+  {
+    double corner[2] = { 0, 0 }, foot[2] = { 0, 0 };
+    for (std::size_t v = 0; v < result.VertexSource.size(); ++v)
+    {
+      if (result.VertexSource[v] == 8 * k || result.VertexSource[v] == 8 * k + 2)
+      {
+        double* target = result.VertexSource[v] == 8 * k ? corner : foot;
+        target[0] = result.UV[2 * v];
+        target[1] = result.UV[2 * v + 1];
+      }
+    }
+    const double angle = std::atan2(foot[1] - corner[1], foot[0] - corner[0]);
+    quadrants.insert(static_cast<int>(std::floor((angle + Pi / 4) / (Pi / 2))) & 3);
+  }
+  EXPECT_GE(quadrants.size(), 2U);
+  EXPECT_GT(result.Evaluation.Utilization, 0.4);
+  const txk::AtlasResult again = txk::ComputeAtlas(mesh.View(), options);
+  ASSERT_TRUE(again.Success);
+  EXPECT_EQ(again.UV, result.UV);
+}

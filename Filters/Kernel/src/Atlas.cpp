@@ -800,7 +800,234 @@ public:
   std::vector<std::int32_t> BoundaryPoints;            // local, one per boundary half-edge
 };
 
+// Merges neighbouring flattened charts (txk/Atlas.h, MergeFlattenedCharts). members[c] lists
+// chart c's kept triangles in the order of charts[c].Triangles. A chart's packing cost is the
+// area of its smallest rectangle grown by the gutter and a texel of rounding, at the density of
+// an atlas 70% full. Nothing is merged when the costs exceed the bare rectangles by under 12%
+// in all. Otherwise charts whose gutter makes up at least a tenth of the cost try, the
+// thinnest first, up to three neighbours (most shared edges first); a union is kept when it is
+// a disk, flattens without flips or overlaps with an L2 stretch of at most MergeMaxStretch and
+// an Linf of at most MergeMaxLinf, and costs less than the two charts apart. A merged chart may
+// merge again (up to 4 passes, while a pass saves 0.5% of the cost); merges saving under 5% in
+// all are undone. The flattening of the unions tried is bounded by half the triangle count
+// plus 20000 triangles, and each union by 500 triangles, so the step stays linear in the mesh.
+// When merging is tried, *before gets the charts as they were.
+SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& options,
+  double gutterTexels, ChartWorker& worker, std::vector<atlas::FlatChart>& charts,
+  std::vector<std::vector<SeamIndex>>& members, std::vector<atlas::FlatChart>* before)
+{
+  const std::size_t numCharts = charts.size();
+  if (numCharts < 2)
+  {
+    return 0;
+  }
+  double totalArea = 0.0;
+  for (const double area : clean.Area)
+  {
+    totalArea += area;
+  }
+  const double density = options.Resolution * std::sqrt(0.7 / totalArea);
+  const double grow = gutterTexels + 1.0;
+  // The cost, and the share of the cost that is gutter (cost over the bare rectangle).
+  auto packingCost = [&](const atlas::FlatChart& chart, double& gutterShare) {
+    const std::array<double, 2> sides = atlas::RectangleExtents(chart);
+    const double cost = (sides[0] * density + grow) * (sides[1] * density + grow);
+    const double bare = sides[0] * sides[1] * density * density;
+    gutterShare = bare > 0.0 ? cost / bare : std::numeric_limits<double>::infinity();
+    return cost;
+  };
+  const double minGutterShare = 1.1, minAtlasGutterShare = 1.12;
+  // Unions of at most 500 triangles: re-flattening costs grow with the union, and on the
+  // benchmark's meshes merges of larger charts (bumpy spheres of 100k and 1M triangles, with
+  // charts of 130 and 730 triangles on average) cost time and never packed denser.
+  const std::size_t maxTriangles = std::min<std::size_t>(500,
+    options.MaxChartTriangles > 0 ? static_cast<std::size_t>(options.MaxChartTriangles)
+                                  : std::numeric_limits<std::size_t>::max());
+  std::vector<double> cost(numCharts), gutterShare(numCharts);
+  std::vector<std::int32_t> chartOf(static_cast<std::size_t>(clean.Size()), -1);
+  for (std::size_t c = 0; c < numCharts; ++c)
+  {
+    cost[c] = packingCost(charts[c], gutterShare[c]);
+    for (const SeamIndex t : members[c])
+    {
+      chartOf[t] = static_cast<std::int32_t>(c);
+    }
+  }
+  // Only worth trying when gutters take a good share of the atlas: measured on the benchmark's
+  // meshes, the merged charts packed denser where the gutters and rounding grew the rectangles
+  // by 22% (spider) and 15% (3DSMaxExport), and not at 10% (Wuson, where merging and the
+  // packing estimates only cost time).
+  double withGutter = 0.0, bare = 0.0;
+  for (std::size_t c = 0; c < numCharts; ++c)
+  {
+    withGutter += cost[c];
+    bare += cost[c] / gutterShare[c];
+  }
+  if (!(withGutter >= minAtlasGutterShare * bare))
+  {
+    return 0;
+  }
+  *before = charts;
+  double budget = 0.5 * static_cast<double>(clean.Size()) + 20000.0;
+  SeamIndex merges = 0;
+  std::vector<std::pair<std::int32_t, int>> shared;
+  std::vector<SeamIndex> joined, localTriangles;
+  std::vector<double> uv, vertexPoints;
+  double total = withGutter;
+  for (int pass = 0; pass < 4 && budget > 0.0; ++pass)
+  {
+    const double passStart = total;
+    std::vector<std::size_t> order;
+    for (std::size_t c = 0; c < numCharts; ++c)
+    {
+      if (!members[c].empty() && gutterShare[c] >= minGutterShare)
+      {
+        order.push_back(c);
+      }
+    }
+    std::stable_sort(order.begin(), order.end(),
+      [&gutterShare](std::size_t a, std::size_t b) { return gutterShare[a] > gutterShare[b]; });
+    bool merged = false;
+    for (const std::size_t a : order)
+    {
+      if (members[a].empty() || budget <= 0.0)
+      {
+        continue;
+      }
+      shared.clear();
+      for (const SeamIndex t : members[a])
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const SeamIndex nb = clean.Neighbour[3 * t + k];
+          if (nb < 0 || chartOf[nb] == static_cast<std::int32_t>(a))
+          {
+            continue;
+          }
+          auto found = std::find_if(shared.begin(), shared.end(),
+            [&](const std::pair<std::int32_t, int>& e) { return e.first == chartOf[nb]; });
+          if (found == shared.end())
+          {
+            shared.emplace_back(chartOf[nb], 1);
+          }
+          else
+          {
+            ++found->second;
+          }
+        }
+      }
+      std::sort(shared.begin(), shared.end(), [](const auto& x, const auto& y) {
+        return x.second != y.second ? x.second > y.second : x.first < y.first;
+      });
+      shared.resize(std::min<std::size_t>(shared.size(), 3));
+      for (const auto& entry : shared)
+      {
+        const auto b = static_cast<std::size_t>(entry.first);
+        if (members[a].size() + members[b].size() > maxTriangles)
+        {
+          continue;
+        }
+        joined = members[b];
+        joined.insert(joined.end(), members[a].begin(), members[a].end());
+        budget -= static_cast<double>(joined.size());
+        worker.Begin(joined);
+        bool ok = worker.IsDisk(joined) && worker.Conformal(joined, uv) &&
+          worker.ScaleAndCheck(joined, uv);
+        atlas::FlatChart flat;
+        double joinedCost = 0.0, joinedShare = 0.0;
+        if (ok)
+        {
+          flat.Points = worker.Points;
+          flat.Triangles = worker.Triangles;
+          flat.UV = uv;
+          joinedCost = packingCost(flat, joinedShare);
+          ok = joinedCost < cost[a] + cost[b];
+        }
+        if (ok)
+        {
+          // The union's own stretch, normalized over the union.
+          vertexPoints.resize(3 * flat.Points.size());
+          for (std::size_t i = 0; i < flat.Points.size(); ++i)
+          {
+            const Vec3 p = clean.Point(flat.Points[i]);
+            vertexPoints[3 * i] = p.x;
+            vertexPoints[3 * i + 1] = p.y;
+            vertexPoints[3 * i + 2] = p.z;
+          }
+          localTriangles.resize(3 * flat.Triangles.size());
+          for (std::size_t i = 0; i < flat.Triangles.size(); ++i)
+          {
+            for (int k = 0; k < 3; ++k)
+            {
+              localTriangles[3 * i + k] = flat.Triangles[i][k];
+            }
+          }
+          const AtlasEvaluation evaluation =
+            EvaluateAtlas(static_cast<SeamIndex>(flat.Points.size()), vertexPoints.data(),
+              flat.UV.data(), static_cast<SeamIndex>(flat.Triangles.size()),
+              localTriangles.data(), nullptr);
+          ok = evaluation.Flipped == 0 && evaluation.OverlappingPairs == 0 &&
+            evaluation.L2 <= options.MergeMaxStretch && evaluation.Linf <= options.MergeMaxLinf;
+        }
+        worker.End();
+        if (!ok)
+        {
+          continue;
+        }
+        flat.InputTriangles.reserve(joined.size());
+        for (const SeamIndex t : joined)
+        {
+          flat.InputTriangles.push_back(clean.InputTriangle[t]);
+          chartOf[t] = static_cast<std::int32_t>(b);
+        }
+        charts[b] = std::move(flat);
+        members[b] = joined;
+        members[a].clear();
+        total += joinedCost - cost[a] - cost[b];
+        cost[b] = joinedCost;
+        gutterShare[b] = joinedShare;
+        ++merges;
+        merged = true;
+        break;
+      }
+    }
+    // Another pass only while they pay (0.5% of the rectangles' cost).
+    if (!merged || passStart - total < 0.005 * withGutter)
+    {
+      break;
+    }
+  }
+  // Merges that save under 5% of the rectangles' cost are undone: measured on the benchmark's
+  // meshes, they saved 18% (spider) and 10% (3DSMaxExport), where the merged charts packed
+  // denser, and 1.5-2% (bumpy spheres), where they did not.
+  if (!(total <= 0.95 * withGutter))
+  {
+    charts = std::move(*before);
+    before->clear();
+    return 0;
+  }
+  std::size_t kept = 0;
+  for (std::size_t c = 0; c < numCharts; ++c)
+  {
+    if (!members[c].empty())
+    {
+      if (kept != c)
+      {
+        charts[kept] = std::move(charts[c]);
+        members[kept] = std::move(members[c]);
+      }
+      ++kept;
+    }
+  }
+  charts.resize(kept);
+  members.resize(kept);
+  return merges;
+}
+
 } // namespace
+
+// The working grid on which merged and unmerged charts are compared (cells per side).
+constexpr int CoarsePackingGrid = 128;
 
 double AtlasGutterTexels(const AtlasOptions& options)
 {
@@ -875,6 +1102,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   const auto parameterizeStart = Clock::now();
   ChartWorker worker(clean);
   std::vector<atlas::FlatChart> charts;
+  std::vector<std::vector<SeamIndex>> chartMembers; // kept triangles of each of charts
   const double cosPlanarFallback = 0.5; // 60 degrees
   // A flattened chart filling under 42% of its smallest rectangle (a bent strip, a ring, a
   // ragged patch) wastes the rest of it in the packing: it is split in two like a chart that is
@@ -884,6 +1112,17 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   const double minRectangleFill = 0.42;
   const std::size_t minFillSplitTriangles = 8;
   const auto maxFillSplits = 2 * static_cast<SeamIndex>(pending.size());
+  // Charts of 2 to 7 triangles are split too when they would cover at least (4 gutters)^2
+  // texels at the density of an atlas 70% full (a bent strip of a low-poly leg); smaller ones
+  // are left whole: their gutter costs more than their rectangle wastes.
+  double totalArea = 0.0;
+  for (const double a : clean.Area)
+  {
+    totalArea += a;
+  }
+  const double gutterTexels = AtlasGutterTexels(options);
+  const double minSmallSplitArea = 16.0 * gutterTexels * gutterTexels /
+    (0.7 * options.Resolution * options.Resolution) * totalArea;
   std::vector<double> uv;
   while (!pending.empty())
   {
@@ -925,7 +1164,19 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     flat.Points = worker.Points;
     flat.Triangles = worker.Triangles;
     flat.UV = uv;
-    if (chart.size() >= minFillSplitTriangles && result.FillSplits < maxFillSplits &&
+    auto largeEnough = [&]() {
+      if (chart.size() >= minFillSplitTriangles)
+      {
+        return true;
+      }
+      double area = 0.0;
+      for (SeamIndex t : chart)
+      {
+        area += clean.Area[t];
+      }
+      return chart.size() >= 2 && area >= minSmallSplitArea;
+    };
+    if (largeEnough() && result.FillSplits < maxFillSplits &&
       atlas::RectangleFill(flat) < minRectangleFill)
     {
       worker.End();
@@ -939,12 +1190,47 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
       flat.InputTriangles.push_back(clean.InputTriangle[t]);
     }
     charts.push_back(std::move(flat));
+    chartMembers.push_back(std::move(chart));
     worker.End();
+  }
+  // The charts before merging, to compare with the merged ones (see the packing below).
+  std::vector<atlas::FlatChart> unmerged;
+  if (options.MergeFlattenedCharts)
+  {
+    result.FlatMerges = MergeFlattenedCharts(
+      clean, options, gutterTexels, worker, charts, chartMembers, &unmerged);
+    if (result.FlatMerges == 0)
+    {
+      unmerged.clear();
+    }
   }
   result.ParameterizeSeconds = SecondsSince(parameterizeStart);
 
   const auto packStart = Clock::now();
-  result.GutterTexels = AtlasGutterTexels(options);
+  result.GutterTexels = gutterTexels;
+  if (!unmerged.empty())
+  {
+    // Fewer, larger charts save gutters but leave fewer small pieces to fill holes, and greedy
+    // packing reacts chaotically to the chart set: both sets get a quick estimate on the
+    // coarsest working grid (one order, four scales: a fraction of a full packing's cost), and
+    // the one reaching the larger texel density there (the same triangles, so the higher
+    // utilization) is packed in full. The coarse grid's rounding favours fewer charts, so the
+    // merged ones must win by 2%: measured on the benchmark's meshes, merged over unmerged
+    // scales were 1.104 estimated and 1.053 in full (spider), 1.040 and 1.020 (3DSMaxExport),
+    // 1.011 and 0.999 (bumpy sphere 1M), 1.000 and 1.002 (bumpy sphere 100k).
+    std::vector<atlas::FlatChart> trial = charts;
+    std::string ignored;
+    const double mergedScale = atlas::PackCharts(trial, options.Resolution, result.GutterTexels,
+      options.RotateCharts, &ignored, CoarsePackingGrid);
+    trial = unmerged;
+    const double unmergedScale = atlas::PackCharts(trial, options.Resolution,
+      result.GutterTexels, options.RotateCharts, &ignored, CoarsePackingGrid);
+    if (!(mergedScale > 1.02 * unmergedScale))
+    {
+      charts = std::move(unmerged);
+      result.FlatMerges = 0;
+    }
+  }
   result.TexelsPerUnit = atlas::PackCharts(
     charts, options.Resolution, result.GutterTexels, options.RotateCharts, &result.Error);
   result.PackSeconds = SecondsSince(packStart);

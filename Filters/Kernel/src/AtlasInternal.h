@@ -26,12 +26,17 @@ struct FlatChart
 
 // Places every chart in [0,1]^2 (see txk/Atlas.h, step 6); their UV are rewritten. Returns the
 // level-0 texels per surface unit, or 0 with *error when the charts cannot be packed.
+// With maxGrid > 0, a quick conservative estimate: one packing order, four scales, working
+// grids of at most maxGrid cells (a packing valid on a coarse grid is valid on every finer one).
 double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
-  bool rotate, std::string* error);
+  bool rotate, std::string* error, int maxGrid = 0);
 
 // The chart's uv area over the area of the smallest rectangle around it (1 for a rectangle):
 // charts that fill little of their rectangle (bent strips, rings) pack badly.
 double RectangleFill(const FlatChart& chart);
+
+// The sides of the smallest rectangle around the chart's uv (one side along a hull edge).
+std::array<double, 2> RectangleExtents(const FlatChart& chart);
 
 // Pairs of triangles whose uv interiors intersect (see EvaluateAtlas). When pairs is not null
 // the overlapping pairs are appended to it.

@@ -136,6 +136,7 @@ struct Mask
   std::vector<int> RowStart;            // Height + 1 offsets into Runs
   std::vector<int> LongestRun;          // per row, in cells (0: empty row)
   std::vector<int> TestOrder;           // the rows to test first: they reject first
+  int Widest = 0;                       // the row with the longest run
 
   void Reset(int width, int height)
   {
@@ -230,6 +231,7 @@ struct Mask
         widest = row;
       }
     }
+    this->Widest = widest;
     std::vector<char> added(static_cast<std::size_t>(this->Height), 0);
     added[widest] = 1;
     if (this->LongestRun[widest] > 0)
@@ -459,45 +461,64 @@ void RasterizeChart(const FlatChart& chart, const ChartOutline& outline, Point2 
   }
 }
 
-// The quarter-0 mask's bits turned by quarter turns (counter-clockwise): cell (x, y) of a
-// W x H mask goes to (H-1-y, x), (W-1-x, H-1-y) or (y, W-1-x), matching MaskFrame.
-void TurnMask(const Mask& source, int quarter, Mask& turned)
+// Transposes a 64 x 64 bit block in place: bit j of word i becomes bit i of word j.
+void Transpose64(std::uint64_t block[64])
+{
+  std::uint64_t m = 0x00000000FFFFFFFFULL;
+  for (int j = 32; j != 0; j >>= 1, m ^= (m << j))
+  {
+    for (int k = 0; k < 64; k = ((k | j) + 1) & ~j)
+    {
+      const std::uint64_t t = ((block[k] >> j) ^ block[k | j]) & m;
+      block[k] ^= t << j;
+      block[k | j] ^= t;
+    }
+  }
+}
+
+// The source's three quarter turn (cell (x, y) of a W x H mask to (y, W-1-x)) by 64 x 64 block
+// transposes: a transpose with the rows in reverse order. Costs about a word operation per 64
+// cells, where turning cell by cell costs one per cell.
+void TurnThreeQuarters(const Mask& source, Mask& turned)
 {
   const int w = source.Width, h = source.Height;
-  if (quarter % 2 == 0)
+  turned.Reset(h, w);
+  std::uint64_t block[64];
+  for (int rowBlock = 0; rowBlock * 64 < h; ++rowBlock)
   {
-    turned.Reset(w, h);
+    for (int word = 0; word < source.Words; ++word)
+    {
+      for (int i = 0; i < 64; ++i)
+      {
+        const int row = 64 * rowBlock + i;
+        block[i] = row < h ? source.Bits[static_cast<std::size_t>(row) * source.Words + word] : 0;
+      }
+      Transpose64(block);
+      // block[j]: source column 64 word + j, bit i = source row 64 rowBlock + i.
+      for (int j = 0; j < 64; ++j)
+      {
+        const int x = 64 * word + j;
+        if (x >= w)
+        {
+          break;
+        }
+        turned.Bits[static_cast<std::size_t>(w - 1 - x) * turned.Words + rowBlock] = block[j];
+      }
+    }
   }
-  else
-  {
-    turned.Reset(h, w);
-  }
+}
+
+// The mask turned by half a turn: cell (x, y) of a W x H mask goes to (W-1-x, H-1-y), so each
+// run moves whole.
+void HalfTurnMask(const Mask& source, Mask& turned)
+{
+  const int w = source.Width, h = source.Height;
+  turned.Reset(w, h);
   for (int row = 0; row < h; ++row)
   {
     for (int run = source.RowStart[row]; run < source.RowStart[row + 1]; ++run)
     {
-      const int first = source.Runs[run][0], last = source.Runs[run][1];
-      switch (quarter)
-      {
-        case 1: // column h-1-row, rows first..last
-          for (int x = first; x <= last; ++x)
-          {
-            turned.Set(x, h - 1 - row, h - 1 - row);
-          }
-          break;
-        case 2:
-          turned.Set(h - 1 - row, w - 1 - last, w - 1 - first);
-          break;
-        case 3: // column row, rows w-1-last..w-1-first
-          for (int x = first; x <= last; ++x)
-          {
-            turned.Set(w - 1 - x, row, row);
-          }
-          break;
-        default:
-          turned.Set(row, first, last);
-          break;
-      }
+      turned.Set(h - 1 - row, w - 1 - source.Runs[run][1], w - 1 - source.Runs[run][0]);
     }
   }
 }
@@ -520,7 +541,35 @@ public:
     , Rows(rows)
     , Free(static_cast<std::size_t>(rows), std::vector<Interval>{ { 0, size - 1 } })
     , LongestFree(static_cast<std::size_t>(rows), size)
+    , BlockLongest(static_cast<std::size_t>(rows + BlockRows - 1) / BlockRows, size)
   {
+  }
+
+  // The lowest bottom row in [row, end) where the mask's widest row meets a long enough free
+  // interval (a necessary condition for Fit), or end. Blocks of rows whose longest free
+  // interval is too short are skipped whole: filled rows below the packing's top cost little.
+  int NextCandidate(const Mask& mask, int row, int end) const
+  {
+    const int widest = mask.Widest;
+    const int length = mask.LongestRun[widest];
+    while (row < end)
+    {
+      const int r = row + widest;
+      if (this->BlockLongest[r / BlockRows] < length)
+      {
+        row = (r / BlockRows + 1) * BlockRows - widest;
+        continue;
+      }
+      const int blockEnd = std::min(end, (r / BlockRows + 1) * BlockRows - widest);
+      for (; row < blockEnd; ++row)
+      {
+        if (this->LongestFree[row + widest] >= length)
+        {
+          return row;
+        }
+      }
+    }
+    return end;
   }
 
   // The leftmost column where the mask fits with its bottom row on `row`, or -1. The mask row
@@ -634,6 +683,12 @@ public:
       }
       this->LongestFree[row + r] = longest;
     }
+    for (int block = row / BlockRows; block <= (row + mask.Height - 1) / BlockRows; ++block)
+    {
+      const int first = block * BlockRows, last = std::min(this->Rows, first + BlockRows);
+      this->BlockLongest[block] =
+        *std::max_element(this->LongestFree.begin() + first, this->LongestFree.begin() + last);
+    }
   }
 
   int Size, Rows;
@@ -641,6 +696,8 @@ public:
 private:
   std::vector<std::vector<Interval>> Free;
   std::vector<int> LongestFree;
+  static constexpr int BlockRows = 16;
+  std::vector<int> BlockLongest; // per block of BlockRows rows, the largest LongestFree
   std::vector<Interval> Candidates, Next; // scratch
 };
 
@@ -704,14 +761,23 @@ int PackAtScale(const std::vector<FlatChart>& charts,
       masks[0].BuildRuns();
       // A square-ish chart's half turn rarely fits where its upright mask does not, but an
       // elongated one may find a hole: all four turns are tried.
-      for (int quarter = 1; quarter < quarters; ++quarter)
+      // The turns of MaskFrame: cell (x, y) of the W x H quarter-0 mask goes to (H-1-y, x),
+      // (W-1-x, H-1-y) or (y, W-1-x). Three quarters by block transposes; one quarter is three
+      // quarters' half turn ((y, W-1-x) to (H-1-y, x)).
+      if (quarters == 4)
       {
-        TurnMask(masks[0], quarter, masks[quarter]);
-        masks[quarter].BuildRuns();
+        TurnThreeQuarters(masks[0], masks[3]);
+        masks[3].BuildRuns();
+        HalfTurnMask(masks[0], masks[2]);
+        masks[2].BuildRuns();
+        HalfTurnMask(masks[3], masks[1]);
+        masks[1].BuildRuns();
       }
       cache.Ready[c] = 1;
     }
     packing.Boxes[c] = { masks[0].Width * cell, masks[0].Height * cell };
+    // Every turn at every bottom row from the lowest up, stopping at the best top so far: the
+    // lowest top wins, then the first turn.
     for (int quarter = 0; quarter < quarters; ++quarter)
     {
       Mask& mask = masks[quarter];
@@ -719,7 +785,9 @@ int PackAtScale(const std::vector<FlatChart>& charts,
       {
         continue;
       }
-      for (int row = 0; row + mask.Height <= grid.Rows && row + mask.Height < bestTop; ++row)
+      const int end = std::min(grid.Rows - mask.Height + 1, bestTop - mask.Height);
+      for (int row = grid.NextCandidate(mask, 0, end); row < end;
+           row = grid.NextCandidate(mask, row + 1, end))
       {
         const int column = grid.Fit(mask, row);
         if (column >= 0)
@@ -743,12 +811,18 @@ int PackAtScale(const std::vector<FlatChart>& charts,
 
 } // namespace
 
-double RectangleFill(const FlatChart& chart)
+std::array<double, 2> RectangleExtents(const FlatChart& chart)
 {
   FlatChart aligned;
-  aligned.Triangles = chart.Triangles;
   aligned.UV = chart.UV;
   const Point2 extent = AlignChart(aligned, true);
+  return { extent.X, extent.Y };
+}
+
+double RectangleFill(const FlatChart& chart)
+{
+  const std::array<double, 2> sides = RectangleExtents(chart);
+  const Point2 extent{ sides[0], sides[1] };
   double area = 0.0;
   for (const auto& tri : chart.Triangles)
   {
@@ -762,7 +836,7 @@ double RectangleFill(const FlatChart& chart)
 }
 
 double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
-  bool rotate, std::string* error)
+  bool rotate, std::string* error, int maxGrid)
 {
   if (charts.empty())
   {
@@ -805,7 +879,7 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
   // grows with the grid's area) and refined on finer ones, ending with one cell per texel (up
   // to 1024 texels; coarser above). A packing valid on a coarse grid is valid on every finer
   // one (its cells nest), so the best packing found on any level is kept.
-  const int fineGrid = std::min(resolution, 1024);
+  const int fineGrid = maxGrid > 0 ? std::min({ resolution, 1024, maxGrid }) : std::min(resolution, 1024);
   int levels = 1;
   while (levels < 4 && (fineGrid >> levels) >= 128)
   {
@@ -817,7 +891,9 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
   // side, its half perimeter, and (more of them the fewer the charts) rectangle areas jittered
   // by up to 30% with a fixed seed, so results are reproducible.
   const std::size_t numCharts = charts.size();
-  const std::size_t numOrders = std::clamp<std::size_t>(1024 / numCharts, 3, 64);
+  // A quick estimate (maxGrid > 0) tries one order and a few scales.
+  const std::size_t numOrders =
+    maxGrid > 0 ? 1 : std::clamp<std::size_t>(1024 / numCharts, 3, 64);
   std::vector<std::vector<std::size_t>> orders(numOrders);
   std::uint64_t seed = 0x9E3779B97F4A7C15ULL;
   std::vector<double> key(numCharts);
@@ -907,7 +983,7 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
   const int coarseGrid = fineGrid >> (levels - 1);
   search(coarseGrid, 0,
     std::min(0.95 * upper, rectangleScale(gutterTexels + static_cast<double>(resolution) / coarseGrid, 0.85)),
-    10, false);
+    maxGrid > 0 ? 4 : 10, false);
   // The challengers' first tries are all at the same scale, so the rows they used rank them.
   std::vector<std::pair<int, std::size_t>> ranked;
   const double probe = std::min(0.999 * upper, best.Scale * 1.005);

@@ -33,7 +33,20 @@
 //     split in two (step 4) otherwise. The output therefore has no flipped triangle. A chart
 //     of 8 or more triangles whose uv fills under 42% of its smallest rectangle (a bent strip,
 //     a ring, a ragged patch) is split in two as well, since it would waste the rest of the
-//     rectangle in the packing (at most twice as many such splits as there were charts).
+//     rectangle in the packing (at most twice as many such splits as there were charts); so is
+//     one of 2 to 7 triangles when it would cover at least (4 gutters)^2 texels (the bent strip
+//     of a low-poly leg), while smaller ones stay whole (their gutter costs more).
+//     Then (MergeFlattenedCharts) neighbouring charts are merged where gutters cost much: when
+//     the gutters grow the charts' rectangles by 12% or more in all, every chart whose own
+//     rectangle grows by 10% or more tries its neighbours, and a union is kept when it is a
+//     disk, flattens (LSCM) without flips or overlaps within MergeMaxStretch (L2) and
+//     MergeMaxLinf, and its rectangle with the gutter is smaller than the two apart (merges
+//     saving under 5% of the rectangles' cost in all are undone). The unions
+//     tried are bounded by half the triangle count plus 20000 triangles, and each union by
+//     500 triangles (linear). Both chart sets, merged and not, get a quick packing estimate on
+//     the coarsest working grid, and the merged one is packed in full only when it is 2%
+//     denser there (greedy packing reacts chaotically to the chart set; fewer charts save
+//     gutters but leave fewer small pieces to fill holes; coarse cells favour fewer charts).
 //  6. Packing. Every chart is scaled to its 3D area (one common texels-per-unit for the atlas),
 //     rotated to its minimum-area bounding rectangle, and placed by a raster packer: each chart
 //     is rasterized conservatively into a bit mask on a working grid (every cell touched by its
@@ -44,7 +57,10 @@
 //     fill the holes between big ones. Each grid row keeps its free cells as intervals: a
 //     mask row's run fits at the columns where a long enough free interval holds it, and
 //     intersecting those columns over the mask's runs finds the leftmost fit without testing
-//     columns one by one. The texels-per-unit is searched coarse to fine: on grids of up to
+//     columns one by one; bottom rows are skipped while the row under the mask's widest row
+//     (or a whole block of 16 rows) has no free interval long enough for it, and the quarter
+//     turns are made by 64 x 64 bit-block transposes. The texels-per-unit is searched
+//     coarse to fine: on grids of up to
 //     8, 4, 2 and 1 texels per cell (the coarsest at least 128 cells wide; the finest one cell
 //     per texel up to 1024 texels, coarser above), each
 //     packing's height predicting the next scale; a packing valid on a coarse grid is valid
@@ -104,6 +120,14 @@ struct AtlasOptions
   // Merge charts under the mean chart area into the neighbour they share the most edges
   // with, while the merged normals stay within a cone of 1.5 x the normal deviation (< 90).
   bool MergeSmallCharts = true;
+  // After flattening, merge neighbouring charts whose gutter costs much when their union is a
+  // disk that flattens without flips or overlaps, with an L2 stretch of at most MergeMaxStretch
+  // and an Linf of at most MergeMaxLinf, and its rectangle with the gutter (at the expected
+  // texel density) is smaller than the two rectangles apart: thin strips waste more in gutters
+  // than their union wastes in its rectangle (step 5 above).
+  bool MergeFlattenedCharts = true;
+  double MergeMaxStretch = 1.04;
+  double MergeMaxLinf = 2.0;
   int Resolution = 1024;          // texels along each side of the square atlas, >= 8
   int MipLevels = 2;              // levels below level 0 the gutter must survive, 0..10
   double GutterTexels = -1.0;     // >= 0: the gutter; < 0: 2^MipLevels
@@ -193,6 +217,8 @@ struct AtlasResult
   SeamIndex FlipSplits = 0;           // charts split because their LSCM had flips or overlaps
   SeamIndex PlanarFallbacks = 0;      // charts projected after their LSCM had flips or overlaps
   SeamIndex FillSplits = 0;           // charts split because they filled under 42% of their rectangle
+  SeamIndex FlatMerges = 0;           // flattened charts merged into a neighbour (0 when the
+                                      // unmerged charts packed denser on the coarse grid)
   SeamIndex UnreferencedPoints = 0;
 
   // The distortion of the kept triangles (Triangles in input order, dropped ones omitted:
