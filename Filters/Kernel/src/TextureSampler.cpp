@@ -542,8 +542,8 @@ TXK_HOT ProbeLayout LayoutProbes(const EllipseShape& e, int maxAniso)
   }
   else
   {
-    const double ratio = e.Large / e.Det - ProbeCountSlack;
-    layout.Probes = ratio > maxAniso ? maxAniso : CeilSmall(ratio);
+    const double ratio = e.Large / e.Det - ProbeCountSlack; // > 2 here, unless NaN
+    layout.Probes = ratio > maxAniso ? maxAniso : (ratio > 1.0 ? CeilSmall(ratio) : 1);
   }
   layout.Major = std::sqrt(e.Large);
   // max(Minor, Major/N) = max(Det, Major²/N)/Major; the min keeps Minor <= Major under rounding.
