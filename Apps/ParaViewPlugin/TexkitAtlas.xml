@@ -25,10 +25,12 @@
         </DataTypeDomain>
         <Documentation>The surface to make an atlas of.</Documentation>
       </InputProperty>
-      <DoubleVectorProperty name="MaxNormalDeviation" command="SetMaxNormalDeviation" number_of_elements="1" default_values="40">
+      <DoubleVectorProperty name="MaxNormalDeviation" command="SetMaxNormalDeviation" number_of_elements="1" default_values="55">
         <DoubleRangeDomain name="range" min="0.1" max="179"/>
         <Documentation>Largest angle (degrees) between a triangle's normal and the mean normal of its
-          chart. Smaller: more, flatter charts with less stretch.</Documentation>
+          chart. Smaller: more, flatter charts with less stretch. Where the gutters cost little,
+          charts with an angle 1.375 times smaller are tried as well and the denser packing is
+          kept (field data AtlasNormalDeviation).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaxCharts" command="SetMaxCharts" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0"/>

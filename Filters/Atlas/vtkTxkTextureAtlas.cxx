@@ -470,6 +470,7 @@ int vtkTxkTextureAtlas::RequestData(
   AddFieldValue(field, "AtlasOverlappingCharts", e.OverlappingCharts);
   AddFieldValue(field, "AtlasGutterTexels", result.GutterTexels);
   AddFieldValue(field, "AtlasTexelsPerUnit", result.TexelsPerUnit);
+  AddFieldValue(field, "AtlasNormalDeviation", result.NormalDeviationDegrees);
   AddFieldValue(field, "AtlasResolution", this->Resolution);
   AddFieldValue(field, "AtlasDroppedDegenerateTriangles", result.DroppedDegenerate + result.DroppedBadIndex);
   AddFieldValue(field, "AtlasDroppedDuplicateTriangles", result.DroppedDuplicate);

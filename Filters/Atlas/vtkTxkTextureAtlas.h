@@ -32,7 +32,7 @@
  * kept) and "AreaDistortion" (max(r, 1/r) of the normalized area ratio, 1 = areas kept); field
  * data with the totals ("AtlasL2Stretch", "AtlasLinfStretch", "AtlasConformalDistortion",
  * "AtlasAreaDistortion", "AtlasUtilization", "AtlasChartCount", "AtlasFlippedTriangles",
- * "AtlasOverlappingTrianglePairs", "AtlasGutterTexels", "AtlasTexelsPerUnit", the repair counts)
+ * "AtlasOverlappingTrianglePairs", "AtlasGutterTexels", "AtlasTexelsPerUnit", "AtlasNormalDeviation", the repair counts)
  * and per-chart arrays (one tuple per chart: "ChartL2Stretch", "ChartLinfStretch",
  * "ChartConformalDistortion", "ChartAreaDistortion", "ChartSurfaceArea", "ChartTriangleCount").
  *
@@ -65,7 +65,9 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Largest angle in degrees between a triangle's normal and its chart's mean normal (40).
+  /// Largest angle in degrees between a triangle's normal and its chart's mean normal (55).
+  /// Where the gutters cost little (a few large charts), charts grown with an angle 1.375 times
+  /// smaller are tried as well and the set that packs denser is kept (field "AtlasNormalDeviation").
   vtkSetClampMacro(MaxNormalDeviation, double, 0.1, 179.0);
   vtkGetMacro(MaxNormalDeviation, double);
   ///@}
@@ -152,7 +154,7 @@ private:
   vtkTxkTextureAtlas(const vtkTxkTextureAtlas&) = delete;
   void operator=(const vtkTxkTextureAtlas&) = delete;
 
-  double MaxNormalDeviation = 40.0;
+  double MaxNormalDeviation = 55.0;
   int MaxCharts = 0;
   double MaxChartArea = 0.0;
   int MaxChartTriangles = 20000;

@@ -896,6 +896,8 @@ TEST(Atlas, ThinStripsMergeIntoWiderChartsWithoutFlips)
   }
   txk::AtlasOptions options;
   options.Resolution = 256;
+  // 40: under the sides' 60 degrees, and MergeSmallCharts' cone (1.5 x 40) does not exceed them.
+  options.MaxNormalDeviationDegrees = 40.0;
   options.MergeFlattenedCharts = false;
   const txk::AtlasResult apart = txk::ComputeAtlas(mesh.View(), options);
   ExpectValidAtlas(mesh, apart);
@@ -1042,4 +1044,30 @@ TEST(Atlas, TurnedMasksWiderThanAWordKeepTheGutter)
   const txk::AtlasResult again = txk::ComputeAtlas(mesh.View(), options);
   ASSERT_TRUE(again.Success);
   EXPECT_EQ(again.UV, result.UV);
+}
+
+// TryTighterCharts: a smooth sphere's few large charts cost little in gutters, so charts grown
+// with a deviation 1.375 times smaller are tried too; under 64 charts both sets are packed in
+// full, so the kept one packs at least as densely as the looser one alone, and its deviation is
+// one of the two. With MaxCharts (which may widen the deviation) nothing is retried.
+TEST(Atlas, TighterChartsAreKeptOnlyWhereTheyPackDenser)
+{
+  const Mesh mesh = UVSphere(40, 80, 0.0);
+  txk::AtlasOptions options;
+  options.TryTighterCharts = false;
+  const txk::AtlasResult loose = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, loose);
+  EXPECT_EQ(loose.NormalDeviationDegrees, options.MaxNormalDeviationDegrees);
+  options.TryTighterCharts = true;
+  const txk::AtlasResult best = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, best);
+  ASSERT_LT(best.NumberOfCharts, 64);
+  EXPECT_GE(best.TexelsPerUnit, loose.TexelsPerUnit);
+  EXPECT_TRUE(best.NormalDeviationDegrees == options.MaxNormalDeviationDegrees ||
+    std::abs(best.NormalDeviationDegrees - options.MaxNormalDeviationDegrees / 1.375) < 1e-12);
+  EXPECT_LT(best.Evaluation.L2, 1.1);
+  options.MaxCharts = 1000;
+  const txk::AtlasResult limited = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, limited);
+  EXPECT_EQ(limited.NormalDeviationDegrees, options.MaxNormalDeviationDegrees);
 }

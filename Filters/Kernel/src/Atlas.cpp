@@ -800,6 +800,37 @@ public:
   std::vector<std::int32_t> BoundaryPoints;            // local, one per boundary half-edge
 };
 
+// The texel density (texels per surface unit) of an atlas of that resolution filled to 70%.
+double ExpectedDensity(int resolution, double totalArea)
+{
+  return resolution * std::sqrt(0.7 / totalArea);
+}
+
+// A chart's packing cost: the area of its smallest rectangle, at `density`, grown by `grow`
+// texels (the gutter and a texel of rounding); gutterShare is the cost over the bare rectangle.
+double PackingCost(const atlas::FlatChart& chart, double density, double grow, double& gutterShare)
+{
+  const std::array<double, 2> sides = atlas::RectangleExtents(chart);
+  const double cost = (sides[0] * density + grow) * (sides[1] * density + grow);
+  const double bare = sides[0] * sides[1] * density * density;
+  gutterShare = bare > 0.0 ? cost / bare : std::numeric_limits<double>::infinity();
+  return cost;
+}
+
+// The packing costs of all charts over their bare rectangles.
+double GutterShareOf(const std::vector<atlas::FlatChart>& charts, double density, double grow)
+{
+  double withGutter = 0.0, bare = 0.0;
+  for (const atlas::FlatChart& chart : charts)
+  {
+    double share = 0.0;
+    const double cost = PackingCost(chart, density, grow, share);
+    withGutter += cost;
+    bare += cost / share;
+  }
+  return bare > 0.0 ? withGutter / bare : std::numeric_limits<double>::infinity();
+}
+
 // Merges neighbouring flattened charts (txk/Atlas.h, MergeFlattenedCharts). members[c] lists
 // chart c's kept triangles in the order of charts[c].Triangles. A chart's packing cost is the
 // area of its smallest rectangle grown by the gutter and a texel of rounding, at the density of
@@ -826,15 +857,10 @@ SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& optio
   {
     totalArea += area;
   }
-  const double density = options.Resolution * std::sqrt(0.7 / totalArea);
+  const double density = ExpectedDensity(options.Resolution, totalArea);
   const double grow = gutterTexels + 1.0;
-  // The cost, and the share of the cost that is gutter (cost over the bare rectangle).
   auto packingCost = [&](const atlas::FlatChart& chart, double& gutterShare) {
-    const std::array<double, 2> sides = atlas::RectangleExtents(chart);
-    const double cost = (sides[0] * density + grow) * (sides[1] * density + grow);
-    const double bare = sides[0] * sides[1] * density * density;
-    gutterShare = bare > 0.0 ? cost / bare : std::numeric_limits<double>::infinity();
-    return cost;
+    return PackingCost(chart, density, grow, gutterShare);
   };
   const double minGutterShare = 1.1, minAtlasGutterShare = 1.12;
   // Unions of at most 500 triangles: re-flattening costs grow with the union, and on the
@@ -1024,10 +1050,114 @@ SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& optio
   return merges;
 }
 
+// Steps 4 and 5 for the grown charts in `pending`: every chart that is a disk is flattened (or
+// split, see txk/Atlas.h), appended to `charts` with its kept triangles in `members`; the splits
+// and fallbacks are counted in `counters`.
+void FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
+  std::vector<std::vector<SeamIndex>> pending, double gutterTexels, double totalArea, int resolution,
+  AtlasResult& counters, std::vector<atlas::FlatChart>& charts,
+  std::vector<std::vector<SeamIndex>>& members)
+{
+  const double cosPlanarFallback = 0.5; // 60 degrees
+  // A flattened chart filling under 42% of its smallest rectangle (a bent strip, a ring, a
+  // ragged patch) wastes the rest of it in the packing: it is split in two like a chart that is
+  // not a disk, up to twice as many times as there were charts (so a mesh of such shapes is not
+  // shredded). Measured on the benchmark's meshes: 1/3 left sphereWithHole at 61% and the
+  // bumpy spheres at 64-65% and 62%, 0.42 gives 67%, 67% and 64%.
+  const double minRectangleFill = 0.42;
+  const std::size_t minFillSplitTriangles = 8;
+  const auto maxFillSplits = 2 * static_cast<SeamIndex>(pending.size());
+  // Charts of 2 to 7 triangles are split too when they would cover at least (4 gutters)^2
+  // texels at the density of an atlas 70% full (a bent strip of a low-poly leg); smaller ones
+  // are left whole: their gutter costs more than their rectangle wastes.
+  const double minSmallSplitArea = 16.0 * gutterTexels * gutterTexels /
+    (0.7 * resolution * resolution) * totalArea;
+  std::vector<double> uv;
+  while (!pending.empty())
+  {
+    std::vector<SeamIndex> chart = std::move(pending.back());
+    pending.pop_back();
+    worker.Begin(chart);
+    if (!worker.IsDisk(chart))
+    {
+      worker.End();
+      ++counters.DiskSplits;
+      worker.Split(chart, pending);
+      continue;
+    }
+    const auto [normal, minCos] = worker.MeanNormal(chart);
+    bool ok = false;
+    if (minCos >= 1.0 - 1e-12)
+    {
+      worker.Project(normal, uv);
+      ok = worker.ScaleAndCheck(chart, uv);
+    }
+    if (!ok)
+    {
+      ok = worker.Conformal(chart, uv) && worker.ScaleAndCheck(chart, uv);
+      if (!ok && minCos >= cosPlanarFallback)
+      {
+        worker.Project(normal, uv);
+        ok = worker.ScaleAndCheck(chart, uv);
+        counters.PlanarFallbacks += ok;
+      }
+    }
+    if (!ok)
+    {
+      worker.End();
+      ++counters.FlipSplits;
+      worker.Split(chart, pending);
+      continue;
+    }
+    atlas::FlatChart flat;
+    flat.Points = worker.Points;
+    flat.Triangles = worker.Triangles;
+    flat.UV = uv;
+    auto largeEnough = [&]() {
+      if (chart.size() >= minFillSplitTriangles)
+      {
+        return true;
+      }
+      double area = 0.0;
+      for (SeamIndex t : chart)
+      {
+        area += clean.Area[t];
+      }
+      return chart.size() >= 2 && area >= minSmallSplitArea;
+    };
+    if (largeEnough() && counters.FillSplits < maxFillSplits &&
+      atlas::RectangleFill(flat) < minRectangleFill)
+    {
+      worker.End();
+      ++counters.FillSplits;
+      worker.Split(chart, pending);
+      continue;
+    }
+    flat.InputTriangles.reserve(chart.size());
+    for (SeamIndex t : chart)
+    {
+      flat.InputTriangles.push_back(clean.InputTriangle[t]);
+    }
+    charts.push_back(std::move(flat));
+    members.push_back(std::move(chart));
+    worker.End();
+  }
+}
+
 } // namespace
 
-// The working grid on which merged and unmerged charts are compared (cells per side).
+// The working grid on which merged and unmerged charts, and looser and tighter ones, are
+// compared (cells per side).
 constexpr int CoarsePackingGrid = 128;
+// TryTighterCharts: charts grown with MaxNormalDeviationDegrees / TighterChartsFactor are tried
+// when there are fewer than TighterChartsMaxCharts charts whose packing costs exceed their bare
+// rectangles by less than TighterChartsMaxGutterShare. Measured on TxkAtlasBenchmark's meshes:
+// the smooth spheres (6-28 charts, 3-4% of gutter) packed 2-5 points denser with the tighter
+// charts; the Wuson (167 charts, 8%) and the bumpy spheres (11-14%) did not, and the try cost
+// the Wuson half of its time.
+constexpr double TighterChartsFactor = 1.375;
+constexpr double TighterChartsMaxGutterShare = 1.1;
+constexpr std::size_t TighterChartsMaxCharts = 64;
 
 double AtlasGutterTexels(const AtlasOptions& options)
 {
@@ -1082,20 +1212,20 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   }
 
   double deviation = options.MaxNormalDeviationDegrees;
-  auto makeCharts = [&]() {
-    std::vector<std::vector<SeamIndex>> grown = GrowCharts(clean, options, deviation);
+  auto makeCharts = [&](double maxDeviation) {
+    std::vector<std::vector<SeamIndex>> grown = GrowCharts(clean, options, maxDeviation);
     if (options.MergeSmallCharts)
     {
-      MergeSmallCharts(clean, options, grown, std::min(1.5 * deviation, 89.0));
+      MergeSmallCharts(clean, options, grown, std::min(1.5 * maxDeviation, 89.0));
     }
     return grown;
   };
-  std::vector<std::vector<SeamIndex>> pending = makeCharts();
+  std::vector<std::vector<SeamIndex>> pending = makeCharts(deviation);
   while (options.MaxCharts > 0 && static_cast<SeamIndex>(pending.size()) > options.MaxCharts &&
     deviation < 179.0)
   {
     deviation = std::min(179.0, deviation * 1.5);
-    pending = makeCharts();
+    pending = makeCharts(deviation);
   }
   result.ChartSeconds = SecondsSince(chartStart);
 
@@ -1103,96 +1233,14 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   ChartWorker worker(clean);
   std::vector<atlas::FlatChart> charts;
   std::vector<std::vector<SeamIndex>> chartMembers; // kept triangles of each of charts
-  const double cosPlanarFallback = 0.5; // 60 degrees
-  // A flattened chart filling under 42% of its smallest rectangle (a bent strip, a ring, a
-  // ragged patch) wastes the rest of it in the packing: it is split in two like a chart that is
-  // not a disk, up to twice as many times as there were charts (so a mesh of such shapes is not
-  // shredded). Measured on the benchmark's meshes: 1/3 left sphereWithHole at 61% and the
-  // bumpy spheres at 64-65% and 62%, 0.42 gives 67%, 67% and 64%.
-  const double minRectangleFill = 0.42;
-  const std::size_t minFillSplitTriangles = 8;
-  const auto maxFillSplits = 2 * static_cast<SeamIndex>(pending.size());
-  // Charts of 2 to 7 triangles are split too when they would cover at least (4 gutters)^2
-  // texels at the density of an atlas 70% full (a bent strip of a low-poly leg); smaller ones
-  // are left whole: their gutter costs more than their rectangle wastes.
   double totalArea = 0.0;
   for (const double a : clean.Area)
   {
     totalArea += a;
   }
   const double gutterTexels = AtlasGutterTexels(options);
-  const double minSmallSplitArea = 16.0 * gutterTexels * gutterTexels /
-    (0.7 * options.Resolution * options.Resolution) * totalArea;
-  std::vector<double> uv;
-  while (!pending.empty())
-  {
-    std::vector<SeamIndex> chart = std::move(pending.back());
-    pending.pop_back();
-    worker.Begin(chart);
-    if (!worker.IsDisk(chart))
-    {
-      worker.End();
-      ++result.DiskSplits;
-      worker.Split(chart, pending);
-      continue;
-    }
-    const auto [normal, minCos] = worker.MeanNormal(chart);
-    bool ok = false;
-    if (minCos >= 1.0 - 1e-12)
-    {
-      worker.Project(normal, uv);
-      ok = worker.ScaleAndCheck(chart, uv);
-    }
-    if (!ok)
-    {
-      ok = worker.Conformal(chart, uv) && worker.ScaleAndCheck(chart, uv);
-      if (!ok && minCos >= cosPlanarFallback)
-      {
-        worker.Project(normal, uv);
-        ok = worker.ScaleAndCheck(chart, uv);
-        result.PlanarFallbacks += ok;
-      }
-    }
-    if (!ok)
-    {
-      worker.End();
-      ++result.FlipSplits;
-      worker.Split(chart, pending);
-      continue;
-    }
-    atlas::FlatChart flat;
-    flat.Points = worker.Points;
-    flat.Triangles = worker.Triangles;
-    flat.UV = uv;
-    auto largeEnough = [&]() {
-      if (chart.size() >= minFillSplitTriangles)
-      {
-        return true;
-      }
-      double area = 0.0;
-      for (SeamIndex t : chart)
-      {
-        area += clean.Area[t];
-      }
-      return chart.size() >= 2 && area >= minSmallSplitArea;
-    };
-    if (largeEnough() && result.FillSplits < maxFillSplits &&
-      atlas::RectangleFill(flat) < minRectangleFill)
-    {
-      worker.End();
-      ++result.FillSplits;
-      worker.Split(chart, pending);
-      continue;
-    }
-    flat.InputTriangles.reserve(chart.size());
-    for (SeamIndex t : chart)
-    {
-      flat.InputTriangles.push_back(clean.InputTriangle[t]);
-    }
-    charts.push_back(std::move(flat));
-    chartMembers.push_back(std::move(chart));
-    worker.End();
-  }
+  FlattenCharts(clean, worker, std::move(pending), gutterTexels, totalArea, options.Resolution,
+    result, charts, chartMembers);
   // The charts before merging, to compare with the merged ones (see the packing below).
   std::vector<atlas::FlatChart> unmerged;
   if (options.MergeFlattenedCharts)
@@ -1202,6 +1250,42 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     if (result.FlatMerges == 0)
     {
       unmerged.clear();
+    }
+  }
+  // Tighter charts (TryTighterCharts): where a few large charts cost little in gutters, they
+  // leave holes the greedy packing cannot fill with small ones. Charts grown with a normal
+  // deviation TighterChartsFactor times smaller are flattened as well (their charting time
+  // counts here), and the set that packs at the larger texel density is kept (the same
+  // triangles: the higher utilization).
+  result.NormalDeviationDegrees = deviation;
+  if (options.TryTighterCharts && unmerged.empty() && options.MaxCharts == 0 &&
+    charts.size() < TighterChartsMaxCharts &&
+    GutterShareOf(charts, ExpectedDensity(options.Resolution, totalArea), gutterTexels + 1.0) <
+      TighterChartsMaxGutterShare)
+  {
+    const double tighter = deviation / TighterChartsFactor;
+    AtlasResult counters;
+    std::vector<atlas::FlatChart> tight;
+    std::vector<std::vector<SeamIndex>> tightMembers;
+    FlattenCharts(clean, worker, makeCharts(tighter), gutterTexels, totalArea, options.Resolution,
+      counters, tight, tightMembers);
+    // Both sets are packed in full: the coarse grid's rounding misjudges a few large charts,
+    // and a few charts pack quickly.
+    std::string ignored;
+    std::vector<atlas::FlatChart> trial = charts;
+    const double looseScale = atlas::PackCharts(
+      trial, options.Resolution, gutterTexels, options.RotateCharts, &ignored);
+    trial = tight;
+    const double tightScale = atlas::PackCharts(
+      trial, options.Resolution, gutterTexels, options.RotateCharts, &ignored);
+    if (tightScale > looseScale)
+    {
+      charts = std::move(tight);
+      result.DiskSplits = counters.DiskSplits;
+      result.FlipSplits = counters.FlipSplits;
+      result.PlanarFallbacks = counters.PlanarFallbacks;
+      result.FillSplits = counters.FillSplits;
+      result.NormalDeviationDegrees = tighter;
     }
   }
   result.ParameterizeSeconds = SecondsSince(parameterizeStart);

@@ -47,6 +47,13 @@
 //     the coarsest working grid, and the merged one is packed in full only when it is 2%
 //     denser there (greedy packing reacts chaotically to the chart set; fewer charts save
 //     gutters but leave fewer small pieces to fill holes; coarse cells favour fewer charts).
+//     Where nothing was merged, there are under 64 charts and the gutters grow their rectangles
+//     by under 10% in all (a few large charts, whose packing leaves holes), TryTighterCharts
+//     grows and flattens charts once more with MaxNormalDeviationDegrees / 1.375, packs both
+//     sets in full and keeps the denser (AtlasResult::NormalDeviationDegrees says which).
+//     Measured on TxkAtlasBenchmark's meshes: 55 degrees alone left the 10k-triangle smooth
+//     sphere at 64.2%, 40 alone the 1M-triangle bumpy sphere at 63.7%; 55 with the tighter try
+//     gives 65-74% on all of them.
 //  6. Packing. Every chart is scaled to its 3D area (one common texels-per-unit for the atlas),
 //     rotated to its minimum-area bounding rectangle, and placed by a raster packer: each chart
 //     is rasterized conservatively into a bit mask on a working grid (every cell touched by its
@@ -106,7 +113,7 @@ struct AtlasMesh
 
 struct AtlasOptions
 {
-  double MaxNormalDeviationDegrees = 40.0; // in (0, 180)
+  double MaxNormalDeviationDegrees = 55.0; // in (0, 180)
   double FeatureAngleDegrees = 0.0;        // > 0: edges with a larger dihedral angle are cuts
   double MaxChartArea = 0.0;               // > 0: in the mesh's area units; 0: no limit
   // > 0: a limit; 0: none. The default bounds the cost of each chart's sparse factorization,
@@ -132,6 +139,9 @@ struct AtlasOptions
   int MipLevels = 2;              // levels below level 0 the gutter must survive, 0..10
   double GutterTexels = -1.0;     // >= 0: the gutter; < 0: 2^MipLevels
   bool RotateCharts = true;       // minimum-area rectangle and 90-degree turns while packing
+  // Where gutters cost little (under 64 large charts), also chart with a normal deviation 1.375
+  // times smaller and keep the set that packs denser (step 5 above). Never with MaxCharts.
+  bool TryTighterCharts = true;
 };
 
 enum class TriangleStatus : std::uint8_t
@@ -217,6 +227,7 @@ struct AtlasResult
   SeamIndex FlipSplits = 0;           // charts split because their LSCM had flips or overlaps
   SeamIndex PlanarFallbacks = 0;      // charts projected after their LSCM had flips or overlaps
   SeamIndex FillSplits = 0;           // charts split because they filled under 42% of their rectangle
+  double NormalDeviationDegrees = 0.0; // the deviation the kept charts grew with
   SeamIndex FlatMerges = 0;           // flattened charts merged into a neighbour (0 when the
                                       // unmerged charts packed denser on the coarse grid)
   SeamIndex UnreferencedPoints = 0;
