@@ -295,6 +295,36 @@ std::vector<std::vector<SeamIndex>> GrowCharts(
   return charts;
 }
 
+// The charts next to chart `self` (triangles `triangles`, chart of each triangle in chartOf) and
+// how many edges each shares with it, in order of first meeting, into `shared`.
+void CountSharedEdges(const CleanMesh& clean, const std::vector<SeamIndex>& triangles,
+  const std::vector<std::int32_t>& chartOf, std::int32_t self,
+  std::vector<std::pair<std::int32_t, int>>& shared)
+{
+  shared.clear();
+  for (const SeamIndex t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const SeamIndex nb = clean.Neighbour[3 * t + k];
+      if (nb < 0 || chartOf[nb] == self)
+      {
+        continue;
+      }
+      auto found = std::find_if(shared.begin(), shared.end(),
+        [&](const std::pair<std::int32_t, int>& e) { return e.first == chartOf[nb]; });
+      if (found == shared.end())
+      {
+        shared.emplace_back(chartOf[nb], 1);
+      }
+      else
+      {
+        ++found->second;
+      }
+    }
+  }
+}
+
 // Merges every chart smaller than the mean chart area into the neighbour it shares the most
 // edges with, as long as the normals of the merged chart stay within a cone of maxConeDegrees
 // (tracked conservatively as an axis and half-angle per chart). Small charts waste their gutter.
@@ -361,28 +391,7 @@ void MergeSmallCharts(const CleanMesh& clean, const AtlasOptions& options,
       {
         continue;
       }
-      shared.clear();
-      for (SeamIndex t : charts[c])
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          const SeamIndex nb = clean.Neighbour[3 * t + k];
-          if (nb < 0 || chartOf[nb] == static_cast<std::int32_t>(c))
-          {
-            continue;
-          }
-          auto found = std::find_if(shared.begin(), shared.end(),
-            [&](const std::pair<std::int32_t, int>& e) { return e.first == chartOf[nb]; });
-          if (found == shared.end())
-          {
-            shared.emplace_back(chartOf[nb], 1);
-          }
-          else
-          {
-            ++found->second;
-          }
-        }
-      }
+      CountSharedEdges(clean, charts[c], chartOf, static_cast<std::int32_t>(c), shared);
       std::sort(shared.begin(), shared.end(),
         [](const auto& a, const auto& b) { return a.second != b.second ? a.second > b.second : a.first < b.first; });
       for (const auto& [d, count] : shared)
@@ -920,28 +929,7 @@ SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& optio
       {
         continue;
       }
-      shared.clear();
-      for (const SeamIndex t : members[a])
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          const SeamIndex nb = clean.Neighbour[3 * t + k];
-          if (nb < 0 || chartOf[nb] == static_cast<std::int32_t>(a))
-          {
-            continue;
-          }
-          auto found = std::find_if(shared.begin(), shared.end(),
-            [&](const std::pair<std::int32_t, int>& e) { return e.first == chartOf[nb]; });
-          if (found == shared.end())
-          {
-            shared.emplace_back(chartOf[nb], 1);
-          }
-          else
-          {
-            ++found->second;
-          }
-        }
-      }
+      CountSharedEdges(clean, members[a], chartOf, static_cast<std::int32_t>(a), shared);
       std::sort(shared.begin(), shared.end(), [](const auto& x, const auto& y) {
         return x.second != y.second ? x.second > y.second : x.first < y.first;
       });
