@@ -719,5 +719,83 @@
         <ShowInMenu category="Texkit"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="TxkEnvironmentMap" class="vtkTxkEnvironmentMap" label="Txk Environment Map">
+      <Documentation short_help="Colours a surface by a latitude/longitude environment map: its mirror reflection or its normal."
+                     long_help="Looks up the reflected view ray (chrome) or the point normal in an equirectangular environment image, mip-filtered over each point's 1-ring.">
+        Adds a point array (float, linear colour, the image's channels) to the surface (first
+        input, with point normals): the environment (second input, a latitude/longitude image: +Y
+        up, the centre column looks along -Z, the left and right edges along +Z, the top row is the
+        zenith) in the direction of the view ray from CameraPosition mirrored about the normal
+        (Reflection), or of the normal itself (Normal). u wraps round the seam, v clamps at the
+        poles; each point's footprint is the spread of its neighbours' lookup directions, so a
+        curved mirror reads a blurred mip level where its reflection changes fast. Show the array
+        with Map Scalars off to see the mirror unlit.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The surface, with point normals.</Documentation>
+      </InputProperty>
+      <InputProperty name="Texture" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>The environment: a latitude/longitude (equirectangular) image.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Mode" command="SetMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Reflection"/>
+          <Entry value="1" text="Normal"/>
+        </EnumerationDomain>
+        <Documentation>Look up the mirrored view ray, or the normal (for irradiance-like maps).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CameraPosition" command="SetCameraPosition" number_of_elements="3"
+                            default_values="0 0 10">
+        <Documentation>The eye, where the view rays start (Reflection mode).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FilterMethod" command="SetFilterMethod" number_of_elements="1" default_values="5">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Point"/>
+          <Entry value="1" text="Bilinear"/>
+          <Entry value="2" text="Mip nearest level, point (option 1)"/>
+          <Entry value="3" text="Mip both levels, point (option 2)"/>
+          <Entry value="4" text="Mip nearest level, bilinear (option 3)"/>
+          <Entry value="5" text="Trilinear (option 4)"/>
+          <Entry value="6" text="Anisotropic"/>
+          <Entry value="7" text="EWA"/>
+          <Entry value="8" text="Area (reference)"/>
+        </EnumerationDomain>
+        <Documentation>How the texels under a sample are filtered.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LodBias" command="SetLodBias" number_of_elements="1" default_values="0">
+        <Documentation>Added to the level of detail: positive blurs (rough metal), negative sharpens.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="TextureColorSpace" command="SetTextureColorSpace" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="sRGB"/>
+          <Entry value="2" text="Linear"/>
+          <Entry value="3" text="Data (never linearised)"/>
+        </EnumerationDomain>
+        <Documentation>How the image's values are read; Automatic follows the reader's IsSRGB flag (8-bit: sRGB).</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="OutputArrayName" command="SetOutputArrayName" number_of_elements="1"
+                            default_values="EnvironmentColor">
+        <Documentation>Name of the point array written.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="Texkit"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

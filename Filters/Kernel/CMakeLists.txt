@@ -7,6 +7,7 @@ add_library(txkKernel
   src/ColorSpline.cpp
   src/ChartSplit.cpp
   src/CylinderMapping.cpp
+  src/EnvironmentMap.cpp
   src/Footprint.cpp
   src/FractalNoise.cpp
   src/FrameFit.cpp

@@ -11,6 +11,7 @@ vtk_module_add_module(Texkit::FiltersTexture
     vtkTxkSurfaceDetailFilter
     vtkTxkDisplacementMap
     vtkTxkBumpMap
+    vtkTxkEnvironmentMap
   HEADERS
     vtkTxkPieceRequests.h
     vtkTxkRankReduction.h

@@ -1,7 +1,6 @@
 #include "vtkTxkBumpMap.h"
 
 #include "vtkTxkPieceRequests.h"
-#include "vtkTxkRankReduction.h"
 #include "vtkTxkSurfaceDetailCache.h"
 #include "vtkTxkSurfaceDetailInput.h"
 
@@ -33,21 +32,22 @@ int vtkTxkBumpMap::RequestData(
     vtkErrorMacro("Scale (" << this->Scale << ") must be finite.");
     return 1;
   }
-  if (input->GetNumberOfPoints() == 0 &&
-    vtkTxk::RankReduction::ForRequest(outputVector->GetInformationObject(0)).IsDistributed())
-  {
-    output->ShallowCopy(input); // an empty piece of a distributed dataset is no error
-    return 1;
-  }
   vtkTxk::SurfaceDetailInput surface;
   std::string error;
-  if (!vtkTxk::ReadSurfaceDetailInput(input, image, this->TextureCache->Pyramids,
-        this->Mode == NORMAL_MAP ? 3 : 1, surface, &error))
+  bool missesGhosts = false;
+  switch (vtkTxk::PrepareSurfaceDetailInput(input, image, outputVector->GetInformationObject(0),
+    this->TextureCache->Pyramids, this->Mode == NORMAL_MAP ? 3 : 1, surface, &error, &missesGhosts))
   {
-    vtkErrorMacro(<< error << ".");
-    return 1;
+    case vtkTxk::DetailInputStatus::EmptyPiece:
+      output->ShallowCopy(input); // an empty piece of a distributed dataset is no error
+      return 1;
+    case vtkTxk::DetailInputStatus::Failed:
+      vtkErrorMacro(<< error << ".");
+      return 1;
+    case vtkTxk::DetailInputStatus::Read:
+      break;
   }
-  if (vtkTxk::MissesNeighbourGhostLevel(input, outputVector->GetInformationObject(0)))
+  if (missesGhosts)
   {
     vtkWarningMacro("The input brought no ghost cells: footprints and tangent frames on this "
                     "piece's boundary see only this piece's cells. Add a Ghost Cells Generator.");

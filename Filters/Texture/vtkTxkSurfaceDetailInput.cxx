@@ -1,6 +1,8 @@
 #include "vtkTxkSurfaceDetailInput.h"
 
 #include "vtkTxkArrayChecks.h"
+#include "vtkTxkPieceRequests.h"
+#include "vtkTxkRankReduction.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -68,7 +70,8 @@ void AppendTriangles(vtkCellArray* cells, bool strips, std::vector<std::array<vt
 } // namespace
 
 bool ReadSurfaceDetailInput(vtkPolyData* input, vtkImageData* image, TexturePyramidCache& cache,
-  int minChannels, SurfaceDetailInput& out, std::string* error)
+  int minChannels, SurfaceDetailInput& out, std::string* error, bool needsTCoords,
+  TextureColorSpace space)
 {
   const vtkIdType numPoints = input->GetNumberOfPoints();
   if (numPoints == 0)
@@ -76,8 +79,9 @@ bool ReadSurfaceDetailInput(vtkPolyData* input, vtkImageData* image, TexturePyra
     *error = "The input has no points";
     return false;
   }
-  vtkDataArray* tcoords = input->GetPointData()->GetTCoords();
-  if (!tcoords || tcoords->GetNumberOfComponents() < 2 || tcoords->GetNumberOfComponents() > 3)
+  vtkDataArray* tcoords = needsTCoords ? input->GetPointData()->GetTCoords() : nullptr;
+  if (needsTCoords &&
+    (!tcoords || tcoords->GetNumberOfComponents() < 2 || tcoords->GetNumberOfComponents() > 3))
   {
     *error = tcoords ? "The active texture coordinates need 2 or 3 components"
                      : "The input has no active texture coordinates: map them first, e.g. with "
@@ -100,6 +104,10 @@ bool ReadSurfaceDetailInput(vtkPolyData* input, vtkImageData* image, TexturePyra
   for (const auto& check : { std::make_pair(input->GetPoints()->GetData(), "point coordinates"),
          std::make_pair(normals, "point normals"), std::make_pair(tcoords, "texture coordinates") })
   {
+    if (!check.first)
+    {
+      continue; // no texture coordinates asked for
+    }
     const vtkIdType bad = FindFirstNonFiniteTuple(check.first);
     if (bad >= 0)
     {
@@ -108,7 +116,7 @@ bool ReadSurfaceDetailInput(vtkPolyData* input, vtkImageData* image, TexturePyra
     }
   }
   std::string textureError;
-  out.Pyramid = cache.Get(image, TextureColorSpace::Data, &textureError);
+  out.Pyramid = cache.Get(image, space, &textureError);
   if (!out.Pyramid)
   {
     *error = "Bad texture: " + textureError;
@@ -126,7 +134,7 @@ bool ReadSurfaceDetailInput(vtkPolyData* input, vtkImageData* image, TexturePyra
 
   out.Points.resize(static_cast<std::size_t>(numPoints));
   out.Normals.resize(out.Points.size());
-  out.UVs.resize(out.Points.size());
+  out.UVs.resize(tcoords ? out.Points.size() : 0);
   vtkPoints* points = input->GetPoints();
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     double p[3], n[3];
@@ -136,13 +144,34 @@ bool ReadSurfaceDetailInput(vtkPolyData* input, vtkImageData* image, TexturePyra
       normals->GetTuple(id, n);
       out.Points[id] = { p[0], p[1], p[2] };
       out.Normals[id] = { n[0], n[1], n[2] };
-      out.UVs[id] = { tcoords->GetComponent(id, 0), tcoords->GetComponent(id, 1) };
+      if (tcoords)
+      {
+        out.UVs[id] = { tcoords->GetComponent(id, 0), tcoords->GetComponent(id, 1) };
+      }
     }
   });
   out.Triangles.clear();
   AppendTriangles(input->GetPolys(), false, out.Triangles);
   AppendTriangles(input->GetStrips(), true, out.Triangles);
   return true;
+}
+
+DetailInputStatus PrepareSurfaceDetailInput(vtkPolyData* input, vtkImageData* image,
+  vtkInformation* outputRequest, TexturePyramidCache& cache, int minChannels,
+  SurfaceDetailInput& out, std::string* error, bool* missesGhosts, bool needsTCoords,
+  TextureColorSpace space)
+{
+  *missesGhosts = false;
+  if (input->GetNumberOfPoints() == 0 && RankReduction::ForRequest(outputRequest).IsDistributed())
+  {
+    return DetailInputStatus::EmptyPiece;
+  }
+  if (!ReadSurfaceDetailInput(input, image, cache, minChannels, out, error, needsTCoords, space))
+  {
+    return DetailInputStatus::Failed;
+  }
+  *missesGhosts = MissesNeighbourGhostLevel(input, outputRequest);
+  return DetailInputStatus::Read;
 }
 
 std::vector<txk::Footprint> VertexFootprints(const SurfaceDetailInput& input)
@@ -169,6 +198,35 @@ std::vector<txk::Footprint> VertexFootprints(const SurfaceDetailInput& input)
     }
   });
   return footprints;
+}
+
+VertexRings MakeVertexRings(const SurfaceDetailInput& input)
+{
+  VertexRings rings;
+  rings.Offsets.assign(input.Points.size() + 1, 0);
+  for (const auto& triangle : input.Triangles)
+  {
+    for (const vtkIdType a : triangle)
+    {
+      rings.Offsets[a + 1] += 2;
+    }
+  }
+  for (std::size_t i = 0; i < input.Points.size(); ++i)
+  {
+    rings.Offsets[i + 1] += rings.Offsets[i];
+  }
+  rings.Neighbours.resize(static_cast<std::size_t>(rings.Offsets.back()));
+  std::vector<vtkIdType> next(rings.Offsets.begin(), rings.Offsets.end() - 1);
+  for (const auto& triangle : input.Triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = triangle[k];
+      rings.Neighbours[next[a]++] = triangle[(k + 1) % 3];
+      rings.Neighbours[next[a]++] = triangle[(k + 2) % 3];
+    }
+  }
+  return rings;
 }
 
 void VertexTangentFrames(

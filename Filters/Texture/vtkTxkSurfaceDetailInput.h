@@ -1,5 +1,6 @@
-// What vtkTxkBumpMap and vtkTxkDisplacementMap share (private to Texkit::FiltersTexture): the input
-// checks, the surface's triangles, and per-point footprints and tangent frames from the triangles.
+// What vtkTxkBumpMap, vtkTxkDisplacementMap and vtkTxkEnvironmentMap share (private to
+// Texkit::FiltersTexture): the input checks, the surface's triangles, the points' 1-rings, and
+// per-point footprints and tangent frames from the triangles.
 #ifndef vtkTxkSurfaceDetailInput_h
 #define vtkTxkSurfaceDetailInput_h
 
@@ -19,6 +20,7 @@
 #include <vector>
 
 class vtkImageData;
+class vtkInformation;
 class vtkPolyData;
 
 namespace vtkTxk
@@ -36,11 +38,37 @@ struct SurfaceDetailInput
 };
 
 /// Reads and checks the input: points, the active point normals (3 components), the active
-/// TCoords (2 or 3 components, the first two are u, v), all finite, and the image (a 2D texture of
-/// finite texels with at least minChannels channels, read as data: never sRGB-decoded). Returns
-/// false with one sentence in *error for the first thing that is missing or wrong.
+/// TCoords (2 or 3 components, the first two are u, v; only when needsTCoords, else UVs stays
+/// empty), all finite, and the image (a 2D texture of finite texels with at least minChannels
+/// channels, read in the given colour space: data, never sRGB-decoded, unless told otherwise).
+/// Returns false with one sentence in *error for the first thing that is missing or wrong.
 bool ReadSurfaceDetailInput(vtkPolyData* input, vtkImageData* image, TexturePyramidCache& cache,
-  int minChannels, SurfaceDetailInput& out, std::string* error);
+  int minChannels, SurfaceDetailInput& out, std::string* error, bool needsTCoords = true,
+  TextureColorSpace space = TextureColorSpace::Data);
+
+/// What every surface-detail filter does first with its input and its output's request.
+enum class DetailInputStatus
+{
+  Read,       // `out` holds the checked input
+  EmptyPiece, // an empty piece of a distributed run: pass it through, no error
+  Failed,     // one sentence in *error: give one error and an empty output
+};
+/// ReadSurfaceDetailInput, after the empty-piece test; *missesGhosts tells whether the request is
+/// one piece of several whose input brought no ghost cells (footprints at the piece's boundary
+/// then see only its own cells: the filter should warn).
+DetailInputStatus PrepareSurfaceDetailInput(vtkPolyData* input, vtkImageData* image,
+  vtkInformation* outputRequest, TexturePyramidCache& cache, int minChannels,
+  SurfaceDetailInput& out, std::string* error, bool* missesGhosts, bool needsTCoords = true,
+  TextureColorSpace space = TextureColorSpace::Data);
+
+/// The 1-ring of each point: the other points of its triangles (a point shared by two of them is
+/// listed twice), those of point i at Neighbours[Offsets[i]] .. Neighbours[Offsets[i + 1] - 1].
+struct VertexRings
+{
+  std::vector<vtkIdType> Offsets;
+  std::vector<vtkIdType> Neighbours;
+};
+VertexRings MakeVertexRings(const SurfaceDetailInput& input);
 
 /// One sample per vertex: the footprint of each point is half the uv extent of its 1-ring (the
 /// points of its triangles), i.e. the uv distance to its neighbours on a regular grid; isolated

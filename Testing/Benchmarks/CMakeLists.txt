@@ -36,6 +36,13 @@ target_link_libraries(TxkSurfaceDetailBenchmark PRIVATE Texkit::Kernel)
 add_test(NAME bench-smoke.TxkSurfaceDetailBenchmark COMMAND TxkSurfaceDetailBenchmark --smoke)
 set_tests_properties(bench-smoke.TxkSurfaceDetailBenchmark PROPERTIES LABELS bench-smoke TIMEOUT 60)
 
+# Environment-map lookups of a mirror sphere against a supersampled reference, and ns per point
+# (TxkEnvironmentMapBenchmark.cxx).
+add_executable(TxkEnvironmentMapBenchmark TxkEnvironmentMapBenchmark.cxx)
+target_link_libraries(TxkEnvironmentMapBenchmark PRIVATE Texkit::Kernel)
+add_test(NAME bench-smoke.TxkEnvironmentMapBenchmark COMMAND TxkEnvironmentMapBenchmark --smoke)
+set_tests_properties(bench-smoke.TxkEnvironmentMapBenchmark PROPERTIES LABELS bench-smoke TIMEOUT 60)
+
 find_package(VTK QUIET COMPONENTS FiltersModeling FiltersTexture IOPLY)
 if (NOT VTK_FOUND)
   message(STATUS "Texkit: VTK has no FiltersModeling/FiltersTexture/IOPLY; TxkMappingBenchmark is not built.")

@@ -57,3 +57,5 @@ texkit_add_vtk_gtest(TestTxkImageSolidTexture
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::ImagingCore)
 texkit_add_vtk_gtest(TestTxkSurfaceDetail
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
+texkit_add_vtk_gtest(TestTxkEnvironmentMap
+  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)

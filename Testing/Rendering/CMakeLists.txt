@@ -46,6 +46,8 @@ list(APPEND TEXKIT_IMAGE_SCENES
 # Bump and displacement maps: a brick height field on a lit sphere, bumped and displaced.
 list(APPEND TEXKIT_IMAGE_SCENES
   detail-sphere-bump-bricks detail-sphere-displaced-bricks)
+# Environment maps: an unlit chrome sphere mirroring a procedural lat-long sky, sun and ground.
+list(APPEND TEXKIT_IMAGE_SCENES detail-sphere-chrome-environment)
 foreach (scene IN LISTS TEXKIT_IMAGE_SCENES)
   # Texkit's software-filtered pictures are deterministic: compare them pixel for pixel too. So are
   # the surface-detail scenes on Mesa's llvmpipe, and VTK's tolerant metric cannot tell their

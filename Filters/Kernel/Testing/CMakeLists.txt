@@ -2,6 +2,7 @@ add_executable(txkKernelTests
   TestAtlas.cpp
   TestChartSplit.cpp
   TestCylinderMapping.cpp
+  TestEnvironmentMap.cpp
   TestFastMath.cpp
   TestFootprint.cpp
   TestFrameFit.cpp
