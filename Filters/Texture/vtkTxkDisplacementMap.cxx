@@ -34,25 +34,14 @@ int vtkTxkDisplacementMap::RequestData(
                             << ") must be finite.");
     return 1;
   }
+  const char* const ghostWarning =
+    "The input brought no ghost cells: footprints and tangent frames on this piece's "
+    "boundary see only this piece's cells. Add a Ghost Cells Generator.";
   vtkTxk::SurfaceDetailInput surface;
-  std::string error;
-  bool missesGhosts = false;
-  switch (vtkTxk::PrepareSurfaceDetailInput(input, image, outputVector->GetInformationObject(0),
-    this->TextureCache->Pyramids, 1, surface, &error, &missesGhosts))
+  if (!vtkTxk::PrepareSurfaceDetailInput(this, input, image, outputVector->GetInformationObject(0),
+        output, this->TextureCache->Pyramids, 1, surface, ghostWarning))
   {
-    case vtkTxk::DetailInputStatus::EmptyPiece:
-      output->ShallowCopy(input); // an empty piece of a distributed dataset is no error
-      return 1;
-    case vtkTxk::DetailInputStatus::Failed:
-      vtkErrorMacro(<< error << ".");
-      return 1;
-    case vtkTxk::DetailInputStatus::Read:
-      break;
-  }
-  if (missesGhosts)
-  {
-    vtkWarningMacro("The input brought no ghost cells: footprints and tangent frames on this "
-                    "piece's boundary see only this piece's cells. Add a Ghost Cells Generator.");
+    return 1;
   }
   const std::vector<txk::Footprint> footprints = vtkTxk::VertexFootprints(surface);
   const double border[4] = { 0, 0, 0, 0 };

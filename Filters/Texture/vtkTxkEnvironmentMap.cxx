@@ -89,26 +89,15 @@ int vtkTxkEnvironmentMap::RequestData(
     vtkErrorMacro("OutputArrayName must not be empty.");
     return 1;
   }
+  const char* const ghostWarning =
+    "The input brought no ghost cells: footprints on this piece's boundary see only this "
+    "piece's cells. Add a Ghost Cells Generator.";
   vtkTxk::SurfaceDetailInput surface;
-  std::string error;
-  bool missesGhosts = false;
-  switch (vtkTxk::PrepareSurfaceDetailInput(input, image, outputVector->GetInformationObject(0),
-    this->TextureCache->Pyramids, 1, surface, &error, &missesGhosts, false,
-    static_cast<vtkTxk::TextureColorSpace>(this->TextureColorSpace)))
+  if (!vtkTxk::PrepareSurfaceDetailInput(this, input, image, outputVector->GetInformationObject(0),
+        output, this->TextureCache->Pyramids, 1, surface, ghostWarning, false,
+        static_cast<vtkTxk::TextureColorSpace>(this->TextureColorSpace)))
   {
-    case vtkTxk::DetailInputStatus::EmptyPiece:
-      output->ShallowCopy(input); // an empty piece of a distributed dataset is no error
-      return 1;
-    case vtkTxk::DetailInputStatus::Failed:
-      vtkErrorMacro(<< error << ".");
-      return 1;
-    case vtkTxk::DetailInputStatus::Read:
-      break;
-  }
-  if (missesGhosts)
-  {
-    vtkWarningMacro("The input brought no ghost cells: footprints on this piece's boundary see "
-                    "only this piece's cells. Add a Ghost Cells Generator.");
+    return 1;
   }
 
   // The lookup direction and its lat-long uv per point (NaN where it is undefined).

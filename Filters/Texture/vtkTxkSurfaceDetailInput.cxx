@@ -4,6 +4,7 @@
 #include "vtkTxkPieceRequests.h"
 #include "vtkTxkRankReduction.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
@@ -156,22 +157,26 @@ bool ReadSurfaceDetailInput(vtkPolyData* input, vtkImageData* image, TexturePyra
   return true;
 }
 
-DetailInputStatus PrepareSurfaceDetailInput(vtkPolyData* input, vtkImageData* image,
-  vtkInformation* outputRequest, TexturePyramidCache& cache, int minChannels,
-  SurfaceDetailInput& out, std::string* error, bool* missesGhosts, bool needsTCoords,
-  TextureColorSpace space)
+bool PrepareSurfaceDetailInput(vtkAlgorithm* filter, vtkPolyData* input, vtkImageData* image,
+  vtkInformation* outputRequest, vtkPolyData* output, TexturePyramidCache& cache, int minChannels,
+  SurfaceDetailInput& out, const char* ghostWarning, bool needsTCoords, TextureColorSpace space)
 {
-  *missesGhosts = false;
   if (input->GetNumberOfPoints() == 0 && RankReduction::ForRequest(outputRequest).IsDistributed())
   {
-    return DetailInputStatus::EmptyPiece;
+    output->ShallowCopy(input); // an empty piece of a distributed dataset is no error
+    return false;
   }
-  if (!ReadSurfaceDetailInput(input, image, cache, minChannels, out, error, needsTCoords, space))
+  std::string error;
+  if (!ReadSurfaceDetailInput(input, image, cache, minChannels, out, &error, needsTCoords, space))
   {
-    return DetailInputStatus::Failed;
+    vtkErrorWithObjectMacro(filter, << error << ".");
+    return false;
   }
-  *missesGhosts = MissesNeighbourGhostLevel(input, outputRequest);
-  return DetailInputStatus::Read;
+  if (MissesNeighbourGhostLevel(input, outputRequest))
+  {
+    vtkWarningWithObjectMacro(filter, << ghostWarning);
+  }
+  return true;
 }
 
 std::vector<txk::Footprint> VertexFootprints(const SurfaceDetailInput& input)

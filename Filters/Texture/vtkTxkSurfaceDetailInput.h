@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkImageData;
 class vtkInformation;
 class vtkPolyData;
@@ -46,19 +47,14 @@ bool ReadSurfaceDetailInput(vtkPolyData* input, vtkImageData* image, TexturePyra
   int minChannels, SurfaceDetailInput& out, std::string* error, bool needsTCoords = true,
   TextureColorSpace space = TextureColorSpace::Data);
 
-/// What every surface-detail filter does first with its input and its output's request.
-enum class DetailInputStatus
-{
-  Read,       // `out` holds the checked input
-  EmptyPiece, // an empty piece of a distributed run: pass it through, no error
-  Failed,     // one sentence in *error: give one error and an empty output
-};
-/// ReadSurfaceDetailInput, after the empty-piece test; *missesGhosts tells whether the request is
-/// one piece of several whose input brought no ghost cells (footprints at the piece's boundary
-/// then see only its own cells: the filter should warn).
-DetailInputStatus PrepareSurfaceDetailInput(vtkPolyData* input, vtkImageData* image,
-  vtkInformation* outputRequest, TexturePyramidCache& cache, int minChannels,
-  SurfaceDetailInput& out, std::string* error, bool* missesGhosts, bool needsTCoords = true,
+/// What every surface-detail filter does first: an empty piece of a distributed run is passed
+/// through to `output` (no error); otherwise the input is read and checked (ReadSurfaceDetailInput)
+/// into `out`, and bad input gets one error reported for `filter`, with `output` left empty; a
+/// request for one piece of several whose input brought no ghost cells (so that footprints at the
+/// piece's boundary see only its own cells) gets `ghostWarning`. True when the filter goes on.
+bool PrepareSurfaceDetailInput(vtkAlgorithm* filter, vtkPolyData* input, vtkImageData* image,
+  vtkInformation* outputRequest, vtkPolyData* output, TexturePyramidCache& cache, int minChannels,
+  SurfaceDetailInput& out, const char* ghostWarning, bool needsTCoords = true,
   TextureColorSpace space = TextureColorSpace::Data);
 
 /// The 1-ring of each point: the other points of its triangles (a point shared by two of them is
