@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <set>
 #include <utility>
@@ -384,6 +385,63 @@ void AppendMoved(Mesh& mesh, const Mesh& part, double dx, double dy, double dz)
     mesh.Triangles.push_back(id + base);
   }
 }
+
+// `count` copies of an L of three unit squares ((0,0), (1,0), (0,1), counter-clockwise; input
+// points 8k .. 8k + 7), copy k turned in the plane z = 0 by k quarter turns plus k·extraTurn
+// radians (a turn about z keeps the orientation), scaled by size(k) and moved 10·k along x.
+Mesh TurnedLs(int count, double extraTurn, const std::function<double(int)>& size)
+{
+  Mesh shape;
+  const double corners[8][2] = { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 0, 1 }, { 1, 1 }, { 2, 1 },
+    { 0, 2 }, { 1, 2 } };
+  for (const auto& c : corners)
+  {
+    shape.AddPoint(c[0], c[1], 0.0);
+  }
+  shape.AddTriangle(0, 1, 4);
+  shape.AddTriangle(0, 4, 3);
+  shape.AddTriangle(1, 2, 5);
+  shape.AddTriangle(1, 5, 4);
+  shape.AddTriangle(3, 4, 7);
+  shape.AddTriangle(3, 7, 6);
+  Mesh mesh;
+  for (int k = 0; k < count; ++k)
+  {
+    const double angle = 0.5 * Pi * (k % 4) + extraTurn * k;
+    Mesh turned;
+    for (std::size_t p = 0; p < shape.Points.size(); p += 3)
+    {
+      const double x = size(k) * shape.Points[p], y = size(k) * shape.Points[p + 1];
+      turned.AddPoint(std::cos(angle) * x - std::sin(angle) * y, std::sin(angle) * x + std::cos(angle) * y, 0.0);
+    }
+    turned.Triangles = shape.Triangles;
+    AppendMoved(mesh, turned, 10.0 * k, 0.0, 0.0);
+  }
+  return mesh;
+}
+
+// In how many of the four quadrants the atlas directions of the Ls' feet (input point 8k to
+// 8k + 2) fall, for the first `count` Ls of TurnedLs.
+std::size_t FootQuadrants(const txk::AtlasResult& result, int count)
+{
+  std::set<int> quadrants;
+  for (int k = 0; k < count; ++k)
+  {
+    double corner[2] = { 0, 0 }, foot[2] = { 0, 0 };
+    for (std::size_t v = 0; v < result.VertexSource.size(); ++v)
+    {
+      if (result.VertexSource[v] == 8 * k || result.VertexSource[v] == 8 * k + 2)
+      {
+        double* target = result.VertexSource[v] == 8 * k ? corner : foot;
+        target[0] = result.UV[2 * v];
+        target[1] = result.UV[2 * v + 1];
+      }
+    }
+    const double angle = std::atan2(foot[1] - corner[1], foot[0] - corner[0]);
+    quadrants.insert(static_cast<int>(std::floor((angle + Pi / 4) / (Pi / 2))) & 3);
+  }
+  return quadrants.size();
+}
 } // namespace
 
 // Round charts nest into each other's holes with the raster packer: every pair of triangles of
@@ -436,35 +494,8 @@ TEST(Atlas, EqualSquaresPackNearlyTight)
 // fixed seed).
 TEST(Atlas, TurnedChartsKeepTheGutterAndPackingIsReproducible)
 {
-  Mesh shape;
-  // An L of three unit squares in the plane: (0,0), (1,0), (0,1), counter-clockwise.
-  const double corners[8][2] = { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 0, 1 }, { 1, 1 }, { 2, 1 },
-    { 0, 2 }, { 1, 2 } };
-  for (const auto& c : corners)
-  {
-    shape.AddPoint(c[0], c[1], 0.0);
-  }
-  shape.AddTriangle(0, 1, 4);
-  shape.AddTriangle(0, 4, 3);
-  shape.AddTriangle(1, 2, 5);
-  shape.AddTriangle(1, 5, 4);
-  shape.AddTriangle(3, 4, 7);
-  shape.AddTriangle(3, 7, 6);
-  Mesh mesh;
-  for (int k = 0; k < 12; ++k)
-  {
-    // Turned copies in the plane z = 0 (a turn about z keeps the orientation), of two sizes.
-    const double angle = 0.5 * Pi * (k % 4) + 0.1 * k;
-    const double size = k % 3 == 0 ? 2.0 : 1.0;
-    Mesh turned;
-    for (std::size_t p = 0; p < shape.Points.size(); p += 3)
-    {
-      const double x = size * shape.Points[p], y = size * shape.Points[p + 1];
-      turned.AddPoint(std::cos(angle) * x - std::sin(angle) * y, std::sin(angle) * x + std::cos(angle) * y, 0.0);
-    }
-    turned.Triangles = shape.Triangles;
-    AppendMoved(mesh, turned, 10.0 * k, 0.0, 0.0);
-  }
+  // Twelve Ls, copy k turned by k quarter turns + 0.1·k, every third one twice as large.
+  const Mesh mesh = TurnedLs(12, 0.1, [](int k) { return k % 3 == 0 ? 2.0 : 1.0; });
   txk::AtlasOptions options;
   options.Resolution = 256;
   options.MipLevels = 2;
@@ -476,23 +507,7 @@ TEST(Atlas, TurnedChartsKeepTheGutterAndPackingIsReproducible)
   EXPECT_LT(closest, 6.0); // nested closely, not merely apart
   // The packer turned the Ls differently: the direction of each L's foot (input point 0 to 2)
   // in the atlas falls in at least two of the four quadrants.
-  std::set<int> quadrants;
-  for (int k = 0; k < 12; ++k)
-  {
-    double corner[2] = { 0, 0 }, foot[2] = { 0, 0 };
-    for (std::size_t v = 0; v < result.VertexSource.size(); ++v)
-    {
-      if (result.VertexSource[v] == 8 * k || result.VertexSource[v] == 8 * k + 2)
-      {
-        double* target = result.VertexSource[v] == 8 * k ? corner : foot;
-        target[0] = result.UV[2 * v];
-        target[1] = result.UV[2 * v + 1];
-      }
-    }
-    const double angle = std::atan2(foot[1] - corner[1], foot[0] - corner[0]);
-    quadrants.insert(static_cast<int>(std::floor((angle + Pi / 4) / (Pi / 2))) & 3);
-  }
-  EXPECT_GE(quadrants.size(), 2U);
+  EXPECT_GE(FootQuadrants(result, 12), 2U);
   // Twelve Ls of 3 or 12 unit squares with a 4-texel gutter in 256^2: well over half covered.
   EXPECT_GT(result.Evaluation.Utilization, 0.5);
   const txk::AtlasResult again = txk::ComputeAtlas(mesh.View(), options);
@@ -985,32 +1000,7 @@ TEST(Atlas, SmallBentStripIsSplitWhenLargeInTexels)
 // gutter, the turns are used, and the packing is reproducible.
 TEST(Atlas, TurnedMasksWiderThanAWordKeepTheGutter)
 {
-  Mesh shape;
-  const double corners[8][2] = { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 0, 1 }, { 1, 1 }, { 2, 1 },
-    { 0, 2 }, { 1, 2 } };
-  for (const auto& c : corners)
-  {
-    shape.AddPoint(c[0], c[1], 0.0);
-  }
-  shape.AddTriangle(0, 1, 4);
-  shape.AddTriangle(0, 4, 3);
-  shape.AddTriangle(1, 2, 5);
-  shape.AddTriangle(1, 5, 4);
-  shape.AddTriangle(3, 4, 7);
-  shape.AddTriangle(3, 7, 6);
-  Mesh mesh;
-  for (int k = 0; k < 6; ++k)
-  {
-    const double angle = 0.5 * Pi * (k % 4) + 0.05 * k;
-    Mesh turned;
-    for (std::size_t p = 0; p < shape.Points.size(); p += 3)
-    {
-      const double x = shape.Points[p], y = shape.Points[p + 1];
-      turned.AddPoint(std::cos(angle) * x - std::sin(angle) * y, std::sin(angle) * x + std::cos(angle) * y, 0.0);
-    }
-    turned.Triangles = shape.Triangles;
-    AppendMoved(mesh, turned, 10.0 * k, 0.0, 0.0);
-  }
+  const Mesh mesh = TurnedLs(6, 0.05, [](int) { return 1.0; });
   txk::AtlasOptions options;
   options.Resolution = 1024;
   options.MipLevels = 3; // an 8-texel gutter
@@ -1023,23 +1013,7 @@ TEST(Atlas, TurnedMasksWiderThanAWordKeepTheGutter)
   const double closest = ClosestChartDistance(result, options.Resolution, 8.0);
   EXPECT_GE(closest, 8.0 - 1e-6);
   EXPECT_LT(closest, 12.0);
-  std::set<int> quadrants;
-  for (int k = 0; k < 6; ++k)
-  {
-    double corner[2] = { 0, 0 }, foot[2] = { 0, 0 };
-    for (std::size_t v = 0; v < result.VertexSource.size(); ++v)
-    {
-      if (result.VertexSource[v] == 8 * k || result.VertexSource[v] == 8 * k + 2)
-      {
-        double* target = result.VertexSource[v] == 8 * k ? corner : foot;
-        target[0] = result.UV[2 * v];
-        target[1] = result.UV[2 * v + 1];
-      }
-    }
-    const double angle = std::atan2(foot[1] - corner[1], foot[0] - corner[0]);
-    quadrants.insert(static_cast<int>(std::floor((angle + Pi / 4) / (Pi / 2))) & 3);
-  }
-  EXPECT_GE(quadrants.size(), 2U);
+  EXPECT_GE(FootQuadrants(result, 6), 2U);
   EXPECT_GT(result.Evaluation.Utilization, 0.4);
   const txk::AtlasResult again = txk::ComputeAtlas(mesh.View(), options);
   ASSERT_TRUE(again.Success);

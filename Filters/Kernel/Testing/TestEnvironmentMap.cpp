@@ -1,5 +1,7 @@
 #include "txk/EnvironmentMap.h"
 
+#include "TextureFromFunction.h"
+
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
@@ -14,20 +16,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.1415926535897932384626433832795;
 
-// A width x height texture whose texel (i, j) is f at its centre.
-txk::MipPyramid MakeTexture(int width, int height, int channels,
-  const std::function<void(double u, double v, float* out)>& f)
-{
-  txk::TextureImage image(width, height, channels);
-  for (int j = 0; j < height; ++j)
-  {
-    for (int i = 0; i < width; ++i)
-    {
-      f((i + 0.5) / width, (j + 0.5) / height, image.Texel(i, j));
-    }
-  }
-  return txk::MipPyramid(std::move(image));
-}
+using txktest::MakeTexture;
 
 // An environment whose colour is 0.5 + 0.5·(its direction): a lookup tells the direction it read.
 txk::MipPyramid DirectionColours(int width, int height)
