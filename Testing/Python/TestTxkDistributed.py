@@ -28,10 +28,12 @@ same texture coordinates and chart id as serially, and every rank the serial tot
 import argparse
 import json
 import os
-import subprocess
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from txk_mpi_driver import run_serial_and_parallel  # noqa: E402
 
 TEXKIT_MAPS = ["txk_plane", "txk_cylinder", "txk_sphere_centroid", "txk_sphere_box", "txk_two_stage"]
 # Results that depend on each point's cells: (name, array) compared to NEIGHBOURHOOD_TOLERANCE, and
@@ -326,39 +328,11 @@ def image_difference(first, second):
 
 def run_driver(args):
     os.makedirs(args.out, exist_ok=True)
-    # pvpython initialises MPI as a singleton and leaves Open MPI's variables in its environment;
-    # an mpirun started with them fails at once (exit 1, no output), so the workers get none.
-    env = {k: v for k, v in os.environ.items()
-           if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "ORTE_", "HYDRA_", "PMI_"))}
     serial = os.path.join(args.out, "serial")
     parallel = os.path.join(args.out, "parallel")
-    me = os.path.abspath(__file__)
-    commands = [
-        [args.pvbatch, me, args.plugin, "--worker", serial],
-        [args.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(args.np),
-         args.pvbatch, "--symmetric", me, args.plugin, "--worker", parallel],
-    ]
-    outputs = []
-    for command in commands:
-        # An Xvfb started without -noreset (xvfb-run's default) resets when its last client
-        # disconnects; ParaView opens and closes a display while it starts, so its window may
-        # then meet a resetting server ("bad X server connection" and an abort, or a GLXBadContext
-        # X error; 3 of 11 runs of a one-sphere pvbatch script here, none of 6 with -noreset).
-        # Such a run is repeated, up to four times; any other failure counts.
-        for attempt in range(4):
-            print("running:", " ".join(command), flush=True)
-            done = subprocess.run(command, env=env, timeout=600, stdout=subprocess.PIPE,
-                                  stderr=subprocess.STDOUT, text=True)
-            print(done.stdout[-4000:], flush=True)
-            x_failure = ("bad X server connection" in done.stdout
-                         or "X Error of failed request" in done.stdout)
-            if done.returncode == 0 or not x_failure:
-                break
-            print("(X server refused the window; running again)", flush=True)
-        if done.returncode != 0:
-            print("FAILED: worker exited with", done.returncode)
-            return 1
-        outputs.append(done.stdout)
+    outputs = run_serial_and_parallel(args, os.path.abspath(__file__), serial, parallel)
+    if outputs is None:
+        return 1
 
     s, p = np.load(serial + ".npz"), np.load(parallel + ".npz")
     with open(serial + ".json") as f:

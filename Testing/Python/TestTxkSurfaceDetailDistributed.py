@@ -13,10 +13,12 @@ RemoveGhostInformation (no ghost cells) the boundary points differ, which shows 
 """
 import argparse
 import os
-import subprocess
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from txk_mpi_driver import run_serial_and_parallel  # noqa: E402
 
 
 def run_worker(plugin, prefix, data_dir):
@@ -67,25 +69,10 @@ def largest_difference(serial, parallel, tag, name):
 
 def run_driver(args):
     os.makedirs(args.out, exist_ok=True)
-    # pvpython leaves Open MPI's variables in its environment; an mpirun started with them fails.
-    env = {k: v for k, v in os.environ.items()
-           if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "ORTE_", "HYDRA_", "PMI_"))}
     serial = os.path.join(args.out, "surface-detail-serial")
     parallel = os.path.join(args.out, "surface-detail-parallel")
-    me = os.path.abspath(__file__)
-    commands = [
-        [args.pvbatch, me, args.plugin, "--worker", serial],
-        [args.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(args.np),
-         args.pvbatch, "--symmetric", me, args.plugin, "--worker", parallel],
-    ]
-    for command in commands:
-        print("running:", " ".join(command), flush=True)
-        done = subprocess.run(command, env=env, timeout=600, stdout=subprocess.PIPE,
-                              stderr=subprocess.STDOUT, text=True)
-        print(done.stdout[-3000:], flush=True)
-        if done.returncode != 0:
-            print("FAILED: worker exited with", done.returncode)
-            return 1
+    if run_serial_and_parallel(args, os.path.abspath(__file__), serial, parallel, tail=3000) is None:
+        return 1
     s, p = np.load(serial + ".npz"), np.load(parallel + ".npz")
     failures = []
 

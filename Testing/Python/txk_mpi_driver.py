@@ -1,0 +1,42 @@
+"""What the distributed tests' drivers share: run a worker script once serially (pvbatch) and once
+under mpirun with --symmetric pvbatch ranks, each writing its results under its own prefix."""
+import os
+import subprocess
+
+
+def run_serial_and_parallel(args, script, serial, parallel, tail=4000):
+    """Runs `script PLUGIN --worker PREFIX` serially (prefix `serial`) and on args.np ranks
+    (prefix `parallel`). Returns both runs' output, or None (with a FAILED line) when one fails.
+
+    pvpython initialises MPI as a singleton and leaves Open MPI's variables in its environment;
+    an mpirun started with them fails at once (exit 1, no output), so the workers get none.
+    An Xvfb started without -noreset (xvfb-run's default) resets when its last client
+    disconnects; ParaView opens and closes a display while it starts, so its window may then meet
+    a resetting server ("bad X server connection" and an abort, or a GLXBadContext X error; 3 of
+    11 runs of a one-sphere pvbatch script here, none of 6 with -noreset). Such a run is repeated,
+    up to four times; any other failure counts.
+    """
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith(("OMPI_", "PMIX_", "OPAL_", "ORTE_", "HYDRA_", "PMI_"))}
+    commands = [
+        [args.pvbatch, script, args.plugin, "--worker", serial],
+        [args.mpirun, "--allow-run-as-root", "--oversubscribe", "-np", str(args.np),
+         args.pvbatch, "--symmetric", script, args.plugin, "--worker", parallel],
+    ]
+    outputs = []
+    for command in commands:
+        for attempt in range(4):
+            print("running:", " ".join(command), flush=True)
+            done = subprocess.run(command, env=env, timeout=600, stdout=subprocess.PIPE,
+                                  stderr=subprocess.STDOUT, text=True)
+            print(done.stdout[-tail:], flush=True)
+            x_failure = ("bad X server connection" in done.stdout
+                         or "X Error of failed request" in done.stdout)
+            if done.returncode == 0 or not x_failure:
+                break
+            print("(X server refused the window; running again)", flush=True)
+        if done.returncode != 0:
+            print("FAILED: worker exited with", done.returncode)
+            return None
+        outputs.append(done.stdout)
+    return outputs
