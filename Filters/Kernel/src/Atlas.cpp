@@ -1243,9 +1243,11 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   // Tighter charts (TryTighterCharts): where a few large charts cost little in gutters, they
   // leave holes the greedy packing cannot fill with small ones. Charts grown with a normal
   // deviation TighterChartsFactor times smaller are flattened as well (their charting time
-  // counts here), and the set that packs at the larger texel density is kept (the same
-  // triangles: the higher utilization).
+  // counts here, their packing under packing), and the set that packs at the larger texel
+  // density is kept, packed (the same triangles: the higher utilization).
   result.NormalDeviationDegrees = deviation;
+  double packedScale = 0.0; // > 0: `charts` are packed already, at this scale
+  double tryPackSeconds = 0.0;
   if (options.TryTighterCharts && unmerged.empty() && options.MaxCharts == 0 &&
     charts.size() < TighterChartsMaxCharts &&
     GutterShareOf(charts, ExpectedDensity(options.Resolution, totalArea), gutterTexels + 1.0) <
@@ -1257,26 +1259,34 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     std::vector<std::vector<SeamIndex>> tightMembers;
     FlattenCharts(clean, worker, makeCharts(tighter), gutterTexels, totalArea, options.Resolution,
       counters, tight, tightMembers);
-    // Both sets are packed in full: the coarse grid's rounding misjudges a few large charts,
-    // and a few charts pack quickly.
+    // Both sets are packed in full (the coarse grid's rounding misjudges a few large charts,
+    // and a few charts pack quickly), copies, so that a failed packing leaves the charts as
+    // they were for the packing below to report.
+    const auto tryPackStart = Clock::now();
     std::string ignored;
-    std::vector<atlas::FlatChart> trial = charts;
+    std::vector<atlas::FlatChart> loosePacked = charts, tightPacked = tight;
     const double looseScale = atlas::PackCharts(
-      trial, options.Resolution, gutterTexels, options.RotateCharts, &ignored);
-    trial = tight;
+      loosePacked, options.Resolution, gutterTexels, options.RotateCharts, &ignored);
     const double tightScale = atlas::PackCharts(
-      trial, options.Resolution, gutterTexels, options.RotateCharts, &ignored);
+      tightPacked, options.Resolution, gutterTexels, options.RotateCharts, &ignored);
+    tryPackSeconds = SecondsSince(tryPackStart);
     if (tightScale > looseScale)
     {
-      charts = std::move(tight);
+      charts = std::move(tightPacked);
+      packedScale = tightScale;
       result.DiskSplits = counters.DiskSplits;
       result.FlipSplits = counters.FlipSplits;
       result.PlanarFallbacks = counters.PlanarFallbacks;
       result.FillSplits = counters.FillSplits;
       result.NormalDeviationDegrees = tighter;
     }
+    else if (looseScale > 0.0)
+    {
+      charts = std::move(loosePacked);
+      packedScale = looseScale;
+    }
   }
-  result.ParameterizeSeconds = SecondsSince(parameterizeStart);
+  result.ParameterizeSeconds = SecondsSince(parameterizeStart) - tryPackSeconds;
 
   const auto packStart = Clock::now();
   result.GutterTexels = gutterTexels;
@@ -1303,9 +1313,11 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
       result.FlatMerges = 0;
     }
   }
-  result.TexelsPerUnit = atlas::PackCharts(
-    charts, options.Resolution, result.GutterTexels, options.RotateCharts, &result.Error);
-  result.PackSeconds = SecondsSince(packStart);
+  result.TexelsPerUnit = packedScale > 0.0
+    ? packedScale
+    : atlas::PackCharts(
+        charts, options.Resolution, result.GutterTexels, options.RotateCharts, &result.Error);
+  result.PackSeconds = tryPackSeconds + SecondsSince(packStart);
   if (!(result.TexelsPerUnit > 0.0))
   {
     return result;
