@@ -258,6 +258,23 @@ struct Mask
 
   static int CountTrailingZeros(std::uint64_t v) { return __builtin_ctzll(v); }
 
+  // Mask row r cannot sit on a grid row whose longest free interval is `freeLength` cells
+  // (shorter than the row's longest run) with the mask's bottom on `bottom`. No mask row with a
+  // run longer than freeLength can sit there either, so the next bottom worth testing puts the
+  // highest row below r that is short enough there, or the mask wholly above it.
+  int NextBottom(int bottom, int r, int freeLength) const
+  {
+    const int gridRow = bottom + r;
+    for (int below = r - 1; below >= 0; --below)
+    {
+      if (this->LongestRun[below] <= freeLength)
+      {
+        return gridRow - below;
+      }
+    }
+    return gridRow + 1;
+  }
+
 private:
   void AddRun(int row, int first, int last)
   {
@@ -561,32 +578,43 @@ public:
         continue;
       }
       const int blockEnd = std::min(end, (r / BlockRows + 1) * BlockRows - widest);
-      for (; row < blockEnd; ++row)
+      while (row < blockEnd)
       {
-        if (this->LongestFree[row + widest] >= length)
+        const int freeLength = this->LongestFree[row + widest];
+        if (freeLength >= length)
         {
           return row;
         }
+        row = mask.NextBottom(row, widest, freeLength);
       }
     }
-    return end;
+    return std::min(row, end);
   }
 
-  // The leftmost column where the mask fits with its bottom row on `row`, or -1. The mask row
-  // that rejected a position moves to the front of its test order: it is likely to reject the
-  // next row too.
-  int Fit(Mask& mask, int row)
+  // The leftmost column where the mask fits with its bottom row on `row`, or -1 with
+  // *nextRow the lowest bottom row above it that may fit. The mask row that rejected a position
+  // moves forward in its test order, as it is likely to reject the next row too: to the front
+  // when it was too long for its grid row alone, and second when it did not line up with the
+  // rows before it (the first row then still narrows the columns).
+  int Fit(Mask& mask, int row, int* nextRow)
   {
-    auto reject = [&mask](std::size_t i) {
-      std::rotate(mask.TestOrder.begin(), mask.TestOrder.begin() + i, mask.TestOrder.begin() + i + 1);
+    *nextRow = row + 1;
+    auto reject = [&mask](std::size_t i, std::size_t to) {
+      if (i > to)
+      {
+        std::rotate(mask.TestOrder.begin() + to, mask.TestOrder.begin() + i,
+          mask.TestOrder.begin() + i + 1);
+      }
       return -1;
     };
     for (std::size_t i = 0; i < mask.TestOrder.size(); ++i)
     {
       const int r = mask.TestOrder[i];
-      if (this->LongestFree[row + r] < mask.LongestRun[r])
+      const int freeLength = this->LongestFree[row + r];
+      if (freeLength < mask.LongestRun[r])
       {
-        return reject(i);
+        *nextRow = mask.NextBottom(row, r, freeLength);
+        return reject(i, 0);
       }
     }
     this->Candidates.assign(1, { 0, this->Size - mask.Width });
@@ -635,7 +663,7 @@ public:
         this->Candidates.swap(this->Next);
         if (this->Candidates.empty())
         {
-          return reject(i);
+          return reject(i, 1);
         }
       }
     }
@@ -786,10 +814,11 @@ int PackAtScale(const std::vector<FlatChart>& charts,
         continue;
       }
       const int end = std::min(grid.Rows - mask.Height + 1, bestTop - mask.Height);
+      int nextRow = 0;
       for (int row = grid.NextCandidate(mask, 0, end); row < end;
-           row = grid.NextCandidate(mask, row + 1, end))
+           row = grid.NextCandidate(mask, nextRow, end))
       {
-        const int column = grid.Fit(mask, row);
+        const int column = grid.Fit(mask, row, &nextRow);
         if (column >= 0)
         {
           bestTop = row + mask.Height;
