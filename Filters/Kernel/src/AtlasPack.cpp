@@ -805,15 +805,26 @@ int PackAtScale(const std::vector<FlatChart>& charts,
     }
     packing.Boxes[c] = { masks[0].Width * cell, masks[0].Height * cell };
     // Every turn at every bottom row from the lowest up, stopping at the best top so far: the
-    // lowest top wins, then the first turn.
-    for (int quarter = 0; quarter < quarters; ++quarter)
+    // lowest top wins, then the first turn. The lower turns are tried first, as they are likely
+    // to end lowest and so to stop the others early.
+    const std::array<int, 4> turnOrder = masks[0].Height <= masks[0].Width
+      ? std::array<int, 4>{ 0, 2, 1, 3 }
+      : std::array<int, 4>{ 1, 3, 0, 2 };
+    for (int turn = 0; turn < 4; ++turn)
     {
+      const int quarter = turnOrder[turn];
+      if (quarter >= quarters)
+      {
+        continue;
+      }
       Mask& mask = masks[quarter];
       if (mask.Width > grid.Size || mask.Height > grid.Rows)
       {
         continue;
       }
-      const int end = std::min(grid.Rows - mask.Height + 1, bestTop - mask.Height);
+      // A turn tried after a later one may still tie with its top.
+      const int end = std::min(grid.Rows - mask.Height + 1,
+        bestTop - mask.Height + (quarter < best.Quarter ? 1 : 0));
       int nextRow = 0;
       for (int row = grid.NextCandidate(mask, 0, end); row < end;
            row = grid.NextCandidate(mask, nextRow, end))
