@@ -551,15 +551,19 @@ class Grid
 public:
   using Interval = std::array<int, 2>;
 
-  // `size` columns and `rows` rows (rows > size: room above the square, to measure how much
-  // too large a scale is).
-  Grid(int size, int rows)
-    : Size(size)
-    , Rows(rows)
-    , Free(static_cast<std::size_t>(rows), std::vector<Interval>{ { 0, size - 1 } })
-    , LongestFree(static_cast<std::size_t>(rows), size)
-    , BlockLongest(static_cast<std::size_t>(rows + BlockRows - 1) / BlockRows, size)
+  // Empties the grid. Packings follow one another at a few grid sizes: the rows' interval
+  // lists keep their memory.
+  void Reset(int size, int rows)
   {
+    this->Size = size;
+    this->Rows = rows;
+    this->Free.resize(static_cast<std::size_t>(rows));
+    for (std::vector<Interval>& free : this->Free)
+    {
+      free.assign(1, { 0, size - 1 });
+    }
+    this->LongestFree.assign(static_cast<std::size_t>(rows), size);
+    this->BlockLongest.assign(static_cast<std::size_t>(rows + BlockRows - 1) / BlockRows, size);
   }
 
   // The lowest bottom row in [row, end) where the mask's widest row meets a long enough free
@@ -719,7 +723,7 @@ public:
     }
   }
 
-  int Size, Rows;
+  int Size = 0, Rows = 0;
 
 private:
   std::vector<std::vector<Interval>> Free;
@@ -749,9 +753,12 @@ struct Packing
 // between big ones. The grid is gridSize cells wide and twice as high; returns the rows used
 // (the highest top), or -1 when a chart does not fit even so.
 // Every chart's masks at one scale and cell size, made when first needed: packings of other
-// orders at the same scale reuse them (rasterizing costs as much as the triangles).
+// orders at the same scale reuse them (rasterizing costs as much as the triangles). And the
+// working grid, `size` columns and twice as many rows (room above the square, to measure how
+// much too large a scale is).
 struct MaskCache
 {
+  Grid WorkingGrid;
   double Scale = -1.0, Cell = -1.0;
   std::vector<std::array<Mask, 4>> Masks;
   std::vector<std::uint8_t> Ready;
@@ -763,7 +770,8 @@ int PackAtScale(const std::vector<FlatChart>& charts,
   const std::vector<std::size_t>& order, int gridSize, double cell, double margin, double scale,
   bool rotate, MaskCache& cache, Packing& packing)
 {
-  Grid grid(gridSize, 2 * gridSize);
+  Grid& grid = cache.WorkingGrid;
+  grid.Reset(gridSize, 2 * gridSize);
   packing.Scale = scale;
   packing.Cell = cell;
   packing.Placements.assign(charts.size(), {});
