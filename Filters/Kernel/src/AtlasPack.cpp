@@ -748,14 +748,9 @@ struct Packing
   std::vector<Point2> Boxes; // per chart, quarter 0 mask's cell box in texels (MaskFrame)
 };
 
-// Places the charts in `order`, each at the position and quarter turn with the lowest top
-// (then the leftmost), scanning rows from the bottom so that small charts fill the holes left
-// between big ones. The grid is gridSize cells wide and twice as high; returns the rows used
-// (the highest top), or -1 when a chart does not fit even so.
 // Every chart's masks at one scale and cell size, made when first needed: packings of other
 // orders at the same scale reuse them (rasterizing costs as much as the triangles). And the
-// working grid, `size` columns and twice as many rows (room above the square, to measure how
-// much too large a scale is).
+// working grid, emptied for each packing.
 struct MaskCache
 {
   Grid WorkingGrid;
@@ -765,6 +760,11 @@ struct MaskCache
   std::vector<std::pair<int, double>> Crossings; // scratch
 };
 
+// Places the charts in `order`, each at the position and quarter turn with the lowest top
+// (then the leftmost), scanning rows from the bottom so that small charts fill the holes left
+// between big ones. The grid is gridSize cells wide and twice as high (room above the square,
+// to measure how much too large a scale is); returns the rows used (the highest top), or -1
+// when a chart does not fit even so.
 int PackAtScale(const std::vector<FlatChart>& charts,
   const std::vector<ChartOutline>& outlines, const std::vector<Point2>& extents,
   const std::vector<std::size_t>& order, int gridSize, double cell, double margin, double scale,
