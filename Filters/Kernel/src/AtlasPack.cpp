@@ -563,6 +563,9 @@ public:
       free.assign(1, { 0, size - 1 });
     }
     this->LongestFree.assign(static_cast<std::size_t>(rows), size);
+    // Intersections of sorted disjoint intervals within [0, size): at most one per two cells.
+    this->Candidates.resize(static_cast<std::size_t>(size) / 2 + 2);
+    this->Next.resize(this->Candidates.size());
     this->BlockLongest.assign(static_cast<std::size_t>(rows + BlockRows - 1) / BlockRows, size);
   }
 
@@ -611,7 +614,16 @@ public:
       }
       return -1;
     };
-    for (std::size_t i = 0; i < mask.TestOrder.size(); ++i)
+    // Most calls pass this check: first all rows at once (the loop vectorizes), and only when
+    // a row fails, in the test order, to find the same row and the same skip.
+    const int* freeLengths = &this->LongestFree[static_cast<std::size_t>(row)];
+    const int* runLengths = mask.LongestRun.data();
+    int tooShort = 0;
+    for (int r = 0; r < mask.Height; ++r)
+    {
+      tooShort |= freeLengths[r] < runLengths[r] ? 1 : 0;
+    }
+    for (std::size_t i = 0; tooShort && i < mask.TestOrder.size(); ++i)
     {
       const int r = mask.TestOrder[i];
       const int freeLength = this->LongestFree[row + r];
@@ -621,7 +633,12 @@ public:
         return reject(i, 0);
       }
     }
-    this->Candidates.assign(1, { 0, this->Size - mask.Width });
+    // Candidate columns, sorted disjoint intervals, in two scratch buffers that swap roles (raw
+    // pointers: the compiler keeps them in registers, which a vector's push_back does not allow).
+    Interval* candidates = this->Candidates.data();
+    Interval* next = this->Next.data();
+    std::size_t numCandidates = 1;
+    candidates[0] = { 0, this->Size - mask.Width };
     for (std::size_t i = 0; i < mask.TestOrder.size(); ++i)
     {
       const int r = mask.TestOrder[i];
@@ -633,10 +650,10 @@ public:
         // Intersect the candidates with the columns this run allows (sorted and disjoint too).
         // Only the free intervals that can reach a candidate matter: from the first one ending
         // at or after the first candidate's run, up to the last candidate's run.
-        this->Next.clear();
+        std::size_t numNext = 0;
         std::size_t c = 0;
-        const int reachFirst = this->Candidates.front()[0] + last;
-        const int reachLast = this->Candidates.back()[1] + first;
+        const int reachFirst = candidates[0][0] + last;
+        const int reachLast = candidates[numCandidates - 1][1] + first;
         auto f = std::lower_bound(free.begin(), free.end(), reachFirst,
           [](const Interval& interval, int x) { return interval[1] < x; });
         for (; f != free.end() && (*f)[0] <= reachLast; ++f)
@@ -646,32 +663,33 @@ public:
             continue;
           }
           const int from = (*f)[0] - first, to = (*f)[1] - last;
-          while (c < this->Candidates.size() && this->Candidates[c][1] < from)
+          while (c < numCandidates && candidates[c][1] < from)
           {
             ++c;
           }
-          for (std::size_t k = c; k < this->Candidates.size() && this->Candidates[k][0] <= to; ++k)
+          for (std::size_t k = c; k < numCandidates && candidates[k][0] <= to; ++k)
           {
-            const int low = std::max(from, this->Candidates[k][0]);
-            const int high = std::min(to, this->Candidates[k][1]);
+            const int low = std::max(from, candidates[k][0]);
+            const int high = std::min(to, candidates[k][1]);
             if (low <= high)
             {
-              this->Next.push_back({ low, high });
+              next[numNext++] = { low, high };
             }
           }
-          if (c == this->Candidates.size())
+          if (c == numCandidates)
           {
             break;
           }
         }
-        this->Candidates.swap(this->Next);
-        if (this->Candidates.empty())
+        std::swap(candidates, next);
+        numCandidates = numNext;
+        if (numCandidates == 0)
         {
           return reject(i, 1);
         }
       }
     }
-    return this->Candidates.front()[0];
+    return candidates[0][0];
   }
 
   void Place(const Mask& mask, int column, int row)
@@ -684,7 +702,7 @@ public:
       }
       // Subtract the runs (sorted, disjoint) from the row's free intervals.
       std::vector<Interval>& free = this->Free[row + r];
-      this->Next.clear();
+      this->Remaining.clear();
       int run = mask.RowStart[r];
       for (const Interval& f : free)
       {
@@ -698,16 +716,16 @@ public:
           const int takenFirst = column + mask.Runs[k][0], takenLast = column + mask.Runs[k][1];
           if (takenFirst > from)
           {
-            this->Next.push_back({ from, takenFirst - 1 });
+            this->Remaining.push_back({ from, takenFirst - 1 });
           }
           from = std::max(from, takenLast + 1);
         }
         if (from <= f[1])
         {
-          this->Next.push_back({ from, f[1] });
+          this->Remaining.push_back({ from, f[1] });
         }
       }
-      free.assign(this->Next.begin(), this->Next.end());
+      free.assign(this->Remaining.begin(), this->Remaining.end());
       int longest = 0;
       for (const Interval& f : free)
       {
@@ -730,7 +748,8 @@ private:
   std::vector<int> LongestFree;
   static constexpr int BlockRows = 16;
   std::vector<int> BlockLongest; // per block of BlockRows rows, the largest LongestFree
-  std::vector<Interval> Candidates, Next; // scratch
+  std::vector<Interval> Candidates, Next; // Fit's scratch, sized by Reset
+  std::vector<Interval> Remaining;        // Place's scratch
 };
 
 struct Placement
