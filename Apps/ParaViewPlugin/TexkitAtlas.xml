@@ -77,6 +77,13 @@
         <BooleanDomain name="bool"/>
         <Documentation>Rotate charts (minimum-area rectangle, quarter turns) for a tighter packing.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MergeCoincidentPoints" command="SetMergeCoincidentPoints" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Points at exactly the same position are one point for charting, so that
+          meshes whose points readers split (OBJ, PLY where normals or texture coordinates
+          change) and triangle soups are charted as surfaces; each input point keeps its own
+          vertex and arrays. Off: charts follow the input's connectivity.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Texkit"/>
       </Hints>

@@ -235,6 +235,7 @@ void vtkTxkTextureAtlas::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MipLevels: " << this->MipLevels << "\n";
   os << indent << "GutterTexels: " << this->GutterTexels << "\n";
   os << indent << "RotateCharts: " << this->RotateCharts << "\n";
+  os << indent << "MergeCoincidentPoints: " << this->MergeCoincidentPoints << "\n";
 }
 
 int vtkTxkTextureAtlas::RequestData(
@@ -353,6 +354,7 @@ int vtkTxkTextureAtlas::RequestData(
   options.MipLevels = this->MipLevels;
   options.GutterTexels = this->GutterTexels;
   options.RotateCharts = this->RotateCharts;
+  options.MergeCoincidentPoints = this->MergeCoincidentPoints;
   const txk::AtlasResult result = txk::ComputeAtlas(mesh, options);
   if (!result.Success)
   {
@@ -477,6 +479,7 @@ int vtkTxkTextureAtlas::RequestData(
   AddFieldValue(field, "AtlasNonManifoldEdges", result.NonManifoldEdges);
   AddFieldValue(field, "AtlasInconsistentEdges", result.InconsistentEdges);
   AddFieldValue(field, "AtlasUnreferencedPoints", result.UnreferencedPoints);
+  AddFieldValue(field, "AtlasMergedPoints", result.MergedPoints);
   const auto numCharts = static_cast<vtkIdType>(e.Charts.size());
   vtkNew<vtkDoubleArray> chartL2, chartLinf, chartConformal, chartArea, chartSurface, chartCount;
   const std::pair<vtkDoubleArray*, const char*> chartArrays[] = { { chartL2, "ChartL2Stretch" },

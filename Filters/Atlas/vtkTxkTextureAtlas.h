@@ -17,6 +17,10 @@
  *    sets it directly), so no texel of levels 0..MipLevels mixes two charts.
  *
  * Input repair (counts in the field data): polygons and triangle strips are triangulated;
+ * with MergeCoincidentPoints (on), points at exactly the same position are one point for
+ * charting, so meshes whose readers split the points where normals or texture coordinates
+ * change (OBJ, PLY) and triangle soups are charted as surfaces (each input point still keeps a
+ * vertex of its own, with its arrays, at the shared uv: "AtlasMergedPoints" counts them);
  * degenerate triangles (no area, a repeated point), triangles with a NaN or infinite point and
  * repeated triangles are dropped; unreferenced points are not passed; an edge shared by three or
  * more triangles, or by two with opposite orientations, is cut (charts never cross it), and a
@@ -40,7 +44,7 @@
  * strips (ghost cells dropped, so each cell comes once) to every rank, the pieces are appended in
  * rank order and the copies of their shared boundary points joined (the k-th point at a position
  * on one rank with the k-th at that position on the others, exact coordinates; coincident points
- * within one piece stay apart, as in a serial run), and every rank
+ * within one piece are left to MergeCoincidentPoints, as in a serial run), and every rank
  * computes the same atlas of that whole surface; each rank then keeps the triangles of its own
  * piece, with their texture coordinates and chart ids, and the field data of the whole atlas.
  * The atlas is the serial atlas of the pieces' union in rank order: it equals the serial run's
@@ -127,6 +131,15 @@ public:
   ///@}
 
   ///@{
+  /// Whether points at exactly the same position are one point for charting (on): off, a
+  /// mesh with split points is charted along every split (a triangle soup, triangle by
+  /// triangle), as its connectivity says.
+  vtkSetMacro(MergeCoincidentPoints, bool);
+  vtkGetMacro(MergeCoincidentPoints, bool);
+  vtkBooleanMacro(MergeCoincidentPoints, bool);
+  ///@}
+
+  ///@{
   /// Rotate charts for a tight packing (on).
   vtkSetMacro(RotateCharts, bool);
   vtkGetMacro(RotateCharts, bool);
@@ -165,6 +178,7 @@ private:
   int MipLevels = 2;
   double GutterTexels = -1.0;
   bool RotateCharts = true;
+  bool MergeCoincidentPoints = true;
 
   double L2Stretch = 0.0;
   double LinfStretch = 0.0;

@@ -15,8 +15,9 @@
 // atlas there as a PPM, one colour per chart).
 //
 // Inputs: PLY/Wuson.ply, OBJ/spider.obj, STL/sphereWithHole.stl and STL/3DSMaxExport.STL, read
-// with VTK's readers, exact duplicate points merged (vtkCleanPolyData, tolerance 0) and
-// triangulated; smooth UV spheres (rings r, 2r segments, 4r^2 - 2r triangles, poles as single
+// with VTK's readers, exact duplicate points merged (vtkCleanPolyData, tolerance 0: the
+// numbers stay comparable with earlier runs; ComputeAtlas would merge them itself, which the
+// repair line's "merged points" counts) and triangulated; smooth UV spheres (rings r, 2r segments, 4r^2 - 2r triangles, poles as single
 // points) of about 10k, 100k, 211k (where xatlas crashes) and 1M triangles; bumpy spheres
 // (radius 1 + 0.05 sin(12 theta) sin(12 phi), the same tessellation) of about 100k and 1M.
 // Columns: triangles kept, seconds (one thread, wall clock; the median of --repeat runs), the
@@ -438,9 +439,9 @@ int main(int argc, char* argv[])
       mesh.Name.c_str(), kept, time, cpuTime, phases, result.NumberOfCharts, e.L2, e.Linf, e.Conformal,
       e.Area, 100.0 * e.Utilization, static_cast<long long>(e.Flipped),
       static_cast<long long>(e.OverlappingPairs), input.Anchor.c_str());
-    std::printf("%-20s   repair: %lld bad, %lld degenerate, %lld duplicate; %lld non-manifold and %lld "
+    std::printf("%-20s   repair: %lld merged points, %lld bad, %lld degenerate, %lld duplicate; %lld non-manifold and %lld "
                 "inconsistent edges; splits: %lld disk, %lld flip/overlap, %lld low fill; %lld planar fallbacks; %lld merges\n",
-      "", static_cast<long long>(result.DroppedBadIndex),
+      "", static_cast<long long>(result.MergedPoints), static_cast<long long>(result.DroppedBadIndex),
       static_cast<long long>(result.DroppedDegenerate), static_cast<long long>(result.DroppedDuplicate),
       static_cast<long long>(result.NonManifoldEdges), static_cast<long long>(result.InconsistentEdges),
       static_cast<long long>(result.DiskSplits), static_cast<long long>(result.FlipSplits),

@@ -24,6 +24,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <tuple>
 
 namespace
 {
@@ -150,6 +151,83 @@ TEST(TxkTextureAtlas, SphereAtlasSplitsSeamsAndCarriesEveryArray)
     chartTriangles += counts->GetTuple1(c);
   }
   EXPECT_EQ(chartTriangles, out->GetNumberOfCells());
+}
+
+TEST(TxkTextureAtlas, SplitPointsAreOnePointForChartingAndKeepTheirArrays)
+{
+  // The sphere as a triangle soup (every corner a point of its own, numbered by "InputId"),
+  // as readers split points where normals or texture coordinates change.
+  auto shared = Sphere(24, 12);
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIntArray> inputId;
+  inputId->SetName("InputId");
+  for (vtkIdType c = 0; c < shared->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    shared->GetCellPoints(c, n, ids);
+    polys->InsertNextCell(static_cast<int>(n));
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      const vtkIdType p = points->InsertNextPoint(shared->GetPoint(ids[k]));
+      polys->InsertCellPoint(p);
+      inputId->InsertNextValue(static_cast<int>(p));
+    }
+  }
+  vtkNew<vtkPolyData> soup;
+  soup->SetPoints(points);
+  soup->SetPolys(polys);
+  soup->GetPointData()->AddArray(inputId);
+
+  TxkMessageCatcher messages;
+  vtkNew<vtkTxkTextureAtlas> expected, atlas, apart;
+  expected->SetInputData(shared);
+  expected->Update();
+  atlas->SetInputData(soup);
+  atlas->Update();
+  EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+  vtkPolyData* out = atlas->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPolys(), soup->GetNumberOfPolys());
+  EXPECT_EQ(atlas->GetNumberOfCharts(), expected->GetNumberOfCharts());
+  EXPECT_NEAR(atlas->GetUtilization(), expected->GetUtilization(), 1e-9);
+  EXPECT_NEAR(atlas->GetL2Stretch(), expected->GetL2Stretch(), 1e-9);
+  EXPECT_EQ(atlas->GetNumberOfFlippedTriangles(), 0);
+  EXPECT_EQ(atlas->GetNumberOfOverlaps(), 0);
+  EXPECT_EQ(Field(out, "AtlasMergedPoints"),
+    static_cast<double>(soup->GetNumberOfPoints() - shared->GetNumberOfPoints()));
+  // Every corner keeps its own point (its InputId), and the points of a chart at one position
+  // share the texture coordinates.
+  EXPECT_EQ(out->GetNumberOfPoints(), soup->GetNumberOfPoints());
+  vtkDataArray* ids = out->GetPointData()->GetArray("InputId");
+  vtkDataArray* tcoords = out->GetPointData()->GetTCoords();
+  vtkDataArray* chartId = out->GetCellData()->GetArray("ChartId");
+  ASSERT_TRUE(ids && tcoords && chartId);
+  std::map<std::tuple<int, double, double, double>, std::pair<double, double>> uvAt;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n = 0;
+    const vtkIdType* corners = nullptr;
+    out->GetCellPoints(c, n, corners);
+    ASSERT_EQ(n, 3);
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      EXPECT_EQ(ids->GetTuple1(corners[k]), static_cast<double>(3 * c + k));
+      const double* x = out->GetPoint(corners[k]);
+      const std::pair<double, double> uv{ tcoords->GetComponent(corners[k], 0),
+        tcoords->GetComponent(corners[k], 1) };
+      const auto found = uvAt.emplace(
+        std::make_tuple(static_cast<int>(chartId->GetTuple1(c)), x[0], x[1], x[2]), uv);
+      EXPECT_EQ(found.first->second, uv) << "cell " << c << " corner " << k;
+    }
+  }
+
+  // Off: the soup is charted as its connectivity says, triangle by triangle.
+  apart->SetInputData(soup);
+  apart->SetMergeCoincidentPoints(false);
+  apart->Update();
+  EXPECT_EQ(apart->GetNumberOfCharts(), soup->GetNumberOfCells());
+  EXPECT_EQ(Field(apart->GetOutput(), "AtlasMergedPoints"), 0.0);
 }
 
 TEST(TxkTextureAtlas, QuadsAreTriangulatedIntoOneUndistortedChart)

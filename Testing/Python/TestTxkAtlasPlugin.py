@@ -2,11 +2,12 @@
 
 pvpython TestTxkAtlasPlugin.py PLUGIN
 """
+import os
 import sys
 
 import numpy as np
 from paraview import servermanager
-from paraview.simple import LoadPlugin, Sphere
+from paraview.simple import LoadPlugin, OpenDataFile, Sphere
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 LoadPlugin(sys.argv[1], ns=globals())
@@ -69,6 +70,29 @@ atlas.UpdatePipeline()
 counts = vtk_to_numpy(servermanager.Fetch(atlas).GetFieldData().GetArray("ChartTriangleCount"))
 check(counts.max() <= 100 and counts.sum() == data.GetNumberOfPolys(),
       "MaxChartTriangles bounds every chart (largest %d)" % counts.max())
+
+# A mesh as a user opens it: ParaView's OBJ reader splits the spider's points where its
+# normals change, and the atlas still charts the surface, not triangle by triangle.
+spider_path = "/usr/share/assimp/models/OBJ/spider.obj"
+if os.path.exists(spider_path):
+    spider = OpenDataFile(spider_path)
+    spider_atlas = TxkTextureAtlas(Input=spider)  # noqa: F821
+    spider_atlas.UpdatePipeline()
+    spider_field = servermanager.Fetch(spider_atlas).GetFieldData()
+    spider_triangles = spider_atlas.GetDataInformation().GetNumberOfCells()
+    merged = spider_field.GetArray("AtlasMergedPoints").GetValue(0)
+    spider_charts = spider_field.GetArray("AtlasChartCount").GetValue(0)
+    spider_use = spider_field.GetArray("AtlasUtilization").GetValue(0)
+    check(merged > 0, "the OBJ reader's split points are merged (%d)" % merged)
+    check(spider_charts < spider_triangles / 5 and spider_use >= 0.65,
+          "spider.obj as read: %d charts for %d triangles, utilization %.3f"
+          % (spider_charts, spider_triangles, spider_use))
+    spider_atlas.MergeCoincidentPoints = 0
+    spider_atlas.UpdatePipeline()
+    apart = servermanager.Fetch(spider_atlas).GetFieldData().GetArray("AtlasChartCount").GetValue(0)
+    check(apart > spider_charts, "MergeCoincidentPoints off: %d charts" % apart)
+else:
+    print("skipped: %s is missing (install assimp-testmodels)" % spider_path)
 
 # The same class from the plain Python package.
 try:

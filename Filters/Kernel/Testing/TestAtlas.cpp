@@ -6,7 +6,9 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <set>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -781,6 +783,105 @@ TEST(Atlas, SeveralComponentsArePackedApart)
   const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
   ExpectValidAtlas(mesh, result);
   EXPECT_EQ(result.NumberOfCharts, 7);
+}
+
+namespace
+{
+// The mesh with every triangle's corners made points of their own (a triangle soup, as a
+// reader splitting every point would give).
+Mesh Soup(const Mesh& shared)
+{
+  Mesh soup;
+  for (const txk::SeamIndex id : shared.Triangles)
+  {
+    soup.Triangles.push_back(
+      soup.AddPoint(shared.Points[3 * id], shared.Points[3 * id + 1], shared.Points[3 * id + 2]));
+  }
+  return soup;
+}
+
+// Each output vertex copies its triangle corner's input point, and within a chart every
+// vertex at one position has the same uv.
+void ExpectCornersKeptAndUVShared(const Mesh& mesh, const txk::AtlasResult& result)
+{
+  ASSERT_TRUE(result.Success) << result.Error;
+  EXPECT_EQ(result.Evaluation.Flipped, 0);
+  EXPECT_EQ(result.Evaluation.OverlappingPairs, 0);
+  std::map<std::tuple<std::int32_t, double, double, double>, std::pair<double, double>> uvAt;
+  for (std::size_t t = 0; t < mesh.Triangles.size() / 3; ++t)
+  {
+    for (int k = 0; k < 3 && result.ChartOfTriangle[t] >= 0; ++k)
+    {
+      const txk::SeamIndex v = result.Triangles[3 * t + k], p = mesh.Triangles[3 * t + k];
+      ASSERT_GE(v, 0);
+      EXPECT_EQ(result.VertexSource[v], p);
+      const auto key = std::make_tuple(result.ChartOfTriangle[t], mesh.Points[3 * p],
+        mesh.Points[3 * p + 1], mesh.Points[3 * p + 2]);
+      const std::pair<double, double> uv{ result.UV[2 * v], result.UV[2 * v + 1] };
+      const auto found = uvAt.emplace(key, uv);
+      EXPECT_EQ(found.first->second, uv) << "triangle " << t << " corner " << k;
+    }
+  }
+  // No output vertex is left without a triangle.
+  std::vector<char> used(result.VertexSource.size(), 0);
+  for (const txk::SeamIndex v : result.Triangles)
+  {
+    if (v >= 0)
+    {
+      used[v] = 1;
+    }
+  }
+  EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0);
+}
+} // namespace
+
+TEST(Atlas, CoincidentPointsAreOnePointForCharting)
+{
+  // A triangle soup of a planar grid is one chart, as the grid with shared points is.
+  const Mesh shared = PlanarSquare(4);
+  const Mesh soup = Soup(shared);
+  const txk::AtlasResult result = txk::ComputeAtlas(soup.View());
+  ExpectCornersKeptAndUVShared(soup, result);
+  EXPECT_EQ(result.NumberOfCharts, 1);
+  EXPECT_EQ(result.MergedPoints, 3 * 32 - 25);
+  EXPECT_EQ(result.UnreferencedPoints, 0);
+  EXPECT_EQ(result.VertexSource.size(), soup.Points.size() / 3); // one vertex per input point
+  EXPECT_NEAR(result.Evaluation.L2, 1.0, 1e-9);
+  const txk::AtlasResult sharedResult = txk::ComputeAtlas(shared.View());
+  EXPECT_NEAR(result.Evaluation.Utilization, sharedResult.Evaluation.Utilization, 1e-12);
+  EXPECT_EQ(sharedResult.MergedPoints, 0);
+
+  // Off, the soup's connectivity is what it says: every triangle alone.
+  txk::AtlasOptions options;
+  options.MergeCoincidentPoints = false;
+  const txk::AtlasResult apart = txk::ComputeAtlas(soup.View(), options);
+  ExpectValidAtlas(soup, apart);
+  EXPECT_EQ(apart.NumberOfCharts, 32);
+  EXPECT_EQ(apart.MergedPoints, 0);
+}
+
+TEST(Atlas, CubeOfSplitPointsChartsLikeTheSharedCube)
+{
+  // A cube whose triangles have points of their own (an OBJ with face normals reads with each
+  // face's points split off), plus a triangle with two corners at one position (they merge:
+  // it has no area) and one with a non-finite point twice (never merged: dropped as well).
+  const Mesh shared = Cube(3);
+  Mesh split = Soup(shared);
+  const txk::SeamIndex a = split.AddPoint(7, 7, 7), b = split.AddPoint(7, 7, 7);
+  split.AddTriangle(a, b, split.AddPoint(8, 7, 7));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  split.AddTriangle(split.AddPoint(nan, 0, 0), split.AddPoint(nan, 0, 0), split.AddPoint(9, 9, 9));
+  const txk::AtlasResult result = txk::ComputeAtlas(split.View());
+  ExpectCornersKeptAndUVShared(split, result);
+  const txk::AtlasResult expected = txk::ComputeAtlas(shared.View());
+  EXPECT_EQ(result.NumberOfCharts, expected.NumberOfCharts);
+  EXPECT_EQ(result.NumberOfCharts, 6);
+  EXPECT_EQ(result.DroppedDegenerate, 2);
+  EXPECT_EQ(result.MergedPoints, static_cast<txk::SeamIndex>(shared.Triangles.size()) -
+      static_cast<txk::SeamIndex>(shared.Points.size() / 3) + 1);
+  EXPECT_EQ(result.UnreferencedPoints, 6);
+  EXPECT_NEAR(result.Evaluation.L2, expected.Evaluation.L2, 1e-9);
+  EXPECT_NEAR(result.Evaluation.Utilization, expected.Evaluation.Utilization, 1e-9);
 }
 
 TEST(Atlas, MaxChartsWidensTheNormalLimit)

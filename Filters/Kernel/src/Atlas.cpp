@@ -45,28 +45,89 @@ struct CleanMesh
   std::vector<double> Area;
   // Neighbour across edge k (points k, k+1) of kept triangle t: Neighbour[3t + k], -1 for a cut.
   std::vector<SeamIndex> Neighbour;
+  // Per input point, the point it was merged into (MergeCoincidentPoints); empty when none was.
+  // Triangles hold merged points; the input's own corners are kept for the output.
+  std::vector<SeamIndex> MergedInto;
 
   Vec3 Point(SeamIndex p) const { return { Points[3 * p], Points[3 * p + 1], Points[3 * p + 2] }; }
+  SeamIndex Merged(SeamIndex p) const { return MergedInto.empty() ? p : MergedInto[p]; }
   SeamIndex Size() const { return static_cast<SeamIndex>(Triangles.size()); }
 };
 
-void Repair(const AtlasMesh& mesh, CleanMesh& clean, AtlasResult& result)
+// Every point at exactly the position of a lower-numbered one goes to the lowest-numbered point
+// there; non-finite points stay apart. Returns how many points were merged.
+SeamIndex MergeCoincidentPoints(const AtlasMesh& mesh, std::vector<SeamIndex>& mergedInto)
+{
+  const double* x = mesh.Points;
+  std::vector<SeamIndex> order;
+  order.reserve(static_cast<std::size_t>(mesh.NumberOfPoints));
+  for (SeamIndex p = 0; p < mesh.NumberOfPoints; ++p)
+  {
+    if (std::isfinite(x[3 * p]) && std::isfinite(x[3 * p + 1]) && std::isfinite(x[3 * p + 2]))
+    {
+      order.push_back(p);
+    }
+  }
+  auto same = [x](SeamIndex a, SeamIndex b) {
+    return x[3 * a] == x[3 * b] && x[3 * a + 1] == x[3 * b + 1] && x[3 * a + 2] == x[3 * b + 2];
+  };
+  std::sort(order.begin(), order.end(), [x](SeamIndex a, SeamIndex b) {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (x[3 * a + k] != x[3 * b + k])
+      {
+        return x[3 * a + k] < x[3 * b + k];
+      }
+    }
+    return a < b;
+  });
+  mergedInto.resize(static_cast<std::size_t>(mesh.NumberOfPoints));
+  std::iota(mergedInto.begin(), mergedInto.end(), SeamIndex{ 0 });
+  SeamIndex merged = 0;
+  for (std::size_t k = 1; k < order.size(); ++k)
+  {
+    if (same(order[k], order[k - 1]))
+    {
+      mergedInto[order[k]] = mergedInto[order[k - 1]];
+      ++merged;
+    }
+  }
+  if (merged == 0)
+  {
+    mergedInto.clear();
+  }
+  return merged;
+}
+
+void Repair(const AtlasMesh& mesh, const AtlasOptions& options, CleanMesh& clean,
+  AtlasResult& result)
 {
   const SeamIndex numTriangles = mesh.NumberOfTriangles;
   result.Status.assign(static_cast<std::size_t>(numTriangles), TriangleStatus::Kept);
   clean.NumberOfPoints = mesh.NumberOfPoints;
   clean.Points = mesh.Points;
+  if (options.MergeCoincidentPoints)
+  {
+    result.MergedPoints = MergeCoincidentPoints(mesh, clean.MergedInto);
+  }
   for (SeamIndex t = 0; t < numTriangles; ++t)
   {
-    const SeamIndex* ids = mesh.Triangles + 3 * t;
+    const SeamIndex* input = mesh.Triangles + 3 * t;
     bool inRange = true;
     for (int k = 0; k < 3; ++k)
     {
-      inRange = inRange && ids[k] >= 0 && ids[k] < mesh.NumberOfPoints;
+      inRange = inRange && input[k] >= 0 && input[k] < mesh.NumberOfPoints;
     }
-    if (!inRange || ids[0] == ids[1] || ids[1] == ids[2] || ids[0] == ids[2])
+    if (!inRange || input[0] == input[1] || input[1] == input[2] || input[0] == input[2])
     {
       result.Status[t] = TriangleStatus::BadIndex;
+      continue;
+    }
+    const SeamIndex ids[3] = { clean.Merged(input[0]), clean.Merged(input[1]),
+      clean.Merged(input[2]) };
+    if (ids[0] == ids[1] || ids[1] == ids[2] || ids[0] == ids[2])
+    {
+      result.Status[t] = TriangleStatus::Degenerate; // two corners at the same position
       continue;
     }
     const Vec3 p0 = clean.Point(ids[0]), p1 = clean.Point(ids[1]), p2 = clean.Point(ids[2]);
@@ -166,7 +227,12 @@ void FindNeighbours(const AtlasMesh& mesh, const AtlasOptions& options, CleanMes
   std::vector<std::pair<SeamIndex, SeamIndex>> features;
   for (SeamIndex e = 0; e < mesh.NumberOfFeatureEdges && mesh.FeatureEdges; ++e)
   {
-    const SeamIndex a = mesh.FeatureEdges[2 * e], b = mesh.FeatureEdges[2 * e + 1];
+    SeamIndex a = mesh.FeatureEdges[2 * e], b = mesh.FeatureEdges[2 * e + 1];
+    if (a >= 0 && a < mesh.NumberOfPoints && b >= 0 && b < mesh.NumberOfPoints)
+    {
+      a = clean.Merged(a);
+      b = clean.Merged(b);
+    }
     features.emplace_back(std::min(a, b), std::max(a, b));
   }
   std::sort(features.begin(), features.end());
@@ -1182,7 +1248,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   }
   const auto chartStart = Clock::now();
   CleanMesh clean;
-  Repair(mesh, clean, result);
+  Repair(mesh, options, clean, result);
   if (clean.Size() == 0)
   {
     result.Error = "the mesh has no triangle with an area";
@@ -1191,9 +1257,12 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   FindNeighbours(mesh, options, clean, result);
   {
     std::vector<unsigned char> used(static_cast<std::size_t>(mesh.NumberOfPoints), 0);
-    for (const auto& tri : clean.Triangles)
+    for (const SeamIndex t : clean.InputTriangle)
     {
-      used[tri[0]] = used[tri[1]] = used[tri[2]] = 1;
+      for (int k = 0; k < 3; ++k)
+      {
+        used[mesh.Triangles[3 * t + k]] = 1; // the input's corner, merged or not
+      }
     }
     result.UnreferencedPoints =
       mesh.NumberOfPoints - std::count(used.begin(), used.end(), static_cast<unsigned char>(1));
@@ -1334,22 +1403,64 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   }
   result.VertexSource.reserve(numVertices);
   result.UV.reserve(2 * numVertices);
+  // With merged points, a chart's vertex copies the first input point that used it, and every
+  // other input point there gets a vertex of its own with the same uv (the last chart and
+  // vertex made for each input point).
+  std::vector<std::int32_t> copyChart;
+  std::vector<SeamIndex> copyVertex;
+  if (!clean.MergedInto.empty())
+  {
+    copyChart.assign(static_cast<std::size_t>(mesh.NumberOfPoints), -1);
+    copyVertex.assign(static_cast<std::size_t>(mesh.NumberOfPoints), -1);
+  }
   for (std::size_t c = 0; c < charts.size(); ++c)
   {
     const auto& chart = charts[c];
     const auto base = static_cast<SeamIndex>(result.VertexSource.size());
     result.VertexSource.insert(result.VertexSource.end(), chart.Points.begin(), chart.Points.end());
     result.UV.insert(result.UV.end(), chart.UV.begin(), chart.UV.end());
+    if (!copyChart.empty())
+    {
+      std::vector<unsigned char> sourced(chart.Points.size(), 0);
+      for (std::size_t i = 0; i < chart.Triangles.size(); ++i)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const std::int32_t local = chart.Triangles[i][k];
+          if (!sourced[local])
+          {
+            sourced[local] = 1;
+            result.VertexSource[base + local] = mesh.Triangles[3 * chart.InputTriangles[i] + k];
+          }
+        }
+      }
+    }
     for (std::size_t i = 0; i < chart.Triangles.size(); ++i)
     {
       const SeamIndex t = chart.InputTriangles[i];
       result.ChartOfTriangle[t] = static_cast<std::int32_t>(c);
       for (int k = 0; k < 3; ++k)
       {
-        result.Triangles[3 * t + k] = base + chart.Triangles[i][k];
+        const std::int32_t local = chart.Triangles[i][k];
+        SeamIndex vertex = base + local;
+        const SeamIndex input = mesh.Triangles[3 * t + k];
+        if (!copyChart.empty() && result.VertexSource[vertex] != input)
+        {
+          if (copyChart[input] != static_cast<std::int32_t>(c))
+          {
+            copyChart[input] = static_cast<std::int32_t>(c);
+            copyVertex[input] = static_cast<SeamIndex>(result.VertexSource.size());
+            result.VertexSource.push_back(input);
+            result.UV.push_back(chart.UV[2 * local]);
+            result.UV.push_back(chart.UV[2 * local + 1]);
+          }
+          vertex = copyVertex[input];
+        }
+        result.Triangles[3 * t + k] = vertex;
       }
     }
   }
+  numVertices = result.VertexSource.size();
 
   const auto evaluateStart = Clock::now();
   std::vector<double> vertexPoints(3 * numVertices);

@@ -2,9 +2,11 @@
 // packed into the unit square for a target texture resolution, with the distortion measured.
 //
 // ComputeAtlas runs these steps:
-//  1. Repair. Triangles with an index out of range, a repeated index, a non-finite point or no
-//     area (relative to their longest edge) are dropped, as are repeats of a triangle already
-//     seen (same three points in any order). Points no kept triangle uses are ignored.
+//  1. Repair. With MergeCoincidentPoints, points at exactly the same (finite) position are
+//     merged into the first of them. Triangles with an index out of range, a repeated index, a
+//     non-finite point or no area (relative to their longest edge; merged corners have none)
+//     are dropped, as are repeats of a triangle already seen (same three points in any order).
+//     Points no kept triangle uses are ignored.
 //  2. Adjacency. Two kept triangles are neighbours across an edge when exactly two triangles use
 //     the edge and run along it in opposite directions. Every other edge (used once, by three or
 //     more triangles, or by two with opposite orientations) is a cut: charts never cross it.
@@ -84,7 +86,8 @@
 //
 // Output vertices are (point, chart) pairs: a point on the boundary between charts gets one
 // vertex per chart, so seams are split. They are ordered chart by chart, and within a chart by
-// first use in the chart's triangle order.
+// first use in the chart's triangle order (with MergeCoincidentPoints, a position's first point
+// in that order; the other points at that position follow the chart's, by first use too).
 #ifndef txk_Atlas_h
 #define txk_Atlas_h
 
@@ -113,6 +116,12 @@ struct AtlasMesh
 
 struct AtlasOptions
 {
+  // Points at exactly the same position are one point for charting and flattening, so that a
+  // mesh whose points are split (as OBJ, PLY and glTF readers split them where normals or
+  // texture coordinates change, or a triangle soup) is charted as the surface it is, not
+  // triangle by triangle. Output vertices stay (input point, chart) pairs: the coincident
+  // points of a chart keep their own vertices, with their own arrays, and share the uv.
+  bool MergeCoincidentPoints = true;
   double MaxNormalDeviationDegrees = 55.0; // in (0, 180)
   double FeatureAngleDegrees = 0.0;        // > 0: edges with a larger dihedral angle are cuts
   double MaxChartArea = 0.0;               // > 0: in the mesh's area units; 0: no limit
@@ -231,6 +240,7 @@ struct AtlasResult
   SeamIndex FlatMerges = 0;           // flattened charts merged into a neighbour (0 when the
                                       // unmerged charts packed denser on the coarse grid)
   SeamIndex UnreferencedPoints = 0;
+  SeamIndex MergedPoints = 0; // points at the position of an earlier point (MergeCoincidentPoints)
 
   // The distortion of the kept triangles (Triangles in input order, dropped ones omitted:
   // Evaluation.Triangles[k] belongs to the k-th kept triangle).
