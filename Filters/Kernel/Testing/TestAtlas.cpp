@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <string>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -549,6 +550,31 @@ TEST(Atlas, ManyTinyChartsAtExtremeResolutions)
   const txk::AtlasResult tooSmall = txk::ComputeAtlas(mesh.View(), options);
   EXPECT_FALSE(tooSmall.Success);
   EXPECT_FALSE(tooSmall.Error.empty());
+}
+
+// Charts too many for the coarse working grids (each grid of the scale search holds a mask of
+// at least the gutter's size per chart, 2,200 x 9 cells against 128^2 at 2 texels per cell) but
+// not for the finest: the search starts on the first grid that can hold them. And charts too
+// many for any scale give an error saying so.
+TEST(Atlas, ChartsTooManyForTheCoarseGridsStillPack)
+{
+  Mesh mesh;
+  for (int k = 0; k < 2200; ++k)
+  {
+    const double x = 3.0 * (k % 50), y = 3.0 * (k / 50);
+    mesh.AddTriangle(mesh.AddPoint(x, y, 0), mesh.AddPoint(x + 1, y, 0), mesh.AddPoint(x, y + 1, 0));
+  }
+  txk::AtlasOptions options;
+  options.Resolution = 256; // a 4-texel gutter (2 mip levels)
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.NumberOfCharts, 2200);
+  EXPECT_GT(result.Evaluation.Utilization, 0.0);
+
+  options.Resolution = 64; // 2,200 charts of at least 4 x 4 texels: more than 64^2
+  const txk::AtlasResult tooMany = txk::ComputeAtlas(mesh.View(), options);
+  EXPECT_FALSE(tooMany.Success);
+  EXPECT_NE(tooMany.Error.find("2200 charts cover at least"), std::string::npos) << tooMany.Error;
 }
 
 // A flat L-shaped strip, 1 wide with arms 20 long: one chart by its normals, but it fills

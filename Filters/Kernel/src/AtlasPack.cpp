@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -1047,14 +1048,51 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
     }
     return firstUsed;
   };
-  const int coarseGrid = fineGrid >> (levels - 1);
-  search(coarseGrid, 0,
-    std::min(0.95 * upper, rectangleScale(gutterTexels + static_cast<double>(resolution) / coarseGrid, 0.85)),
-    maxGrid > 0 ? 4 : 10, false);
+  // At any scale a chart's mask covers at least a point grown by the margin: a square of about
+  // gutter / cell cells a side (at least one cell). Grids without room for that many cells per
+  // chart, and as many again for the gaps a packing leaves, are not searched: many small charts
+  // (an isosurface of noisy data) start on a finer grid. Past the finest grid, no scale packs.
+  auto smallestCover = [&](int gridSize) {
+    const double side = std::max(1.0, std::floor(gutterTexels * gridSize / resolution));
+    return static_cast<double>(numCharts) * side * side;
+  };
+  auto cells = [](int gridSize) { return static_cast<double>(gridSize) * gridSize; };
+  if (smallestCover(fineGrid) > cells(fineGrid))
+  {
+    if (error)
+    {
+      const double texelsPerCell = static_cast<double>(resolution) / fineGrid;
+      *error = std::to_string(numCharts) + " charts cover at least " +
+        std::to_string(static_cast<long long>(smallestCover(fineGrid) * texelsPerCell * texelsPerCell)) +
+        " texels with their gutters, more than the " + std::to_string(resolution) + " x " +
+        std::to_string(resolution) +
+        " atlas has (raise the resolution, lower the gutter or the mip levels, or make fewer "
+        "charts: MaxCharts, a larger normal deviation, or without the small pieces)";
+    }
+    return 0.0;
+  }
+  int coarseLevel = levels - 1;
+  while (coarseLevel > 0 && smallestCover(fineGrid >> coarseLevel) > 0.5 * cells(fineGrid >> coarseLevel))
+  {
+    --coarseLevel;
+  }
+  // The first grid where some scale packs is the coarse one.
+  int coarseGrid = fineGrid >> coarseLevel;
+  for (;;)
+  {
+    search(coarseGrid, 0,
+      std::min(0.95 * upper, rectangleScale(gutterTexels + static_cast<double>(resolution) / coarseGrid, 0.85)),
+      maxGrid > 0 ? 4 : 10, false);
+    if (best.Scale > 0.0 || coarseLevel == 0)
+    {
+      break;
+    }
+    coarseGrid = fineGrid >> --coarseLevel;
+  }
   // The challengers' first tries are all at the same scale, so the rows they used rank them.
   std::vector<std::pair<int, std::size_t>> ranked;
   const double probe = std::min(0.999 * upper, best.Scale * 1.005);
-  for (std::size_t kind = 1; kind < numOrders; ++kind)
+  for (std::size_t kind = 1; kind < numOrders && best.Scale > 0.0; ++kind)
   {
     ranked.emplace_back(search(coarseGrid, kind, probe, 10, true), kind);
   }
@@ -1062,7 +1100,7 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
   // Finer grids cost more: the fewer the charts, the more tries and orders they get.
   const auto budget = static_cast<int>(std::clamp<std::size_t>(512 / numCharts, 2, 6));
   ranked.resize(std::min(ranked.size(), static_cast<std::size_t>(budget)));
-  for (int level = levels - 2; level >= 0; --level)
+  for (int level = coarseLevel - 1; level >= 0 && best.Scale > 0.0; --level)
   {
     // Finer cells waste less: the first guess is the gain predicted from the rectangles around
     // the charts with the old and the new rounding.

@@ -68,10 +68,10 @@
 //     intersecting those columns over the mask's runs finds the leftmost fit without testing
 //     columns one by one; bottom rows are skipped while the row under the mask's widest row
 //     (or a whole block of 16 rows) has no free interval long enough for it, and the quarter
-//     turns are made by 64 x 64 bit-block transposes. The texels-per-unit is searched
-//     coarse to fine: on grids of up to
+//     turns are made by 64 x 64 bit-block transposes. The texels-per-unit is searched coarse to fine: on grids of up to
 //     8, 4, 2 and 1 texels per cell (the coarsest at least 128 cells wide; the finest one cell
-//     per texel up to 1024 texels, coarser above), each
+//     per texel up to 1024 texels, coarser above), starting on the coarsest one with room for
+//     twice the cells of every chart's smallest mask (a point grown by the margin), each
 //     packing's height predicting the next scale; a packing valid on a coarse grid is valid
 //     on the finer ones, so the best is kept. Greedy packings of few charts depend much on
 //     their order, so several orders (rectangle area, longest side, half perimeter, and
