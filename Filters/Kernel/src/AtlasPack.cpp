@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -138,6 +139,7 @@ struct Mask
   std::vector<int> LongestRun;          // per row, in cells (0: empty row)
   std::vector<int> TestOrder;           // the rows to test first: they reject first
   int Widest = 0;                       // the row with the longest run
+  std::uint64_t Key = 0;                // a hash of the size and bits (equal masks, equal keys)
 
   void Reset(int width, int height)
   {
@@ -167,9 +169,22 @@ struct Mask
     bits[lastWord] |= tail;
   }
 
-  // Runs, longest runs and test order from the bits.
+  bool SameBits(const Mask& other) const
+  {
+    return this->Width == other.Width && this->Height == other.Height && this->Bits == other.Bits;
+  }
+
+  // Runs, longest runs, test order and key from the bits.
   void BuildRuns()
   {
+    std::uint64_t key = 0x9E3779B97F4A7C15ULL ^ (static_cast<std::uint64_t>(this->Width) << 32) ^
+      static_cast<std::uint64_t>(this->Height);
+    for (const std::uint64_t word : this->Bits)
+    {
+      key = (key ^ word) * 0xFF51AFD7ED558CCDULL;
+      key ^= key >> 29;
+    }
+    this->Key = key;
     this->Runs.clear();
     this->RowStart.assign(static_cast<std::size_t>(this->Height) + 1, 0);
     this->LongestRun.assign(static_cast<std::size_t>(this->Height), 0);
@@ -774,6 +789,7 @@ struct Packing
 struct MaskCache
 {
   Grid WorkingGrid;
+  std::unordered_map<std::uint64_t, std::pair<const Mask*, int>> LowestRow; // PackAtScale's
   double Scale = -1.0, Cell = -1.0;
   std::vector<std::array<Mask, 4>> Masks;
   std::vector<std::uint8_t> Ready;
@@ -805,6 +821,11 @@ int PackAtScale(const std::vector<FlatChart>& charts,
   }
   const int quarters = rotate ? 4 : 1;
   int used = 0;
+  // Per mask shape (many small charts share one), the lowest bottom row where it may still fit:
+  // the grid only fills, so a row below which a mask found no fit stays a bound for every
+  // later mask with the same bits.
+  std::unordered_map<std::uint64_t, std::pair<const Mask*, int>>& lowest = cache.LowestRow;
+  lowest.clear();
   for (const std::size_t c : order)
   {
     int bestTop = std::numeric_limits<int>::max();
@@ -853,8 +874,15 @@ int PackAtScale(const std::vector<FlatChart>& charts,
       // A turn tried after a later one may still tie with its top.
       const int end = std::min(grid.Rows - mask.Height + 1,
         bestTop - mask.Height + (quarter < best.Quarter ? 1 : 0));
+      auto known = lowest.find(mask.Key);
+      if (known != lowest.end() && !known->second.first->SameBits(mask))
+      {
+        known = lowest.end(); // another shape with the same key: no bound
+      }
+      const int start = known != lowest.end() ? known->second.second : 0;
       int nextRow = 0;
-      for (int row = grid.NextCandidate(mask, 0, end); row < end;
+      int fitRow = end; // no fit below end
+      for (int row = grid.NextCandidate(mask, start, end); row < end;
            row = grid.NextCandidate(mask, nextRow, end))
       {
         const int column = grid.Fit(mask, row, &nextRow);
@@ -862,8 +890,17 @@ int PackAtScale(const std::vector<FlatChart>& charts,
         {
           bestTop = row + mask.Height;
           best = { quarter, column, row };
+          fitRow = row;
           break;
         }
+      }
+      if (known != lowest.end())
+      {
+        known->second.second = std::max(known->second.second, fitRow);
+      }
+      else
+      {
+        lowest.emplace(mask.Key, std::make_pair(&mask, std::max(start, fitRow)));
       }
     }
     if (bestTop == std::numeric_limits<int>::max())

@@ -68,7 +68,9 @@
 //     intersecting those columns over the mask's runs finds the leftmost fit without testing
 //     columns one by one; bottom rows are skipped while the row under the mask's widest row
 //     (or a whole block of 16 rows) has no free interval long enough for it, and the quarter
-//     turns are made by 64 x 64 bit-block transposes. The texels-per-unit is searched coarse to fine: on grids of up to
+//     turns are made by 64 x 64 bit-block transposes. Masks with the same bits (many small
+//     charts share one) keep the lowest row where they may still fit, as the grid only fills.
+//     The texels-per-unit is searched coarse to fine: on grids of up to
 //     8, 4, 2 and 1 texels per cell (the coarsest at least 128 cells wide; the finest one cell
 //     per texel up to 1024 texels, coarser above), starting on the coarsest one with room for
 //     twice the cells of every chart's smallest mask (a point grown by the margin), each
