@@ -7,9 +7,10 @@
 //   ninja -C build TxkAtlasBenchmark
 //   build/bin/TxkAtlasBenchmark --csv atlas-benchmark.csv
 // Options: --smoke (two small inputs, for the bench-smoke test), --max-triangles N (skip larger
-// analytic inputs, default 1100000), --resolution R (default 1024), --mip-levels L (default 2:
-// a 4-texel gutter), --max-deviation DEGREES (the charts' normal limit, default the
-// library's), --models DIR (default /usr/share/assimp/models), --csv FILE, --repeat N
+// analytic inputs, and the isosurface below 1300000; default 1300000), --resolution R (default
+// 1024), --mip-levels L (default 2: a 4-texel gutter), --max-deviation DEGREES (the charts'
+// normal limit, default the library's), --models DIR (default /usr/share/assimp/models), --mri
+// FILE (default /usr/share/mricron/templates/ch2.nii.gz), --csv FILE, --repeat N
 // (timed runs for inputs under 200k triangles, median reported; default 3), --only TEXT (only
 // the inputs whose name contains TEXT, e.g. for a profile), --images DIR (writes each packed
 // atlas there as a PPM, one colour per chart).
@@ -19,7 +20,9 @@
 // numbers stay comparable with earlier runs; ComputeAtlas would merge them itself, which the
 // repair line's "merged points" counts) and triangulated; smooth UV spheres (rings r, 2r segments, 4r^2 - 2r triangles, poles as single
 // points) of about 10k, 100k, 211k (where xatlas crashes) and 1M triangles; bumpy spheres
-// (radius 1 + 0.05 sin(12 theta) sin(12 phi), the same tessellation) of about 100k and 1M.
+// (radius 1 + 0.05 sin(12 theta) sin(12 phi), the same tessellation) of about 100k and 1M; and
+// the isosurface of a real head MRI (mricron-data's ch2.nii.gz at grey level 40, flying edges):
+// 1.27M triangles with the scan's noise, tens of thousands of small charts.
 // Columns: triangles kept, seconds (one thread, wall clock; the median of --repeat runs), the
 // same run's CPU seconds (this thread's CPU clock: what to compare when the cores are shared),
 // the phases of the last run (charting / parameterization / packing / evaluation, wall clock),
@@ -32,7 +35,9 @@
 
 #include "vtkCellArray.h"
 #include "vtkCleanPolyData.h"
+#include "vtkFlyingEdges3D.h"
 #include "vtkIdTypeArray.h"
+#include "vtkNIFTIImageReader.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
@@ -58,6 +63,9 @@ namespace
 {
 
 constexpr double Pi = 3.14159265358979323846;
+// The grey level of ch2.nii.gz's isosurface (its range is 0..254): the head's skin with the
+// scan's noise, 1.27M triangles in 867 pieces, 425 of them under 10 triangles.
+constexpr double MriIsoValue = 40.0;
 
 struct Mesh
 {
@@ -148,6 +156,19 @@ bool ReadModel(const std::string& path, Mesh& mesh)
     auto r = vtkSmartPointer<vtkSTLReader>::New();
     r->SetFileName(path.c_str());
     reader = r;
+  }
+  else if (endsWith(".nii.gz") || endsWith(".nii"))
+  {
+    // A volume: its isosurface at MriIsoValue, as a user contours a scan before texturing it.
+    auto volume = vtkSmartPointer<vtkNIFTIImageReader>::New();
+    volume->SetFileName(path.c_str());
+    auto contour = vtkSmartPointer<vtkFlyingEdges3D>::New();
+    contour->SetInputConnection(volume->GetOutputPort());
+    contour->SetValue(0, MriIsoValue);
+    contour->ComputeNormalsOff();
+    contour->ComputeGradientsOff();
+    contour->ComputeScalarsOff();
+    reader = contour;
   }
   else
   {
@@ -260,9 +281,10 @@ double Median(std::vector<double> values)
 int main(int argc, char* argv[])
 {
   bool smoke = false;
-  double maxTriangles = 1100000;
+  double maxTriangles = 1300000;
   int repeat = 3;
   std::string models = "/usr/share/assimp/models";
+  std::string mri = "/usr/share/mricron/templates/ch2.nii.gz"; // mricron-data
   std::string csvPath;
   std::string only; // run only the inputs whose name contains this
   std::string imageDir; // when set, each input's packed atlas is written there as a PPM
@@ -297,6 +319,10 @@ int main(int argc, char* argv[])
     else if (arg == "--max-deviation")
     {
       options.MaxNormalDeviationDegrees = std::stod(next());
+    }
+    else if (arg == "--mri")
+    {
+      mri = next();
     }
     else if (arg == "--models")
     {
@@ -338,6 +364,10 @@ int main(int argc, char* argv[])
     inputs.push_back({ "spider.obj", "OBJ/spider.obj", "" });
     inputs.push_back({ "sphereWithHole.stl", "STL/sphereWithHole.stl", "" });
     inputs.push_back({ "3DSMaxExport.STL", "STL/3DSMaxExport.STL", "" });
+    if (maxTriangles >= 1300000)
+    {
+      inputs.push_back({ "ch2 isosurface", mri, "" });
+    }
   }
   const std::vector<double> smoothSizes =
     smoke ? std::vector<double>{ 10000 } : std::vector<double>{ 10000, 100000, 211000, 1000000 };
@@ -391,10 +421,12 @@ int main(int argc, char* argv[])
     Mesh mesh;
     if (!input.File.empty())
     {
-      if (!ReadModel(models + "/" + input.File, mesh))
+      const bool absolute = input.File.front() == '/';
+      if (!ReadModel(absolute ? input.File : models + "/" + input.File, mesh))
       {
-        std::printf("%-20s (not readable: %s/%s; install assimp-testmodels)\n", input.Name.c_str(),
-          models.c_str(), input.File.c_str());
+        std::printf("%-20s (not readable: %s%s; install %s)\n", input.Name.c_str(),
+          absolute ? "" : (models + "/").c_str(), input.File.c_str(),
+          absolute ? "mricron-data" : "assimp-testmodels");
         continue;
       }
       mesh.Name = input.Name;
