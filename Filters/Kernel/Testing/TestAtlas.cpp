@@ -577,6 +577,33 @@ TEST(Atlas, ChartsTooManyForTheCoarseGridsStillPack)
   EXPECT_NE(tooMany.Error.find("2200 charts cover at least"), std::string::npos) << tooMany.Error;
 }
 
+// 12,000 small charts beside a large square: the small ones keep a footprint of their own at
+// any scale, so the rows a packing uses grow like a constant plus the scale squared. The scale
+// search models that, and the packing fills the atlas's height (measured: 95% of it, 12.9%
+// utilization; with the pure scale-squared model 83% and 11.0%).
+TEST(Atlas, ManySmallChartsBesideLargeOnesFillTheAtlas)
+{
+  Mesh mesh = PlanarSquare(16);
+  for (double& x : mesh.Points)
+  {
+    x *= 40.0;
+  }
+  for (int k = 0; k < 12000; ++k)
+  {
+    const double x = 100.0 + 3.0 * (k % 100), y = 3.0 * (k / 100);
+    mesh.AddTriangle(mesh.AddPoint(x, y, 0), mesh.AddPoint(x + 1, y, 0), mesh.AddPoint(x, y + 1, 0));
+  }
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.NumberOfCharts, 12001);
+  double top = 0.0;
+  for (std::size_t i = 1; i < result.UV.size(); i += 2)
+  {
+    top = std::max(top, result.UV[i]);
+  }
+  EXPECT_GT(top, 0.9);
+}
+
 // A flat L-shaped strip, 1 wide with arms 20 long: one chart by its normals, but it fills
 // 2 x 20 / 20^2 = 10% of its smallest rectangle, so it is split until the pieces fill better.
 TEST(Atlas, BentStripIsSplitForPacking)

@@ -1029,6 +1029,19 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
     std::stable_sort(orders[kind].begin(), orders[kind].end(),
       [&key](std::size_t a, std::size_t b) { return key[a] > key[b]; });
   }
+  // At any scale a chart's mask covers at least a point grown by the margin: a square of about
+  // gutter / cell cells a side (at least one cell). Grids without room for that many cells per
+  // chart, and as many again for the gaps a packing leaves, are not searched: many small charts
+  // (an isosurface of noisy data) start on a finer grid. Past the finest grid, no scale packs.
+  auto smallestCover = [&](int gridSize) {
+    const double side = std::max(1.0, std::floor(gutterTexels * gridSize / resolution));
+    return static_cast<double>(numCharts) * side * side;
+  };
+  auto cells = [](int gridSize) { return static_cast<double>(gridSize) * gridSize; };
+  // Many small charts: their smallest masks alone fill over a tenth of the grid.
+  auto manySmallCharts = [&](int gridSize) {
+    return smallestCover(gridSize) > 0.1 * cells(gridSize);
+  };
   Packing best, packing;
   MaskCache cache;
   std::size_t bestOrder = 0;
@@ -1040,6 +1053,13 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
     const double cell = static_cast<double>(resolution) / gridSize;
     double low = best.Scale, high = upper;
     int firstUsed = -1;
+    // With many small charts every mask keeps a footprint at any scale, so the rows used grow
+    // like fixed + b s^2 rather than s^2. The last two packings give fixed and b (after the
+    // first, the smallest masks' rows stand for the fixed part), hence the scale that fills
+    // the height.
+    const double fixedRows = manySmallCharts(gridSize) ? smallestCover(gridSize) / gridSize : 0.0;
+    double lastScale = 0.0;
+    int lastUsed = -1;
     for (int attempt = 0; attempt < attempts && high > low * 1.004; ++attempt)
     {
       const int used = PackAtScale(charts, outlines, extents, orders[kind], gridSize, cell,
@@ -1073,6 +1093,22 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
       // squared); geometric bisection when the prediction leaves the bracket.
       double next = used > 0 ? scale * std::sqrt(static_cast<double>(gridSize) / used) * 0.998
                              : 0.7 * scale;
+      if (fixedRows > 0.0 && used > 0)
+      {
+        const double target = 0.996 * gridSize;
+        double fixed = fixedRows, growth = (used - fixedRows) / (scale * scale);
+        if (lastUsed > 0 && lastScale != scale)
+        {
+          growth = (used - lastUsed) / (scale * scale - lastScale * lastScale);
+          fixed = used - growth * scale * scale;
+        }
+        if (growth > 0.0 && fixed < target)
+        {
+          next = std::sqrt((target - fixed) / growth);
+        }
+      }
+      lastScale = scale;
+      lastUsed = used;
       if (!(next > low && next < high))
       {
         next = low > 0.0 ? std::sqrt(low * high) : 0.7 * scale;
@@ -1085,15 +1121,6 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
     }
     return firstUsed;
   };
-  // At any scale a chart's mask covers at least a point grown by the margin: a square of about
-  // gutter / cell cells a side (at least one cell). Grids without room for that many cells per
-  // chart, and as many again for the gaps a packing leaves, are not searched: many small charts
-  // (an isosurface of noisy data) start on a finer grid. Past the finest grid, no scale packs.
-  auto smallestCover = [&](int gridSize) {
-    const double side = std::max(1.0, std::floor(gutterTexels * gridSize / resolution));
-    return static_cast<double>(numCharts) * side * side;
-  };
-  auto cells = [](int gridSize) { return static_cast<double>(gridSize) * gridSize; };
   if (smallestCover(fineGrid) > cells(fineGrid))
   {
     if (error)
@@ -1143,10 +1170,16 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
     // the charts with the old and the new rounding.
     const int gridSize = fineGrid >> level;
     const double cell = static_cast<double>(resolution) / gridSize;
-    const double guess = best.Scale * rectangleScale(gutterTexels + cell, 0.85) /
-      rectangleScale(gutterTexels + 2.0 * cell, 0.85);
+    // With many small charts the rectangles mislead: the search starts from the coarse scale
+    // (which packs here too) and gets the tries the height model needs to climb.
+    const bool manySmall = manySmallCharts(gridSize);
+    const double guess = manySmall
+      ? best.Scale
+      : best.Scale * rectangleScale(gutterTexels + cell, 0.85) /
+        rectangleScale(gutterTexels + 2.0 * cell, 0.85);
     const std::size_t leader = bestOrder;
-    search(gridSize, leader, std::min(0.999 * upper, guess), budget, false);
+    search(gridSize, leader, std::min(0.999 * upper, guess), manySmall ? std::max(budget, 6) : budget,
+      false);
     if (budget >= 4 && level > 0)
     {
       for (const auto& entry : ranked)

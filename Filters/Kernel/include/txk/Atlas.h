@@ -74,7 +74,9 @@
 //     8, 4, 2 and 1 texels per cell (the coarsest at least 128 cells wide; the finest one cell
 //     per texel up to 1024 texels, coarser above), starting on the coarsest one with room for
 //     twice the cells of every chart's smallest mask (a point grown by the margin), each
-//     packing's height predicting the next scale; a packing valid on a coarse grid is valid
+//     packing's height predicting the next scale (a height growing with the scale squared; when
+//     the smallest masks alone fill over a tenth of the grid, a constant plus that, fitted to
+//     the last two packings); a packing valid on a coarse grid is valid
 //     on the finer ones, so the best is kept. Greedy packings of few charts depend much on
 //     their order, so several orders (rectangle area, longest side, half perimeter, and
 //     rectangle areas jittered with a fixed seed: up to 64 orders, more the fewer the charts)
