@@ -28,6 +28,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <array>
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -456,6 +457,22 @@ int vtkTxkTextureAtlas::RequestData(
 
   // Totals and per-chart measures.
   const txk::AtlasEvaluation& e = result.Evaluation;
+  // Each chart takes at least a gutter-wide square of texels at any scale: when those alone
+  // take a quarter of the atlas, the chart count, not the packing, caps the utilization.
+  const double gutterShare = static_cast<double>(result.NumberOfCharts) * result.GutterTexels *
+    result.GutterTexels / (static_cast<double>(this->Resolution) * this->Resolution);
+  if (reportWhole && gutterShare > 0.25)
+  {
+    vtkWarningMacro("The atlas has " << result.NumberOfCharts << " charts: their gutters ("
+                                     << result.GutterTexels << " texels) alone take about "
+                                     << static_cast<int>(100.0 * gutterShare) << "% of the "
+                                     << this->Resolution << " x " << this->Resolution
+                                     << " texture, and the charts cover "
+                                     << 0.1 * std::round(1000.0 * e.Utilization)
+                                     << "% of it. Fewer, larger charts pack denser (smooth or "
+                                        "decimate the surface, drop its small pieces), or raise "
+                                        "Resolution.");
+  }
   vtkNew<vtkFieldData> field;
   if (piece && piece->GetFieldData())
   {

@@ -26,7 +26,9 @@
  * more triangles, or by two with opposite orientations, is cut (charts never cross it), and a
  * vertex where charts or fans meet gets one copy per chart, so non-manifold edges and vertices
  * are split. Vertices and lines are not passed. Several connected components are fine. An input
- * without any triangle with an area gives one error and an empty output.
+ * without any triangle with an area gives one error and an empty output. When the charts'
+ * gutters alone take over a quarter of the texture (many small charts, as a noisy scan's
+ * isosurface gives), a warning says so: the chart count then caps the utilization.
  *
  * Output: the kept triangles (input order, their cell data copied), with seams split: a point on
  * a chart boundary has one copy per chart, each copy carrying every point array of the input.

@@ -230,6 +230,40 @@ TEST(TxkTextureAtlas, SplitPointsAreOnePointForChartingAndKeepTheirArrays)
   EXPECT_EQ(Field(apart->GetOutput(), "AtlasMergedPoints"), 0.0);
 }
 
+TEST(TxkTextureAtlas, ManyChartsWarnThatGuttersCapTheUtilization)
+{
+  // 2,000 separate triangles at 256 x 256 with 4-texel gutters: the gutters alone take about
+  // 2000 x 16 / 256^2 = 48% of the texture.
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  for (int k = 0; k < 2000; ++k)
+  {
+    const double x = 3.0 * (k % 50), y = 3.0 * (k / 50);
+    const vtkIdType ids[3] = { points->InsertNextPoint(x, y, 0), points->InsertNextPoint(x + 1, y, 0),
+      points->InsertNextPoint(x, y + 1, 0) };
+    polys->InsertNextCell(3, ids);
+  }
+  vtkNew<vtkPolyData> pieces;
+  pieces->SetPoints(points);
+  pieces->SetPolys(polys);
+  TxkMessageCatcher messages;
+  vtkNew<vtkTxkTextureAtlas> atlas;
+  atlas->SetInputData(pieces);
+  atlas->SetResolution(256);
+  atlas->Update();
+  EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+  EXPECT_EQ(atlas->GetNumberOfCharts(), 2000);
+  ASSERT_EQ(messages.Warnings().size(), 1U);
+  EXPECT_NE(messages.Warnings()[0].find("2000 charts"), std::string::npos) << messages.Warnings()[0];
+  EXPECT_NE(messages.Warnings()[0].find("about 48%"), std::string::npos) << messages.Warnings()[0];
+
+  // At 1024 x 1024 they take about 3%: no warning.
+  TxkMessageCatcher quiet;
+  atlas->SetResolution(1024);
+  atlas->Update();
+  EXPECT_TRUE(quiet.Warnings().empty());
+}
+
 TEST(TxkTextureAtlas, QuadsAreTriangulatedIntoOneUndistortedChart)
 {
   vtkNew<vtkPlaneSource> plane;
