@@ -18,8 +18,9 @@
 // Inputs: PLY/Wuson.ply, OBJ/spider.obj, STL/sphereWithHole.stl and STL/3DSMaxExport.STL, read
 // with VTK's readers, exact duplicate points merged (vtkCleanPolyData, tolerance 0: the
 // numbers stay comparable with earlier runs; ComputeAtlas would merge them itself, which the
-// repair line's "merged points" counts) and triangulated; smooth UV spheres (rings r, 2r segments, 4r^2 - 2r triangles, poles as single
-// points) of about 10k, 100k, 211k (where xatlas crashes) and 1M triangles; bumpy spheres
+// repair line's "merged points" counts) and triangulated; smooth UV spheres (rings r, 2r
+// segments, 4r^2 - 2r triangles, poles as single points) of about 10k, 100k, 211k (where
+// xatlas crashes) and 1M triangles; bumpy spheres
 // (radius 1 + 0.05 sin(12 theta) sin(12 phi), the same tessellation) of about 100k and 1M; and
 // the isosurface of a real head MRI (mricron-data's ch2.nii.gz at grey level 40, flying edges):
 // 1.27M triangles with the scan's noise, tens of thousands of small charts.
@@ -66,6 +67,7 @@ constexpr double Pi = 3.14159265358979323846;
 // The grey level of ch2.nii.gz's isosurface (its range is 0..254): the head's skin with the
 // scan's noise, 1.27M triangles in 867 pieces, 425 of them under 10 triangles.
 constexpr double MriIsoValue = 40.0;
+constexpr double MriTriangles = 1300000; // at most, for --max-triangles
 
 struct Mesh
 {
@@ -281,7 +283,7 @@ double Median(std::vector<double> values)
 int main(int argc, char* argv[])
 {
   bool smoke = false;
-  double maxTriangles = 1300000;
+  double maxTriangles = MriTriangles;
   int repeat = 3;
   std::string models = "/usr/share/assimp/models";
   std::string mri = "/usr/share/mricron/templates/ch2.nii.gz"; // mricron-data
@@ -364,7 +366,7 @@ int main(int argc, char* argv[])
     inputs.push_back({ "spider.obj", "OBJ/spider.obj", "" });
     inputs.push_back({ "sphereWithHole.stl", "STL/sphereWithHole.stl", "" });
     inputs.push_back({ "3DSMaxExport.STL", "STL/3DSMaxExport.STL", "" });
-    if (maxTriangles >= 1300000)
+    if (maxTriangles >= MriTriangles)
     {
       inputs.push_back({ "ch2 isosurface", mri, "" });
     }

@@ -1403,12 +1403,14 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   }
   result.VertexSource.reserve(numVertices);
   result.UV.reserve(2 * numVertices);
-  // With merged points, a chart's vertex copies the first input point that used it, and every
-  // other input point there gets a vertex of its own with the same uv (the last chart and
-  // vertex made for each input point).
+  // With merged points, a chart's vertex copies the first input point that uses it (in the
+  // chart's triangle order), and every other input point there gets a vertex of its own with
+  // the same uv (the last chart and vertex made for each input point).
+  const bool merged = !clean.MergedInto.empty();
   std::vector<std::int32_t> copyChart;
   std::vector<SeamIndex> copyVertex;
-  if (!clean.MergedInto.empty())
+  std::vector<unsigned char> sourced; // per vertex of the chart: its input point is set
+  if (merged)
   {
     copyChart.assign(static_cast<std::size_t>(mesh.NumberOfPoints), -1);
     copyVertex.assign(static_cast<std::size_t>(mesh.NumberOfPoints), -1);
@@ -1419,22 +1421,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     const auto base = static_cast<SeamIndex>(result.VertexSource.size());
     result.VertexSource.insert(result.VertexSource.end(), chart.Points.begin(), chart.Points.end());
     result.UV.insert(result.UV.end(), chart.UV.begin(), chart.UV.end());
-    if (!copyChart.empty())
-    {
-      std::vector<unsigned char> sourced(chart.Points.size(), 0);
-      for (std::size_t i = 0; i < chart.Triangles.size(); ++i)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          const std::int32_t local = chart.Triangles[i][k];
-          if (!sourced[local])
-          {
-            sourced[local] = 1;
-            result.VertexSource[base + local] = mesh.Triangles[3 * chart.InputTriangles[i] + k];
-          }
-        }
-      }
-    }
+    sourced.assign(merged ? chart.Points.size() : 0, 0);
     for (std::size_t i = 0; i < chart.Triangles.size(); ++i)
     {
       const SeamIndex t = chart.InputTriangles[i];
@@ -1444,7 +1431,12 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
         const std::int32_t local = chart.Triangles[i][k];
         SeamIndex vertex = base + local;
         const SeamIndex input = mesh.Triangles[3 * t + k];
-        if (!copyChart.empty() && result.VertexSource[vertex] != input)
+        if (merged && !sourced[local])
+        {
+          sourced[local] = 1;
+          result.VertexSource[vertex] = input;
+        }
+        else if (merged && result.VertexSource[vertex] != input)
         {
           if (copyChart[input] != static_cast<std::int32_t>(c))
           {

@@ -900,7 +900,7 @@ int PackAtScale(const std::vector<FlatChart>& charts,
       }
       else
       {
-        lowest.emplace(mask.Key, std::make_pair(&mask, std::max(start, fitRow)));
+        lowest.emplace(mask.Key, std::make_pair(&mask, fitRow)); // (start was 0)
       }
     }
     if (bestTop == std::numeric_limits<int>::max())
