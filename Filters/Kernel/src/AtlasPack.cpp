@@ -900,7 +900,8 @@ int PackAtScale(const std::vector<FlatChart>& charts,
       }
       else
       {
-        lowest.emplace(mask.Key, std::make_pair(&mask, fitRow)); // (start was 0)
+        // fitRow is below 0 when the best top so far leaves this turn no row (end < 0).
+        lowest.emplace(mask.Key, std::make_pair(&mask, std::max(start, fitRow)));
       }
     }
     if (bestTop == std::numeric_limits<int>::max())
