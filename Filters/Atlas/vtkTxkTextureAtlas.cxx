@@ -22,6 +22,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
 #include "vtkTypeInt64Array.h"
@@ -356,6 +357,16 @@ int vtkTxkTextureAtlas::RequestData(
   options.GutterTexels = this->GutterTexels;
   options.RotateCharts = this->RotateCharts;
   options.MergeCoincidentPoints = this->MergeCoincidentPoints;
+  // Charts are flattened on vtkSMPTools' threads: the same atlas on any backend.
+  if (vtkSMPTools::GetEstimatedNumberOfThreads() > 1)
+  {
+    options.ParallelFor = [](std::size_t n,
+                            const std::function<void(std::size_t, std::size_t)>& body) {
+      vtkSMPTools::For(0, static_cast<vtkIdType>(n), 1, [&body](vtkIdType begin, vtkIdType end) {
+        body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
+      });
+    };
+  }
   const txk::AtlasResult result = txk::ComputeAtlas(mesh, options);
   if (!result.Success)
   {

@@ -16,6 +16,9 @@
  *  - the gutter: charts are at least 2^MipLevels texels apart at level 0 (GutterTexels >= 0
  *    sets it directly), so no texel of levels 0..MipLevels mixes two charts.
  *
+ * Charts are flattened on vtkSMPTools' threads (e.g. VTK_SMP_BACKEND_IN_USE=STDThread); the
+ * atlas is the same, bit for bit, on every backend and thread count.
+ *
  * Input repair (counts in the field data): polygons and triangle strips are triangulated;
  * with MergeCoincidentPoints (on), points at exactly the same position are one point for
  * charting, so meshes whose readers split the points where normals or texture coordinates

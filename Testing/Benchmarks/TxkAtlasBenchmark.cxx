@@ -13,7 +13,8 @@
 // FILE (default /usr/share/mricron/templates/ch2.nii.gz), --csv FILE, --repeat N
 // (timed runs for inputs under 200k triangles, median reported; default 3), --only TEXT (only
 // the inputs whose name contains TEXT, e.g. for a profile), --images DIR (writes each packed
-// atlas there as a PPM, one colour per chart).
+// atlas there as a PPM, one colour per chart), --threads N (default 1: charts are flattened on
+// N vtkSMPTools STDThread threads; the atlases are the same for any N).
 //
 // Inputs: PLY/Wuson.ply, OBJ/spider.obj, STL/sphereWithHole.stl and STL/3DSMaxExport.STL, read
 // with VTK's readers, exact duplicate points merged (vtkCleanPolyData, tolerance 0: the
@@ -24,13 +25,14 @@
 // (radius 1 + 0.05 sin(12 theta) sin(12 phi), the same tessellation) of about 100k and 1M; and
 // the isosurface of a real head MRI (mricron-data's ch2.nii.gz at grey level 40, flying edges):
 // 1.27M triangles with the scan's noise, tens of thousands of small charts.
-// Columns: triangles kept, seconds (one thread, wall clock; the median of --repeat runs), the
-// same run's CPU seconds (this thread's CPU clock: what to compare when the cores are shared),
+// Columns: triangles kept, seconds (wall clock; the median of --repeat runs), the same run's
+// CPU seconds (with one thread this thread's CPU clock, what to compare when the cores are
+// shared; with --threads the process's, all threads together),
 // the phases of the last run (charting / parameterization / packing / evaluation, wall clock),
 // charts, normalized L2 and Linf stretch (Sander et al.), area-weighted conformal (Gamma/gamma)
 // and area (max(r, 1/r)) distortion, utilization of [0,1]^2, flipped triangles, overlapping
 // triangle pairs. Then, per analytic family run at several sizes, the growth
-// exponent k of CPU seconds ~ triangles^k (pairwise and fitted). Timing is never asserted; the
+// exponent k of seconds ~ triangles^k (CPU seconds; wall clock with --threads) (pairwise and fitted). Timing is never asserted; the
 // program exits 3 when any input has a flipped triangle or an overlap, 4 when an atlas fails.
 #include "txk/Atlas.h"
 
@@ -44,6 +46,7 @@
 #include "vtkPLYReader.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
@@ -56,6 +59,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -209,10 +213,10 @@ bool ReadModel(const std::string& path, Mesh& mesh)
 
 // CPU seconds of this thread: unlike the wall clock, not inflated when other processes share
 // the cores (the machine's 2 cores are often busy with builds).
-double ThreadSeconds()
+double ThreadSeconds(clockid_t clock = CLOCK_THREAD_CPUTIME_ID)
 {
   timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  clock_gettime(clock, &now);
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
@@ -285,6 +289,7 @@ int main(int argc, char* argv[])
   bool smoke = false;
   double maxTriangles = MriTriangles;
   int repeat = 3;
+  int threads = 1;
   std::string models = "/usr/share/assimp/models";
   std::string mri = "/usr/share/mricron/templates/ch2.nii.gz"; // mricron-data
   std::string csvPath;
@@ -346,6 +351,10 @@ int main(int argc, char* argv[])
     {
       repeat = std::max(1, std::stoi(next()));
     }
+    else if (arg == "--threads")
+    {
+      threads = std::max(1, std::stoi(next()));
+    }
     else
     {
       std::cerr << "unknown option " << arg << "\n";
@@ -401,8 +410,20 @@ int main(int argc, char* argv[])
     csv << "input,triangles,seconds,cpu_seconds,chart_s,parameterize_s,pack_s,evaluate_s,charts,l2,linf,"
            "conformal,area,utilization,flipped,overlaps,gutter,resolution,xatlas\n";
   }
-  std::printf("Texture atlas, %dx%d, gutter %.0f texels (%d mip levels), one thread\n",
-    options.Resolution, options.Resolution, txk::AtlasGutterTexels(options), options.MipLevels);
+  if (threads > 1)
+  {
+    options.ParallelFor = [](std::size_t n,
+                            const std::function<void(std::size_t, std::size_t)>& body) {
+      vtkSMPTools::For(0, static_cast<vtkIdType>(n), 1, [&body](vtkIdType begin, vtkIdType end) {
+        body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
+      });
+    };
+  }
+  const clockid_t cpuClock = threads > 1 ? CLOCK_PROCESS_CPUTIME_ID : CLOCK_THREAD_CPUTIME_ID;
+  std::printf("Texture atlas, %dx%d, gutter %.0f texels (%d mip levels), %s\n",
+    options.Resolution, options.Resolution, txk::AtlasGutterTexels(options), options.MipLevels,
+    threads > 1 ? (std::to_string(threads) + " threads (cpu s: all of them)").c_str()
+                : "one thread");
   std::printf("%-20s %9s %8s %8s %28s %6s %6s %7s %6s %6s %6s %5s %5s  %s\n", "input",
     "triangles", "seconds", "cpu s", "(chart/param/pack/eval)", "charts", "L2", "Linf", "confor", "area", "util%",
     "flip", "ovl", "xatlas (ANCHORS.md)");
@@ -448,9 +469,10 @@ int main(int argc, char* argv[])
     for (int run = 0; run < runs; ++run)
     {
       const auto start = std::chrono::steady_clock::now();
-      const double cpuStart = ThreadSeconds();
-      result = txk::ComputeAtlas(view, options);
-      cpuSeconds.push_back(ThreadSeconds() - cpuStart);
+      const double cpuStart = ThreadSeconds(cpuClock);
+      vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, threads > 1 ? "STDThread" : "Sequential", false },
+        [&]() { result = txk::ComputeAtlas(view, options); });
+      cpuSeconds.push_back(ThreadSeconds(cpuClock) - cpuStart);
       seconds.push_back(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
@@ -465,7 +487,7 @@ int main(int argc, char* argv[])
     const long long kept = static_cast<long long>(e.Triangles.size());
     const double time = Median(seconds);
     const double cpuTime = Median(cpuSeconds);
-    timings.push_back({ mesh.Name, static_cast<double>(kept), cpuTime });
+    timings.push_back({ mesh.Name, static_cast<double>(kept), threads > 1 ? time : cpuTime });
     char phases[64];
     std::snprintf(phases, sizeof(phases), "%.3f/%.3f/%.3f/%.3f", result.ChartSeconds,
       result.ParameterizeSeconds, result.PackSeconds, result.EvaluateSeconds);

@@ -15,6 +15,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 
@@ -25,6 +26,7 @@
 #include <map>
 #include <set>
 #include <tuple>
+#include <vector>
 
 namespace
 {
@@ -474,4 +476,51 @@ TEST(TxkTextureAtlas, BadInputGivesOneErrorAndAnEmptyOutput)
     EXPECT_EQ(messages.Errors().size(), 1U) << messages.AllErrors();
     EXPECT_EQ(atlas->GetOutput()->GetNumberOfCells(), 0);
   }
+}
+
+// Charts are flattened on vtkSMPTools' threads: three STDThread threads give the sequential
+// backend's atlas, bit for bit, on a bumpy sphere whose charts split and fall back.
+TEST(TxkTextureAtlas, ThreadsGiveTheSequentialAtlas)
+{
+  auto sphere = Sphere(120, 60);
+  vtkPoints* points = sphere->GetPoints();
+  for (vtkIdType p = 0; p < points->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    points->GetPoint(p, x);
+    const double bump = 1.0 + 0.12 * std::sin(23.0 * x[0]) * std::cos(19.0 * x[1] + 17.0 * x[2]);
+    points->SetPoint(p, bump * x[0], bump * x[1], bump * x[2]);
+  }
+  std::vector<double> results[2];
+  vtkIdType charts[2] = { 0, 0 };
+  const vtkSMPTools::Config configs[2] = { { 1, "Sequential", false }, { 3, "STDThread", false } };
+  for (int b = 0; b < 2; ++b)
+  {
+    vtkSMPTools::LocalScope(configs[b], [&]() {
+      EXPECT_EQ(vtkSMPTools::GetEstimatedNumberOfThreads() > 1, b == 1);
+      TxkMessageCatcher messages;
+      vtkNew<vtkTxkTextureAtlas> atlas;
+      atlas->SetInputData(sphere);
+      atlas->Update();
+      EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+      vtkPolyData* out = atlas->GetOutput();
+      vtkDataArray* tcoords = out->GetPointData()->GetTCoords();
+      vtkDataArray* chart = out->GetCellData()->GetArray("ChartId");
+      ASSERT_TRUE(tcoords && chart);
+      charts[b] = static_cast<vtkIdType>(Field(out, "AtlasChartCount"));
+      for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+      {
+        results[b].insert(results[b].end(), { tcoords->GetComponent(p, 0),
+                                              tcoords->GetComponent(p, 1), out->GetPoint(p)[0] });
+      }
+      for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+      {
+        results[b].push_back(chart->GetTuple1(c));
+      }
+    });
+  }
+  EXPECT_GT(charts[0], 20);
+  EXPECT_EQ(charts[0], charts[1]);
+  EXPECT_EQ(results[0], results[1]);
+  EXPECT_FALSE(results[0].empty());
 }

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -1198,4 +1199,116 @@ TEST(Atlas, TighterChartsAreKeptOnlyWhereTheyPackDenser)
   const txk::AtlasResult limited = txk::ComputeAtlas(mesh.View(), options);
   ExpectValidAtlas(mesh, limited);
   EXPECT_EQ(limited.NormalDeviationDegrees, options.MaxNormalDeviationDegrees);
+}
+
+namespace
+{
+// A ParallelFor on `threads` std::threads, each given one contiguous piece of [0, n).
+txk::AtlasOptions::ParallelLoop ThreadedLoop(int threads, int* calls = nullptr)
+{
+  return [threads, calls](std::size_t n, const std::function<void(std::size_t, std::size_t)>& body) {
+    if (calls)
+    {
+      ++*calls;
+    }
+    std::vector<std::thread> pool;
+    for (int k = 0; k < threads; ++k)
+    {
+      const std::size_t begin = n * k / threads, end = n * (k + 1) / threads;
+      if (begin < end)
+      {
+        pool.emplace_back(body, begin, end);
+      }
+    }
+    for (std::thread& thread : pool)
+    {
+      thread.join();
+    }
+  };
+}
+
+// Thin flat rings side by side: each is one chart that is not a disk, and its halves and
+// quarters fill little of their rectangles, so they keep being split for the packing.
+Mesh ThinRings(int rings, int segments)
+{
+  Mesh mesh;
+  for (int r = 0; r < rings; ++r)
+  {
+    const double cx = 3.0 * r;
+    std::vector<txk::SeamIndex> inner, outer;
+    for (int s = 0; s < segments; ++s)
+    {
+      const double a = 2.0 * Pi * s / segments;
+      inner.push_back(mesh.AddPoint(cx + 0.95 * std::cos(a), 0.95 * std::sin(a), 0.0));
+      outer.push_back(mesh.AddPoint(cx + std::cos(a), std::sin(a), 0.0));
+    }
+    for (int s = 0; s < segments; ++s)
+    {
+      const int n = (s + 1) % segments;
+      mesh.AddTriangle(inner[s], outer[s], outer[n]);
+      mesh.AddTriangle(inner[s], outer[n], inner[n]);
+    }
+  }
+  return mesh;
+}
+
+void ExpectSameAtlas(const txk::AtlasResult& a, const txk::AtlasResult& b)
+{
+  ASSERT_EQ(a.Success, b.Success);
+  EXPECT_EQ(a.NumberOfCharts, b.NumberOfCharts);
+  EXPECT_EQ(a.DiskSplits, b.DiskSplits);
+  EXPECT_EQ(a.FlipSplits, b.FlipSplits);
+  EXPECT_EQ(a.PlanarFallbacks, b.PlanarFallbacks);
+  EXPECT_EQ(a.FillSplits, b.FillSplits);
+  EXPECT_EQ(a.FlatMerges, b.FlatMerges);
+  EXPECT_EQ(a.TexelsPerUnit, b.TexelsPerUnit);
+  EXPECT_EQ(a.ChartOfTriangle, b.ChartOfTriangle);
+  EXPECT_EQ(a.Triangles, b.Triangles);
+  EXPECT_EQ(a.VertexSource, b.VertexSource);
+  EXPECT_EQ(a.UV, b.UV); // bit for bit
+}
+} // namespace
+
+TEST(Atlas, ParallelFlatteningGivesTheSameAtlas)
+{
+  // Disk splits (open cylinders), flip fallbacks and splits (the bumpy sphere), fill splits
+  // (the bent strip of rings), on 1 to 5 threads.
+  Mesh mesh = UVSphere(30, 60, 0.12);
+  const Mesh tube = Cylinder(12, 48);
+  const txk::SeamIndex offset = static_cast<txk::SeamIndex>(mesh.Points.size() / 3);
+  for (std::size_t i = 0; i < tube.Points.size(); i += 3)
+  {
+    mesh.AddPoint(tube.Points[i] + 4.0, tube.Points[i + 1], tube.Points[i + 2]);
+  }
+  for (std::size_t i = 0; i < tube.Triangles.size(); i += 3)
+  {
+    mesh.AddTriangle(
+      tube.Triangles[i] + offset, tube.Triangles[i + 1] + offset, tube.Triangles[i + 2] + offset);
+  }
+  txk::AtlasOptions options;
+  const txk::AtlasResult serial = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, serial);
+  EXPECT_GT(serial.DiskSplits, 0);
+  for (int threads = 1; threads <= 5; threads += 2)
+  {
+    SCOPED_TRACE(threads);
+    int calls = 0;
+    options.ParallelFor = ThreadedLoop(threads, &calls);
+    const txk::AtlasResult parallel = txk::ComputeAtlas(mesh.View(), options);
+    EXPECT_GE(calls, 1);
+    ExpectSameAtlas(serial, parallel);
+  }
+}
+
+TEST(Atlas, ParallelFlatteningKeepsTheSharedFillSplitBudget)
+{
+  // Rings split into ever thinner arcs use up the fill-split budget (twice the charts), which
+  // the parallel pass cannot share: it flattens again one chart after another, to the same end.
+  const Mesh mesh = ThinRings(6, 96);
+  txk::AtlasOptions options;
+  const txk::AtlasResult serial = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, serial);
+  EXPECT_EQ(serial.FillSplits, 2 * 6); // the budget: one chart per ring
+  options.ParallelFor = ThreadedLoop(3);
+  ExpectSameAtlas(serial, txk::ComputeAtlas(mesh.View(), options));
 }

@@ -14,7 +14,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <numeric>
 #include <queue>
 #include <utility>
@@ -1104,28 +1107,38 @@ SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& optio
   return merges;
 }
 
-// Steps 4 and 5 for the grown charts in `pending`: every chart that is a disk is flattened (or
-// split, see txk/Atlas.h), appended to `charts` with its kept triangles in `members`; the splits
-// and fallbacks are counted in `counters`.
-void FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
-  std::vector<std::vector<SeamIndex>> pending, double gutterTexels, double totalArea, int resolution,
-  AtlasResult& counters, std::vector<atlas::FlatChart>& charts,
-  std::vector<std::vector<SeamIndex>>& members)
+// What flattening makes of charts: the flat charts, their kept triangles and the counters.
+struct Flattened
 {
-  const double cosPlanarFallback = 0.5; // 60 degrees
+  std::vector<atlas::FlatChart> Charts;
+  std::vector<std::vector<SeamIndex>> Members;
+  SeamIndex DiskSplits = 0, FlipSplits = 0, PlanarFallbacks = 0, FillSplits = 0;
+};
+
+// FlattenCharts' thresholds, the same for every chart of a mesh.
+struct FlattenRules
+{
   // A flattened chart filling under 42% of its smallest rectangle (a bent strip, a ring, a
-  // ragged patch) wastes the rest of it in the packing: it is split in two like a chart that is
-  // not a disk, up to twice as many times as there were charts (so a mesh of such shapes is not
-  // shredded). Measured on the benchmark's meshes: 1/3 left sphereWithHole at 61% and the
+  // ragged patch) wastes the rest of it in the packing: it is split in two like a chart that
+  // is not a disk, up to twice as many times as there were charts (so a mesh of such shapes is
+  // not shredded). Measured on the benchmark's meshes: 1/3 left sphereWithHole at 61% and the
   // bumpy spheres at 64-65% and 62%, 0.42 gives 67%, 67% and 64%.
-  const double minRectangleFill = 0.42;
-  const std::size_t minFillSplitTriangles = 8;
-  const auto maxFillSplits = 2 * static_cast<SeamIndex>(pending.size());
+  double MinRectangleFill = 0.42;
+  std::size_t MinFillSplitTriangles = 8;
   // Charts of 2 to 7 triangles are split too when they would cover at least (4 gutters)^2
   // texels at the density of an atlas 70% full (a bent strip of a low-poly leg); smaller ones
   // are left whole: their gutter costs more than their rectangle wastes.
-  const double minSmallSplitArea = 16.0 * gutterTexels * gutterTexels /
-    (0.7 * resolution * resolution) * totalArea;
+  double MinSmallSplitArea = 0.0;
+  double CosPlanarFallback = 0.5; // 60 degrees
+};
+
+// Flattens one chart and, depth first, the pieces it is split into, appending to `out`; fill
+// splits stop once out.FillSplits reaches maxFillSplits.
+void FlattenTree(const CleanMesh& clean, ChartWorker& worker, std::vector<SeamIndex> root,
+  const FlattenRules& rules, SeamIndex maxFillSplits, Flattened& out)
+{
+  std::vector<std::vector<SeamIndex>> pending;
+  pending.push_back(std::move(root));
   std::vector<double> uv;
   while (!pending.empty())
   {
@@ -1135,7 +1148,7 @@ void FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
     if (!worker.IsDisk(chart))
     {
       worker.End();
-      ++counters.DiskSplits;
+      ++out.DiskSplits;
       worker.Split(chart, pending);
       continue;
     }
@@ -1149,17 +1162,17 @@ void FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
     if (!ok)
     {
       ok = worker.Conformal(chart, uv) && worker.ScaleAndCheck(chart, uv);
-      if (!ok && minCos >= cosPlanarFallback)
+      if (!ok && minCos >= rules.CosPlanarFallback)
       {
         worker.Project(normal, uv);
         ok = worker.ScaleAndCheck(chart, uv);
-        counters.PlanarFallbacks += ok;
+        out.PlanarFallbacks += ok;
       }
     }
     if (!ok)
     {
       worker.End();
-      ++counters.FlipSplits;
+      ++out.FlipSplits;
       worker.Split(chart, pending);
       continue;
     }
@@ -1168,7 +1181,7 @@ void FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
     flat.Triangles = worker.Triangles;
     flat.UV = uv;
     auto largeEnough = [&]() {
-      if (chart.size() >= minFillSplitTriangles)
+      if (chart.size() >= rules.MinFillSplitTriangles)
       {
         return true;
       }
@@ -1177,13 +1190,13 @@ void FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
       {
         area += clean.Area[t];
       }
-      return chart.size() >= 2 && area >= minSmallSplitArea;
+      return chart.size() >= 2 && area >= rules.MinSmallSplitArea;
     };
-    if (largeEnough() && counters.FillSplits < maxFillSplits &&
-      atlas::RectangleFill(flat) < minRectangleFill)
+    if (largeEnough() && out.FillSplits < maxFillSplits &&
+      atlas::RectangleFill(flat) < rules.MinRectangleFill)
     {
       worker.End();
-      ++counters.FillSplits;
+      ++out.FillSplits;
       worker.Split(chart, pending);
       continue;
     }
@@ -1192,10 +1205,112 @@ void FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
     {
       flat.InputTriangles.push_back(clean.InputTriangle[t]);
     }
-    charts.push_back(std::move(flat));
-    members.push_back(std::move(chart));
+    out.Charts.push_back(std::move(flat));
+    out.Members.push_back(std::move(chart));
     worker.End();
   }
+}
+
+// Chart workers for the threads of a parallel loop: each range takes one and gives it back
+// (a worker's scratch is sized for the whole mesh, so there is one per thread, not per chart).
+class WorkerPool
+{
+public:
+  WorkerPool(const CleanMesh& clean, ChartWorker& first)
+    : Clean(clean)
+    , Free{ &first }
+  {
+  }
+
+  ChartWorker* Take()
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    if (this->Free.empty())
+    {
+      this->Owned.push_back(std::make_unique<ChartWorker>(this->Clean));
+      return this->Owned.back().get();
+    }
+    ChartWorker* worker = this->Free.back();
+    this->Free.pop_back();
+    return worker;
+  }
+
+  void Give(ChartWorker* worker)
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    this->Free.push_back(worker);
+  }
+
+private:
+  const CleanMesh& Clean;
+  std::mutex Mutex;
+  std::vector<ChartWorker*> Free;
+  std::vector<std::unique_ptr<ChartWorker>> Owned;
+};
+
+// Steps 4 and 5 for the grown charts in `pending`: every chart that is a disk is flattened (or
+// split, see txk/Atlas.h), appended to `charts` with its kept triangles in `members`; the splits
+// and fallbacks are counted in `counters`. The charts go from the last one to the first, each
+// with its pieces depth first. With a ParallelFor the charts are flattened at once, each on its
+// own, and joined in that same order; the fill-split budget is shared, so when the charts used
+// more than it in all (some split would have been refused), they are flattened again one after
+// another. The result is the same either way.
+void FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
+  const std::vector<std::vector<SeamIndex>>& pending, double gutterTexels, double totalArea,
+  int resolution, const AtlasOptions::ParallelLoop& parallelFor, AtlasResult& counters,
+  std::vector<atlas::FlatChart>& charts, std::vector<std::vector<SeamIndex>>& members)
+{
+  FlattenRules rules;
+  rules.MinSmallSplitArea = 16.0 * gutterTexels * gutterTexels /
+    (0.7 * resolution * resolution) * totalArea;
+  const auto maxFillSplits = 2 * static_cast<SeamIndex>(pending.size());
+  Flattened all;
+  bool done = false;
+  if (parallelFor && pending.size() > 1)
+  {
+    std::vector<Flattened> trees(pending.size());
+    WorkerPool pool(clean, worker);
+    parallelFor(pending.size(), [&](std::size_t begin, std::size_t end) {
+      ChartWorker* own = pool.Take();
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        FlattenTree(clean, *own, pending[i], rules, std::numeric_limits<SeamIndex>::max(), trees[i]);
+      }
+      pool.Give(own);
+    });
+    SeamIndex fillSplits = 0;
+    for (const Flattened& tree : trees)
+    {
+      fillSplits += tree.FillSplits;
+    }
+    if (fillSplits <= maxFillSplits)
+    {
+      for (std::size_t i = trees.size(); i-- > 0;)
+      {
+        Flattened& tree = trees[i];
+        std::move(tree.Charts.begin(), tree.Charts.end(), std::back_inserter(all.Charts));
+        std::move(tree.Members.begin(), tree.Members.end(), std::back_inserter(all.Members));
+        all.DiskSplits += tree.DiskSplits;
+        all.FlipSplits += tree.FlipSplits;
+        all.PlanarFallbacks += tree.PlanarFallbacks;
+        all.FillSplits += tree.FillSplits;
+      }
+      done = true;
+    }
+  }
+  if (!done)
+  {
+    for (std::size_t i = pending.size(); i-- > 0;)
+    {
+      FlattenTree(clean, worker, pending[i], rules, maxFillSplits, all);
+    }
+  }
+  counters.DiskSplits += all.DiskSplits;
+  counters.FlipSplits += all.FlipSplits;
+  counters.PlanarFallbacks += all.PlanarFallbacks;
+  counters.FillSplits += all.FillSplits;
+  std::move(all.Charts.begin(), all.Charts.end(), std::back_inserter(charts));
+  std::move(all.Members.begin(), all.Members.end(), std::back_inserter(members));
 }
 
 } // namespace
@@ -1296,8 +1411,9 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     totalArea += a;
   }
   const double gutterTexels = AtlasGutterTexels(options);
-  FlattenCharts(clean, worker, std::move(pending), gutterTexels, totalArea, options.Resolution,
-    result, charts, chartMembers);
+  FlattenCharts(clean, worker, pending, gutterTexels, totalArea, options.Resolution,
+    options.ParallelFor, result, charts, chartMembers);
+  std::vector<std::vector<SeamIndex>>().swap(pending); // the charts hold the triangles now
   // The charts before merging, to compare with the merged ones (see the packing below).
   std::vector<atlas::FlatChart> unmerged;
   if (options.MergeFlattenedCharts)
@@ -1327,7 +1443,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     std::vector<atlas::FlatChart> tight;
     std::vector<std::vector<SeamIndex>> tightMembers;
     FlattenCharts(clean, worker, makeCharts(tighter), gutterTexels, totalArea, options.Resolution,
-      counters, tight, tightMembers);
+      options.ParallelFor, counters, tight, tightMembers);
     // Both sets are packed in full (the coarse grid's rounding misjudges a few large charts,
     // and a few charts pack quickly), copies, so that a failed packing leaves the charts as
     // they were for the packing below to report.

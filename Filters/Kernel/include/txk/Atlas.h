@@ -56,6 +56,10 @@
 //     Measured on TxkAtlasBenchmark's meshes: 55 degrees alone left the 10k-triangle smooth
 //     sphere at 64.2%, 40 alone the 1M-triangle bumpy sphere at 63.7%; 55 with the tighter try
 //     gives 65-74% on all of them.
+//     With a ParallelFor, the charts from charting are flattened at the same time, each with
+//     the pieces it splits into, and joined in the order one thread makes them. Fill splits
+//     share one budget: when the parallel pass used more than it, the charts are flattened
+//     again on one thread. So the atlas never depends on the threads.
 //  6. Packing. Every chart is scaled to its 3D area (one common texels-per-unit for the atlas),
 //     rotated to its minimum-area bounding rectangle, and placed by a raster packer: each chart
 //     is rasterized conservatively into a bit mask on a working grid (every cell touched by its
@@ -97,7 +101,9 @@
 
 #include "txk/SeamSplit.h" // SeamIndex
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -155,6 +161,12 @@ struct AtlasOptions
   // Where gutters cost little (under 64 large charts), also chart with a normal deviation 1.375
   // times smaller and keep the set that packs denser (step 5 above). Never with MaxCharts.
   bool TryTighterCharts = true;
+  // Runs body(begin, end) over pieces that together cover [0, n) once, possibly at the same
+  // time on several threads, and returns when all are done (e.g. vtkSMPTools::For). Charts are
+  // then flattened in parallel (step 5); empty: one thread. The atlas is the same either way.
+  using ParallelLoop =
+    std::function<void(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body)>;
+  ParallelLoop ParallelFor;
 };
 
 enum class TriangleStatus : std::uint8_t
