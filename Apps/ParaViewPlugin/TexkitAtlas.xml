@@ -46,6 +46,12 @@
         <Documentation>Most triangles in a chart (0: no limit). The flattening of a chart costs more
           than linearly in its size, so the limit keeps big surfaces fast.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RigidIterations" command="SetRigidIterations" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>As-rigid-as-possible iterations refining every chart's conformal map (0: off;
+          10 is plenty): lower stretch and area distortion for a little more angle distortion. A
+          refinement that would flip or overlap a triangle is not kept.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RespectFeatureEdges" command="SetRespectFeatureEdges" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Never let a chart cross an edge sharper than FeatureAngle.</Documentation>

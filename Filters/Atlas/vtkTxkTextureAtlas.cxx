@@ -229,6 +229,7 @@ void vtkTxkTextureAtlas::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxCharts: " << this->MaxCharts << "\n";
   os << indent << "MaxChartArea: " << this->MaxChartArea << "\n";
   os << indent << "MaxChartTriangles: " << this->MaxChartTriangles << "\n";
+  os << indent << "RigidIterations: " << this->RigidIterations << "\n";
   os << indent << "RespectFeatureEdges: " << this->RespectFeatureEdges << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "MaterialArrayName: "
@@ -352,6 +353,7 @@ int vtkTxkTextureAtlas::RequestData(
   options.MaxChartArea = this->MaxChartArea;
   options.MaxCharts = this->MaxCharts;
   options.MaxChartTriangles = this->MaxChartTriangles;
+  options.RigidIterations = this->RigidIterations;
   options.Resolution = this->Resolution;
   options.MipLevels = this->MipLevels;
   options.GutterTexels = this->GutterTexels;

@@ -12,7 +12,8 @@
  *    of charts;
  *  - every chart is a topological disk (charts that are not are split);
  *  - no flipped triangle: a chart whose conformal map flips or overlaps itself is projected to
- *    its plane when that is clean, and split otherwise;
+ *    its plane when that is clean, and split otherwise; RigidIterations > 0 refines the
+ *    conformal maps toward isometry (as-rigid-as-possible);
  *  - the gutter: charts are at least 2^MipLevels texels apart at level 0 (GutterTexels >= 0
  *    sets it directly), so no texel of levels 0..MipLevels mixes two charts.
  *
@@ -102,6 +103,15 @@ public:
   ///@}
 
   ///@{
+  /// As-rigid-as-possible iterations refining every chart's conformal map (0, off): each
+  /// moves the map from keeping angles toward keeping lengths (lower L2 and Linf stretch and
+  /// area distortion, higher conformal distortion); a refinement that would flip or overlap a
+  /// triangle is not kept. 10 iterations make the flattening about 1.5 times as long.
+  vtkSetClampMacro(RigidIterations, int, 0, 1000);
+  vtkGetMacro(RigidIterations, int);
+  ///@}
+
+  ///@{
   /// Whether sharp edges (dihedral angle above FeatureAngle degrees, default 60) are chart
   /// boundaries (off).
   vtkSetMacro(RespectFeatureEdges, bool);
@@ -176,6 +186,7 @@ private:
   int MaxCharts = 0;
   double MaxChartArea = 0.0;
   int MaxChartTriangles = 20000;
+  int RigidIterations = 0;
   bool RespectFeatureEdges = false;
   double FeatureAngle = 60.0;
   char* MaterialArrayName = nullptr;

@@ -71,6 +71,29 @@ counts = vtk_to_numpy(servermanager.Fetch(atlas).GetFieldData().GetArray("ChartT
 check(counts.max() <= 100 and counts.sum() == data.GetNumberOfPolys(),
       "MaxChartTriangles bounds every chart (largest %d)" % counts.max())
 
+# The rigid refinement: lower area distortion and stretch than the conformal maps, no flips.
+atlas.MaxChartTriangles = 20000
+atlas.MaxNormalDeviation = 55.0
+atlas.MaxCharts = 0
+atlas.UpdatePipeline()
+conformal_field = servermanager.Fetch(atlas).GetFieldData()
+atlas.RigidIterations = 10
+atlas.UpdatePipeline()
+rigid_field = servermanager.Fetch(atlas).GetFieldData()
+atlas.RigidIterations = 0
+
+
+def value(fields, name):
+    return fields.GetArray(name).GetValue(0)
+
+
+check(value(rigid_field, "AtlasAreaDistortion") < value(conformal_field, "AtlasAreaDistortion")
+      and value(rigid_field, "AtlasL2Stretch") <= value(conformal_field, "AtlasL2Stretch")
+      and value(rigid_field, "AtlasFlippedTriangles") == 0,
+      "RigidIterations 10: area distortion %.4f -> %.4f, L2 %.4f -> %.4f"
+      % (value(conformal_field, "AtlasAreaDistortion"), value(rigid_field, "AtlasAreaDistortion"),
+         value(conformal_field, "AtlasL2Stretch"), value(rigid_field, "AtlasL2Stretch")))
+
 # A mesh as a user opens it: ParaView's OBJ reader splits the spider's points where its
 # normals change, and the atlas still charts the surface, not triangle by triangle.
 spider_path = "/usr/share/assimp/models/OBJ/spider.obj"

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <map>
@@ -1311,4 +1312,63 @@ TEST(Atlas, ParallelFlatteningKeepsTheSharedFillSplitBudget)
   EXPECT_EQ(serial.FillSplits, 2 * 6); // the budget: one chart per ring
   options.ParallelFor = ThreadedLoop(3);
   ExpectSameAtlas(serial, txk::ComputeAtlas(mesh.View(), options));
+}
+
+TEST(Atlas, RigidRefinementTradesAnglesForAreas)
+{
+  // A spherical cap of 60 degrees, one chart: no flattening keeps both angles and areas; the
+  // conformal map keeps angles, the rigid refinement moves toward keeping lengths.
+  const Mesh sphere = UVSphere(40, 80);
+  Mesh cap;
+  cap.Points = sphere.Points;
+  for (std::size_t i = 0; i < sphere.Triangles.size(); i += 3)
+  {
+    bool inside = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      inside = inside && sphere.Points[3 * sphere.Triangles[i + k] + 2] >= 0.5;
+    }
+    if (inside)
+    {
+      cap.AddTriangle(sphere.Triangles[i], sphere.Triangles[i + 1], sphere.Triangles[i + 2]);
+    }
+  }
+  txk::AtlasOptions options;
+  options.MaxNormalDeviationDegrees = 80.0;
+  const txk::AtlasResult conformal = txk::ComputeAtlas(cap.View(), options);
+  ExpectValidAtlas(cap, conformal);
+  options.RigidIterations = 10;
+  const txk::AtlasResult rigid = txk::ComputeAtlas(cap.View(), options);
+  ExpectValidAtlas(cap, rigid);
+  ASSERT_EQ(conformal.NumberOfCharts, 1);
+  ASSERT_EQ(rigid.NumberOfCharts, 1);
+  const txk::AtlasEvaluation& c = conformal.Evaluation;
+  const txk::AtlasEvaluation& r = rigid.Evaluation;
+  // Measured: conformal L2 1.0125, Linf 1.146, angles 1.017, areas 1.150; rigid 1.0044, 1.066,
+  // 1.070, 1.070.
+  EXPECT_LT(r.Area, c.Area - 0.05);
+  EXPECT_LT(r.L2, c.L2 - 0.005);
+  EXPECT_LT(r.Linf, c.Linf - 0.05);
+  EXPECT_GT(r.Conformal, c.Conformal + 0.03);
+  // More iterations keep lowering the stretch (the local/global steps never raise the energy).
+  options.RigidIterations = 40;
+  const txk::AtlasResult longer = txk::ComputeAtlas(cap.View(), options);
+  ExpectValidAtlas(cap, longer);
+  EXPECT_LE(longer.Evaluation.L2, r.L2 + 1e-6);
+}
+
+TEST(Atlas, RigidRefinementOfManyChartsStaysValid)
+{
+  const Mesh mesh = UVSphere(40, 80, 0.08);
+  txk::AtlasOptions options;
+  const txk::AtlasResult conformal = txk::ComputeAtlas(mesh.View(), options);
+  options.RigidIterations = 10;
+  const txk::AtlasResult rigid = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, rigid);
+  const txk::AtlasEvaluation& c = conformal.Evaluation;
+  const txk::AtlasEvaluation& r = rigid.Evaluation;
+  // Measured: 51 charts either way; conformal L2 1.0031, areas 1.054; rigid 1.0007, 1.019.
+  EXPECT_LT(r.Area, c.Area - 0.02);
+  EXPECT_LT(r.L2, c.L2);
+  EXPECT_GT(r.Utilization, 0.65);
 }

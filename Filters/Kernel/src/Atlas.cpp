@@ -821,6 +821,148 @@ public:
     return true;
   }
 
+  // As-rigid-as-possible refinement (Liu et al. 2008, local/global) of a flattening `uv` of
+  // the chart scaled to its 3D area: each iteration takes the rotation closest to every
+  // triangle's Jacobian (local step), then the uv whose Jacobians best match those rotations in
+  // the area-weighted least-squares sense (global step: one cotangent Laplacian, factored once,
+  // solved for u and for v, with the first point held). Trades the conformal map's angle
+  // fidelity for less area distortion and stretch. False when the factorization fails; the
+  // result may flip, so the caller checks it.
+  bool Rigid(const std::vector<SeamIndex>& chart, std::vector<double>& uv, int iterations)
+  {
+    const auto numLocal = static_cast<std::int32_t>(this->Points.size());
+    if (numLocal < 4 || iterations <= 0)
+    {
+      return true; // a single triangle is already as rigid as its conformal map
+    }
+    // Per triangle: the hat functions' gradients in the triangle's own plane, and its area.
+    struct Element
+    {
+      double Gx[3], Gy[3], Area;
+    };
+    std::vector<Element> elements(chart.size());
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(chart.size() * 9);
+    for (std::size_t i = 0; i < chart.size(); ++i)
+    {
+      const auto& tri = this->Clean.Triangles[chart[i]];
+      const Vec3 p0 = this->Clean.Point(tri[0]), p1 = this->Clean.Point(tri[1]),
+                 p2 = this->Clean.Point(tri[2]);
+      const double l01 = glm::length(p1 - p0);
+      const Vec3 e1 = (p1 - p0) / l01;
+      const Vec3 e2 = glm::normalize(glm::cross(this->Clean.Normal[chart[i]], e1));
+      const double x[3] = { 0.0, l01, glm::dot(p2 - p0, e1) };
+      const double y[3] = { 0.0, 0.0, glm::dot(p2 - p0, e2) };
+      const double twiceArea = x[1] * y[2];
+      Element& element = elements[i];
+      element.Area = 0.5 * twiceArea;
+      for (int j = 0; j < 3; ++j)
+      {
+        const int a = (j + 1) % 3, b = (j + 2) % 3;
+        element.Gx[j] = -(y[b] - y[a]) / twiceArea;
+        element.Gy[j] = (x[b] - x[a]) / twiceArea;
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        const std::int32_t row = this->Triangles[i][j] - 1; // point 0 is held
+        for (int k = 0; k < 3 && row >= 0; ++k)
+        {
+          const std::int32_t col = this->Triangles[i][k] - 1;
+          if (col >= 0)
+          {
+            triplets.emplace_back(row, col,
+              element.Area * (element.Gx[j] * element.Gx[k] + element.Gy[j] * element.Gy[k]));
+          }
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> laplacian(numLocal - 1, numLocal - 1);
+    laplacian.setFromTriplets(triplets.begin(), triplets.end());
+    triplets = {};
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+    solver.compute(laplacian);
+    if (solver.info() != Eigen::Success)
+    {
+      return false;
+    }
+    const double heldU = uv[0], heldV = uv[1];
+    Eigen::VectorXd rhsU(numLocal - 1), rhsV(numLocal - 1);
+    for (int iteration = 0; iteration < iterations; ++iteration)
+    {
+      rhsU.setZero();
+      rhsV.setZero();
+      for (std::size_t i = 0; i < chart.size(); ++i)
+      {
+        const Element& element = elements[i];
+        const auto& tri = this->Triangles[i];
+        // The Jacobian [a b; c d] of the current map and its closest rotation
+        // [cos -sin; sin cos], which maximizes cos (a + d) + sin (c - b).
+        double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
+        for (int j = 0; j < 3; ++j)
+        {
+          a += uv[2 * tri[j]] * element.Gx[j];
+          b += uv[2 * tri[j]] * element.Gy[j];
+          c += uv[2 * tri[j] + 1] * element.Gx[j];
+          d += uv[2 * tri[j] + 1] * element.Gy[j];
+        }
+        const double angle = std::atan2(c - b, a + d);
+        const double cosA = std::cos(angle), sinA = std::sin(angle);
+        // Target gradients: of u (cos, -sin), of v (sin, cos).
+        for (int j = 0; j < 3; ++j)
+        {
+          const std::int32_t row = tri[j] - 1;
+          if (row < 0)
+          {
+            continue;
+          }
+          rhsU[row] += element.Area * (element.Gx[j] * cosA - element.Gy[j] * sinA);
+          rhsV[row] += element.Area * (element.Gx[j] * sinA + element.Gy[j] * cosA);
+          // The held point's share moves to the right-hand side.
+          for (int k = 0; k < 3; ++k)
+          {
+            if (tri[k] == 0)
+            {
+              const double q =
+                element.Area * (element.Gx[j] * element.Gx[k] + element.Gy[j] * element.Gy[k]);
+              rhsU[row] -= q * heldU;
+              rhsV[row] -= q * heldV;
+            }
+          }
+        }
+      }
+      const Eigen::VectorXd u = solver.solve(rhsU), v = solver.solve(rhsV);
+      if (solver.info() != Eigen::Success)
+      {
+        return false;
+      }
+      for (std::int32_t p = 1; p < numLocal; ++p)
+      {
+        uv[2 * p] = u[p - 1];
+        uv[2 * p + 1] = v[p - 1];
+      }
+    }
+    return true;
+  }
+
+  // The chart's LSCM, scaled to its 3D area and checked, then refined by `rigidIterations` of
+  // Rigid when that stays free of flips and overlaps. False when the LSCM fails the check.
+  bool Flatten(const std::vector<SeamIndex>& chart, std::vector<double>& uv, int rigidIterations)
+  {
+    if (!(this->Conformal(chart, uv) && this->ScaleAndCheck(chart, uv)))
+    {
+      return false;
+    }
+    if (rigidIterations > 0)
+    {
+      std::vector<double> refined = uv;
+      if (this->Rigid(chart, refined, rigidIterations) && this->ScaleAndCheck(chart, refined))
+      {
+        uv.swap(refined);
+      }
+    }
+    return true;
+  }
+
   // Scales uv to the chart's 3D area; false when a uv triangle is flipped or (nearly) empty,
   // or two uv triangles overlap.
   bool ScaleAndCheck(const std::vector<SeamIndex>& chart, std::vector<double>& uv) const
@@ -1014,8 +1156,7 @@ SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& optio
         joined.insert(joined.end(), members[a].begin(), members[a].end());
         budget -= static_cast<double>(joined.size());
         worker.Begin(joined);
-        bool ok = worker.IsDisk(joined) && worker.Conformal(joined, uv) &&
-          worker.ScaleAndCheck(joined, uv);
+        bool ok = worker.IsDisk(joined) && worker.Flatten(joined, uv, options.RigidIterations);
         atlas::FlatChart flat;
         double joinedCost = 0.0, joinedShare = 0.0;
         if (ok)
@@ -1130,6 +1271,7 @@ struct FlattenRules
   // are left whole: their gutter costs more than their rectangle wastes.
   double MinSmallSplitArea = 0.0;
   double CosPlanarFallback = 0.5; // 60 degrees
+  int RigidIterations = 0;         // AtlasOptions::RigidIterations
 };
 
 // Flattens one chart and, depth first, the pieces it is split into, appending to `out`; fill
@@ -1161,7 +1303,7 @@ void FlattenTree(const CleanMesh& clean, ChartWorker& worker, std::vector<SeamIn
     }
     if (!ok)
     {
-      ok = worker.Conformal(chart, uv) && worker.ScaleAndCheck(chart, uv);
+      ok = worker.Flatten(chart, uv, rules.RigidIterations);
       if (!ok && minCos >= rules.CosPlanarFallback)
       {
         worker.Project(normal, uv);
@@ -1257,10 +1399,12 @@ private:
 // another. The result is the same either way.
 void FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
   const std::vector<std::vector<SeamIndex>>& pending, double gutterTexels, double totalArea,
-  int resolution, const AtlasOptions::ParallelLoop& parallelFor, AtlasResult& counters,
+  int resolution, int rigidIterations, const AtlasOptions::ParallelLoop& parallelFor,
+  AtlasResult& counters,
   std::vector<atlas::FlatChart>& charts, std::vector<std::vector<SeamIndex>>& members)
 {
   FlattenRules rules;
+  rules.RigidIterations = rigidIterations;
   rules.MinSmallSplitArea = 16.0 * gutterTexels * gutterTexels /
     (0.7 * resolution * resolution) * totalArea;
   const auto maxFillSplits = 2 * static_cast<SeamIndex>(pending.size());
@@ -1412,7 +1556,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   }
   const double gutterTexels = AtlasGutterTexels(options);
   FlattenCharts(clean, worker, pending, gutterTexels, totalArea, options.Resolution,
-    options.ParallelFor, result, charts, chartMembers);
+    options.RigidIterations, options.ParallelFor, result, charts, chartMembers);
   std::vector<std::vector<SeamIndex>>().swap(pending); // the charts hold the triangles now
   // The charts before merging, to compare with the merged ones (see the packing below).
   std::vector<atlas::FlatChart> unmerged;
@@ -1443,7 +1587,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     std::vector<atlas::FlatChart> tight;
     std::vector<std::vector<SeamIndex>> tightMembers;
     FlattenCharts(clean, worker, makeCharts(tighter), gutterTexels, totalArea, options.Resolution,
-      options.ParallelFor, counters, tight, tightMembers);
+      options.RigidIterations, options.ParallelFor, counters, tight, tightMembers);
     // Both sets are packed in full (the coarse grid's rounding misjudges a few large charts,
     // and a few charts pack quickly), copies, so that a failed packing leaves the charts as
     // they were for the packing below to report.

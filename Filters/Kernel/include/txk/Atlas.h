@@ -56,6 +56,11 @@
 //     Measured on TxkAtlasBenchmark's meshes: 55 degrees alone left the 10k-triangle smooth
 //     sphere at 64.2%, 40 alone the 1M-triangle bumpy sphere at 63.7%; 55 with the tighter try
 //     gives 65-74% on all of them.
+//     With RigidIterations > 0, every LSCM chart (and every union tried by the merge below)
+//     is then refined as-rigid-as-possible (Liu et al. 2008): each iteration takes the
+//     rotation closest to every triangle's Jacobian, then solves the cotangent Laplacian
+//     (factored once per chart) for the uv whose Jacobians best match them; the refinement is
+//     kept only when it passes the same flip and overlap checks.
 //     With a ParallelFor, the charts from charting are flattened at the same time, each with
 //     the pieces it splits into, and joined in the order one thread makes them. Fill splits
 //     share one budget: when the parallel pass used more than it, the charts are flattened
@@ -161,6 +166,9 @@ struct AtlasOptions
   // Where gutters cost little (under 64 large charts), also chart with a normal deviation 1.375
   // times smaller and keep the set that packs denser (step 5 above). Never with MaxCharts.
   bool TryTighterCharts = true;
+  // > 0: every LSCM chart is refined by that many as-rigid-as-possible iterations (step 5),
+  // kept where it stays free of flips and overlaps. 0: the conformal maps as they are.
+  int RigidIterations = 0;
   // Runs body(begin, end) over pieces that together cover [0, n) once, possibly at the same
   // time on several threads, and returns when all are done (e.g. vtkSMPTools::For). Charts are
   // then flattened in parallel (step 5); empty: one thread. The atlas is the same either way.
