@@ -1372,3 +1372,37 @@ TEST(Atlas, RigidRefinementOfManyChartsStaysValid)
   EXPECT_LT(r.L2, c.L2);
   EXPECT_GT(r.Utilization, 0.65);
 }
+
+TEST(Atlas, MergesAreKeptWhenTheCoarseGridHasNoRoomForEither)
+{
+  // 7000 hinges (two right triangles folded at 90 degrees along a leg), far apart: each
+  // triangle is a chart, and each hinge's two merge into one flat chart (saving a gutter).
+  // Neither 14000 nor 7000 charts pack on the coarsest estimate grid, where each costs at
+  // least a cell of 8 x 8 texels: the estimates move to a finer grid, and the merged charts,
+  // which pack denser, are kept (they were dropped when both estimates failed).
+  Mesh mesh;
+  const int hinges = 17000;
+  for (int k = 0; k < hinges; ++k)
+  {
+    const double x = 3.0 * (k % 100), y = 3.0 * (k / 100);
+    const txk::SeamIndex a = mesh.AddPoint(x, y, 0), b = mesh.AddPoint(x + 1, y, 0),
+                         c = mesh.AddPoint(x, y + 1, 0), d = mesh.AddPoint(x, y, 1);
+    mesh.AddTriangle(a, b, c);
+    mesh.AddTriangle(a, c, d);
+  }
+  txk::AtlasOptions options;
+  options.MaxNormalDeviationDegrees = 25.0; // MergeSmallCharts' cone (37.5) stays under 45
+  options.MergeFlattenedCharts = false;
+  const txk::AtlasResult apart = txk::ComputeAtlas(mesh.View(), options);
+  options.MergeFlattenedCharts = true;
+  const txk::AtlasResult merged = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, apart);
+  ExpectValidAtlas(mesh, merged);
+  EXPECT_EQ(apart.NumberOfCharts, 2 * hinges);
+  EXPECT_EQ(merged.FlatMerges, hinges);
+  EXPECT_EQ(merged.NumberOfCharts, hinges);
+  // Measured: 0.9% and 6.4% of the atlas covered (the gutters take the rest).
+  EXPECT_GT(merged.TexelsPerUnit, 2.0 * apart.TexelsPerUnit);
+  EXPECT_GT(merged.Evaluation.Utilization, 4.0 * apart.Evaluation.Utilization);
+  EXPECT_LT(merged.Evaluation.L2, 1.0 + 1e-6); // each hinge unfolds flat
+}

@@ -1629,13 +1629,25 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     // merged ones must win by 2%: measured on the benchmark's meshes, merged over unmerged
     // scales were 1.104 estimated and 1.053 in full (spider), 1.040 and 1.020 (3DSMaxExport),
     // 1.011 and 0.999 (bumpy sphere 1M), 1.000 and 1.002 (bumpy sphere 100k).
-    std::vector<atlas::FlatChart> trial = charts;
+    // Where neither set packs on that grid (so many charts that their gutters alone fill it),
+    // the estimates move to finer grids until one set packs.
+    std::vector<atlas::FlatChart> trial;
     std::string ignored;
-    const double mergedScale = atlas::PackCharts(trial, options.Resolution, result.GutterTexels,
-      options.RotateCharts, &ignored, CoarsePackingGrid);
-    trial = unmerged;
-    const double unmergedScale = atlas::PackCharts(trial, options.Resolution,
-      result.GutterTexels, options.RotateCharts, &ignored, CoarsePackingGrid);
+    double mergedScale = 0.0, unmergedScale = 0.0;
+    const int finestEstimate = std::min(options.Resolution, atlas::FinestWorkingGrid);
+    for (int grid = std::min(CoarsePackingGrid, finestEstimate);; grid *= 2)
+    {
+      trial = charts;
+      mergedScale = atlas::PackCharts(
+        trial, options.Resolution, result.GutterTexels, options.RotateCharts, &ignored, grid);
+      trial = unmerged;
+      unmergedScale = atlas::PackCharts(
+        trial, options.Resolution, result.GutterTexels, options.RotateCharts, &ignored, grid);
+      if (mergedScale > 0.0 || unmergedScale > 0.0 || 2 * grid > finestEstimate)
+      {
+        break;
+      }
+    }
     if (!(mergedScale > 1.02 * unmergedScale))
     {
       charts = std::move(unmerged);

@@ -24,6 +24,9 @@ struct FlatChart
   std::vector<double> UV;
 };
 
+// The packer's finest working grid, in cells per side (one cell per texel up to it).
+constexpr int FinestWorkingGrid = 1024;
+
 // Places every chart in [0,1]^2 (see txk/Atlas.h, step 6); their UV are rewritten. Returns the
 // level-0 texels per surface unit, or 0 with *error when the charts cannot be packed.
 // With maxGrid > 0, a quick conservative estimate: one packing order, four scales, working

@@ -985,7 +985,8 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
   // grows with the grid's area) and refined on finer ones, ending with one cell per texel (up
   // to 1024 texels; coarser above). A packing valid on a coarse grid is valid on every finer
   // one (its cells nest), so the best packing found on any level is kept.
-  const int fineGrid = maxGrid > 0 ? std::min({ resolution, 1024, maxGrid }) : std::min(resolution, 1024);
+  const int fineGrid = maxGrid > 0 ? std::min({ resolution, FinestWorkingGrid, maxGrid })
+                                   : std::min(resolution, FinestWorkingGrid);
   int levels = 1;
   while (levels < 4 && (fineGrid >> levels) >= 128)
   {

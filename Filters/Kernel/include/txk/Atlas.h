@@ -46,8 +46,9 @@
 //     saving under 5% of the rectangles' cost in all are undone). The unions
 //     tried are bounded by half the triangle count plus 20000 triangles, and each union by
 //     500 triangles (linear). Both chart sets, merged and not, get a quick packing estimate on
-//     the coarsest working grid, and the merged one is packed in full only when it is 2%
-//     denser there (greedy packing reacts chaotically to the chart set; fewer charts save
+//     the coarsest working grid (on finer ones while neither set packs there: so many charts
+//     that each one's smallest mask, a whole coarse cell, fills the grid), and the merged one
+//     is packed in full only when it is 2% denser there (greedy packing reacts chaotically to the chart set; fewer charts save
 //     gutters but leave fewer small pieces to fill holes; coarse cells favour fewer charts).
 //     Where nothing was merged, there are under 64 charts and the gutters grow their rectangles
 //     by under 10% in all (a few large charts, whose packing leaves holes), TryTighterCharts
