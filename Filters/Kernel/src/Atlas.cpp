@@ -1637,6 +1637,13 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     const int finestEstimate = std::min(options.Resolution, atlas::FinestWorkingGrid);
     for (int grid = std::min(CoarsePackingGrid, finestEstimate);; grid *= 2)
     {
+      // Not even the fewer, merged charts' smallest masks fit: no copies, no estimates.
+      const bool hopeless = atlas::SmallestCover(charts.size(), options.Resolution,
+                              result.GutterTexels, grid) > static_cast<double>(grid) * grid;
+      if (hopeless && 2 * grid <= finestEstimate)
+      {
+        continue;
+      }
       trial = charts;
       mergedScale = atlas::PackCharts(
         trial, options.Resolution, result.GutterTexels, options.RotateCharts, &ignored, grid);

@@ -5,6 +5,7 @@
 #include "txk/Atlas.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -29,10 +30,16 @@ constexpr int FinestWorkingGrid = 1024;
 
 // Places every chart in [0,1]^2 (see txk/Atlas.h, step 6); their UV are rewritten. Returns the
 // level-0 texels per surface unit, or 0 with *error when the charts cannot be packed.
-// With maxGrid > 0, a quick conservative estimate: one packing order, four scales, working
-// grids of at most maxGrid cells (a packing valid on a coarse grid is valid on every finer one).
+// With maxGrid > 0, a quick conservative estimate: one packing order, four scales, on the
+// working grid of min(maxGrid, resolution, FinestWorkingGrid) cells alone (a packing valid on a
+// coarse grid is valid on every finer one).
 double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
   bool rotate, std::string* error, int maxGrid = 0);
+
+// The cells of a working grid of gridSize cells per side that the charts' masks cover at any
+// scale: each covers at least a point grown by the margin (half the gutter), a square of about
+// gutter / cell cells a side, and at least one cell.
+double SmallestCover(std::size_t numCharts, int resolution, double gutterTexels, int gridSize);
 
 // The chart's uv area over the area of the smallest rectangle around it (1 for a rectangle):
 // charts that fill little of their rectangle (bent strips, rings) pack badly.

@@ -941,12 +941,52 @@ double RectangleFill(const FlatChart& chart)
   return box > 0.0 ? area / box : 1.0;
 }
 
+double SmallestCover(std::size_t numCharts, int resolution, double gutterTexels, int gridSize)
+{
+  const double side = std::max(1.0, std::floor(gutterTexels * gridSize / resolution));
+  return static_cast<double>(numCharts) * side * side;
+}
+
 double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
   bool rotate, std::string* error, int maxGrid)
 {
   if (charts.empty())
   {
     return 1.0;
+  }
+  const std::size_t numCharts = charts.size();
+  // Coarse to fine: the scale is searched on coarse working grids (cheap: the cost of a packing
+  // grows with the grid's area) and refined on finer ones, ending with one cell per texel (up
+  // to 1024 texels; coarser above). A packing valid on a coarse grid is valid on every finer
+  // one (its cells nest), so the best packing found on any level is kept.
+  const int fineGrid = maxGrid > 0 ? std::min({ resolution, FinestWorkingGrid, maxGrid })
+                                   : std::min(resolution, FinestWorkingGrid);
+  // A quick estimate packs on its one grid: the caller moves to finer ones when it fails.
+  int levels = 1;
+  while (maxGrid <= 0 && levels < 4 && (fineGrid >> levels) >= 128)
+  {
+    ++levels;
+  }
+  // Grids without room for every chart's smallest mask (SmallestCover), and as many cells again
+  // for the gaps a packing leaves, are not searched: many small charts (an isosurface of noisy
+  // data) start on a finer grid. Past the finest grid, no scale packs.
+  auto smallestCover = [&](int gridSize) {
+    return SmallestCover(numCharts, resolution, gutterTexels, gridSize);
+  };
+  auto cells = [](int gridSize) { return static_cast<double>(gridSize) * gridSize; };
+  if (smallestCover(fineGrid) > cells(fineGrid))
+  {
+    if (error)
+    {
+      const double texelsPerCell = static_cast<double>(resolution) / fineGrid;
+      *error = std::to_string(numCharts) + " charts cover at least " +
+        std::to_string(static_cast<long long>(smallestCover(fineGrid) * texelsPerCell * texelsPerCell)) +
+        " texels with their gutters, more than the " + std::to_string(resolution) + " x " +
+        std::to_string(resolution) +
+        " atlas has (raise the resolution, lower the gutter or the mip levels, or make fewer "
+        "charts: MaxCharts, a larger normal deviation, or without the small pieces)";
+    }
+    return 0.0;
   }
   std::vector<Point2> extents(charts.size());
   std::vector<ChartOutline> outlines(charts.size());
@@ -981,23 +1021,11 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
     }
     return a > 0.0 && c < 0.0 ? (-b + std::sqrt(b * b - 4.0 * a * c)) / (2.0 * a) : 0.7 * upper;
   };
-  // Coarse to fine: the scale is searched on coarse working grids (cheap: the cost of a packing
-  // grows with the grid's area) and refined on finer ones, ending with one cell per texel (up
-  // to 1024 texels; coarser above). A packing valid on a coarse grid is valid on every finer
-  // one (its cells nest), so the best packing found on any level is kept.
-  const int fineGrid = maxGrid > 0 ? std::min({ resolution, FinestWorkingGrid, maxGrid })
-                                   : std::min(resolution, FinestWorkingGrid);
-  int levels = 1;
-  while (levels < 4 && (fineGrid >> levels) >= 128)
-  {
-    ++levels;
-  }
   // Largest first, so small charts fill the holes left. Greedy packings of a few large charts
   // vary a lot with the order, so several orders are tried on the coarsest grid (cheap there)
   // and the best one is refined: by the area of the rectangle around the chart, its longest
   // side, its half perimeter, and (more of them the fewer the charts) rectangle areas jittered
   // by up to 30% with a fixed seed, so results are reproducible.
-  const std::size_t numCharts = charts.size();
   // A quick estimate (maxGrid > 0) tries one order and a few scales.
   const std::size_t numOrders =
     maxGrid > 0 ? 1 : std::clamp<std::size_t>(1024 / numCharts, 3, 64);
@@ -1031,15 +1059,6 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
     std::stable_sort(orders[kind].begin(), orders[kind].end(),
       [&key](std::size_t a, std::size_t b) { return key[a] > key[b]; });
   }
-  // At any scale a chart's mask covers at least a point grown by the margin: a square of about
-  // gutter / cell cells a side (at least one cell). Grids without room for that many cells per
-  // chart, and as many again for the gaps a packing leaves, are not searched: many small charts
-  // (an isosurface of noisy data) start on a finer grid. Past the finest grid, no scale packs.
-  auto smallestCover = [&](int gridSize) {
-    const double side = std::max(1.0, std::floor(gutterTexels * gridSize / resolution));
-    return static_cast<double>(numCharts) * side * side;
-  };
-  auto cells = [](int gridSize) { return static_cast<double>(gridSize) * gridSize; };
   // Many small charts: their smallest masks alone fill over a tenth of the grid.
   auto manySmallCharts = [&](int gridSize) {
     return smallestCover(gridSize) > 0.1 * cells(gridSize);
@@ -1123,20 +1142,6 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
     }
     return firstUsed;
   };
-  if (smallestCover(fineGrid) > cells(fineGrid))
-  {
-    if (error)
-    {
-      const double texelsPerCell = static_cast<double>(resolution) / fineGrid;
-      *error = std::to_string(numCharts) + " charts cover at least " +
-        std::to_string(static_cast<long long>(smallestCover(fineGrid) * texelsPerCell * texelsPerCell)) +
-        " texels with their gutters, more than the " + std::to_string(resolution) + " x " +
-        std::to_string(resolution) +
-        " atlas has (raise the resolution, lower the gutter or the mip levels, or make fewer "
-        "charts: MaxCharts, a larger normal deviation, or without the small pieces)";
-    }
-    return 0.0;
-  }
   int coarseLevel = levels - 1;
   while (coarseLevel > 0 && smallestCover(fineGrid >> coarseLevel) > 0.5 * cells(fineGrid >> coarseLevel))
   {
