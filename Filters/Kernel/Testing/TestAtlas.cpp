@@ -1299,6 +1299,13 @@ TEST(Atlas, ParallelFlatteningGivesTheSameAtlas)
     EXPECT_GE(calls, 1);
     ExpectSameAtlas(serial, parallel);
   }
+  // With the rigid refinement too.
+  options.ParallelFor = nullptr;
+  options.RigidIterations = 5;
+  const txk::AtlasResult rigidSerial = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, rigidSerial);
+  options.ParallelFor = ThreadedLoop(3);
+  ExpectSameAtlas(rigidSerial, txk::ComputeAtlas(mesh.View(), options));
 }
 
 TEST(Atlas, ParallelFlatteningKeepsTheSharedFillSplitBudget)
