@@ -3,6 +3,7 @@
 #include "vtkTxkArrayChecks.h"
 #include "vtkTxkPointDuplicator.h"
 #include "vtkTxkRankReduction.h"
+#include "vtkTxkSMPParallelFor.h"
 
 #include "txk/Atlas.h"
 
@@ -359,15 +360,11 @@ int vtkTxkTextureAtlas::RequestData(
   options.GutterTexels = this->GutterTexels;
   options.RotateCharts = this->RotateCharts;
   options.MergeCoincidentPoints = this->MergeCoincidentPoints;
-  // Charts are flattened on vtkSMPTools' threads: the same atlas on any backend.
+  // Charts are flattened on vtkSMPTools' threads, each chart a task (their sizes vary a lot):
+  // the same atlas on any backend.
   if (vtkSMPTools::GetEstimatedNumberOfThreads() > 1)
   {
-    options.ParallelFor = [](std::size_t n,
-                            const std::function<void(std::size_t, std::size_t)>& body) {
-      vtkSMPTools::For(0, static_cast<vtkIdType>(n), 1, [&body](vtkIdType begin, vtkIdType end) {
-        body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
-      });
-    };
+    options.Parallel = vtkTxk::SMPParallelFor(1);
   }
   const txk::AtlasResult result = txk::ComputeAtlas(mesh, options);
   if (!result.Success)

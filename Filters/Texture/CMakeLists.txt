@@ -17,6 +17,7 @@ vtk_module_add_module(Texkit::FiltersTexture
     vtkTxkRankReduction.h
   PRIVATE_HEADERS
     vtkTxkArrayChecks.h
+    vtkTxkSMPParallelFor.h
     vtkTxkAxisMapping.h
     vtkTxkLargeArray.h
     vtkTxkTextureImageConversion.h

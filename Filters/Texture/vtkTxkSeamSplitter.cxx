@@ -2,6 +2,7 @@
 
 #include "vtkTxkCellStreams.h"
 #include "vtkTxkLargeArray.h"
+#include "vtkTxkSMPParallelFor.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkCellArray.h"
@@ -409,10 +410,7 @@ bool SplitSeamsAndPoles(vtkPointSet* mesh, const std::vector<unsigned char>& isP
   txk::SeamSplitOptions kernelOptions;
   kernelOptions.UPeriod = options.UPeriod;
   kernelOptions.SplitPoles = options.SplitPoles;
-  kernelOptions.Parallel = [](txk::SeamIndex count,
-                             const std::function<void(txk::SeamIndex, txk::SeamIndex)>& body) {
-    vtkSMPTools::For(0, count, [&body](vtkIdType begin, vtkIdType end) { body(begin, end); });
-  };
+  kernelOptions.Parallel = vtkTxk::SMPParallelFor();
   // The new connectivity is filled by the kernel, so without a second copy. The output gets
   // 32-bit cells when every index fits (at most one copy per connectivity entry): half the fresh
   // memory to write, which is what the split costs most. Unstructured grids with polyhedra keep

@@ -5,6 +5,7 @@
 #include "vtkTxkAxisMapping.h"
 #include "vtkTxkPieceRequests.h"
 #include "vtkTxkPointDuplicator.h"
+#include "vtkTxkSMPParallelFor.h"
 
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
@@ -274,10 +275,7 @@ bool SplitBoxFaces(vtkPointSet* mesh, const txk::BoxMapping& box,
     const auto count = static_cast<double>(cells.Offsets[cell + 1] - cells.Offsets[cell]);
     return static_cast<std::uint8_t>(box.FaceOf(sum / count));
   };
-  options.Parallel = [](txk::SeamIndex count,
-                       const std::function<void(txk::SeamIndex, txk::SeamIndex)>& body) {
-    vtkSMPTools::For(0, count, [&body](vtkIdType begin, vtkIdType end) { body(begin, end); });
-  };
+  options.Parallel = vtkTxk::SMPParallelFor();
   txk::ChartSplitFailure failure;
   const auto split = txk::SplitCharts(chartMesh, options, &failure);
   if (!split)

@@ -68,7 +68,7 @@ set_tests_properties(bench-smoke.TxkMappingBenchmark PROPERTIES LABELS bench-smo
 # Texkit's texture atlas on real and analytic meshes, next to xatlas's figures (TxkAtlasBenchmark.cxx).
 add_executable(TxkAtlasBenchmark TxkAtlasBenchmark.cxx)
 target_link_libraries(TxkAtlasBenchmark PRIVATE
-  Texkit::Kernel VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOGeometry VTK::IOImage
+  Texkit::Kernel Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOGeometry VTK::IOImage
   VTK::IOPLY)
 add_test(NAME bench-smoke.TxkAtlasBenchmark
   COMMAND "${CMAKE_COMMAND}"

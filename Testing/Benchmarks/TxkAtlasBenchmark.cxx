@@ -33,9 +33,10 @@
 // charts, normalized L2 and Linf stretch (Sander et al.), area-weighted conformal (Gamma/gamma)
 // and area (max(r, 1/r)) distortion, utilization of [0,1]^2, flipped triangles, overlapping
 // triangle pairs. Then, per analytic family run at several sizes, the growth
-// exponent k of seconds ~ triangles^k (CPU seconds; wall clock with --threads) (pairwise and fitted). Timing is never asserted; the
-// program exits 3 when any input has a flipped triangle or an overlap, 4 when an atlas fails.
+// exponent k of seconds ~ triangles^k (CPU seconds; wall clock with --threads), pairwise and
+// fitted. Timing is never asserted; the program exits 3 when any input has a flipped triangle or an overlap, 4 when an atlas fails.
 #include "txk/Atlas.h"
+#include "vtkTxkSMPParallelFor.h"
 
 #include "vtkCellArray.h"
 #include "vtkCleanPolyData.h"
@@ -417,12 +418,7 @@ int main(int argc, char* argv[])
   }
   if (threads > 1)
   {
-    options.ParallelFor = [](std::size_t n,
-                            const std::function<void(std::size_t, std::size_t)>& body) {
-      vtkSMPTools::For(0, static_cast<vtkIdType>(n), 1, [&body](vtkIdType begin, vtkIdType end) {
-        body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
-      });
-    };
+    options.Parallel = vtkTxk::SMPParallelFor(1); // as vtkTxkTextureAtlas does
   }
   const clockid_t cpuClock = threads > 1 ? CLOCK_PROCESS_CPUTIME_ID : CLOCK_THREAD_CPUTIME_ID;
   std::printf("Texture atlas, %dx%d, gutter %.0f texels (%d mip levels), %s\n",

@@ -1205,9 +1205,10 @@ TEST(Atlas, TighterChartsAreKeptOnlyWhereTheyPackDenser)
 namespace
 {
 // A ParallelFor on `threads` std::threads, each given one contiguous piece of [0, n).
-txk::AtlasOptions::ParallelLoop ThreadedLoop(int threads, int* calls = nullptr)
+txk::ParallelFor ThreadedLoop(int threads, int* calls = nullptr)
 {
-  return [threads, calls](std::size_t n, const std::function<void(std::size_t, std::size_t)>& body) {
+  return [threads, calls](txk::SeamIndex n,
+           const std::function<void(txk::SeamIndex, txk::SeamIndex)>& body) {
     if (calls)
     {
       ++*calls;
@@ -1215,7 +1216,7 @@ txk::AtlasOptions::ParallelLoop ThreadedLoop(int threads, int* calls = nullptr)
     std::vector<std::thread> pool;
     for (int k = 0; k < threads; ++k)
     {
-      const std::size_t begin = n * k / threads, end = n * (k + 1) / threads;
+      const txk::SeamIndex begin = n * k / threads, end = n * (k + 1) / threads;
       if (begin < end)
       {
         pool.emplace_back(body, begin, end);
@@ -1294,17 +1295,17 @@ TEST(Atlas, ParallelFlatteningGivesTheSameAtlas)
   {
     SCOPED_TRACE(threads);
     int calls = 0;
-    options.ParallelFor = ThreadedLoop(threads, &calls);
+    options.Parallel = ThreadedLoop(threads, &calls);
     const txk::AtlasResult parallel = txk::ComputeAtlas(mesh.View(), options);
     EXPECT_GE(calls, 1);
     ExpectSameAtlas(serial, parallel);
   }
   // With the rigid refinement too.
-  options.ParallelFor = nullptr;
+  options.Parallel = nullptr;
   options.RigidIterations = 5;
   const txk::AtlasResult rigidSerial = txk::ComputeAtlas(mesh.View(), options);
   ExpectValidAtlas(mesh, rigidSerial);
-  options.ParallelFor = ThreadedLoop(3);
+  options.Parallel = ThreadedLoop(3);
   ExpectSameAtlas(rigidSerial, txk::ComputeAtlas(mesh.View(), options));
 }
 
@@ -1317,7 +1318,7 @@ TEST(Atlas, ParallelFlatteningKeepsTheSharedFillSplitBudget)
   const txk::AtlasResult serial = txk::ComputeAtlas(mesh.View(), options);
   ExpectValidAtlas(mesh, serial);
   EXPECT_EQ(serial.FillSplits, 2 * 6); // the budget: one chart per ring
-  options.ParallelFor = ThreadedLoop(3);
+  options.Parallel = ThreadedLoop(3);
   ExpectSameAtlas(serial, txk::ComputeAtlas(mesh.View(), options));
 }
 

@@ -700,6 +700,35 @@ public:
     }
   }
 
+  // Chart triangle i in its own plane (corner 0 at the origin, corner 1 on the x axis, corner 2
+  // above it): the gradients of its corners' hat functions there, and its area.
+  struct Element
+  {
+    double Gx[3], Gy[3], Area;
+  };
+  Element FlatElement(const std::vector<SeamIndex>& chart, std::size_t i) const
+  {
+    const auto& tri = this->Clean.Triangles[chart[i]];
+    const Vec3 p0 = this->Clean.Point(tri[0]), p1 = this->Clean.Point(tri[1]),
+               p2 = this->Clean.Point(tri[2]);
+    const double l01 = glm::length(p1 - p0);
+    const Vec3 e1 = (p1 - p0) / l01;
+    const Vec3 e2 = glm::normalize(glm::cross(this->Clean.Normal[chart[i]], e1));
+    const double x[3] = { 0.0, l01, glm::dot(p2 - p0, e1) };
+    const double y[3] = { 0.0, 0.0, glm::dot(p2 - p0, e2) };
+    const double twiceArea = x[1] * y[2];
+    Element element;
+    element.Area = 0.5 * twiceArea;
+    for (int j = 0; j < 3; ++j)
+    {
+      // The opposite edge turned by 90 degrees, over twice the area.
+      const int a = (j + 1) % 3, b = (j + 2) % 3;
+      element.Gx[j] = -(y[b] - y[a]) / twiceArea;
+      element.Gy[j] = (x[b] - x[a]) / twiceArea;
+    }
+    return element;
+  }
+
   // Least-squares conformal map with two far-apart boundary points pinned. False when the
   // factorization fails.
   bool Conformal(const std::vector<SeamIndex>& chart, std::vector<double>& uv)
@@ -747,24 +776,12 @@ public:
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(numFree);
     for (std::size_t i = 0; i < chart.size(); ++i)
     {
-      const auto& tri = this->Clean.Triangles[chart[i]];
-      const Vec3 p0 = this->Clean.Point(tri[0]), p1 = this->Clean.Point(tri[1]),
-                 p2 = this->Clean.Point(tri[2]);
-      // The triangle in its own plane: x0 = (0,0), x1 = (|p1-p0|, 0), x2 above the x axis.
-      const double l01 = glm::length(p1 - p0);
-      const Vec3 e1 = (p1 - p0) / l01;
-      const Vec3 e2 = glm::normalize(glm::cross(this->Clean.Normal[chart[i]], e1));
-      const double x[3] = { 0.0, l01, glm::dot(p2 - p0, e1) };
-      const double y[3] = { 0.0, 0.0, glm::dot(p2 - p0, e2) };
-      const double twiceArea = x[1] * y[2];
-      const double weight = std::sqrt(0.5 * twiceArea);
-      // Gradient of the hat function of corner j: the opposite edge turned by 90 degrees.
+      const Element element = this->FlatElement(chart, i);
+      const double weight = std::sqrt(element.Area);
       double row1[6], row2[6];
       for (int j = 0; j < 3; ++j)
       {
-        const int a = (j + 1) % 3, b = (j + 2) % 3;
-        const double gx = -(y[b] - y[a]) / twiceArea;
-        const double gy = (x[b] - x[a]) / twiceArea;
+        const double gx = element.Gx[j], gy = element.Gy[j];
         // Residuals u_x - v_y and u_y + v_x of the Cauchy-Riemann equations.
         row1[2 * j] = weight * gx;
         row1[2 * j + 1] = -weight * gy;
@@ -835,33 +852,12 @@ public:
     {
       return true; // a single triangle is already as rigid as its conformal map
     }
-    // Per triangle: the hat functions' gradients in the triangle's own plane, and its area.
-    struct Element
-    {
-      double Gx[3], Gy[3], Area;
-    };
     std::vector<Element> elements(chart.size());
     std::vector<Eigen::Triplet<double>> triplets;
     triplets.reserve(chart.size() * 9);
     for (std::size_t i = 0; i < chart.size(); ++i)
     {
-      const auto& tri = this->Clean.Triangles[chart[i]];
-      const Vec3 p0 = this->Clean.Point(tri[0]), p1 = this->Clean.Point(tri[1]),
-                 p2 = this->Clean.Point(tri[2]);
-      const double l01 = glm::length(p1 - p0);
-      const Vec3 e1 = (p1 - p0) / l01;
-      const Vec3 e2 = glm::normalize(glm::cross(this->Clean.Normal[chart[i]], e1));
-      const double x[3] = { 0.0, l01, glm::dot(p2 - p0, e1) };
-      const double y[3] = { 0.0, 0.0, glm::dot(p2 - p0, e2) };
-      const double twiceArea = x[1] * y[2];
-      Element& element = elements[i];
-      element.Area = 0.5 * twiceArea;
-      for (int j = 0; j < 3; ++j)
-      {
-        const int a = (j + 1) % 3, b = (j + 2) % 3;
-        element.Gx[j] = -(y[b] - y[a]) / twiceArea;
-        element.Gy[j] = (x[b] - x[a]) / twiceArea;
-      }
+      const Element& element = elements[i] = this->FlatElement(chart, i);
       for (int j = 0; j < 3; ++j)
       {
         const std::int32_t row = this->Triangles[i][j] - 1; // point 0 is held
@@ -1393,13 +1389,13 @@ private:
 // Steps 4 and 5 for the grown charts in `pending`: every chart that is a disk is flattened (or
 // split, see txk/Atlas.h), appended to `charts` with its kept triangles in `members`; the splits
 // and fallbacks are counted in `counters`. The charts go from the last one to the first, each
-// with its pieces depth first. With a ParallelFor the charts are flattened at once, each on its
+// with its pieces depth first. With a Parallel loop the charts are flattened at once, each on its
 // own, and joined in that same order; the fill-split budget is shared, so when the charts used
 // more than it in all (some split would have been refused), they are flattened again one after
 // another. The result is the same either way.
 void FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
   const std::vector<std::vector<SeamIndex>>& pending, double gutterTexels, double totalArea,
-  int resolution, int rigidIterations, const AtlasOptions::ParallelLoop& parallelFor,
+  int resolution, int rigidIterations, const ParallelFor& parallelFor,
   AtlasResult& counters,
   std::vector<atlas::FlatChart>& charts, std::vector<std::vector<SeamIndex>>& members)
 {
@@ -1414,9 +1410,9 @@ void FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
   {
     std::vector<Flattened> trees(pending.size());
     WorkerPool pool(clean, worker);
-    parallelFor(pending.size(), [&](std::size_t begin, std::size_t end) {
+    parallelFor(static_cast<SeamIndex>(pending.size()), [&](SeamIndex begin, SeamIndex end) {
       ChartWorker* own = pool.Take();
-      for (std::size_t i = begin; i < end; ++i)
+      for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i)
       {
         FlattenTree(clean, *own, pending[i], rules, std::numeric_limits<SeamIndex>::max(), trees[i]);
       }
@@ -1556,7 +1552,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   }
   const double gutterTexels = AtlasGutterTexels(options);
   FlattenCharts(clean, worker, pending, gutterTexels, totalArea, options.Resolution,
-    options.RigidIterations, options.ParallelFor, result, charts, chartMembers);
+    options.RigidIterations, options.Parallel, result, charts, chartMembers);
   std::vector<std::vector<SeamIndex>>().swap(pending); // the charts hold the triangles now
   // The charts before merging, to compare with the merged ones (see the packing below).
   std::vector<atlas::FlatChart> unmerged;
@@ -1587,7 +1583,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     std::vector<atlas::FlatChart> tight;
     std::vector<std::vector<SeamIndex>> tightMembers;
     FlattenCharts(clean, worker, makeCharts(tighter), gutterTexels, totalArea, options.Resolution,
-      options.RigidIterations, options.ParallelFor, counters, tight, tightMembers);
+      options.RigidIterations, options.Parallel, counters, tight, tightMembers);
     // Both sets are packed in full (the coarse grid's rounding misjudges a few large charts,
     // and a few charts pack quickly), copies, so that a failed packing leaves the charts as
     // they were for the packing below to report.

@@ -62,7 +62,7 @@
 //     rotation closest to every triangle's Jacobian, then solves the cotangent Laplacian
 //     (factored once per chart) for the uv whose Jacobians best match them; the refinement is
 //     kept only when it passes the same flip and overlap checks.
-//     With a ParallelFor, the charts from charting are flattened at the same time, each with
+//     With a Parallel loop, the charts from charting are flattened at the same time, each with
 //     the pieces it splits into, and joined in the order one thread makes them. Fill splits
 //     share one budget: when the parallel pass used more than it, the charts are flattened
 //     again on one thread. So the atlas never depends on the threads.
@@ -105,11 +105,9 @@
 #ifndef txk_Atlas_h
 #define txk_Atlas_h
 
-#include "txk/SeamSplit.h" // SeamIndex
+#include "txk/SeamSplit.h" // SeamIndex, ParallelFor
 
-#include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -170,12 +168,9 @@ struct AtlasOptions
   // > 0: every LSCM chart is refined by that many as-rigid-as-possible iterations (step 5),
   // kept where it stays free of flips and overlaps. 0: the conformal maps as they are.
   int RigidIterations = 0;
-  // Runs body(begin, end) over pieces that together cover [0, n) once, possibly at the same
-  // time on several threads, and returns when all are done (e.g. vtkSMPTools::For). Charts are
-  // then flattened in parallel (step 5); empty: one thread. The atlas is the same either way.
-  using ParallelLoop =
-    std::function<void(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body)>;
-  ParallelLoop ParallelFor;
+  // How to spread the flattening of charts over threads (step 5; e.g. vtkSMPTools::For, one
+  // chart per task); empty: one thread. The atlas is the same either way.
+  ParallelFor Parallel;
 };
 
 enum class TriangleStatus : std::uint8_t
