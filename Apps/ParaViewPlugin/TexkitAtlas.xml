@@ -71,6 +71,12 @@
         <IntRangeDomain name="range" min="8" max="16384"/>
         <Documentation>Texels along each side of the square texture the atlas is packed for.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MaxPackingGrid" command="SetMaxPackingGrid" number_of_elements="1" default_values="1024">
+        <IntRangeDomain name="range" min="128" max="16384"/>
+        <Documentation>The packer's finest working grid in cells per side: charts are placed to the
+          texel up to that resolution, to Resolution / MaxPackingGrid texels above it. Raising it
+          with a larger Resolution packs denser, at a cost that grows faster than the cells.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MipLevels" command="SetMipLevels" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="10"/>
         <Documentation>Mip levels below level 0 the gutter must survive: charts are 2^MipLevels

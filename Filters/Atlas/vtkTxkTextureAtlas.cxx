@@ -236,6 +236,7 @@ void vtkTxkTextureAtlas::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaterialArrayName: "
      << (this->MaterialArrayName ? this->MaterialArrayName : "(none)") << "\n";
   os << indent << "Resolution: " << this->Resolution << "\n";
+  os << indent << "MaxPackingGrid: " << this->MaxPackingGrid << "\n";
   os << indent << "MipLevels: " << this->MipLevels << "\n";
   os << indent << "GutterTexels: " << this->GutterTexels << "\n";
   os << indent << "RotateCharts: " << this->RotateCharts << "\n";
@@ -356,6 +357,7 @@ int vtkTxkTextureAtlas::RequestData(
   options.MaxChartTriangles = this->MaxChartTriangles;
   options.RigidIterations = this->RigidIterations;
   options.Resolution = this->Resolution;
+  options.MaxPackingGrid = this->MaxPackingGrid;
   options.MipLevels = this->MipLevels;
   options.GutterTexels = this->GutterTexels;
   options.RotateCharts = this->RotateCharts;

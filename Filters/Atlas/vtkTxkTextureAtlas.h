@@ -134,6 +134,17 @@ public:
   ///@}
 
   ///@{
+  /// The packer's finest working grid in cells per side (1024): charts are placed to the texel
+  /// up to that Resolution, to Resolution / MaxPackingGrid texels above it. Raising it with a
+  /// Resolution above 1024 packs denser (measured at 4096: the Wuson 74.6% -> 76.0% in 0.05 ->
+  /// 0.22 s, the 100k bumpy sphere 76.0% -> 78.8% in 0.42 -> 0.55 s); the cost grows faster
+  /// than the cells with many small charts (a head MRI isosurface's 26,800 charts: 41% -> 59%
+  /// in about 15 -> 127 s).
+  vtkSetClampMacro(MaxPackingGrid, int, 128, 16384);
+  vtkGetMacro(MaxPackingGrid, int);
+  ///@}
+
+  ///@{
   /// Mip levels below level 0 the gutter must survive (2): the gutter is 2^MipLevels texels.
   vtkSetClampMacro(MipLevels, int, 0, 10);
   vtkGetMacro(MipLevels, int);
@@ -191,6 +202,7 @@ private:
   double FeatureAngle = 60.0;
   char* MaterialArrayName = nullptr;
   int Resolution = 1024;
+  int MaxPackingGrid = 1024;
   int MipLevels = 2;
   double GutterTexels = -1.0;
   bool RotateCharts = true;

@@ -14,7 +14,8 @@
 // (timed runs for inputs under 200k triangles, median reported; default 3), --only TEXT (only
 // the inputs whose name contains TEXT, e.g. for a profile), --images DIR (writes each packed
 // atlas there as a PPM, one colour per chart), --rigid N (as-rigid-as-possible iterations after
-// each conformal map, default 0), --threads N (default 1: charts are flattened on
+// each conformal map, default 0), --max-packing-grid CELLS (the packer's finest working grid,
+// default 1024), --threads N (default 1: charts are flattened on
 // N vtkSMPTools STDThread threads; the atlases are the same for any N).
 //
 // Inputs: PLY/Wuson.ply, OBJ/spider.obj, STL/sphereWithHole.stl and STL/3DSMaxExport.STL, read
@@ -352,6 +353,10 @@ int main(int argc, char* argv[])
     else if (arg == "--repeat")
     {
       repeat = std::max(1, std::stoi(next()));
+    }
+    else if (arg == "--max-packing-grid")
+    {
+      options.MaxPackingGrid = std::stoi(next());
     }
     else if (arg == "--rigid")
     {

@@ -94,6 +94,18 @@ check(value(rigid_field, "AtlasAreaDistortion") < value(conformal_field, "AtlasA
       % (value(conformal_field, "AtlasAreaDistortion"), value(rigid_field, "AtlasAreaDistortion"),
          value(conformal_field, "AtlasL2Stretch"), value(rigid_field, "AtlasL2Stretch")))
 
+# A finer packing grid at a high resolution: charts placed to the texel pack denser.
+atlas.Resolution = 2048
+atlas.UpdatePipeline()
+coarse_use = servermanager.Fetch(atlas).GetFieldData().GetArray("AtlasUtilization").GetValue(0)
+atlas.MaxPackingGrid = 2048
+atlas.UpdatePipeline()
+fine_use = servermanager.Fetch(atlas).GetFieldData().GetArray("AtlasUtilization").GetValue(0)
+atlas.MaxPackingGrid = 1024
+atlas.Resolution = 512
+check(fine_use > coarse_use, "MaxPackingGrid 2048 at 2048 texels: utilization %.4f -> %.4f"
+      % (coarse_use, fine_use))
+
 # A mesh as a user opens it: ParaView's OBJ reader splits the spider's points where its
 # normals change, and the atlas still charts the surface, not triangle by triangle.
 spider_path = "/usr/share/assimp/models/OBJ/spider.obj"

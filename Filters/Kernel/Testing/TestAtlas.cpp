@@ -1414,3 +1414,25 @@ TEST(Atlas, MergesAreKeptWhenTheCoarseGridHasNoRoomForEither)
   EXPECT_GT(merged.Evaluation.Utilization, 4.0 * apart.Evaluation.Utilization);
   EXPECT_LT(merged.Evaluation.L2, 1.0 + 1e-6); // each hinge unfolds flat
 }
+
+TEST(Atlas, FinerPackingGridPacksDenserAtHighResolutions)
+{
+  // At 2048 texels the default packer places charts on cells of 2 x 2 texels; a 2048-cell grid
+  // places them to the texel, still with the gutter between them.
+  const Mesh mesh = UVSphere(20, 40, 0.08);
+  txk::AtlasOptions options;
+  options.Resolution = 2048;
+  const txk::AtlasResult cells = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, cells);
+  options.MaxPackingGrid = 2048;
+  const txk::AtlasResult texels = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, texels);
+  // Measured: 70.7% and 72.0%.
+  EXPECT_GT(texels.Evaluation.Utilization, cells.Evaluation.Utilization + 0.005);
+  EXPECT_GE(ClosestChartDistance(texels, options.Resolution, AtlasGutterTexels(options)),
+    AtlasGutterTexels(options) - 1e-6);
+  options.MaxPackingGrid = 64;
+  const txk::AtlasResult bad = txk::ComputeAtlas(mesh.View(), options);
+  EXPECT_FALSE(bad.Success);
+  EXPECT_NE(bad.Error.find("packing grid"), std::string::npos) << bad.Error;
+}

@@ -1496,6 +1496,11 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     result.Error = "the resolution must be in [8, 65536] texels";
     return result;
   }
+  if (options.MaxPackingGrid < 128 || options.MaxPackingGrid > (1 << 14))
+  {
+    result.Error = "the largest packing grid must be in [128, 16384] cells";
+    return result;
+  }
   if (!std::isfinite(options.GutterTexels) || options.MipLevels < 0 || options.MipLevels > 10)
   {
     result.Error = "the gutter must be finite and the mip levels in [0, 10]";
@@ -1590,10 +1595,10 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     const auto tryPackStart = Clock::now();
     std::string ignored;
     std::vector<atlas::FlatChart> loosePacked = charts, tightPacked = tight;
-    const double looseScale = atlas::PackCharts(
-      loosePacked, options.Resolution, gutterTexels, options.RotateCharts, &ignored);
-    const double tightScale = atlas::PackCharts(
-      tightPacked, options.Resolution, gutterTexels, options.RotateCharts, &ignored);
+    const double looseScale = atlas::PackCharts(loosePacked, options.Resolution, gutterTexels,
+      options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
+    const double tightScale = atlas::PackCharts(tightPacked, options.Resolution, gutterTexels,
+      options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
     tryPackSeconds = SecondsSince(tryPackStart);
     if (tightScale > looseScale)
     {
@@ -1630,7 +1635,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     std::vector<atlas::FlatChart> trial;
     std::string ignored;
     double mergedScale = 0.0, unmergedScale = 0.0;
-    const int finestEstimate = std::min(options.Resolution, atlas::FinestWorkingGrid);
+    const int finestEstimate = std::min(options.Resolution, options.MaxPackingGrid);
     for (int grid = std::min(CoarsePackingGrid, finestEstimate);; grid *= 2)
     {
       // Not even the fewer, merged charts' smallest masks fit: no copies, no estimates.
@@ -1641,11 +1646,11 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
         continue;
       }
       trial = charts;
-      mergedScale = atlas::PackCharts(
-        trial, options.Resolution, result.GutterTexels, options.RotateCharts, &ignored, grid);
+      mergedScale = atlas::PackCharts(trial, options.Resolution, result.GutterTexels,
+        options.RotateCharts, &ignored, grid, options.MaxPackingGrid);
       trial = unmerged;
-      unmergedScale = atlas::PackCharts(
-        trial, options.Resolution, result.GutterTexels, options.RotateCharts, &ignored, grid);
+      unmergedScale = atlas::PackCharts(trial, options.Resolution, result.GutterTexels,
+        options.RotateCharts, &ignored, grid, options.MaxPackingGrid);
       if (mergedScale > 0.0 || unmergedScale > 0.0 || 2 * grid > finestEstimate)
       {
         break;
@@ -1659,8 +1664,8 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   }
   result.TexelsPerUnit = packedScale > 0.0
     ? packedScale
-    : atlas::PackCharts(
-        charts, options.Resolution, result.GutterTexels, options.RotateCharts, &result.Error);
+    : atlas::PackCharts(charts, options.Resolution, result.GutterTexels, options.RotateCharts,
+        &result.Error, 0, options.MaxPackingGrid);
   result.PackSeconds = tryPackSeconds + SecondsSince(packStart);
   if (!(result.TexelsPerUnit > 0.0))
   {

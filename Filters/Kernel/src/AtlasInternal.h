@@ -25,16 +25,18 @@ struct FlatChart
   std::vector<double> UV;
 };
 
-// The packer's finest working grid, in cells per side (one cell per texel up to it).
+// The packer's finest working grid by default, in cells per side (one cell per texel up to
+// it): AtlasOptions::MaxPackingGrid.
 constexpr int FinestWorkingGrid = 1024;
 
 // Places every chart in [0,1]^2 (see txk/Atlas.h, step 6); their UV are rewritten. Returns the
 // level-0 texels per surface unit, or 0 with *error when the charts cannot be packed.
-// With maxGrid > 0, a quick conservative estimate: one packing order, four scales, on the
-// working grid of min(maxGrid, resolution, FinestWorkingGrid) cells alone (a packing valid on a
-// coarse grid is valid on every finer one).
+// The finest working grid has min(resolution, finestGrid) cells per side. With maxGrid > 0, a
+// quick conservative estimate: one packing order, four scales, on the working grid of
+// min(maxGrid, resolution, finestGrid) cells alone (a packing valid on a coarse grid is valid
+// on every finer one).
 double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
-  bool rotate, std::string* error, int maxGrid = 0);
+  bool rotate, std::string* error, int maxGrid = 0, int finestGrid = FinestWorkingGrid);
 
 // The cells of a working grid of gridSize cells per side that the charts' masks cover at any
 // scale: each covers at least a point grown by the margin (half the gutter), a square of about

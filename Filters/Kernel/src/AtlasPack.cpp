@@ -948,7 +948,7 @@ double SmallestCover(std::size_t numCharts, int resolution, double gutterTexels,
 }
 
 double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
-  bool rotate, std::string* error, int maxGrid)
+  bool rotate, std::string* error, int maxGrid, int finestGrid)
 {
   if (charts.empty())
   {
@@ -957,10 +957,10 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
   const std::size_t numCharts = charts.size();
   // Coarse to fine: the scale is searched on coarse working grids (cheap: the cost of a packing
   // grows with the grid's area) and refined on finer ones, ending with one cell per texel (up
-  // to 1024 texels; coarser above). A packing valid on a coarse grid is valid on every finer
-  // one (its cells nest), so the best packing found on any level is kept.
-  const int fineGrid = maxGrid > 0 ? std::min({ resolution, FinestWorkingGrid, maxGrid })
-                                   : std::min(resolution, FinestWorkingGrid);
+  // to finestGrid texels; coarser above). A packing valid on a coarse grid is valid on every
+  // finer one (its cells nest), so the best packing found on any level is kept.
+  const int fineGrid = maxGrid > 0 ? std::min({ resolution, finestGrid, maxGrid })
+                                   : std::min(resolution, finestGrid);
   // A quick estimate packs on its one grid: the caller moves to finer ones when it fails.
   int levels = 1;
   while (maxGrid <= 0 && levels < 4 && (fineGrid >> levels) >= 128)

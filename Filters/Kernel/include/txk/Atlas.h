@@ -82,7 +82,8 @@
 //     charts share one) keep the lowest row where they may still fit, as the grid only fills.
 //     The texels-per-unit is searched coarse to fine: on grids of up to
 //     8, 4, 2 and 1 texels per cell (the coarsest at least 128 cells wide; the finest one cell
-//     per texel up to 1024 texels, coarser above), starting on the coarsest one with room for
+//     per texel up to MaxPackingGrid texels, 1024 by default, coarser above), starting on the
+//     coarsest one with room for
 //     twice the cells of every chart's smallest mask (a point grown by the margin), each
 //     packing's height predicting the next scale (a height growing with the scale squared; when
 //     the smallest masks alone fill over a tenth of the grid, a constant plus that, fitted to
@@ -159,6 +160,10 @@ struct AtlasOptions
   double MergeMaxStretch = 1.04;
   double MergeMaxLinf = 2.0;
   int Resolution = 1024;          // texels along each side of the square atlas, >= 8
+  // The packer's finest working grid, in cells per side, 128..16384: charts are placed to the
+  // texel up to this resolution, to Resolution / MaxPackingGrid texels above it. Raising it
+  // toward a larger Resolution packs denser, at a cost that grows faster than the cells.
+  int MaxPackingGrid = 1024;
   int MipLevels = 2;              // levels below level 0 the gutter must survive, 0..10
   double GutterTexels = -1.0;     // >= 0: the gutter; < 0: 2^MipLevels
   bool RotateCharts = true;       // minimum-area rectangle and 90-degree turns while packing
