@@ -1250,6 +1250,26 @@ struct Flattened
   std::vector<atlas::FlatChart> Charts;
   std::vector<std::vector<SeamIndex>> Members;
   SeamIndex DiskSplits = 0, FlipSplits = 0, PlanarFallbacks = 0, FillSplits = 0;
+
+  // Moves other's charts after these and adds its counters.
+  void Append(Flattened&& other)
+  {
+    std::move(other.Charts.begin(), other.Charts.end(), std::back_inserter(this->Charts));
+    std::move(other.Members.begin(), other.Members.end(), std::back_inserter(this->Members));
+    this->DiskSplits += other.DiskSplits;
+    this->FlipSplits += other.FlipSplits;
+    this->PlanarFallbacks += other.PlanarFallbacks;
+    this->FillSplits += other.FillSplits;
+  }
+
+  // The counters as the result reports them.
+  void CountInto(AtlasResult& result) const
+  {
+    result.DiskSplits = this->DiskSplits;
+    result.FlipSplits = this->FlipSplits;
+    result.PlanarFallbacks = this->PlanarFallbacks;
+    result.FillSplits = this->FillSplits;
+  }
 };
 
 // FlattenCharts' thresholds, the same for every chart of a mesh.
@@ -1387,17 +1407,15 @@ private:
 };
 
 // Steps 4 and 5 for the grown charts in `pending`: every chart that is a disk is flattened (or
-// split, see txk/Atlas.h), appended to `charts` with its kept triangles in `members`; the splits
-// and fallbacks are counted in `counters`. The charts go from the last one to the first, each
+// split, see txk/Atlas.h); returns the flat charts with their kept triangles, and the splits and
+// fallbacks counted. The charts go from the last one to the first, each
 // with its pieces depth first. With a Parallel loop the charts are flattened at once, each on its
 // own, and joined in that same order; the fill-split budget is shared, so when the charts used
 // more than it in all (some split would have been refused), they are flattened again one after
 // another. The result is the same either way.
-void FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
+Flattened FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
   const std::vector<std::vector<SeamIndex>>& pending, double gutterTexels, double totalArea,
-  int resolution, int rigidIterations, const ParallelFor& parallelFor,
-  AtlasResult& counters,
-  std::vector<atlas::FlatChart>& charts, std::vector<std::vector<SeamIndex>>& members)
+  int resolution, int rigidIterations, const ParallelFor& parallelFor)
 {
   FlattenRules rules;
   rules.RigidIterations = rigidIterations;
@@ -1405,7 +1423,6 @@ void FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
     (0.7 * resolution * resolution) * totalArea;
   const auto maxFillSplits = 2 * static_cast<SeamIndex>(pending.size());
   Flattened all;
-  bool done = false;
   if (parallelFor && pending.size() > 1)
   {
     std::vector<Flattened> trees(pending.size());
@@ -1427,30 +1444,16 @@ void FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
     {
       for (std::size_t i = trees.size(); i-- > 0;)
       {
-        Flattened& tree = trees[i];
-        std::move(tree.Charts.begin(), tree.Charts.end(), std::back_inserter(all.Charts));
-        std::move(tree.Members.begin(), tree.Members.end(), std::back_inserter(all.Members));
-        all.DiskSplits += tree.DiskSplits;
-        all.FlipSplits += tree.FlipSplits;
-        all.PlanarFallbacks += tree.PlanarFallbacks;
-        all.FillSplits += tree.FillSplits;
+        all.Append(std::move(trees[i]));
       }
-      done = true;
+      return all;
     }
   }
-  if (!done)
+  for (std::size_t i = pending.size(); i-- > 0;)
   {
-    for (std::size_t i = pending.size(); i-- > 0;)
-    {
-      FlattenTree(clean, worker, pending[i], rules, maxFillSplits, all);
-    }
+    FlattenTree(clean, worker, pending[i], rules, maxFillSplits, all);
   }
-  counters.DiskSplits += all.DiskSplits;
-  counters.FlipSplits += all.FlipSplits;
-  counters.PlanarFallbacks += all.PlanarFallbacks;
-  counters.FillSplits += all.FillSplits;
-  std::move(all.Charts.begin(), all.Charts.end(), std::back_inserter(charts));
-  std::move(all.Members.begin(), all.Members.end(), std::back_inserter(members));
+  return all;
 }
 
 } // namespace
@@ -1548,17 +1551,19 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
 
   const auto parameterizeStart = Clock::now();
   ChartWorker worker(clean);
-  std::vector<atlas::FlatChart> charts;
-  std::vector<std::vector<SeamIndex>> chartMembers; // kept triangles of each of charts
   double totalArea = 0.0;
   for (const double a : clean.Area)
   {
     totalArea += a;
   }
   const double gutterTexels = AtlasGutterTexels(options);
-  FlattenCharts(clean, worker, pending, gutterTexels, totalArea, options.Resolution,
-    options.RigidIterations, options.Parallel, result, charts, chartMembers);
+  Flattened flattened = FlattenCharts(clean, worker, pending, gutterTexels, totalArea,
+    options.Resolution, options.RigidIterations, options.Parallel);
   std::vector<std::vector<SeamIndex>>().swap(pending); // the charts hold the triangles now
+  flattened.CountInto(result);
+  std::vector<atlas::FlatChart> charts = std::move(flattened.Charts);
+  // The kept triangles of each of charts.
+  std::vector<std::vector<SeamIndex>> chartMembers = std::move(flattened.Members);
   // The charts before merging, to compare with the merged ones (see the packing below).
   std::vector<atlas::FlatChart> unmerged;
   if (options.MergeFlattenedCharts)
@@ -1584,17 +1589,14 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
       TighterChartsMaxGutterShare)
   {
     const double tighter = deviation / TighterChartsFactor;
-    AtlasResult counters;
-    std::vector<atlas::FlatChart> tight;
-    std::vector<std::vector<SeamIndex>> tightMembers;
-    FlattenCharts(clean, worker, makeCharts(tighter), gutterTexels, totalArea, options.Resolution,
-      options.RigidIterations, options.Parallel, counters, tight, tightMembers);
+    const Flattened tight = FlattenCharts(clean, worker, makeCharts(tighter), gutterTexels,
+      totalArea, options.Resolution, options.RigidIterations, options.Parallel);
     // Both sets are packed in full (the coarse grid's rounding misjudges a few large charts,
     // and a few charts pack quickly), copies, so that a failed packing leaves the charts as
     // they were for the packing below to report.
     const auto tryPackStart = Clock::now();
     std::string ignored;
-    std::vector<atlas::FlatChart> loosePacked = charts, tightPacked = tight;
+    std::vector<atlas::FlatChart> loosePacked = charts, tightPacked = tight.Charts;
     const double looseScale = atlas::PackCharts(loosePacked, options.Resolution, gutterTexels,
       options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
     const double tightScale = atlas::PackCharts(tightPacked, options.Resolution, gutterTexels,
@@ -1604,10 +1606,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     {
       charts = std::move(tightPacked);
       packedScale = tightScale;
-      result.DiskSplits = counters.DiskSplits;
-      result.FlipSplits = counters.FlipSplits;
-      result.PlanarFallbacks = counters.PlanarFallbacks;
-      result.FillSplits = counters.FillSplits;
+      tight.CountInto(result);
       result.NormalDeviationDegrees = tighter;
     }
     else if (looseScale > 0.0)
@@ -1641,8 +1640,12 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
       // Not even the fewer, merged charts' smallest masks fit: no copies, no estimates.
       const bool hopeless = atlas::SmallestCover(charts.size(), options.Resolution,
                               result.GutterTexels, grid) > static_cast<double>(grid) * grid;
-      if (hopeless && 2 * grid <= finestEstimate)
+      if (hopeless)
       {
+        if (2 * grid > finestEstimate)
+        {
+          break; // neither set packs anywhere: the full packing below reports it
+        }
         continue;
       }
       trial = charts;
