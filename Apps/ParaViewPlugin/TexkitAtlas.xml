@@ -50,7 +50,8 @@
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>As-rigid-as-possible iterations refining every chart's conformal map (0: off;
           10 is plenty): lower stretch and area distortion for a little more angle distortion. A
-          refinement that would flip or overlap a triangle is not kept.</Documentation>
+          refinement that would flip or overlap a triangle, or stretch the chart further, is not
+          kept.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RespectFeatureEdges" command="SetRespectFeatureEdges" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>

@@ -106,7 +106,8 @@ public:
   /// As-rigid-as-possible iterations refining every chart's conformal map (0, off): each
   /// moves the map from keeping angles toward keeping lengths (lower L2 and Linf stretch and
   /// area distortion, higher conformal distortion); a refinement that would flip or overlap a
-  /// triangle is not kept. 10 iterations make the flattening about 1.5 times as long.
+  /// triangle, or raise the chart's L2 or Linf stretch, is not kept. 10 iterations make the
+  /// flattening about 1.5 times as long.
   vtkSetClampMacro(RigidIterations, int, 0, 1000);
   vtkGetMacro(RigidIterations, int);
   ///@}

@@ -1436,3 +1436,35 @@ TEST(Atlas, FinerPackingGridPacksDenserAtHighResolutions)
   EXPECT_FALSE(bad.Success);
   EXPECT_NE(bad.Error.find("packing grid"), std::string::npos) << bad.Error;
 }
+
+TEST(Atlas, RigidRefinementNeverStretchesAChartFurther)
+{
+  // The refinement is kept per chart only when neither the chart's L2 nor its Linf stretch
+  // grows. Without merging and the tighter-chart try, the charts are the same with and without
+  // it (splits follow the conformal maps), in the same order, and a chart's normalized stretch
+  // does not depend on the packing's scale: chart by chart, nothing may get worse.
+  const Mesh mesh = UVSphere(40, 80, 0.08);
+  txk::AtlasOptions options;
+  options.MergeFlattenedCharts = false;
+  options.TryTighterCharts = false;
+  const txk::AtlasResult conformal = txk::ComputeAtlas(mesh.View(), options);
+  options.RigidIterations = 10;
+  const txk::AtlasResult rigid = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, conformal);
+  ExpectValidAtlas(mesh, rigid);
+  ASSERT_EQ(conformal.NumberOfCharts, rigid.NumberOfCharts);
+  int lowered = 0; // charts of more than two triangles whose L2 the refinement lowered
+  for (std::int32_t c = 0; c < rigid.NumberOfCharts; ++c)
+  {
+    SCOPED_TRACE(c);
+    const auto& before = conformal.Evaluation.Charts[c];
+    const auto& after = rigid.Evaluation.Charts[c];
+    ASSERT_EQ(before.NumberOfTriangles, after.NumberOfTriangles);
+    EXPECT_LE(after.Linf, before.Linf * (1.0 + 1e-9));
+    EXPECT_LE(after.L2, before.L2 * (1.0 + 1e-9));
+    lowered += after.NumberOfTriangles > 2 && after.L2 < before.L2 * (1.0 - 1e-6) ? 1 : 0;
+  }
+  // Measured: 51 charts, 32 lowered. Without the check 34 were, and three charts' Linf rose
+  // (1.0366 -> 1.0418 the most): these Linf checks failed.
+  EXPECT_GE(lowered, 25);
+}

@@ -940,8 +940,46 @@ public:
     return true;
   }
 
+  // Sander et al.'s stretch of a flattening scaled to the chart's 3D area (ScaleAndCheck), as
+  // EvaluateAtlas measures it up to the atlas's common scale: the area-weighted sum of the
+  // triangles' L2^2 and the largest Linf^2. From the Jacobian J of surface to uv, with singular
+  // values s1 >= s2 (those of uv to surface are their inverses), L2^2 = (s1^2 + s2^2) /
+  // (2 det^2) and Linf^2 = 1 / s2^2.
+  struct Stretch
+  {
+    double WeightedL2Squared = 0.0, LinfSquared = 0.0;
+  };
+  Stretch StretchOf(const std::vector<SeamIndex>& chart, const std::vector<double>& uv) const
+  {
+    Stretch stretch;
+    for (std::size_t i = 0; i < chart.size(); ++i)
+    {
+      const Element element = this->FlatElement(chart, i);
+      const auto& tri = this->Triangles[i];
+      double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
+      for (int j = 0; j < 3; ++j)
+      {
+        a += uv[2 * tri[j]] * element.Gx[j];
+        b += uv[2 * tri[j]] * element.Gy[j];
+        c += uv[2 * tri[j] + 1] * element.Gx[j];
+        d += uv[2 * tri[j] + 1] * element.Gy[j];
+      }
+      const double frobenius = a * a + b * b + c * c + d * d;
+      const double det = a * d - b * c;
+      // s2^2 = det^2 / s1^2, with s1^2 the larger root of s^4 - F s^2 + det^2 (no cancellation).
+      const double larger =
+        0.5 * (frobenius + std::sqrt(std::max(0.0, frobenius * frobenius - 4.0 * det * det)));
+      stretch.WeightedL2Squared += element.Area * frobenius / (2.0 * det * det);
+      stretch.LinfSquared = std::max(stretch.LinfSquared, larger / (det * det));
+    }
+    return stretch;
+  }
+
   // The chart's LSCM, scaled to its 3D area and checked, then refined by `rigidIterations` of
-  // Rigid when that stays free of flips and overlaps. False when the LSCM fails the check.
+  // Rigid when that stays free of flips and overlaps and neither stretch grows (the
+  // refinement lowers most charts' L2 and Linf, but can stretch a few triangles further: on
+  // the 1M-triangle bumpy sphere it raised the largest Linf). False when the LSCM fails the
+  // check.
   bool Flatten(const std::vector<SeamIndex>& chart, std::vector<double>& uv, int rigidIterations)
   {
     if (!(this->Conformal(chart, uv) && this->ScaleAndCheck(chart, uv)))
@@ -953,7 +991,12 @@ public:
       std::vector<double> refined = uv;
       if (this->Rigid(chart, refined, rigidIterations) && this->ScaleAndCheck(chart, refined))
       {
-        uv.swap(refined);
+        const Stretch before = this->StretchOf(chart, uv), after = this->StretchOf(chart, refined);
+        if (after.WeightedL2Squared <= before.WeightedL2Squared &&
+          after.LinfSquared <= before.LinfSquared)
+        {
+          uv.swap(refined);
+        }
       }
     }
     return true;

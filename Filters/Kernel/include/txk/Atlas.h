@@ -61,7 +61,8 @@
 //     is then refined as-rigid-as-possible (Liu et al. 2008): each iteration takes the
 //     rotation closest to every triangle's Jacobian, then solves the cotangent Laplacian
 //     (factored once per chart) for the uv whose Jacobians best match them; the refinement is
-//     kept only when it passes the same flip and overlap checks.
+//     kept only when it passes the same flip and overlap checks and raises neither the
+//     chart's L2 nor its Linf stretch (Sander et al., as EvaluateAtlas measures them).
 //     With a Parallel loop, the charts from charting are flattened at the same time, each with
 //     the pieces it splits into, and joined in the order one thread makes them. Fill splits
 //     share one budget: when the parallel pass used more than it, the charts are flattened
@@ -171,7 +172,8 @@ struct AtlasOptions
   // times smaller and keep the set that packs denser (step 5 above). Never with MaxCharts.
   bool TryTighterCharts = true;
   // > 0: every LSCM chart is refined by that many as-rigid-as-possible iterations (step 5),
-  // kept where it stays free of flips and overlaps. 0: the conformal maps as they are.
+  // kept where it stays free of flips and overlaps and stretches the chart no further (L2 and
+  // Linf). 0: the conformal maps as they are.
   int RigidIterations = 0;
   // How to spread the flattening of charts over threads (step 5; e.g. vtkSMPTools::For, one
   // chart per task); empty: one thread. The atlas is the same either way.
