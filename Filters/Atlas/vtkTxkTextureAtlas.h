@@ -139,8 +139,8 @@ public:
   /// up to that Resolution, to Resolution / MaxPackingGrid texels above it. Raising it with a
   /// Resolution above 1024 packs denser (measured at 4096: the Wuson 74.6% -> 76.0% in 0.05 ->
   /// 0.22 s, the 100k bumpy sphere 76.0% -> 78.8% in 0.42 -> 0.55 s); the cost grows faster
-  /// than the cells with many small charts (a head MRI isosurface's 26,800 charts: 41% -> 59%
-  /// in about 15 -> 127 s).
+  /// than the cells with many small charts (a head MRI isosurface's 9,705 charts: 58.8% ->
+  /// 65.8% in about 14 -> 66 s).
   vtkSetClampMacro(MaxPackingGrid, int, 128, 16384);
   vtkGetMacro(MaxPackingGrid, int);
   ///@}

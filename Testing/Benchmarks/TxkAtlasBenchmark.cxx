@@ -26,7 +26,7 @@
 // xatlas crashes) and 1M triangles; bumpy spheres
 // (radius 1 + 0.05 sin(12 theta) sin(12 phi), the same tessellation) of about 100k and 1M; and
 // the isosurface of a real head MRI (mricron-data's ch2.nii.gz at grey level 40, flying edges):
-// 1.27M triangles with the scan's noise, tens of thousands of small charts.
+// 1.27M triangles with the scan's noise, thousands of small charts.
 // Columns: triangles kept, seconds (wall clock; the median of --repeat runs), the same run's
 // CPU seconds (with one thread this thread's CPU clock, what to compare when the cores are
 // shared; with --threads the process's, all threads together),
@@ -502,13 +502,14 @@ int main(int argc, char* argv[])
       e.Area, 100.0 * e.Utilization, static_cast<long long>(e.Flipped),
       static_cast<long long>(e.OverlappingPairs), input.Anchor.c_str());
     std::printf("%-20s   repair: %lld merged points, %lld bad, %lld degenerate, %lld duplicate; %lld non-manifold and %lld "
-                "inconsistent edges; splits: %lld disk, %lld flip/overlap, %lld low fill; %lld planar fallbacks; %lld merges\n",
+                "inconsistent edges; splits: %lld disk, %lld flip/overlap, %lld low fill; %lld planar fallbacks; %lld merges (%lld by attaching)\n",
       "", static_cast<long long>(result.MergedPoints), static_cast<long long>(result.DroppedBadIndex),
       static_cast<long long>(result.DroppedDegenerate), static_cast<long long>(result.DroppedDuplicate),
       static_cast<long long>(result.NonManifoldEdges), static_cast<long long>(result.InconsistentEdges),
       static_cast<long long>(result.DiskSplits), static_cast<long long>(result.FlipSplits),
       static_cast<long long>(result.FillSplits),
-      static_cast<long long>(result.PlanarFallbacks), static_cast<long long>(result.FlatMerges));
+      static_cast<long long>(result.PlanarFallbacks), static_cast<long long>(result.FlatMerges),
+      static_cast<long long>(result.Attached));
     std::fflush(stdout);
     if (csv)
     {

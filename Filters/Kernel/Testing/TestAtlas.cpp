@@ -1468,3 +1468,94 @@ TEST(Atlas, RigidRefinementNeverStretchesAChartFurther)
   // (1.0366 -> 1.0418 the most): these Linf checks failed.
   EXPECT_GE(lowered, 25);
 }
+
+// A 24 x 24 grid of unit squares in z = 0 (1056 triangles, too many to flatten again with a
+// neighbour) with a notch cut into its top side (columns 10-13, rows 12-23); a fin (one triangle
+// standing at 90 degrees) on each of its 24 bottom edges and a long one in the notch; and a wall
+// (48 triangles, also at 90 degrees) along its whole top side, which meets the grid on both
+// sides of the notch.
+Mesh NotchedGridWithFinsAndWall()
+{
+  const int n = 24;
+  Mesh mesh;
+  std::vector<txk::SeamIndex> grid;
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      grid.push_back(mesh.AddPoint(i, j, 0));
+    }
+  }
+  auto at = [&](int i, int j) { return grid[static_cast<std::size_t>(j) * (n + 1) + i]; };
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      if (i >= 10 && i < 14 && j >= 12)
+      {
+        continue; // the notch
+      }
+      mesh.AddTriangle(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      mesh.AddTriangle(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    // The grid runs along its bottom edges left to right, so the fin runs right to left.
+    mesh.AddTriangle(at(i + 1, 0), at(i, 0), mesh.AddPoint(i + 0.5, 0, 0.5));
+  }
+  // A long fin on the notch's left side (x = 10, rows 16-17), leaning up to 12 above and 12
+  // beyond: unfolded it would cross the 4-wide notch into the grid beyond, and its box spans
+  // more cells of the attacher's grid than a triangle is filed under (so it is compared with
+  // every triangle of the grid instead).
+  mesh.AddTriangle(at(10, 17), at(10, 16), mesh.AddPoint(10, 28, 12));
+  std::vector<txk::SeamIndex> top;
+  for (int i = 0; i <= n; ++i)
+  {
+    top.push_back(mesh.AddPoint(i, n, 1));
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    mesh.AddTriangle(at(i, n), at(i + 1, n), top[i + 1]);
+    mesh.AddTriangle(at(i, n), top[i + 1], top[i]);
+  }
+  return mesh;
+}
+
+TEST(Atlas, SmallChartsAreAttachedToALargeNeighbour)
+{
+  // Each fin shares one edge with the grid: its conformal map with those two points held
+  // unfolds it flat next to the grid, and it is attached; but the long fin would overlap the
+  // grid there and stays a chart of its own. The wall shares two runs of edges with the grid
+  // (the notch between them): their union would enclose the notch, not a disk, and the wall
+  // stays a chart of its own too. A 32-texel gutter (5 mip levels) makes the fins'
+  // gutters worth saving.
+  const Mesh mesh = NotchedGridWithFinsAndWall();
+  txk::AtlasOptions options;
+  options.MipLevels = 5;
+  const txk::AtlasResult attached = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, attached);
+  EXPECT_EQ(attached.Attached, 24);
+  EXPECT_EQ(attached.FlatMerges, 24);
+  EXPECT_EQ(attached.NumberOfCharts, 3);
+  // Folded flat, with nothing stretched.
+  EXPECT_LT(attached.Evaluation.L2, 1.0 + 1e-9);
+  EXPECT_LT(attached.Evaluation.Linf, 1.0 + 1e-9);
+  const std::int32_t gridChart = attached.ChartOfTriangle[0];
+  for (std::size_t fin = 1056; fin < 1056 + 24; ++fin)
+  {
+    EXPECT_EQ(attached.ChartOfTriangle[fin], gridChart);
+  }
+  for (std::size_t other = 1056 + 24; other < mesh.Triangles.size() / 3; ++other)
+  {
+    EXPECT_NE(attached.ChartOfTriangle[other], gridChart); // the long fin and the wall
+  }
+  // Without merging the 25 fins are charts of their own (measured: the same texel density to
+  // 0.03%, the packer fits the fins into gaps either way).
+  options.MergeFlattenedCharts = false;
+  const txk::AtlasResult apart = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, apart);
+  EXPECT_EQ(apart.Attached, 0);
+  EXPECT_EQ(apart.NumberOfCharts, 27);
+  EXPECT_GE(attached.TexelsPerUnit, apart.TexelsPerUnit);
+}

@@ -36,6 +36,48 @@ Box TriangleBox(const double* uv, const SeamIndex* tri)
   return box;
 }
 
+// Area of a triangle clipped to the unit square (Sutherland-Hodgman on 4 sides).
+double ClippedArea(const double* uv, const SeamIndex* tri)
+{
+  std::vector<std::array<double, 2>> polygon = { { uv[2 * tri[0]], uv[2 * tri[0] + 1] },
+    { uv[2 * tri[1]], uv[2 * tri[1] + 1] }, { uv[2 * tri[2]], uv[2 * tri[2] + 1] } };
+  for (int side = 0; side < 4 && !polygon.empty(); ++side)
+  {
+    const int axis = side % 2;
+    const bool keepAbove = side < 2; // x >= 0, y >= 0, then x <= 1, y <= 1
+    const double bound = keepAbove ? 0.0 : 1.0;
+    auto inside = [&](const std::array<double, 2>& p) {
+      return keepAbove ? p[axis] >= bound : p[axis] <= bound;
+    };
+    std::vector<std::array<double, 2>> out;
+    for (std::size_t i = 0; i < polygon.size(); ++i)
+    {
+      const auto& a = polygon[i];
+      const auto& b = polygon[(i + 1) % polygon.size()];
+      if (inside(a))
+      {
+        out.push_back(a);
+      }
+      if (inside(a) != inside(b))
+      {
+        const double t = (bound - a[axis]) / (b[axis] - a[axis]);
+        out.push_back({ a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]) });
+      }
+    }
+    polygon.swap(out);
+  }
+  double area = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+  {
+    const auto& a = polygon[i];
+    const auto& b = polygon[(i + 1) % polygon.size()];
+    area += a[0] * b[1] - a[1] * b[0];
+  }
+  return 0.5 * std::abs(area);
+}
+
+} // namespace
+
 // Separating-axis test on the six edge normals; touching counts as separated.
 bool InteriorsIntersect(const double* uv, const SeamIndex* a, const SeamIndex* b)
 {
@@ -80,48 +122,6 @@ bool InteriorsIntersect(const double* uv, const SeamIndex* a, const SeamIndex* b
   }
   return true;
 }
-
-// Area of a triangle clipped to the unit square (Sutherland-Hodgman on 4 sides).
-double ClippedArea(const double* uv, const SeamIndex* tri)
-{
-  std::vector<std::array<double, 2>> polygon = { { uv[2 * tri[0]], uv[2 * tri[0] + 1] },
-    { uv[2 * tri[1]], uv[2 * tri[1] + 1] }, { uv[2 * tri[2]], uv[2 * tri[2] + 1] } };
-  for (int side = 0; side < 4 && !polygon.empty(); ++side)
-  {
-    const int axis = side % 2;
-    const bool keepAbove = side < 2; // x >= 0, y >= 0, then x <= 1, y <= 1
-    const double bound = keepAbove ? 0.0 : 1.0;
-    auto inside = [&](const std::array<double, 2>& p) {
-      return keepAbove ? p[axis] >= bound : p[axis] <= bound;
-    };
-    std::vector<std::array<double, 2>> out;
-    for (std::size_t i = 0; i < polygon.size(); ++i)
-    {
-      const auto& a = polygon[i];
-      const auto& b = polygon[(i + 1) % polygon.size()];
-      if (inside(a))
-      {
-        out.push_back(a);
-      }
-      if (inside(a) != inside(b))
-      {
-        const double t = (bound - a[axis]) / (b[axis] - a[axis]);
-        out.push_back({ a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]) });
-      }
-    }
-    polygon.swap(out);
-  }
-  double area = 0.0;
-  for (std::size_t i = 0; i < polygon.size(); ++i)
-  {
-    const auto& a = polygon[i];
-    const auto& b = polygon[(i + 1) % polygon.size()];
-    area += a[0] * b[1] - a[1] * b[0];
-  }
-  return 0.5 * std::abs(area);
-}
-
-} // namespace
 
 SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,
   std::vector<std::array<SeamIndex, 2>>* pairs)

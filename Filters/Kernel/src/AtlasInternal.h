@@ -50,6 +50,10 @@ double RectangleFill(const FlatChart& chart);
 // The sides of the smallest rectangle around the chart's uv (one side along a hull edge).
 std::array<double, 2> RectangleExtents(const FlatChart& chart);
 
+// Whether the uv interiors of triangles a and b (3 indices each into uv) intersect: a
+// separating-axis test on their six edge normals, where touching counts as apart.
+bool InteriorsIntersect(const double* uv, const SeamIndex* a, const SeamIndex* b);
+
 // Pairs of triangles whose uv interiors intersect (see EvaluateAtlas). When pairs is not null
 // the overlapping pairs are appended to it.
 SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,

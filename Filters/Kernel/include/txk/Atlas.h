@@ -45,7 +45,17 @@
 //     MergeMaxLinf, and its rectangle with the gutter is smaller than the two apart (merges
 //     saving under 5% of the rectangles' cost in all are undone). The unions
 //     tried are bounded by half the triangle count plus 20000 triangles, and each union by
-//     500 triangles (linear). Both chart sets, merged and not, get a quick packing estimate on
+//     500 triangles (linear). Then charts of at most 128 triangles are attached to a neighbour
+//     at least as large (the thinnest first, up to three neighbours each, in up to three
+//     rounds) by extending the neighbour's map over them: their conformal map with the points
+//     they share held, costing as much as the small chart (not the union). An attachment is
+//     kept when the two share one run of edges and no other point (the union is a disk), the
+//     attached triangles are neither flipped nor overlapping (each other or the neighbour's),
+//     their L2 stretch is at most MergeMaxStretch and each Linf at most MergeMaxLinf, and (for a
+//     union of at most 500 triangles) the union's rectangle costs less than the two apart
+//     (AtlasResult::Attached counts them). On the ch2 MRI isosurface this left 8,007 charts
+//     of 17,305 and doubled the texture used (14.0% -> 28.0% at 1024^2).
+//     Both chart sets, merged and not, get a quick packing estimate on
 //     the coarsest working grid (on finer ones while neither set packs there: so many charts
 //     that each one's smallest mask, a whole coarse cell, fills the grid), and the merged one
 //     is packed in full only when it is 2% denser there (greedy packing reacts chaotically to the chart set; fewer charts save
@@ -266,6 +276,8 @@ struct AtlasResult
   double NormalDeviationDegrees = 0.0; // the deviation the kept charts grew with
   SeamIndex FlatMerges = 0;           // flattened charts merged into a neighbour (0 when the
                                       // unmerged charts packed denser on the coarse grid)
+  SeamIndex Attached = 0;             // of FlatMerges, small charts attached to a neighbour by
+                                      // extending its map (0 with FlatMerges)
   SeamIndex UnreferencedPoints = 0;
   SeamIndex MergedPoints = 0; // points at the position of an earlier point (MergeCoincidentPoints)
 
