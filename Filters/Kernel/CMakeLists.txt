@@ -1,6 +1,7 @@
 # txk: Texkit's VTK-free kernel library (C++17, GLM). Small value types and pure functions.
 add_library(txkKernel
   src/Atlas.cpp
+  src/AtlasAttach.cpp
   src/AtlasEvaluate.cpp
   src/AtlasPack.cpp
   src/BoxMapping.cpp

@@ -4,16 +4,136 @@
 
 #include "txk/Atlas.h"
 
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace txk
 {
 namespace atlas
 {
+
+using Vec3 = glm::dvec3;
+
+// The kept triangles with their geometry and neighbours across their edges.
+struct CleanMesh
+{
+  SeamIndex NumberOfPoints = 0;
+  const double* Points = nullptr;
+  std::vector<std::array<SeamIndex, 3>> Triangles;
+  std::vector<SeamIndex> InputTriangle; // the input index of each kept triangle
+  std::vector<Vec3> Normal;             // unit
+  std::vector<Vec3> Centroid;
+  std::vector<double> Area;
+  // Neighbour across edge k (points k, k+1) of kept triangle t: Neighbour[3t + k], -1 for a cut.
+  std::vector<SeamIndex> Neighbour;
+  // Per input point, the point it was merged into (MergeCoincidentPoints); empty when none was.
+  // Triangles hold merged points; the input's own corners are kept for the output.
+  std::vector<SeamIndex> MergedInto;
+
+  Vec3 Point(SeamIndex p) const { return { Points[3 * p], Points[3 * p + 1], Points[3 * p + 2] }; }
+  SeamIndex Merged(SeamIndex p) const { return MergedInto.empty() ? p : MergedInto[p]; }
+  SeamIndex Size() const { return static_cast<SeamIndex>(Triangles.size()); }
+};
+
+// The charts next to chart `self` (triangles `triangles`, chart of each triangle in chartOf) and
+// how many edges each shares with it, in order of first meeting, into `shared`.
+inline void CountSharedEdges(const CleanMesh& clean, const std::vector<SeamIndex>& triangles,
+  const std::vector<std::int32_t>& chartOf, std::int32_t self,
+  std::vector<std::pair<std::int32_t, int>>& shared)
+{
+  shared.clear();
+  for (const SeamIndex t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const SeamIndex nb = clean.Neighbour[3 * t + k];
+      if (nb < 0 || chartOf[nb] == self)
+      {
+        continue;
+      }
+      auto found = std::find_if(shared.begin(), shared.end(),
+        [&](const std::pair<std::int32_t, int>& e) { return e.first == chartOf[nb]; });
+      if (found == shared.end())
+      {
+        shared.emplace_back(chartOf[nb], 1);
+      }
+      else
+      {
+        ++found->second;
+      }
+    }
+  }
+}
+
+// Kept triangle t in its own plane (corner 0 at the origin, corner 1 on the x axis, corner 2
+// above it): the gradients of its corners' hat functions there, and its area.
+struct Element
+{
+  double Gx[3], Gy[3], Area;
+};
+inline Element FlatElementOf(const CleanMesh& clean, SeamIndex t)
+{
+  const auto& tri = clean.Triangles[t];
+  const Vec3 p0 = clean.Point(tri[0]), p1 = clean.Point(tri[1]), p2 = clean.Point(tri[2]);
+  const double l01 = glm::length(p1 - p0);
+  const Vec3 e1 = (p1 - p0) / l01;
+  const Vec3 e2 = glm::normalize(glm::cross(clean.Normal[t], e1));
+  const double x[3] = { 0.0, l01, glm::dot(p2 - p0, e1) };
+  const double y[3] = { 0.0, 0.0, glm::dot(p2 - p0, e2) };
+  const double twiceArea = x[1] * y[2];
+  Element element;
+  element.Area = 0.5 * twiceArea;
+  for (int j = 0; j < 3; ++j)
+  {
+    // The opposite edge turned by 90 degrees, over twice the area.
+    const int a = (j + 1) % 3, b = (j + 2) % 3;
+    element.Gx[j] = -(y[b] - y[a]) / twiceArea;
+    element.Gy[j] = (x[b] - x[a]) / twiceArea;
+  }
+  return element;
+}
+
+// Sander et al.'s stretch of a triangle's flattening, from the Jacobian J of surface to uv
+// (element gradients times the corners' uv) with singular values s1 >= s2 (those of uv to
+// surface are their inverses): L2^2 = (s1^2 + s2^2) / (2 det^2) and Linf^2 = 1 / s2^2. Both are
+// infinite for a flipped or empty triangle.
+struct TriangleStretch
+{
+  double L2Squared, LinfSquared;
+};
+inline TriangleStretch StretchOfTriangle(const Element& element, const double u[3], const double v[3])
+{
+  double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
+  for (int j = 0; j < 3; ++j)
+  {
+    a += u[j] * element.Gx[j];
+    b += u[j] * element.Gy[j];
+    c += v[j] * element.Gx[j];
+    d += v[j] * element.Gy[j];
+  }
+  const double frobenius = a * a + b * b + c * c + d * d;
+  const double det = a * d - b * c;
+  if (!(det > 0.0))
+  {
+    const double inf = std::numeric_limits<double>::infinity();
+    return { inf, inf };
+  }
+  // s2^2 = det^2 / s1^2, with s1^2 the larger root of s^4 - F s^2 + det^2 (no cancellation).
+  const double larger =
+    0.5 * (frobenius + std::sqrt(std::max(0.0, frobenius * frobenius - 4.0 * det * det)));
+  return { frobenius / (2.0 * det * det), larger / (det * det) };
+}
 
 // One flattened chart: its local vertices (the input points they copy), local triangles and uv
 // (2 per local vertex, in surface length units before packing, in [0,1]^2 after).
@@ -58,6 +178,21 @@ bool InteriorsIntersect(const double* uv, const SeamIndex* a, const SeamIndex* b
 // the overlapping pairs are appended to it.
 SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,
   std::vector<std::array<SeamIndex, 2>>* pairs);
+
+// Charts of at most this many triangles are attached to a neighbour (AttachSmallCharts).
+constexpr std::size_t AttachMaxTriangles = 128;
+
+// Attaches small flattened charts to a neighbour by extending the neighbour's map over them
+// (txk/Atlas.h, step 5, and AtlasAttach.cpp). members[c] lists chart c's kept triangles in the
+// order of charts[c].Triangles and chartOf is the chart of each kept triangle: all three follow
+// the attachments (attached charts are left empty). cost and gutterShare are the charts'
+// packing costs (packingCost) and their ratio to the bare rectangles; unions of at most
+// maxTriangles triangles are priced. Returns how many charts were attached.
+SeamIndex AttachSmallCharts(const CleanMesh& clean, const AtlasOptions& options,
+  std::size_t maxTriangles, std::vector<FlatChart>& charts,
+  std::vector<std::vector<SeamIndex>>& members, std::vector<std::int32_t>& chartOf,
+  std::vector<double>& cost, std::vector<double>& gutterShare,
+  const std::function<double(const FlatChart&, double&)>& packingCost);
 
 } // namespace atlas
 } // namespace txk

@@ -1,0 +1,621 @@
+// Small charts attached to a neighbour by extending its map (AttachSmallCharts, AtlasInternal.h).
+#include "AtlasInternal.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <numeric>
+#include <unordered_map>
+
+namespace txk
+{
+namespace atlas
+{
+namespace
+{
+
+// Rounds of attachments, and AttachMaxTriangles (AtlasInternal.h): measured on the ch2
+// isosurface (17,305 charts without attaching), one round of 64 or 256 triangles left 9,102 or
+// 7,974 charts; three rounds of 128 or 256 left 8,007 (28.0% of the texture used, area
+// distortion 1.069) or 7,497 (30.2%, 1.098, and a quarter longer).
+constexpr int AttachRounds = 3;
+
+// Attaches small flattened charts to a neighbour by extending the neighbour's map over them
+// (see AttachSmallCharts): the conformal map of the small chart's triangles with the points
+// it shares with the neighbour held where the neighbour has them. This costs as much as the
+// small chart, where flattening the union again costs as much as the union (which is why those
+// unions stop at 500 triangles). An attachment is kept when the two charts share one run of
+// edges and no other point (two disks joined along one boundary arc make a disk), and the
+// attached triangles are neither flipped nor overlapping (each other or the neighbour's: a
+// hashed grid per neighbour finds the triangles near them), with an L2 stretch of at most
+// MergeMaxStretch and an Linf of at most MergeMaxLinf among them.
+class ChartAttacher
+{
+public:
+  ChartAttacher(const CleanMesh& clean, const AtlasOptions& options,
+    std::vector<FlatChart>& charts, std::vector<std::vector<SeamIndex>>& members,
+    std::vector<std::int32_t>& chartOf)
+    : Clean(clean)
+    , Options(options)
+    , Charts(charts)
+    , Members(members)
+    , ChartOf(chartOf)
+    , PositionOf(static_cast<std::size_t>(clean.Size()), -1)
+    , LocalOf(static_cast<std::size_t>(clean.NumberOfPoints), -1)
+    , Grids(charts.size())
+  {
+    for (const auto& chartMembers : members)
+    {
+      for (std::size_t i = 0; i < chartMembers.size(); ++i)
+      {
+        this->PositionOf[chartMembers[i]] = static_cast<std::int32_t>(i);
+      }
+    }
+    // The triangles around each point (compressed rows).
+    this->FanStart.assign(static_cast<std::size_t>(clean.NumberOfPoints) + 1, 0);
+    for (const auto& tri : clean.Triangles)
+    {
+      for (const SeamIndex p : tri)
+      {
+        ++this->FanStart[p + 1];
+      }
+    }
+    std::partial_sum(this->FanStart.begin(), this->FanStart.end(), this->FanStart.begin());
+    this->Fans.resize(3 * clean.Triangles.size());
+    std::vector<SeamIndex> fill(this->FanStart.begin(), this->FanStart.end() - 1);
+    for (SeamIndex t = 0; t < clean.Size(); ++t)
+    {
+      for (const SeamIndex p : clean.Triangles[t])
+      {
+        this->Fans[fill[p]++] = t;
+      }
+    }
+  }
+
+  // Attaches every chart of at most AttachMaxTriangles triangles that it can, the thinnest
+  // first (gutterShare, the packing cost over the bare rectangle), each to the neighbour
+  // sharing the most edges that takes it, of up to three at least as large. A union of at most
+  // maxTriangles triangles must also cost less than the two apart, as the merges' (a large
+  // chart's rectangle barely grows); cost and gutterShare follow those. In rounds, as a chart
+  // that found no taker may find one in a neighbour grown since. Returns the attachments.
+  SeamIndex AttachAll(std::size_t maxTriangles, std::vector<double>& cost,
+    std::vector<double>& gutterShare,
+    const std::function<double(const FlatChart&, double&)>& packingCost)
+  {
+    const std::size_t numCharts = this->Charts.size();
+    SeamIndex attached = 0;
+    std::vector<int> grewIn(numCharts, -1); // the last round each chart took another
+    std::vector<std::pair<std::int32_t, int>> shared;
+    for (int round = 0; round < AttachRounds; ++round)
+    {
+      const SeamIndex attachedBefore = attached;
+      std::vector<std::size_t> order;
+      for (std::size_t c = 0; c < numCharts; ++c)
+      {
+        if (!this->Members[c].empty() && this->Members[c].size() <= AttachMaxTriangles)
+        {
+          order.push_back(c);
+        }
+      }
+      std::stable_sort(order.begin(), order.end(),
+        [&gutterShare](std::size_t a, std::size_t b) { return gutterShare[a] > gutterShare[b]; });
+      for (const std::size_t a : order)
+      {
+        CountSharedEdges(this->Clean, this->Members[a], this->ChartOf, static_cast<std::int32_t>(a), shared);
+        // After the first round only a chart that grew, or is next to one that did, may find a
+        // taker it did not have.
+        bool changed = round == 0 || grewIn[a] >= round - 1;
+        for (const auto& entry : shared)
+        {
+          changed = changed || grewIn[entry.first] >= round - 1;
+        }
+        if (!changed)
+        {
+          continue;
+        }
+        std::sort(shared.begin(), shared.end(), [](const auto& x, const auto& y) {
+          return x.second != y.second ? x.second > y.second : x.first < y.first;
+        });
+        shared.resize(std::min<std::size_t>(shared.size(), 3));
+        for (const auto& entry : shared)
+        {
+          const auto b = static_cast<std::size_t>(entry.first);
+          if (this->Members[b].size() < this->Members[a].size())
+          {
+            continue;
+          }
+          const bool priced = this->Members[a].size() + this->Members[b].size() <= maxTriangles;
+          double joinedCost = 0.0, joinedShare = 0.0;
+          auto accept = [&](const std::vector<double>& joinedUV) {
+            if (!priced)
+            {
+              return true;
+            }
+            FlatChart flat;
+            flat.UV = joinedUV;
+            joinedCost = packingCost(flat, joinedShare);
+            return joinedCost < cost[a] + cost[b];
+          };
+          if (this->Attach(a, b, accept))
+          {
+            grewIn[b] = round;
+            if (priced)
+            {
+              cost[b] = joinedCost;
+              gutterShare[b] = joinedShare;
+            }
+            ++attached;
+            break;
+          }
+        }
+      }
+      if (attached == attachedBefore)
+      {
+        break;
+      }
+    }
+    return attached;
+  }
+
+  // Attaches chart a to chart b when the rules above allow it and `accept` takes the union's
+  // uv (b's points, then a's others); a is emptied then.
+  template <typename Accept>
+  bool Attach(std::size_t a, std::size_t b, Accept&& accept)
+  {
+    const std::vector<SeamIndex>& small = this->Members[a];
+    FlatChart& large = this->Charts[b];
+    const auto self = static_cast<std::int32_t>(b);
+    // The shared edges, with the neighbour's local index of each end.
+    this->Held.clear();
+    this->Path.clear();
+    auto holdPoint = [this](SeamIndex point, std::int32_t local) {
+      for (const auto& held : this->Held)
+      {
+        if (held.first == point)
+        {
+          return;
+        }
+      }
+      this->Held.emplace_back(point, local);
+    };
+    for (const SeamIndex t : small)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const SeamIndex nb = this->Clean.Neighbour[3 * t + k];
+        if (nb < 0 || this->ChartOf[nb] != self)
+        {
+          continue;
+        }
+        const SeamIndex p = this->Clean.Triangles[t][k], q = this->Clean.Triangles[t][(k + 1) % 3];
+        const auto& corners = this->Clean.Triangles[nb];
+        const auto& local = large.Triangles[this->PositionOf[nb]];
+        for (int j = 0; j < 3; ++j)
+        {
+          if (corners[j] == p || corners[j] == q)
+          {
+            holdPoint(corners[j], local[j]);
+          }
+        }
+        this->Path.push_back({ p, q });
+      }
+    }
+    if (!this->OnePath())
+    {
+      return false;
+    }
+    // Every other point of the small chart must stay clear of the neighbour, and gets a new
+    // local index there (LocalOf holds both kinds meanwhile).
+    const auto firstNew = static_cast<std::int32_t>(large.Points.size());
+    this->Free.clear();
+    this->Corners.resize(small.size());
+    for (const auto& held : this->Held)
+    {
+      this->LocalOf[held.first] = held.second;
+    }
+    auto forget = [this]() {
+      for (const auto& held : this->Held)
+      {
+        this->LocalOf[held.first] = -1;
+      }
+      for (const SeamIndex p : this->Free)
+      {
+        this->LocalOf[p] = -1;
+      }
+    };
+    for (std::size_t i = 0; i < small.size(); ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const SeamIndex p = this->Clean.Triangles[small[i]][k];
+        if (this->LocalOf[p] < 0)
+        {
+          for (SeamIndex fan = this->FanStart[p]; fan < this->FanStart[p + 1]; ++fan)
+          {
+            if (this->ChartOf[this->Fans[fan]] == self)
+            {
+              forget();
+              return false; // touches the neighbour at a point alone: not a disk
+            }
+          }
+          this->LocalOf[p] = firstNew + static_cast<std::int32_t>(this->Free.size());
+          this->Free.push_back(p);
+        }
+        this->Corners[i][k] = this->LocalOf[p];
+      }
+    }
+    forget();
+    // The free points' uv go after the neighbour's (removed again when the attachment fails).
+    const std::size_t oldSize = large.UV.size();
+    large.UV.resize(oldSize + 2 * this->Free.size(), 0.0);
+    if (!this->Solve(small, large.UV, firstNew) || !this->Check(small, large, b) ||
+      !accept(large.UV))
+    {
+      large.UV.resize(oldSize);
+      return false;
+    }
+    for (std::size_t i = 0; i < small.size(); ++i)
+    {
+      const SeamIndex t = small[i];
+      this->PositionOf[t] = static_cast<std::int32_t>(large.Triangles.size());
+      this->ChartOf[t] = self;
+      large.Triangles.push_back(this->Corners[i]);
+      large.InputTriangles.push_back(this->Clean.InputTriangle[t]);
+      this->Grids[b].Add(large.UV, this->Corners[i], static_cast<std::int32_t>(large.Triangles.size() - 1));
+    }
+    large.Points.insert(large.Points.end(), this->Free.begin(), this->Free.end());
+    this->Members[b].insert(this->Members[b].end(), small.begin(), small.end());
+    this->Members[a].clear();
+    return true;
+  }
+
+private:
+  // The chart's uv triangles in cells of a hashed grid, for the triangles near a point; the few
+  // spanning more than MaxCells cells (next to much smaller ones) are kept in a list of their
+  // own, and a box that large is compared with every triangle, so no triangle costs more than
+  // MaxCells cells whatever the sizes.
+  struct Grid
+  {
+    static constexpr double MaxCells = 64.0;
+    double Cell = 0.0;
+    std::unordered_map<std::uint64_t, std::vector<std::int32_t>> Cells;
+    std::vector<std::int32_t> Large;
+
+    bool Spans(const double box[4]) const
+    {
+      return (std::floor(box[2] / this->Cell) - std::floor(box[0] / this->Cell) + 1.0) *
+        (std::floor(box[3] / this->Cell) - std::floor(box[1] / this->Cell) + 1.0) >
+        MaxCells;
+    }
+
+    template <typename Visit>
+    bool ForCells(const double box[4], Visit&& visit) const
+    {
+      const auto x0 = static_cast<std::int64_t>(std::floor(box[0] / this->Cell));
+      const auto y0 = static_cast<std::int64_t>(std::floor(box[1] / this->Cell));
+      const auto x1 = static_cast<std::int64_t>(std::floor(box[2] / this->Cell));
+      const auto y1 = static_cast<std::int64_t>(std::floor(box[3] / this->Cell));
+      for (std::int64_t x = x0; x <= x1; ++x)
+      {
+        for (std::int64_t y = y0; y <= y1; ++y)
+        {
+          const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) |
+            static_cast<std::uint32_t>(y);
+          if (!visit(key))
+          {
+            return false;
+          }
+        }
+      }
+      return true;
+    }
+
+    static void Box(const std::vector<double>& uv, const std::array<std::int32_t, 3>& tri, double box[4])
+    {
+      box[0] = std::min({ uv[2 * tri[0]], uv[2 * tri[1]], uv[2 * tri[2]] });
+      box[1] = std::min({ uv[2 * tri[0] + 1], uv[2 * tri[1] + 1], uv[2 * tri[2] + 1] });
+      box[2] = std::max({ uv[2 * tri[0]], uv[2 * tri[1]], uv[2 * tri[2]] });
+      box[3] = std::max({ uv[2 * tri[0] + 1], uv[2 * tri[1] + 1], uv[2 * tri[2] + 1] });
+    }
+
+    void Add(const std::vector<double>& uv, const std::array<std::int32_t, 3>& tri, std::int32_t index)
+    {
+      double box[4];
+      Box(uv, tri, box);
+      if (this->Spans(box))
+      {
+        this->Large.push_back(index);
+        return;
+      }
+      this->ForCells(box, [&](std::uint64_t key) {
+        this->Cells[key].push_back(index);
+        return true;
+      });
+    }
+  };
+
+  // The shared edges form one simple path (not a loop, not several runs).
+  bool OnePath()
+  {
+    const std::size_t edges = this->Path.size();
+    if (edges == 0 || this->Held.size() != edges + 1)
+    {
+      return false; // a point count other than edges + 1: a loop or several runs
+    }
+    // Points of degree one (the ends) and two; then a walk from one end must take every edge.
+    this->Degree.assign(this->Held.size(), 0);
+    auto indexOf = [this](SeamIndex p) {
+      for (std::size_t h = 0; h < this->Held.size(); ++h)
+      {
+        if (this->Held[h].first == p)
+        {
+          return h;
+        }
+      }
+      return this->Held.size();
+    };
+    for (const auto& edge : this->Path)
+    {
+      ++this->Degree[indexOf(edge[0])];
+      ++this->Degree[indexOf(edge[1])];
+    }
+    SeamIndex end = -1;
+    for (std::size_t h = 0; h < this->Held.size(); ++h)
+    {
+      if (this->Degree[h] > 2)
+      {
+        return false;
+      }
+      end = this->Degree[h] == 1 ? this->Held[h].first : end;
+    }
+    if (end < 0)
+    {
+      return false;
+    }
+    this->Walked.assign(edges, 0);
+    std::size_t walked = 0;
+    for (SeamIndex at = end;;)
+    {
+      std::size_t next = edges;
+      for (std::size_t e = 0; e < edges && next == edges; ++e)
+      {
+        next = !this->Walked[e] && (this->Path[e][0] == at || this->Path[e][1] == at) ? e : edges;
+      }
+      if (next == edges)
+      {
+        break;
+      }
+      this->Walked[next] = 1;
+      ++walked;
+      at = this->Path[next][0] == at ? this->Path[next][1] : this->Path[next][0];
+    }
+    return walked == edges;
+  }
+
+  // The conformal map of the small chart's triangles for the free points (local indices from
+  // firstNew on in uv), the held ones fixed: a small sparse least-squares system.
+  bool Solve(const std::vector<SeamIndex>& small, std::vector<double>& uv, std::int32_t firstNew)
+  {
+    const auto numFree = static_cast<Eigen::Index>(2 * this->Free.size());
+    if (numFree == 0)
+    {
+      return true;
+    }
+    this->Triplets.clear();
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(numFree);
+    for (std::size_t i = 0; i < small.size(); ++i)
+    {
+      const Element element = FlatElementOf(this->Clean, small[i]);
+      const double weight = std::sqrt(element.Area);
+      double row1[6], row2[6];
+      Eigen::Index column[6];
+      for (int j = 0; j < 3; ++j)
+      {
+        // Residuals u_x - v_y and u_y + v_x of the Cauchy-Riemann equations (as Conformal).
+        row1[2 * j] = weight * element.Gx[j];
+        row1[2 * j + 1] = -weight * element.Gy[j];
+        row2[2 * j] = weight * element.Gy[j];
+        row2[2 * j + 1] = weight * element.Gx[j];
+        const std::int32_t local = this->Corners[i][j];
+        column[2 * j] = local >= firstNew ? 2 * (local - firstNew) : -1;
+        column[2 * j + 1] = local >= firstNew ? 2 * (local - firstNew) + 1 : -1;
+      }
+      for (int r = 0; r < 6; ++r)
+      {
+        if (column[r] < 0)
+        {
+          continue;
+        }
+        for (int c = 0; c < 6; ++c)
+        {
+          const double q = row1[r] * row1[c] + row2[r] * row2[c];
+          if (column[c] >= 0)
+          {
+            this->Triplets.emplace_back(column[r], column[c], q);
+          }
+          else
+          {
+            rhs[column[r]] -= q * uv[2 * this->Corners[i][c / 2] + c % 2];
+          }
+        }
+      }
+    }
+    // Most small charts have a handful of free points: a dense factorization is cheaper there
+    // than the sparse one's ordering and analysis.
+    Eigen::VectorXd solution;
+    if (numFree <= 64)
+    {
+      Eigen::MatrixXd matrix = Eigen::MatrixXd::Zero(numFree, numFree);
+      for (const auto& entry : this->Triplets)
+      {
+        matrix(entry.row(), entry.col()) += entry.value();
+      }
+      const Eigen::LLT<Eigen::MatrixXd> solver(matrix);
+      if (solver.info() != Eigen::Success)
+      {
+        return false;
+      }
+      solution = solver.solve(rhs);
+    }
+    else
+    {
+      Eigen::SparseMatrix<double> matrix(numFree, numFree);
+      matrix.setFromTriplets(this->Triplets.begin(), this->Triplets.end());
+      const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(matrix);
+      if (solver.info() != Eigen::Success)
+      {
+        return false;
+      }
+      solution = solver.solve(rhs);
+    }
+    for (Eigen::Index k = 0; k < numFree; ++k)
+    {
+      if (!std::isfinite(solution[k]))
+      {
+        return false;
+      }
+      uv[2 * static_cast<std::size_t>(firstNew) + k] = solution[k];
+    }
+    return true;
+  }
+
+  // The attached triangles: not flipped or (nearly) empty, stretched within the merge limits,
+  // and clear of each other and of the neighbour's triangles.
+  bool Check(const std::vector<SeamIndex>& small, const FlatChart& large, std::size_t b)
+  {
+    const std::vector<double>& uv = large.UV;
+    double weightedL2 = 0.0, area = 0.0;
+    const double maxLinfSquared = this->Options.MergeMaxLinf * this->Options.MergeMaxLinf;
+    for (std::size_t i = 0; i < small.size(); ++i)
+    {
+      const auto& tri = this->Corners[i];
+      const double u[3] = { uv[2 * tri[0]], uv[2 * tri[1]], uv[2 * tri[2]] };
+      const double v[3] = { uv[2 * tri[0] + 1], uv[2 * tri[1] + 1], uv[2 * tri[2] + 1] };
+      const double signedArea = 0.5 * ((u[1] - u[0]) * (v[2] - v[0]) - (u[2] - u[0]) * (v[1] - v[0]));
+      if (!(signedArea > 1e-9 * this->Clean.Area[small[i]]))
+      {
+        return false;
+      }
+      const Element element = FlatElementOf(this->Clean, small[i]);
+      const TriangleStretch stretch = StretchOfTriangle(element, u, v);
+      if (!(stretch.LinfSquared <= maxLinfSquared))
+      {
+        return false;
+      }
+      weightedL2 += element.Area * stretch.L2Squared;
+      area += element.Area;
+    }
+    if (!(weightedL2 <= area * this->Options.MergeMaxStretch * this->Options.MergeMaxStretch))
+    {
+      return false;
+    }
+    Grid& grid = this->Grids[b];
+    if (grid.Cell == 0.0)
+    {
+      // Cells about twice the mean triangle's size.
+      double flat = 0.0;
+      for (const auto& tri : large.Triangles)
+      {
+        flat += std::abs((uv[2 * tri[1]] - uv[2 * tri[0]]) * (uv[2 * tri[2] + 1] - uv[2 * tri[0] + 1]) -
+          (uv[2 * tri[1] + 1] - uv[2 * tri[0] + 1]) * (uv[2 * tri[2]] - uv[2 * tri[0]]));
+      }
+      grid.Cell = 2.0 * std::sqrt(0.5 * flat / static_cast<double>(large.Triangles.size()));
+      if (!(grid.Cell > 0.0) || !std::isfinite(grid.Cell))
+      {
+        return false;
+      }
+      for (std::size_t i = 0; i < large.Triangles.size(); ++i)
+      {
+        grid.Add(uv, large.Triangles[i], static_cast<std::int32_t>(i));
+      }
+    }
+    // Boxes first: most pairs are far apart.
+    SeamIndex first[3], second[3];
+    this->Boxes.resize(small.size());
+    auto apart = [](const std::array<double, 4>& x, const std::array<double, 4>& y) {
+      return x[2] <= y[0] || y[2] <= x[0] || x[3] <= y[1] || y[3] <= x[1];
+    };
+    for (std::size_t i = 0; i < small.size(); ++i)
+    {
+      std::array<double, 4>& box = this->Boxes[i];
+      Grid::Box(uv, this->Corners[i], box.data());
+      std::copy(this->Corners[i].begin(), this->Corners[i].end(), first);
+      for (std::size_t j = 0; j < i; ++j)
+      {
+        std::copy(this->Corners[j].begin(), this->Corners[j].end(), second);
+        if (!apart(box, this->Boxes[j]) && InteriorsIntersect(uv.data(), first, second))
+        {
+          return false;
+        }
+      }
+      auto clearOf = [&](const std::vector<std::int32_t>& others) {
+        for (const std::int32_t other : others)
+        {
+          std::array<double, 4> otherBox;
+          Grid::Box(uv, large.Triangles[other], otherBox.data());
+          std::copy(large.Triangles[other].begin(), large.Triangles[other].end(), second);
+          if (!apart(box, otherBox) && InteriorsIntersect(uv.data(), first, second))
+          {
+            return false;
+          }
+        }
+        return true;
+      };
+      bool clear = clearOf(grid.Large);
+      if (clear && grid.Spans(box.data()))
+      {
+        this->Everyone.resize(large.Triangles.size());
+        std::iota(this->Everyone.begin(), this->Everyone.end(), 0);
+        clear = clearOf(this->Everyone);
+      }
+      else if (clear)
+      {
+        clear = grid.ForCells(box.data(), [&](std::uint64_t key) {
+          const auto cell = grid.Cells.find(key);
+          return cell == grid.Cells.end() || clearOf(cell->second);
+        });
+      }
+      if (!clear)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  const CleanMesh& Clean;
+  const AtlasOptions& Options;
+  std::vector<FlatChart>& Charts;
+  std::vector<std::vector<SeamIndex>>& Members;
+  std::vector<std::int32_t>& ChartOf;
+  std::vector<std::int32_t> PositionOf; // per kept triangle, its index in its chart
+  std::vector<std::int32_t> LocalOf;    // per point, its local index in b during Attach (or -1)
+  std::vector<SeamIndex> FanStart, Fans;
+  std::vector<Grid> Grids; // per chart, made when a chart is first attached to
+  // Scratch of Attach.
+  std::vector<std::pair<SeamIndex, std::int32_t>> Held; // shared point, its local index in b
+  std::vector<std::array<SeamIndex, 2>> Path;           // shared edges
+  std::vector<SeamIndex> Free;                          // the small chart's other points
+  std::vector<std::array<std::int32_t, 3>> Corners;     // the small chart's triangles in b
+  std::vector<int> Degree;
+  std::vector<char> Walked;
+  std::vector<Eigen::Triplet<double>> Triplets;
+  std::vector<std::array<double, 4>> Boxes; // the small chart's triangles' uv boxes
+  std::vector<std::int32_t> Everyone;       // 0 .. the neighbour's triangle count
+};
+
+} // namespace
+
+SeamIndex AttachSmallCharts(const CleanMesh& clean, const AtlasOptions& options,
+  std::size_t maxTriangles, std::vector<FlatChart>& charts,
+  std::vector<std::vector<SeamIndex>>& members, std::vector<std::int32_t>& chartOf,
+  std::vector<double>& cost, std::vector<double>& gutterShare,
+  const std::function<double(const FlatChart&, double&)>& packingCost)
+{
+  ChartAttacher attacher(clean, options, charts, members, chartOf);
+  return attacher.AttachAll(maxTriangles, cost, gutterShare, packingCost);
+}
+
+} // namespace atlas
+} // namespace txk
