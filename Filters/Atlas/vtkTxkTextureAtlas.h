@@ -11,6 +11,10 @@
  *    that integer cell array; MaxCharts, MaxChartArea and MaxChartTriangles limit the count and size
  *    of charts;
  *  - every chart is a topological disk (charts that are not are split);
+ *  - few small charts where their gutters cost much: flattened neighbours are merged, and
+ *    charts of up to 128 triangles are attached to a larger neighbour by extending its map over
+ *    them, within the same stretch limits (a noisy MRI isosurface: 17,305 -> 8,007 charts;
+ *    see txk/Atlas.h, step 5);
  *  - no flipped triangle: a chart whose conformal map flips or overlaps itself is projected to
  *    its plane when that is clean, and split otherwise; RigidIterations > 0 refines the
  *    conformal maps toward isometry (as-rigid-as-possible);
