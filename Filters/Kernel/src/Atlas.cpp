@@ -1020,7 +1020,8 @@ double GutterShareOf(const std::vector<atlas::FlatChart>& charts, double density
 // merge again (up to 4 passes, while a pass saves 0.5% of the cost); merges saving under 5% in
 // all are undone. The flattening of the unions tried is bounded by half the triangle count
 // plus 20000 triangles, and each union by 500 triangles, so the step stays linear in the mesh.
-// When merging is tried, *before gets the charts as they were.
+// Then small charts are attached to a neighbour (AttachSmallCharts; *attached counts them,
+// among the merges returned). When merging is tried, *before gets the charts as they were.
 SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& options,
   double gutterTexels, ChartWorker& worker, std::vector<atlas::FlatChart>& charts,
   std::vector<std::vector<SeamIndex>>& members, std::vector<atlas::FlatChart>* before,
