@@ -1550,6 +1550,16 @@ TEST(Atlas, SmallChartsAreAttachedToALargeNeighbour)
   {
     EXPECT_NE(attached.ChartOfTriangle[other], gridChart); // the long fin and the wall
   }
+  // The attachments honour the merge limits: the fins unfold with an Linf of exactly 1, so
+  // they pass 1.001 and fail 0.999.
+  options.MergeMaxLinf = 1.001;
+  EXPECT_EQ(txk::ComputeAtlas(mesh.View(), options).Attached, 24);
+  options.MergeMaxLinf = 0.999;
+  const txk::AtlasResult strict = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, strict);
+  EXPECT_EQ(strict.Attached, 0);
+  EXPECT_EQ(strict.NumberOfCharts, 27);
+  options.MergeMaxLinf = txk::AtlasOptions().MergeMaxLinf;
   // Without merging the 25 fins are charts of their own (measured: the same texel density to
   // 0.03%, the packer fits the fins into gaps either way).
   options.MergeFlattenedCharts = false;
