@@ -53,6 +53,23 @@
           refinement that would flip or overlap a triangle, or stretch the chart further, is not
           kept.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MergeCharts" command="SetMergeCharts" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Merge flattened charts with their neighbours, and attach small charts to a
+          larger neighbour, where the gutters take a large share of the atlas: fewer charts and a
+          denser atlas for a little more distortion, within MergeMaxStretch and
+          MergeMaxLinf.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MergeMaxStretch" command="SetMergeMaxStretch" number_of_elements="1" default_values="1.04">
+        <DoubleRangeDomain name="range" min="1" max="100"/>
+        <Documentation>Largest L2 stretch of a merged chart, or of the triangles attached to a
+          chart.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MergeMaxLinf" command="SetMergeMaxLinf" number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>Largest Linf stretch of a triangle of a merged chart, or of a triangle
+          attached to a chart.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="RespectFeatureEdges" command="SetRespectFeatureEdges" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Never let a chart cross an edge sharper than FeatureAngle.</Documentation>

@@ -231,6 +231,9 @@ void vtkTxkTextureAtlas::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxChartArea: " << this->MaxChartArea << "\n";
   os << indent << "MaxChartTriangles: " << this->MaxChartTriangles << "\n";
   os << indent << "RigidIterations: " << this->RigidIterations << "\n";
+  os << indent << "MergeCharts: " << this->MergeCharts << "\n";
+  os << indent << "MergeMaxStretch: " << this->MergeMaxStretch << "\n";
+  os << indent << "MergeMaxLinf: " << this->MergeMaxLinf << "\n";
   os << indent << "RespectFeatureEdges: " << this->RespectFeatureEdges << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "MaterialArrayName: "
@@ -356,6 +359,9 @@ int vtkTxkTextureAtlas::RequestData(
   options.MaxCharts = this->MaxCharts;
   options.MaxChartTriangles = this->MaxChartTriangles;
   options.RigidIterations = this->RigidIterations;
+  options.MergeFlattenedCharts = this->MergeCharts;
+  options.MergeMaxStretch = this->MergeMaxStretch;
+  options.MergeMaxLinf = this->MergeMaxLinf;
   options.Resolution = this->Resolution;
   options.MaxPackingGrid = this->MaxPackingGrid;
   options.MipLevels = this->MipLevels;

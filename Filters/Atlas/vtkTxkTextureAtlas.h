@@ -117,6 +117,21 @@ public:
   ///@}
 
   ///@{
+  /// Whether flattened charts are merged with their neighbours, and small charts attached to a
+  /// larger neighbour, where the charts' gutters take a large share of the atlas (on): fewer
+  /// charts and a denser atlas for a little more distortion, bounded by MergeMaxStretch (the
+  /// L2 stretch of a merged chart or of the attached triangles, 1.04) and MergeMaxLinf (the
+  /// Linf stretch of each of their triangles, 2). Off, the charts stay as flattened.
+  vtkSetMacro(MergeCharts, bool);
+  vtkGetMacro(MergeCharts, bool);
+  vtkBooleanMacro(MergeCharts, bool);
+  vtkSetClampMacro(MergeMaxStretch, double, 1.0, 100.0);
+  vtkGetMacro(MergeMaxStretch, double);
+  vtkSetClampMacro(MergeMaxLinf, double, 1.0, 1000.0);
+  vtkGetMacro(MergeMaxLinf, double);
+  ///@}
+
+  ///@{
   /// Whether sharp edges (dihedral angle above FeatureAngle degrees, default 60) are chart
   /// boundaries (off).
   vtkSetMacro(RespectFeatureEdges, bool);
@@ -203,6 +218,9 @@ private:
   double MaxChartArea = 0.0;
   int MaxChartTriangles = 20000;
   int RigidIterations = 0;
+  bool MergeCharts = true;
+  double MergeMaxStretch = 1.04;
+  double MergeMaxLinf = 2.0;
   bool RespectFeatureEdges = false;
   double FeatureAngle = 60.0;
   char* MaterialArrayName = nullptr;

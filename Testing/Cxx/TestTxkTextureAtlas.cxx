@@ -266,6 +266,47 @@ TEST(TxkTextureAtlas, ManyChartsWarnThatGuttersCapTheUtilization)
   EXPECT_TRUE(quiet.Warnings().empty());
 }
 
+TEST(TxkTextureAtlas, MergeChartsJoinsFoldedPairs)
+{
+  // 300 hinges (two right triangles folded at 90 degrees along a leg), far apart, at 256 x 256:
+  // each triangle is a chart, and where gutters cost this much each hinge's two merge into one
+  // flat chart; MergeCharts off keeps them apart.
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  for (int k = 0; k < 300; ++k)
+  {
+    const double x = 3.0 * (k % 20), y = 3.0 * (k / 20);
+    const vtkIdType a = points->InsertNextPoint(x, y, 0), b = points->InsertNextPoint(x + 1, y, 0),
+                    c = points->InsertNextPoint(x, y + 1, 0), d = points->InsertNextPoint(x, y, 1);
+    const vtkIdType first[3] = { a, b, c }, second[3] = { a, c, d };
+    polys->InsertNextCell(3, first);
+    polys->InsertNextCell(3, second);
+  }
+  vtkNew<vtkPolyData> hinges;
+  hinges->SetPoints(points);
+  hinges->SetPolys(polys);
+  vtkNew<vtkTxkTextureAtlas> atlas;
+  atlas->SetInputData(hinges);
+  atlas->SetResolution(256);
+  atlas->Update();
+  EXPECT_TRUE(atlas->GetMergeCharts());
+  EXPECT_EQ(atlas->GetNumberOfCharts(), 300);
+  EXPECT_EQ(atlas->GetNumberOfFlippedTriangles(), 0);
+  EXPECT_EQ(atlas->GetNumberOfOverlaps(), 0);
+  EXPECT_NEAR(atlas->GetL2Stretch(), 1.0, 1e-9); // unfolded flat
+  const double merged = atlas->GetUtilization();
+  atlas->MergeChartsOff();
+  atlas->Update();
+  EXPECT_EQ(atlas->GetNumberOfCharts(), 600);
+  EXPECT_EQ(atlas->GetNumberOfOverlaps(), 0);
+  EXPECT_GT(merged, atlas->GetUtilization());
+  // The limits are clamped to at least 1 (no merge can stretch less).
+  atlas->SetMergeMaxStretch(0.5);
+  atlas->SetMergeMaxLinf(0.5);
+  EXPECT_EQ(atlas->GetMergeMaxStretch(), 1.0);
+  EXPECT_EQ(atlas->GetMergeMaxLinf(), 1.0);
+}
+
 TEST(TxkTextureAtlas, QuadsAreTriangulatedIntoOneUndistortedChart)
 {
   vtkNew<vtkPlaneSource> plane;

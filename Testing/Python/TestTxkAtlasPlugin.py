@@ -122,9 +122,22 @@ if os.path.exists(spider_path):
     check(spider_charts < spider_triangles / 5 and spider_use >= 0.65,
           "spider.obj as read: %d charts for %d triangles, utilization %.3f"
           % (spider_charts, spider_triangles, spider_use))
+    def spider_count():
+        spider_atlas.UpdatePipeline()
+        field = servermanager.Fetch(spider_atlas).GetFieldData()
+        return field.GetArray("AtlasChartCount").GetValue(0), field.GetArray("AtlasL2Stretch").GetValue(0)
+    # Merging and attaching small charts, and the stretch they may add.
+    spider_atlas.MergeCharts = 0
+    unmerged_charts, unmerged_l2 = spider_count()
+    spider_atlas.MergeCharts = 1
+    spider_atlas.MergeMaxStretch = 1.0
+    strict_charts, strict_l2 = spider_count()
+    spider_atlas.MergeMaxStretch = 1.04
+    check(unmerged_charts > spider_charts and strict_charts > spider_charts,
+          "spider charts: %d merged, %d unmerged, %d with MergeMaxStretch 1 (L2 %.4f, %.4f)"
+          % (spider_charts, unmerged_charts, strict_charts, unmerged_l2, strict_l2))
     spider_atlas.MergeCoincidentPoints = 0
-    spider_atlas.UpdatePipeline()
-    apart = servermanager.Fetch(spider_atlas).GetFieldData().GetArray("AtlasChartCount").GetValue(0)
+    apart, _ = spider_count()
     check(apart > spider_charts, "MergeCoincidentPoints off: %d charts" % apart)
 else:
     print("skipped: %s is missing (install assimp-testmodels)" % spider_path)
