@@ -29,6 +29,7 @@ namespace
 {
 
 using atlas::CleanMesh;
+using atlas::ConformalElementMatrix;
 using atlas::CountSharedEdges;
 using atlas::Element;
 using atlas::FlatElementOf;
@@ -707,18 +708,8 @@ public:
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(numFree);
     for (std::size_t i = 0; i < chart.size(); ++i)
     {
-      const Element element = this->FlatElement(chart, i);
-      const double weight = std::sqrt(element.Area);
-      double row1[6], row2[6];
-      for (int j = 0; j < 3; ++j)
-      {
-        const double gx = element.Gx[j], gy = element.Gy[j];
-        // Residuals u_x - v_y and u_y + v_x of the Cauchy-Riemann equations.
-        row1[2 * j] = weight * gx;
-        row1[2 * j + 1] = -weight * gy;
-        row2[2 * j] = weight * gy;
-        row2[2 * j + 1] = weight * gx;
-      }
+      double q[6][6];
+      ConformalElementMatrix(this->FlatElement(chart, i), q);
       std::int32_t unknown[6];
       for (int j = 0; j < 3; ++j)
       {
@@ -734,15 +725,14 @@ public:
         }
         for (int c = 0; c < 6; ++c)
         {
-          const double q = row1[r] * row1[c] + row2[r] * row2[c];
           const std::int32_t cc = column[unknown[c]];
           if (cc >= 0)
           {
-            triplets.emplace_back(cr, cc, q);
+            triplets.emplace_back(cr, cc, q[r][c]);
           }
           else
           {
-            rhs[cr] -= q * pinnedValue[unknown[c]];
+            rhs[cr] -= q[r][c] * pinnedValue[unknown[c]];
           }
         }
       }

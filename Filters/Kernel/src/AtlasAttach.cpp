@@ -246,6 +246,12 @@ public:
       }
     }
     forget();
+    // The small chart's triangles in their own planes, for the solve and the check.
+    this->Elements.resize(small.size());
+    for (std::size_t i = 0; i < small.size(); ++i)
+    {
+      this->Elements[i] = FlatElementOf(this->Clean, small[i]);
+    }
     // The free points' uv go after the neighbour's (removed again when the attachment fails).
     const std::size_t oldSize = large.UV.size();
     large.UV.resize(oldSize + 2 * this->Free.size(), 0.0);
@@ -406,17 +412,11 @@ private:
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(numFree);
     for (std::size_t i = 0; i < small.size(); ++i)
     {
-      const Element element = FlatElementOf(this->Clean, small[i]);
-      const double weight = std::sqrt(element.Area);
-      double row1[6], row2[6];
+      double q[6][6];
+      ConformalElementMatrix(this->Elements[i], q);
       Eigen::Index column[6];
       for (int j = 0; j < 3; ++j)
       {
-        // Residuals u_x - v_y and u_y + v_x of the Cauchy-Riemann equations (as Conformal).
-        row1[2 * j] = weight * element.Gx[j];
-        row1[2 * j + 1] = -weight * element.Gy[j];
-        row2[2 * j] = weight * element.Gy[j];
-        row2[2 * j + 1] = weight * element.Gx[j];
         const std::int32_t local = this->Corners[i][j];
         column[2 * j] = local >= firstNew ? 2 * (local - firstNew) : -1;
         column[2 * j + 1] = local >= firstNew ? 2 * (local - firstNew) + 1 : -1;
@@ -429,14 +429,13 @@ private:
         }
         for (int c = 0; c < 6; ++c)
         {
-          const double q = row1[r] * row1[c] + row2[r] * row2[c];
           if (column[c] >= 0)
           {
-            this->Triplets.emplace_back(column[r], column[c], q);
+            this->Triplets.emplace_back(column[r], column[c], q[r][c]);
           }
           else
           {
-            rhs[column[r]] -= q * uv[2 * this->Corners[i][c / 2] + c % 2];
+            rhs[column[r]] -= q[r][c] * uv[2 * this->Corners[i][c / 2] + c % 2];
           }
         }
       }
@@ -497,7 +496,7 @@ private:
       {
         return false;
       }
-      const Element element = FlatElementOf(this->Clean, small[i]);
+      const Element& element = this->Elements[i];
       const TriangleStretch stretch = StretchOfTriangle(element, u, v);
       if (!(stretch.LinfSquared <= maxLinfSquared))
       {
@@ -598,6 +597,7 @@ private:
   std::vector<std::array<SeamIndex, 2>> Path;           // shared edges
   std::vector<SeamIndex> Free;                          // the small chart's other points
   std::vector<std::array<std::int32_t, 3>> Corners;     // the small chart's triangles in b
+  std::vector<Element> Elements;                        // and in their own planes
   std::vector<int> Degree;
   std::vector<char> Walked;
   std::vector<Eigen::Triplet<double>> Triplets;

@@ -104,6 +104,30 @@ inline Element FlatElementOf(const CleanMesh& clean, SeamIndex t)
   return element;
 }
 
+// The triangle's share of the least-squares conformal energy, over its unknowns u0, v0, u1, v1,
+// u2, v2: q[r][c] = a_r a_c + b_r b_c, where a and b weigh the residuals u_x - v_y and
+// u_y + v_x of the Cauchy-Riemann equations by the square root of the area.
+inline void ConformalElementMatrix(const Element& element, double q[6][6])
+{
+  const double weight = std::sqrt(element.Area);
+  double row1[6], row2[6];
+  for (int j = 0; j < 3; ++j)
+  {
+    const double gx = element.Gx[j], gy = element.Gy[j];
+    row1[2 * j] = weight * gx;
+    row1[2 * j + 1] = -weight * gy;
+    row2[2 * j] = weight * gy;
+    row2[2 * j + 1] = weight * gx;
+  }
+  for (int r = 0; r < 6; ++r)
+  {
+    for (int c = 0; c < 6; ++c)
+    {
+      q[r][c] = row1[r] * row1[c] + row2[r] * row2[c];
+    }
+  }
+}
+
 // Sander et al.'s stretch of a triangle's flattening, from the Jacobian J of surface to uv
 // (element gradients times the corners' uv) with singular values s1 >= s2 (those of uv to
 // surface are their inverses): L2^2 = (s1^2 + s2^2) / (2 det^2) and Linf^2 = 1 / s2^2. Both are
