@@ -53,6 +53,12 @@
           refinement that would flip or overlap a triangle, or stretch the chart further, is not
           kept.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MaxChartStretch" command="SetMaxChartStretch" number_of_elements="1" default_values="1.5">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Largest L2 stretch of a flattened chart (0: no limit, else at least 1): a
+          chart stretched further, as charts far from flat are, is split in two and its pieces
+          flattened again.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MergeCharts" command="SetMergeCharts" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Merge flattened charts with their neighbours, and attach small charts to a

@@ -231,6 +231,7 @@ void vtkTxkTextureAtlas::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxChartArea: " << this->MaxChartArea << "\n";
   os << indent << "MaxChartTriangles: " << this->MaxChartTriangles << "\n";
   os << indent << "RigidIterations: " << this->RigidIterations << "\n";
+  os << indent << "MaxChartStretch: " << this->MaxChartStretch << "\n";
   os << indent << "MergeCharts: " << this->MergeCharts << "\n";
   os << indent << "MergeMaxStretch: " << this->MergeMaxStretch << "\n";
   os << indent << "MergeMaxLinf: " << this->MergeMaxLinf << "\n";
@@ -359,6 +360,7 @@ int vtkTxkTextureAtlas::RequestData(
   options.MaxCharts = this->MaxCharts;
   options.MaxChartTriangles = this->MaxChartTriangles;
   options.RigidIterations = this->RigidIterations;
+  options.MaxChartStretch = this->MaxChartStretch;
   options.MergeFlattenedCharts = this->MergeCharts;
   options.MergeMaxStretch = this->MergeMaxStretch;
   options.MergeMaxLinf = this->MergeMaxLinf;

@@ -117,6 +117,15 @@ public:
   ///@}
 
   ///@{
+  /// Largest L2 stretch of a flattened chart (1.5; 0: no limit, else at least 1): a chart
+  /// stretched further (a conformal map shrinks parts of a chart far from flat, as charts grown
+  /// with a wide normal limit or for MaxCharts are) is split in two and its pieces flattened
+  /// again.
+  vtkSetMacro(MaxChartStretch, double);
+  vtkGetMacro(MaxChartStretch, double);
+  ///@}
+
+  ///@{
   /// Whether flattened charts are merged with their neighbours, and small charts attached to a
   /// larger neighbour, where the charts' gutters take a large share of the atlas (on): fewer
   /// charts and a denser atlas for a little more distortion, bounded by MergeMaxStretch (the
@@ -218,6 +227,7 @@ private:
   double MaxChartArea = 0.0;
   int MaxChartTriangles = 20000;
   int RigidIterations = 0;
+  double MaxChartStretch = 1.5;
   bool MergeCharts = true;
   double MergeMaxStretch = 1.04;
   double MergeMaxLinf = 2.0;

@@ -502,12 +502,12 @@ int main(int argc, char* argv[])
       e.Area, 100.0 * e.Utilization, static_cast<long long>(e.Flipped),
       static_cast<long long>(e.OverlappingPairs), input.Anchor.c_str());
     std::printf("%-20s   repair: %lld merged points, %lld bad, %lld degenerate, %lld duplicate; %lld non-manifold and %lld "
-                "inconsistent edges; splits: %lld disk, %lld flip/overlap, %lld low fill; %lld planar fallbacks; %lld merges (%lld by attaching)\n",
+                "inconsistent edges; splits: %lld disk, %lld flip/overlap, %lld low fill, %lld stretch; %lld planar fallbacks; %lld merges (%lld by attaching)\n",
       "", static_cast<long long>(result.MergedPoints), static_cast<long long>(result.DroppedBadIndex),
       static_cast<long long>(result.DroppedDegenerate), static_cast<long long>(result.DroppedDuplicate),
       static_cast<long long>(result.NonManifoldEdges), static_cast<long long>(result.InconsistentEdges),
       static_cast<long long>(result.DiskSplits), static_cast<long long>(result.FlipSplits),
-      static_cast<long long>(result.FillSplits),
+      static_cast<long long>(result.FillSplits), static_cast<long long>(result.StretchSplits),
       static_cast<long long>(result.PlanarFallbacks), static_cast<long long>(result.FlatMerges),
       static_cast<long long>(result.Attached));
     std::fflush(stdout);

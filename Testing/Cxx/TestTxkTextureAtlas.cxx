@@ -22,9 +22,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <set>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -516,7 +518,56 @@ TEST(TxkTextureAtlas, BadInputGivesOneErrorAndAnEmptyOutput)
     atlas->Update();
     EXPECT_EQ(messages.Errors().size(), 1U) << messages.AllErrors();
     EXPECT_EQ(atlas->GetOutput()->GetNumberOfCells(), 0);
+    atlas->SetMaterialArrayName(nullptr);
   }
+  {
+    // No chart has an L2 stretch under 1.
+    TxkMessageCatcher messages;
+    atlas->SetInputData(Sphere(8, 6));
+    atlas->SetMaxChartStretch(0.5);
+    atlas->Update();
+    EXPECT_EQ(messages.Errors().size(), 1U) << messages.AllErrors();
+    EXPECT_NE(messages.AllErrors().find("stretch"), std::string::npos) << messages.AllErrors();
+    EXPECT_EQ(atlas->GetOutput()->GetNumberOfCells(), 0);
+  }
+}
+
+// A sphere without its southern cap, charted with a normal limit of 179 degrees: one chart far
+// from flat, whose conformal map shrinks its southern part. MaxChartStretch (1.5) splits it
+// until every chart is within the limit; 0 keeps the one stretched chart.
+TEST(TxkTextureAtlas, MaxChartStretchSplitsChartsFarFromFlat)
+{
+  vtkNew<vtkSphereSource> cap;
+  cap->SetThetaResolution(48);
+  cap->SetPhiResolution(24);
+  cap->SetEndPhi(160.0);
+  vtkNew<vtkTxkTextureAtlas> atlas;
+  atlas->SetInputConnection(cap->GetOutputPort());
+  atlas->SetMaxNormalDeviation(179.0);
+  EXPECT_EQ(atlas->GetMaxChartStretch(), 1.5);
+  auto largestChartStretch = [&atlas]() {
+    vtkDataArray* l2 = atlas->GetOutput()->GetFieldData()->GetArray("ChartL2Stretch");
+    EXPECT_NE(l2, nullptr);
+    return l2 ? l2->GetRange(0)[1] : 0.0;
+  };
+  TxkMessageCatcher messages;
+  atlas->SetMaxChartStretch(0.0);
+  atlas->Update();
+  const int looseCharts = atlas->GetNumberOfCharts();
+  const double looseL2 = atlas->GetL2Stretch(), looseLargest = largestChartStretch();
+  EXPECT_GT(looseLargest, 1.5);
+  atlas->SetMaxChartStretch(1.5);
+  atlas->Update();
+  EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+  EXPECT_GT(atlas->GetNumberOfCharts(), looseCharts);
+  EXPECT_LE(largestChartStretch(), 1.5);
+  EXPECT_LT(atlas->GetL2Stretch(), looseL2);
+  EXPECT_EQ(atlas->GetNumberOfFlippedTriangles(), 0);
+  EXPECT_EQ(atlas->GetNumberOfOverlaps(), 0);
+  std::printf("capless sphere at 179 degrees: %d charts, L2 %.3f (largest %.3f) without the "
+              "limit; %d charts, L2 %.3f (largest %.3f) with 1.5\n",
+    looseCharts, looseL2, looseLargest, atlas->GetNumberOfCharts(), atlas->GetL2Stretch(),
+    largestChartStretch());
 }
 
 // Charts are flattened on vtkSMPTools' threads: three STDThread threads give the sequential

@@ -953,6 +953,48 @@ TEST(Atlas, MaxChartsWidensTheNormalLimit)
   EXPECT_LT(few.NumberOfCharts, many.NumberOfCharts);
 }
 
+// A sphere without its north cap is a disk but far from flat. Grown as one chart (a normal
+// limit of 179 degrees), its conformal map shrinks the southern half to a speck: without the
+// stretch limit it stays one chart with a large L2 stretch. With it, the chart is split until
+// every piece is within the limit.
+TEST(Atlas, ChartsStretchedPastTheLimitAreSplit)
+{
+  Mesh mesh = UVSphere(24, 48);
+  Mesh capless;
+  capless.Points = mesh.Points;
+  for (std::size_t t = 0; t < mesh.Triangles.size(); t += 3)
+  {
+    if (mesh.Triangles[t] != 0 && mesh.Triangles[t + 1] != 0 && mesh.Triangles[t + 2] != 0)
+    {
+      capless.AddTriangle(mesh.Triangles[t], mesh.Triangles[t + 1], mesh.Triangles[t + 2]);
+    }
+  }
+  txk::AtlasOptions options;
+  options.MaxNormalDeviationDegrees = 179.0;
+  options.TryTighterCharts = false; // one chart set: the one grown with 179 degrees
+  options.MaxChartStretch = 0.0;
+  const txk::AtlasResult loose = txk::ComputeAtlas(capless.View(), options);
+  ExpectValidAtlas(capless, loose);
+  EXPECT_EQ(loose.StretchSplits, 0);
+  EXPECT_EQ(loose.NumberOfCharts, 1);
+  EXPECT_GT(loose.Evaluation.L2, 3.0);
+  options.MaxChartStretch = 1.5;
+  const txk::AtlasResult split = txk::ComputeAtlas(capless.View(), options);
+  ExpectValidAtlas(capless, split);
+  EXPECT_GE(split.StretchSplits, 1);
+  EXPECT_GT(split.NumberOfCharts, 1);
+  ASSERT_EQ(split.Evaluation.Charts.size(), static_cast<std::size_t>(split.NumberOfCharts));
+  for (const auto& chart : split.Evaluation.Charts)
+  {
+    EXPECT_LE(chart.L2, 1.5);
+  }
+  EXPECT_LT(split.Evaluation.L2, 1.1);
+  std::printf("capless sphere: one chart L2 %.3f Linf %.1f; split %d times into %d charts, L2 %.3f "
+              "Linf %.2f\n",
+    loose.Evaluation.L2, loose.Evaluation.Linf, static_cast<int>(split.StretchSplits),
+    static_cast<int>(split.NumberOfCharts), split.Evaluation.L2, split.Evaluation.Linf);
+}
+
 TEST(Atlas, BadInputIsAnError)
 {
   Mesh empty;
@@ -968,6 +1010,14 @@ TEST(Atlas, BadInputIsAnError)
   EXPECT_FALSE(txk::ComputeAtlas(PlanarSquare(1).View(), options).Success);
   options = {};
   options.Resolution = 2;
+  EXPECT_FALSE(txk::ComputeAtlas(PlanarSquare(1).View(), options).Success);
+  // Every L2 stretch is at least 1: a smaller limit would be met by no chart.
+  options = {};
+  options.MaxChartStretch = 0.5;
+  result = txk::ComputeAtlas(PlanarSquare(1).View(), options);
+  EXPECT_FALSE(result.Success);
+  EXPECT_NE(result.Error.find("stretch"), std::string::npos) << result.Error;
+  options.MaxChartStretch = std::nan("");
   EXPECT_FALSE(txk::ComputeAtlas(PlanarSquare(1).View(), options).Success);
   // A gutter larger than the atlas leaves no room for any chart.
   options = {};

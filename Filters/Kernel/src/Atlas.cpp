@@ -868,6 +868,17 @@ public:
   {
     double WeightedL2Squared = 0.0, LinfSquared = 0.0;
   };
+  // The chart's L2 stretch (Sander et al.) for uv scaled to its 3D area (ScaleAndCheck).
+  double L2StretchOf(const std::vector<SeamIndex>& chart, const std::vector<double>& uv) const
+  {
+    double area = 0.0;
+    for (SeamIndex t : chart)
+    {
+      area += this->Clean.Area[t];
+    }
+    return area > 0.0 ? std::sqrt(this->StretchOf(chart, uv).WeightedL2Squared / area) : 1.0;
+  }
+
   Stretch StretchOf(const std::vector<SeamIndex>& chart, const std::vector<double>& uv) const
   {
     Stretch stretch;
@@ -1226,7 +1237,7 @@ struct Flattened
 {
   std::vector<atlas::FlatChart> Charts;
   std::vector<std::vector<SeamIndex>> Members;
-  SeamIndex DiskSplits = 0, FlipSplits = 0, PlanarFallbacks = 0, FillSplits = 0;
+  SeamIndex DiskSplits = 0, FlipSplits = 0, PlanarFallbacks = 0, FillSplits = 0, StretchSplits = 0;
 
   // Moves other's charts after these and adds its counters.
   void Append(Flattened&& other)
@@ -1237,6 +1248,7 @@ struct Flattened
     this->FlipSplits += other.FlipSplits;
     this->PlanarFallbacks += other.PlanarFallbacks;
     this->FillSplits += other.FillSplits;
+    this->StretchSplits += other.StretchSplits;
   }
 
   // The counters as the result reports them.
@@ -1246,6 +1258,7 @@ struct Flattened
     result.FlipSplits = this->FlipSplits;
     result.PlanarFallbacks = this->PlanarFallbacks;
     result.FillSplits = this->FillSplits;
+    result.StretchSplits = this->StretchSplits;
   }
 };
 
@@ -1265,6 +1278,7 @@ struct FlattenRules
   double MinSmallSplitArea = 0.0;
   double CosPlanarFallback = 0.5; // 60 degrees
   int RigidIterations = 0;         // AtlasOptions::RigidIterations
+  double MaxChartStretch = 0.0;    // AtlasOptions::MaxChartStretch
 };
 
 // Flattens one chart and, depth first, the pieces it is split into, appending to `out`; fill
@@ -1308,6 +1322,14 @@ void FlattenTree(const CleanMesh& clean, ChartWorker& worker, std::vector<SeamIn
     {
       worker.End();
       ++out.FlipSplits;
+      worker.Split(chart, pending);
+      continue;
+    }
+    if (rules.MaxChartStretch > 0.0 && chart.size() >= 2 &&
+      worker.L2StretchOf(chart, uv) > rules.MaxChartStretch)
+    {
+      worker.End();
+      ++out.StretchSplits;
       worker.Split(chart, pending);
       continue;
     }
@@ -1392,10 +1414,11 @@ private:
 // another. The result is the same either way.
 Flattened FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
   const std::vector<std::vector<SeamIndex>>& pending, double gutterTexels, double totalArea,
-  int resolution, int rigidIterations, const ParallelFor& parallelFor)
+  int resolution, int rigidIterations, double maxChartStretch, const ParallelFor& parallelFor)
 {
   FlattenRules rules;
   rules.RigidIterations = rigidIterations;
+  rules.MaxChartStretch = maxChartStretch;
   rules.MinSmallSplitArea = 16.0 * gutterTexels * gutterTexels /
     (0.7 * resolution * resolution) * totalArea;
   const auto maxFillSplits = 2 * static_cast<SeamIndex>(pending.size());
@@ -1486,6 +1509,11 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     result.Error = "the gutter must be finite and the mip levels in [0, 10]";
     return result;
   }
+  if (!(options.MaxChartStretch == 0.0 || options.MaxChartStretch >= 1.0))
+  {
+    result.Error = "the largest chart stretch must be 0 (no limit) or at least 1";
+    return result;
+  }
   const auto chartStart = Clock::now();
   CleanMesh clean;
   Repair(mesh, options, clean, result);
@@ -1535,7 +1563,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   }
   const double gutterTexels = AtlasGutterTexels(options);
   Flattened flattened = FlattenCharts(clean, worker, pending, gutterTexels, totalArea,
-    options.Resolution, options.RigidIterations, options.Parallel);
+    options.Resolution, options.RigidIterations, options.MaxChartStretch, options.Parallel);
   std::vector<std::vector<SeamIndex>>().swap(pending); // the charts hold the triangles now
   flattened.CountInto(result);
   std::vector<atlas::FlatChart> charts = std::move(flattened.Charts);
@@ -1567,7 +1595,8 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   {
     const double tighter = deviation / TighterChartsFactor;
     const Flattened tight = FlattenCharts(clean, worker, makeCharts(tighter), gutterTexels,
-      totalArea, options.Resolution, options.RigidIterations, options.Parallel);
+      totalArea, options.Resolution, options.RigidIterations, options.MaxChartStretch,
+      options.Parallel);
     // Both sets are packed in full (the coarse grid's rounding misjudges a few large charts,
     // and a few charts pack quickly), copies, so that a failed packing leaves the charts as
     // they were for the packing below to report.

@@ -37,7 +37,10 @@
 //     a ring, a ragged patch) is split in two as well, since it would waste the rest of the
 //     rectangle in the packing (at most twice as many such splits as there were charts); so is
 //     one of 2 to 7 triangles when it would cover at least (4 gutters)^2 texels (the bent strip
-//     of a low-poly leg), while smaller ones stay whole (their gutter costs more).
+//     of a low-poly leg), while smaller ones stay whole (their gutter costs more). A chart
+//     whose L2 stretch exceeds MaxChartStretch (1.5) is split in two too: a conformal map
+//     shrinks the far parts of a chart far from flat (a sphere without a cap, grown with a
+//     179-degree normal limit, as one chart: L2 8.2; split once, 3 charts, L2 1.04).
 //     Then (MergeFlattenedCharts) neighbouring charts are merged where gutters cost much: when
 //     the gutters grow the charts' rectangles by 12% or more in all, every chart whose own
 //     rectangle grows by 10% or more tries its neighbours, and a union is kept when it is a
@@ -185,6 +188,10 @@ struct AtlasOptions
   // kept where it stays free of flips and overlaps and stretches the chart no further (L2 and
   // Linf). 0: the conformal maps as they are.
   int RigidIterations = 0;
+  // > 0 (at least 1): a flattened chart whose L2 stretch is larger (its conformal map shrank
+  // parts of it, as it does on charts far from flat) is split in two like a chart that is not a
+  // disk, and its pieces flattened again; 0: no limit.
+  double MaxChartStretch = 1.5;
   // How to spread the flattening of charts over threads (step 5; e.g. vtkSMPTools::For, one
   // chart per task); empty: one thread. The atlas is the same either way.
   ParallelFor Parallel;
@@ -273,6 +280,7 @@ struct AtlasResult
   SeamIndex FlipSplits = 0;           // charts split because their LSCM had flips or overlaps
   SeamIndex PlanarFallbacks = 0;      // charts projected after their LSCM had flips or overlaps
   SeamIndex FillSplits = 0;           // charts split because they filled under 42% of their rectangle
+  SeamIndex StretchSplits = 0;        // charts split because their L2 stretch passed MaxChartStretch
   double NormalDeviationDegrees = 0.0; // the deviation the kept charts grew with
   SeamIndex FlatMerges = 0;           // flattened charts merged into a neighbour (0 when the
                                       // unmerged charts packed denser on the coarse grid)
