@@ -34,8 +34,10 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="MaxCharts" command="SetMaxCharts" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0"/>
-        <Documentation>At most this many charts from charting (0: no limit); the normal limit is
-          widened until charting gives no more.</Documentation>
+        <Documentation>At most this many charts (0: no limit): the normal limit is widened until
+          the flattened and merged charts are no more, and the fewest found are kept. Wide charts
+          are split again where they are not disks, flip or stretch past MaxChartStretch, so some
+          surfaces keep more.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MaxChartArea" command="SetMaxChartArea" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>

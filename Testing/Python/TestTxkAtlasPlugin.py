@@ -136,6 +136,14 @@ if os.path.exists(spider_path):
     check(unmerged_charts > spider_charts and strict_charts > spider_charts,
           "spider charts: %d merged, %d unmerged, %d with MergeMaxStretch 1 (L2 %.4f, %.4f)"
           % (spider_charts, unmerged_charts, strict_charts, unmerged_l2, strict_l2))
+    # Fewer charts when asked, never more than by default, the stretch bounded (the widest normal
+    # limit alone, 179 degrees, gave 103 charts with L2 33 before MaxChartStretch and the count
+    # after merging).
+    spider_atlas.MaxCharts = 30
+    few_charts, few_l2 = spider_count()
+    spider_atlas.MaxCharts = 0
+    check(few_charts < spider_charts and few_l2 < 1.1,
+          "spider with MaxCharts 30: %d charts (L2 %.4f)" % (few_charts, few_l2))
     spider_atlas.MergeCoincidentPoints = 0
     apart, _ = spider_count()
     check(apart > spider_charts, "MergeCoincidentPoints off: %d charts" % apart)

@@ -995,6 +995,30 @@ TEST(Atlas, ChartsStretchedPastTheLimitAreSplit)
     static_cast<int>(split.NumberOfCharts), split.Evaluation.L2, split.Evaluation.Linf);
 }
 
+// MaxCharts 1 on a sphere: every wider normal limit is tried (82.5, 123.75, 179 degrees) and the
+// fewest charts kept, never more than without the limit, each within the stretch limit (the
+// widest, 179 degrees, gave 2 charts with L2 32 before the stretch limit, 6 after it).
+TEST(Atlas, MaxChartsKeepsTheFewestChartsFound)
+{
+  const Mesh mesh = UVSphere(24, 48);
+  txk::AtlasOptions options;
+  const txk::AtlasResult plain = txk::ComputeAtlas(mesh.View(), options);
+  options.MaxCharts = 1;
+  const txk::AtlasResult few = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, plain);
+  ExpectValidAtlas(mesh, few);
+  EXPECT_LT(few.NumberOfCharts, plain.NumberOfCharts);
+  EXPECT_GT(few.NormalDeviationDegrees, options.MaxNormalDeviationDegrees);
+  EXPECT_LT(few.NormalDeviationDegrees, 179.0);
+  for (const auto& chart : few.Evaluation.Charts)
+  {
+    EXPECT_LE(chart.L2, options.MaxChartStretch);
+  }
+  std::printf("sphere: %d charts, L2 %.3f; MaxCharts 1: %d charts at %.2f degrees, L2 %.3f\n",
+    static_cast<int>(plain.NumberOfCharts), plain.Evaluation.L2,
+    static_cast<int>(few.NumberOfCharts), few.NormalDeviationDegrees, few.Evaluation.L2);
+}
+
 TEST(Atlas, BadInputIsAnError)
 {
   Mesh empty;

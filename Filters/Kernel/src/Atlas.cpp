@@ -1546,12 +1546,6 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     return grown;
   };
   std::vector<std::vector<SeamIndex>> pending = makeCharts(deviation);
-  while (options.MaxCharts > 0 && static_cast<SeamIndex>(pending.size()) > options.MaxCharts &&
-    deviation < 179.0)
-  {
-    deviation = std::min(179.0, deviation * 1.5);
-    pending = makeCharts(deviation);
-  }
   result.ChartSeconds = SecondsSince(chartStart);
 
   const auto parameterizeStart = Clock::now();
@@ -1562,24 +1556,59 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     totalArea += a;
   }
   const double gutterTexels = AtlasGutterTexels(options);
-  Flattened flattened = FlattenCharts(clean, worker, pending, gutterTexels, totalArea,
-    options.Resolution, options.RigidIterations, options.MaxChartStretch, options.Parallel);
-  std::vector<std::vector<SeamIndex>>().swap(pending); // the charts hold the triangles now
-  flattened.CountInto(result);
-  std::vector<atlas::FlatChart> charts = std::move(flattened.Charts);
-  // The kept triangles of each of charts.
-  std::vector<std::vector<SeamIndex>> chartMembers = std::move(flattened.Members);
-  // The charts before merging, to compare with the merged ones (see the packing below).
-  std::vector<atlas::FlatChart> unmerged;
-  if (options.MergeFlattenedCharts)
+  auto flatten = [&](const std::vector<std::vector<SeamIndex>>& grown) {
+    return FlattenCharts(clean, worker, grown, gutterTexels, totalArea, options.Resolution,
+      options.RigidIterations, options.MaxChartStretch, options.Parallel);
+  };
+  // Flattened charts, merged where that saves gutters (keeping the charts before merging, to
+  // compare with the merged ones in the packing below).
+  struct ChartSet
   {
-    result.FlatMerges = MergeFlattenedCharts(
-      clean, options, gutterTexels, worker, charts, chartMembers, &unmerged, &result.Attached);
-    if (result.FlatMerges == 0)
+    Flattened Flat;
+    std::vector<atlas::FlatChart> Unmerged;
+    SeamIndex Merges = 0, Attached = 0;
+  };
+  auto chartSet = [&](const std::vector<std::vector<SeamIndex>>& grown) {
+    ChartSet set{ flatten(grown), {}, 0, 0 };
+    if (options.MergeFlattenedCharts)
     {
-      unmerged.clear();
+      set.Merges = MergeFlattenedCharts(clean, options, gutterTexels, worker, set.Flat.Charts,
+        set.Flat.Members, &set.Unmerged, &set.Attached);
+      if (set.Merges == 0)
+      {
+        set.Unmerged.clear();
+      }
+    }
+    return set;
+  };
+  ChartSet kept = chartSet(pending);
+  std::vector<std::vector<SeamIndex>>().swap(pending); // the charts hold the triangles now
+  // MaxCharts: charts grown with wider normal limits (x1.5 each time, up to 179 degrees) until
+  // there are few enough. The widest limit does not always give the fewest (charts far from
+  // flat are split again: not disks, flips, stretch), so the fewest are kept. The wider tries'
+  // charting counts as flattening time.
+  auto count = [](const ChartSet& set) { return static_cast<SeamIndex>(set.Flat.Charts.size()); };
+  for (double wider = deviation;
+       options.MaxCharts > 0 && count(kept) > options.MaxCharts && wider < 179.0;)
+  {
+    wider = std::min(179.0, wider * 1.5);
+    ChartSet candidate = chartSet(makeCharts(wider));
+    if (count(candidate) < count(kept))
+    {
+      kept = std::move(candidate);
+      deviation = wider;
     }
   }
+  // The unmerged charts may pack denser, unless they are more than MaxCharts.
+  if (options.MaxCharts > 0 && static_cast<SeamIndex>(kept.Unmerged.size()) > options.MaxCharts)
+  {
+    kept.Unmerged.clear();
+  }
+  kept.Flat.CountInto(result);
+  result.FlatMerges = kept.Merges;
+  result.Attached = kept.Attached;
+  std::vector<atlas::FlatChart> charts = std::move(kept.Flat.Charts);
+  std::vector<atlas::FlatChart> unmerged = std::move(kept.Unmerged);
   // Tighter charts (TryTighterCharts): where a few large charts cost little in gutters, they
   // leave holes the greedy packing cannot fill with small ones. Charts grown with a normal
   // deviation TighterChartsFactor times smaller are flattened as well (their charting time

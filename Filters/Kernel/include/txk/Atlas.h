@@ -157,8 +157,11 @@ struct AtlasOptions
   // > 0: a limit; 0: none. The default bounds the cost of each chart's sparse factorization,
   // which grows faster than linearly with the chart's size, so big meshes stay linear overall.
   SeamIndex MaxChartTriangles = 20000;
-  // > 0: when charting gives more charts, it is redone with a larger normal deviation (x1.5
-  // each time, up to 179 degrees); disk splits and flip fallbacks may still add charts.
+  // > 0: when flattening and merging give more charts, charting is redone with a larger normal
+  // deviation (x1.5 each time, up to 179 degrees) until they are few enough, and the fewest
+  // charts found are kept (with their deviation). Wider charts are split again where they are
+  // not disks, flip or stretch past MaxChartStretch, so a mesh may keep more charts than this
+  // (the Wuson keeps its 167 at 55 degrees: every wider limit gives more).
   SeamIndex MaxCharts = 0;
   double CompactnessWeight = 1.0; // weight of the compactness term in the growth cost
   double BoundaryWeight = 0.25;   // reward per edge a candidate shares with the chart
