@@ -150,6 +150,27 @@ if os.path.exists(spider_path):
 else:
     print("skipped: %s is missing (install assimp-testmodels)" % spider_path)
 
+# Where the quick estimates of the merged and unmerged charts are close, both are packed in full
+# and the denser kept: 3DSMaxExport's merged charts pack denser than its charts apart (their
+# estimates differ by 1%, the full packings by 2% in scale).
+max_path = "/usr/share/assimp/models/STL/3DSMaxExport.STL"
+if os.path.exists(max_path):
+    max_atlas = TxkTextureAtlas(Input=OpenDataFile(max_path))  # noqa: F821
+
+    def max_result():
+        max_atlas.UpdatePipeline()
+        field = servermanager.Fetch(max_atlas).GetFieldData()
+        return (field.GetArray("AtlasChartCount").GetValue(0),
+                field.GetArray("AtlasUtilization").GetValue(0))
+    merged_charts, merged_use = max_result()
+    max_atlas.MergeCharts = 0
+    apart_charts, apart_use = max_result()
+    check(merged_charts < apart_charts and merged_use > apart_use,
+          "3DSMaxExport: %d charts merged, utilization %.3f; %d apart, %.3f"
+          % (merged_charts, merged_use, apart_charts, apart_use))
+else:
+    print("skipped: %s is missing (install assimp-testmodels)" % max_path)
+
 # The same class from the plain Python package.
 try:
     import txk

@@ -1470,6 +1470,11 @@ constexpr int CoarsePackingGrid = 128;
 constexpr double TighterChartsFactor = 1.375;
 constexpr double TighterChartsMaxGutterShare = 1.1;
 constexpr std::size_t TighterChartsMaxCharts = 64;
+// Merged and unmerged charts whose quick estimates are within this factor are both packed in
+// full when the unmerged ones are at most CloseEstimateMaxCharts (a full packing of 1000 charts
+// takes a few tenths of a second).
+constexpr double CloseEstimate = 1.04;
+constexpr std::size_t CloseEstimateMaxCharts = 1024;
 
 double AtlasGutterTexels(const AtlasOptions& options)
 {
@@ -1660,10 +1665,12 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     // packing reacts chaotically to the chart set: both sets get a quick estimate on the
     // coarsest working grid (one order, four scales: a fraction of a full packing's cost), and
     // the one reaching the larger texel density there (the same triangles, so the higher
-    // utilization) is packed in full. The coarse grid's rounding favours fewer charts, so the
-    // merged ones must win by 2%: measured on the benchmark's meshes, merged over unmerged
-    // scales were 1.104 estimated and 1.053 in full (spider), 1.040 and 1.020 (3DSMaxExport),
-    // 1.011 and 0.999 (bumpy sphere 1M), 1.000 and 1.002 (bumpy sphere 100k).
+    // utilization) is packed in full. The coarse grid's rounding tends to favour fewer charts,
+    // so the merged ones must win by 2%. But the estimate errs by a few percent either way
+    // (merged over unmerged scales, estimated and in full: spider 1.055 and 1.036,
+    // 3DSMaxExport 1.011 and 1.020), so where it is within 4% and the unmerged charts are few
+    // enough to pack quickly (CloseEstimateMaxCharts), both sets are packed in full and the
+    // denser kept (3DSMaxExport: 99 charts and 69.4% instead of 181 and 66.4%).
     // Where neither set packs on that grid (so many charts that their gutters alone fill it),
     // the estimates move to finer grids until one set packs.
     std::vector<atlas::FlatChart> trial;
@@ -1694,7 +1701,29 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
         break;
       }
     }
-    if (!(mergedScale > 1.02 * unmergedScale))
+    const bool close = mergedScale > 0.0 && unmergedScale > 0.0 &&
+      mergedScale < CloseEstimate * unmergedScale && unmergedScale < CloseEstimate * mergedScale;
+    if (close && unmerged.size() <= CloseEstimateMaxCharts)
+    {
+      // Copies: a failed packing leaves the charts as they were for the packing below to report.
+      std::vector<atlas::FlatChart> mergedPacked = charts, unmergedPacked = unmerged;
+      mergedScale = atlas::PackCharts(mergedPacked, options.Resolution, result.GutterTexels,
+        options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
+      unmergedScale = atlas::PackCharts(unmergedPacked, options.Resolution, result.GutterTexels,
+        options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
+      const bool keepMerged = mergedScale >= unmergedScale;
+      if (keepMerged ? mergedScale > 0.0 : unmergedScale > 0.0)
+      {
+        charts = std::move(keepMerged ? mergedPacked : unmergedPacked);
+        packedScale = std::max(mergedScale, unmergedScale);
+      }
+      if (!keepMerged)
+      {
+        result.FlatMerges = 0;
+        result.Attached = 0;
+      }
+    }
+    else if (!(mergedScale > 1.02 * unmergedScale))
     {
       charts = std::move(unmerged);
       result.FlatMerges = 0;

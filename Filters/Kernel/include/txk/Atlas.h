@@ -62,7 +62,10 @@
 //     the coarsest working grid (on finer ones while neither set packs there: so many charts
 //     that each one's smallest mask, a whole coarse cell, fills the grid), and the merged one
 //     is packed in full only when it is 2% denser there (greedy packing reacts chaotically to the chart set; fewer charts save
-//     gutters but leave fewer small pieces to fill holes; coarse cells favour fewer charts).
+//     gutters but leave fewer small pieces to fill holes; coarse cells tend to favour fewer
+//     charts). The estimate errs by a few percent either way, so where the two are within 4%
+//     and the charts apart are at most 1024, both sets are packed in full and the denser kept
+//     (3DSMaxExport: 99 merged charts at 69.4% instead of 181 at 66.4%).
 //     Where nothing was merged, there are under 64 charts and the gutters grow their rectangles
 //     by under 10% in all (a few large charts, whose packing leaves holes), TryTighterCharts
 //     grows and flattens charts once more with MaxNormalDeviationDegrees / 1.375, packs both
