@@ -71,7 +71,7 @@
       <DoubleVectorProperty name="MergeMaxStretch" command="SetMergeMaxStretch" number_of_elements="1" default_values="1.04">
         <DoubleRangeDomain name="range" min="1" max="100"/>
         <Documentation>Largest L2 stretch of a merged chart, or of the triangles attached to a
-          chart.</Documentation>
+          chart; MaxChartStretch bounds it too.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MergeMaxLinf" command="SetMergeMaxLinf" number_of_elements="1" default_values="2">
         <DoubleRangeDomain name="range" min="1" max="1000"/>

@@ -131,7 +131,8 @@ public:
   /// Whether flattened charts are merged with their neighbours, and small charts attached to a
   /// larger neighbour, where the charts' gutters take a large share of the atlas (on): fewer
   /// charts and a denser atlas for a little more distortion, bounded by MergeMaxStretch (the
-  /// L2 stretch of a merged chart or of the attached triangles, 1.04) and MergeMaxLinf (the
+  /// L2 stretch of a merged chart or of the attached triangles, 1.04, and never above
+  /// MaxChartStretch) and MergeMaxLinf (the
   /// Linf stretch of each of their triangles, 2). Off, the charts stay as flattened.
   vtkSetMacro(MergeCharts, bool);
   vtkGetMacro(MergeCharts, bool);

@@ -998,6 +998,41 @@ TEST(Atlas, ChartsStretchedPastTheLimitAreSplit)
 // MaxCharts 1 on a sphere: every wider normal limit is tried (82.5, 123.75, 179 degrees) and the
 // fewest charts kept, never more than without the limit, each within the stretch limit (the
 // widest, 179 degrees, gave 2 charts with L2 32 before the stretch limit, 6 after it).
+// Merges with limits far above MaxChartStretch (MergeMaxStretch 100) stay within it, as every
+// merged chart is a flattened chart: on a bumpy sphere the largest merged chart's L2 is 1.38
+// without MaxChartStretch and within 1.2 with it (1.38 again without the cap on the merges).
+TEST(Atlas, MergesStayWithinTheChartStretchLimit)
+{
+  const Mesh mesh = UVSphere(24, 48, 0.1);
+  txk::AtlasOptions options;
+  options.Resolution = 128;
+  options.MaxNormalDeviationDegrees = 25.0;
+  options.MergeMaxStretch = 100.0;
+  options.MergeMaxLinf = 1000.0;
+  options.MaxChartStretch = 0.0;
+  const txk::AtlasResult loose = txk::ComputeAtlas(mesh.View(), options);
+  options.MaxChartStretch = 1.2;
+  const txk::AtlasResult bounded = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, loose);
+  ExpectValidAtlas(mesh, bounded);
+  double looseLargest = 0.0, boundedLargest = 0.0;
+  for (const auto& chart : loose.Evaluation.Charts)
+  {
+    looseLargest = std::max(looseLargest, chart.L2);
+  }
+  for (const auto& chart : bounded.Evaluation.Charts)
+  {
+    boundedLargest = std::max(boundedLargest, chart.L2);
+  }
+  EXPECT_GT(looseLargest, 1.2);
+  EXPECT_LE(boundedLargest, 1.2);
+  EXPECT_GT(bounded.FlatMerges, 0);
+  std::printf("merge limits 100: largest chart L2 %.3f (%d charts) without MaxChartStretch, "
+              "%.3f (%d charts) with 1.2\n",
+    looseLargest, static_cast<int>(loose.NumberOfCharts), boundedLargest,
+    static_cast<int>(bounded.NumberOfCharts));
+}
+
 TEST(Atlas, MaxChartsKeepsTheFewestChartsFound)
 {
   const Mesh mesh = UVSphere(24, 48);

@@ -1152,7 +1152,8 @@ SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& optio
               flat.UV.data(), static_cast<SeamIndex>(flat.Triangles.size()),
               localTriangles.data(), nullptr);
           ok = evaluation.Flipped == 0 && evaluation.OverlappingPairs == 0 &&
-            evaluation.L2 <= options.MergeMaxStretch && evaluation.Linf <= options.MergeMaxLinf;
+            evaluation.L2 <= atlas::MergeStretchLimit(options) &&
+            evaluation.Linf <= options.MergeMaxLinf;
         }
         worker.End();
         if (!ok)

@@ -29,7 +29,7 @@ constexpr int AttachRounds = 3;
 // edges and no other point (two disks joined along one boundary arc make a disk), and the
 // attached triangles are neither flipped nor overlapping (each other or the neighbour's: a
 // hashed grid per neighbour finds the triangles near them), with an L2 stretch of at most
-// MergeMaxStretch and an Linf of at most MergeMaxLinf among them.
+// MergeMaxStretch (and MaxChartStretch) and an Linf of at most MergeMaxLinf among them.
 class ChartAttacher
 {
 public:
@@ -505,7 +505,8 @@ private:
       weightedL2 += element.Area * stretch.L2Squared;
       area += element.Area;
     }
-    if (!(weightedL2 <= area * this->Options.MergeMaxStretch * this->Options.MergeMaxStretch))
+    const double maxL2 = MergeStretchLimit(this->Options);
+    if (!(weightedL2 <= area * maxL2 * maxL2))
     {
       return false;
     }

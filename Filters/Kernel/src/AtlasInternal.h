@@ -203,6 +203,14 @@ bool InteriorsIntersect(const double* uv, const SeamIndex* a, const SeamIndex* b
 SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,
   std::vector<std::array<SeamIndex, 2>>* pairs);
 
+// The largest L2 stretch of a merged chart or of the triangles attached to a chart:
+// MergeMaxStretch, but never above MaxChartStretch, which bounds every flattened chart.
+inline double MergeStretchLimit(const AtlasOptions& options)
+{
+  return options.MaxChartStretch > 0.0 ? std::min(options.MergeMaxStretch, options.MaxChartStretch)
+                                       : options.MergeMaxStretch;
+}
+
 // Charts of at most this many triangles are attached to a neighbour (AttachSmallCharts).
 constexpr std::size_t AttachMaxTriangles = 128;
 

@@ -173,7 +173,7 @@ struct AtlasOptions
   bool MergeSmallCharts = true;
   // After flattening, merge neighbouring charts whose gutter costs much when their union is a
   // disk that flattens without flips or overlaps, with an L2 stretch of at most MergeMaxStretch
-  // and an Linf of at most MergeMaxLinf, and its rectangle with the gutter (at the expected
+  // (and never above MaxChartStretch) and an Linf of at most MergeMaxLinf, and its rectangle with the gutter (at the expected
   // texel density) is smaller than the two rectangles apart: thin strips waste more in gutters
   // than their union wastes in its rectangle (step 5 above).
   bool MergeFlattenedCharts = true;
