@@ -481,7 +481,8 @@ int vtkTxkTextureAtlas::RequestData(
   // take a quarter of the atlas, the chart count, not the packing, caps the utilization.
   const double gutterShare = static_cast<double>(result.NumberOfCharts) * result.GutterTexels *
     result.GutterTexels / (static_cast<double>(this->Resolution) * this->Resolution);
-  if (reportWhole && gutterShare > 0.25)
+  // Or whatever the reason, a texture a tenth covered deserves a word.
+  if (reportWhole && (gutterShare > 0.25 || e.Utilization < 0.1))
   {
     vtkWarningMacro("The atlas has " << result.NumberOfCharts << " charts: their gutters ("
                                      << result.GutterTexels << " texels) alone take about "

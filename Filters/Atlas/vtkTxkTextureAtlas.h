@@ -36,7 +36,8 @@
  * are split. Vertices and lines are not passed. Several connected components are fine. An input
  * without any triangle with an area gives one error and an empty output. When the charts'
  * gutters alone take over a quarter of the texture (many small charts, as a noisy scan's
- * isosurface gives), a warning says so: the chart count then caps the utilization.
+ * isosurface gives), or the charts cover under a tenth of it (a resolution too low for the
+ * chart count), a warning says so: the chart count then caps the utilization.
  *
  * Output: the kept triangles (input order, their cell data copied), with seams split: a point on
  * a chart boundary has one copy per chart, each copy carrying every point array of the input.

@@ -262,10 +262,25 @@ TEST(TxkTextureAtlas, ManyChartsWarnThatGuttersCapTheUtilization)
   EXPECT_NE(messages.Warnings()[0].find("about 48%"), std::string::npos) << messages.Warnings()[0];
 
   // At 1024 x 1024 they take about 3%: no warning.
-  TxkMessageCatcher quiet;
-  atlas->SetResolution(1024);
+  {
+    TxkMessageCatcher quiet;
+    atlas->SetResolution(1024);
+    atlas->Update();
+    EXPECT_TRUE(quiet.Warnings().empty());
+  }
+
+  // At 96 x 96 with 1-texel gutters (no mip levels) they take about 22%, but the charts, each
+  // at least a cell wide with its gutter, cover about 5%: a warning too.
+  TxkMessageCatcher low;
+  atlas->SetResolution(96);
+  atlas->SetMipLevels(0);
   atlas->Update();
-  EXPECT_TRUE(quiet.Warnings().empty());
+  EXPECT_TRUE(low.Errors().empty()) << low.AllErrors();
+  EXPECT_EQ(atlas->GetNumberOfCharts(), 2000);
+  EXPECT_LT(atlas->GetUtilization(), 0.1);
+  ASSERT_EQ(low.Warnings().size(), 1U);
+  EXPECT_NE(low.Warnings()[0].find("about 21%"), std::string::npos) << low.Warnings()[0];
+  EXPECT_NE(low.Warnings()[0].find("the charts cover"), std::string::npos) << low.Warnings()[0];
 }
 
 TEST(TxkTextureAtlas, MergeChartsJoinsFoldedPairs)
