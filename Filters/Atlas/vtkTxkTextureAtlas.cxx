@@ -485,7 +485,9 @@ int vtkTxkTextureAtlas::RequestData(
   if (reportWhole && (gutterShare > 0.25 || e.Utilization < 0.1))
   {
     vtkWarningMacro("The atlas has " << result.NumberOfCharts << " charts: their gutters ("
-                                     << result.GutterTexels << " texels) alone take about "
+                                     << result.GutterTexels
+                                     << (result.GutterTexels == 1.0 ? " texel" : " texels")
+                                     << ") alone take about "
                                      << static_cast<int>(100.0 * gutterShare) << "% of the "
                                      << this->Resolution << " x " << this->Resolution
                                      << " texture, and the charts cover "

@@ -280,6 +280,7 @@ TEST(TxkTextureAtlas, ManyChartsWarnThatGuttersCapTheUtilization)
   EXPECT_LT(atlas->GetUtilization(), 0.1);
   ASSERT_EQ(low.Warnings().size(), 1U);
   EXPECT_NE(low.Warnings()[0].find("about 21%"), std::string::npos) << low.Warnings()[0];
+  EXPECT_NE(low.Warnings()[0].find("(1 texel)"), std::string::npos) << low.Warnings()[0];
   EXPECT_NE(low.Warnings()[0].find("the charts cover"), std::string::npos) << low.Warnings()[0];
 }
 
