@@ -44,9 +44,11 @@ float Value(int x, int y)
   return static_cast<float>(x + 1000 * y);
 }
 
-std::string WriteTiledImage()
+// One file per test: ctest runs the tests of this file at the same time, and one writing the
+// file while another reads it made the reader fail (a truncated tile).
+std::string WriteTiledImage(const std::string& name)
 {
-  const std::string path = std::string(TEXKIT_TEST_TEMP_DIR) + "/reader-extent-tiled.tif";
+  const std::string path = std::string(TEXKIT_TEST_TEMP_DIR) + "/reader-extent-" + name + ".tif";
   OIIO::ImageSpec spec(N, N, 1, OIIO::TypeDesc::FLOAT);
   spec.tile_width = spec.tile_height = Tile;
   spec.attribute("compression", "none");
@@ -92,7 +94,7 @@ Read ReadExtent(const std::string& path, const int* extent)
 
 TEST(ReaderExtent, OneQuadrantOfATiledImageReadsAboutAQuarter)
 {
-  const std::string path = WriteTiledImage();
+  const std::string path = WriteTiledImage("quadrant");
   ASSERT_FALSE(path.empty()) << "OpenImageIO could not write a tiled TIFF";
   const Read whole = ReadExtent(path, nullptr);
   int dims[3];
@@ -131,7 +133,7 @@ TEST(ReaderExtent, OneQuadrantOfATiledImageReadsAboutAQuarter)
 
 TEST(ReaderExtent, AnEmptyRequestReadsNothing)
 {
-  const std::string path = WriteTiledImage();
+  const std::string path = WriteTiledImage("empty-request");
   ASSERT_FALSE(path.empty());
   const int none[6] = { 0, -1, 0, -1, 0, -1 };
   const Read part = ReadExtent(path, none);
