@@ -164,7 +164,9 @@ struct AtlasOptions
   // deviation (x1.5 each time, up to 179 degrees) until they are few enough, and the fewest
   // charts found are kept (with their deviation). Wider charts are split again where they are
   // not disks, flip or stretch past MaxChartStretch, so a mesh may keep more charts than this
-  // (the Wuson keeps its 167 at 55 degrees: every wider limit gives more).
+  // (the Wuson keeps its 167 at 55 degrees: every wider limit gives more). Each try flattens and
+  // merges the mesh again: the ch2 isosurface with 2000 took 35 s instead of 13 (7,609 charts
+  // instead of 8,006).
   SeamIndex MaxCharts = 0;
   double CompactnessWeight = 1.0; // weight of the compactness term in the growth cost
   double BoundaryWeight = 0.25;   // reward per edge a candidate shares with the chart
