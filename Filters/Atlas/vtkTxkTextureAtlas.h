@@ -91,8 +91,8 @@ public:
   /// At most this many charts (0: no limit): the normal limit is widened (x1.5 each time, up to
   /// 179 degrees) until the flattened and merged charts are no more, and the fewest found are
   /// kept. Wide charts are split again where they are not disks, flip or stretch past
-  /// MaxChartStretch, so some meshes keep more. Each wider limit is flattened in full, so this
-  /// can take up to four times as long.
+  /// MaxChartStretch, so some meshes keep more. Each wider limit is flattened in full: from 55
+  /// degrees up to four flattenings in all, more from a smaller MaxNormalDeviation.
   vtkSetClampMacro(MaxCharts, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaxCharts, int);
   ///@}
