@@ -175,9 +175,9 @@ struct AtlasOptions
   bool MergeSmallCharts = true;
   // After flattening, merge neighbouring charts whose gutter costs much when their union is a
   // disk that flattens without flips or overlaps, with an L2 stretch of at most MergeMaxStretch
-  // (and never above MaxChartStretch) and an Linf of at most MergeMaxLinf, and its rectangle with the gutter (at the expected
-  // texel density) is smaller than the two rectangles apart: thin strips waste more in gutters
-  // than their union wastes in its rectangle (step 5 above).
+  // (and never above MaxChartStretch) and an Linf of at most MergeMaxLinf, and its rectangle
+  // with the gutter (at the expected texel density) is smaller than the two rectangles apart:
+  // thin strips waste more in gutters than their union wastes in its rectangle (step 5 above).
   bool MergeFlattenedCharts = true;
   double MergeMaxStretch = 1.04;
   double MergeMaxLinf = 2.0;
@@ -291,7 +291,8 @@ struct AtlasResult
   SeamIndex StretchSplits = 0;        // charts split because their L2 stretch passed MaxChartStretch
   double NormalDeviationDegrees = 0.0; // the deviation the kept charts grew with
   SeamIndex FlatMerges = 0;           // flattened charts merged into a neighbour (0 when the
-                                      // unmerged charts packed denser on the coarse grid)
+                                      // unmerged charts packed denser: on the coarse grid, or
+                                      // in full where the two were close)
   SeamIndex Attached = 0;             // of FlatMerges, small charts attached to a neighbour by
                                       // extending its map (0 with FlatMerges)
   SeamIndex UnreferencedPoints = 0;
