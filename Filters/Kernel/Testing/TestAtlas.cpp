@@ -995,9 +995,6 @@ TEST(Atlas, ChartsStretchedPastTheLimitAreSplit)
     static_cast<int>(split.NumberOfCharts), split.Evaluation.L2, split.Evaluation.Linf);
 }
 
-// MaxCharts 1 on a sphere: every wider normal limit is tried (82.5, 123.75, 179 degrees) and the
-// fewest charts kept, never more than without the limit, each within the stretch limit (the
-// widest, 179 degrees, gave 2 charts with L2 32 before the stretch limit, 6 after it).
 // Merges with limits far above MaxChartStretch (MergeMaxStretch 100) stay within it, as every
 // merged chart is a flattened chart: on a bumpy sphere the largest merged chart's L2 is 1.38
 // without MaxChartStretch and within 1.2 with it (1.38 again without the cap on the merges).
@@ -1033,6 +1030,9 @@ TEST(Atlas, MergesStayWithinTheChartStretchLimit)
     static_cast<int>(bounded.NumberOfCharts));
 }
 
+// MaxCharts 1 on a sphere: every wider normal limit is tried (82.5, 123.75, 179 degrees) and the
+// fewest charts are kept (measured: 2 charts at 123.75 degrees, against 11 without the limit),
+// each within the stretch limit; the widest limit is not the one kept.
 TEST(Atlas, MaxChartsKeepsTheFewestChartsFound)
 {
   const Mesh mesh = UVSphere(24, 48);
