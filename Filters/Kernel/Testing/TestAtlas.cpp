@@ -1032,7 +1032,8 @@ TEST(Atlas, MergesStayWithinTheChartStretchLimit)
 
 // MaxCharts 1 on a sphere: every wider normal limit is tried (82.5, 123.75, 179 degrees) and the
 // fewest charts are kept (measured: 2 charts at 123.75 degrees, against 11 without the limit),
-// each within the stretch limit; the widest limit is not the one kept.
+// each within the stretch limit; the widest limit is not the one kept. A MaxCharts the charts
+// already meet gives the same atlas as none.
 TEST(Atlas, MaxChartsKeepsTheFewestChartsFound)
 {
   const Mesh mesh = UVSphere(24, 48);
@@ -1049,9 +1050,19 @@ TEST(Atlas, MaxChartsKeepsTheFewestChartsFound)
   {
     EXPECT_LE(chart.L2, options.MaxChartStretch);
   }
-  std::printf("sphere: %d charts, L2 %.3f; MaxCharts 1: %d charts at %.2f degrees, L2 %.3f\n",
-    static_cast<int>(plain.NumberOfCharts), plain.Evaluation.L2,
+  std::printf("sphere: %d charts at %.2f degrees, L2 %.3f; MaxCharts 1: %d charts at %.2f "
+              "degrees, L2 %.3f\n",
+    static_cast<int>(plain.NumberOfCharts), plain.NormalDeviationDegrees, plain.Evaluation.L2,
     static_cast<int>(few.NumberOfCharts), few.NormalDeviationDegrees, few.Evaluation.L2);
+  // A MaxCharts the charts already meet changes nothing: here the tighter charts (40 degrees)
+  // pack denser, and they are still tried.
+  EXPECT_LT(plain.NormalDeviationDegrees, options.MaxNormalDeviationDegrees);
+  options.MaxCharts = plain.NumberOfCharts;
+  const txk::AtlasResult met = txk::ComputeAtlas(mesh.View(), options);
+  EXPECT_EQ(met.NumberOfCharts, plain.NumberOfCharts);
+  EXPECT_EQ(met.NormalDeviationDegrees, plain.NormalDeviationDegrees);
+  EXPECT_EQ(met.TexelsPerUnit, plain.TexelsPerUnit);
+  EXPECT_EQ(met.UV, plain.UV);
 }
 
 TEST(Atlas, BadInputIsAnError)

@@ -1623,7 +1623,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   result.NormalDeviationDegrees = deviation;
   double packedScale = 0.0; // > 0: `charts` are packed already, at this scale
   double tryPackSeconds = 0.0;
-  if (options.TryTighterCharts && unmerged.empty() && options.MaxCharts == 0 &&
+  if (options.TryTighterCharts && unmerged.empty() &&
     charts.size() < TighterChartsMaxCharts &&
     GutterShareOf(charts, ExpectedDensity(options.Resolution, totalArea), gutterTexels + 1.0) <
       TighterChartsMaxGutterShare)
@@ -1634,14 +1634,23 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
       options.Parallel);
     // Both sets are packed in full (the coarse grid's rounding misjudges a few large charts,
     // and a few charts pack quickly), copies, so that a failed packing leaves the charts as
-    // they were for the packing below to report.
+    // they were for the packing below to report. With MaxCharts, only when the tighter charts
+    // are no more (so a MaxCharts the charts already meet changes nothing).
+    const bool tightAllowed =
+      options.MaxCharts == 0 || static_cast<SeamIndex>(tight.Charts.size()) <= options.MaxCharts;
     const auto tryPackStart = Clock::now();
     std::string ignored;
-    std::vector<atlas::FlatChart> loosePacked = charts, tightPacked = tight.Charts;
-    const double looseScale = atlas::PackCharts(loosePacked, options.Resolution, gutterTexels,
-      options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
-    const double tightScale = atlas::PackCharts(tightPacked, options.Resolution, gutterTexels,
-      options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
+    std::vector<atlas::FlatChart> loosePacked, tightPacked;
+    double looseScale = 0.0, tightScale = 0.0;
+    if (tightAllowed)
+    {
+      loosePacked = charts;
+      tightPacked = tight.Charts;
+      looseScale = atlas::PackCharts(loosePacked, options.Resolution, gutterTexels,
+        options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
+      tightScale = atlas::PackCharts(tightPacked, options.Resolution, gutterTexels,
+        options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
+    }
     tryPackSeconds = SecondsSince(tryPackStart);
     if (tightScale > looseScale)
     {

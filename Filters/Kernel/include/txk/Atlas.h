@@ -190,7 +190,8 @@ struct AtlasOptions
   double GutterTexels = -1.0;     // >= 0: the gutter; < 0: 2^MipLevels
   bool RotateCharts = true;       // minimum-area rectangle and 90-degree turns while packing
   // Where gutters cost little (under 64 large charts), also chart with a normal deviation 1.375
-  // times smaller and keep the set that packs denser (step 5 above). Never with MaxCharts.
+  // times smaller and keep the set that packs denser (step 5 above). With MaxCharts, only when
+  // the tighter charts are no more than MaxCharts.
   bool TryTighterCharts = true;
   // > 0: every LSCM chart is refined by that many as-rigid-as-possible iterations (step 5),
   // kept where it stays free of flips and overlaps and stretches the chart no further (L2 and
