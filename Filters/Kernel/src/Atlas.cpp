@@ -1457,6 +1457,34 @@ Flattened FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
   return all;
 }
 
+// Packs copies of `charts` and of `other` in full (copies: a failed packing leaves the charts as
+// they were for the packing after to report) and keeps the denser packing in `charts`, with its
+// scale in packedScale; the charts keep their own on a tie, and stay unpacked when neither
+// packs. True when `other` packed denser.
+bool KeepDenserPacking(std::vector<atlas::FlatChart>& charts,
+  const std::vector<atlas::FlatChart>& other, const AtlasOptions& options, double gutterTexels,
+  double& packedScale)
+{
+  std::string ignored;
+  std::vector<atlas::FlatChart> first = charts, second = other;
+  const double firstScale = atlas::PackCharts(first, options.Resolution, gutterTexels,
+    options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
+  const double secondScale = atlas::PackCharts(second, options.Resolution, gutterTexels,
+    options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
+  if (secondScale > firstScale)
+  {
+    charts = std::move(second);
+    packedScale = secondScale;
+    return true;
+  }
+  if (firstScale > 0.0)
+  {
+    charts = std::move(first);
+    packedScale = firstScale;
+  }
+  return false;
+}
+
 } // namespace
 
 // The working grid on which merged and unmerged charts, and looser and tighter ones, are
@@ -1629,40 +1657,20 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
       TighterChartsMaxGutterShare)
   {
     const double tighter = deviation / TighterChartsFactor;
-    const Flattened tight = FlattenCharts(clean, worker, makeCharts(tighter), gutterTexels,
-      totalArea, options.Resolution, options.RigidIterations, options.MaxChartStretch,
-      options.Parallel);
+    const Flattened tight = flatten(makeCharts(tighter));
     // Both sets are packed in full (the coarse grid's rounding misjudges a few large charts,
-    // and a few charts pack quickly), copies, so that a failed packing leaves the charts as
-    // they were for the packing below to report. With MaxCharts, only when the tighter charts
-    // are no more (so a MaxCharts the charts already meet changes nothing).
+    // and a few charts pack quickly). With MaxCharts, only when the tighter charts are no more
+    // (so a MaxCharts the charts already meet changes nothing).
     const bool tightAllowed =
       options.MaxCharts == 0 || static_cast<SeamIndex>(tight.Charts.size()) <= options.MaxCharts;
     const auto tryPackStart = Clock::now();
-    std::string ignored;
-    std::vector<atlas::FlatChart> loosePacked, tightPacked;
-    double looseScale = 0.0, tightScale = 0.0;
-    if (tightAllowed)
-    {
-      loosePacked = charts;
-      tightPacked = tight.Charts;
-      looseScale = atlas::PackCharts(loosePacked, options.Resolution, gutterTexels,
-        options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
-      tightScale = atlas::PackCharts(tightPacked, options.Resolution, gutterTexels,
-        options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
-    }
+    const bool tighterWins = tightAllowed &&
+      KeepDenserPacking(charts, tight.Charts, options, gutterTexels, packedScale);
     tryPackSeconds = SecondsSince(tryPackStart);
-    if (tightScale > looseScale)
+    if (tighterWins)
     {
-      charts = std::move(tightPacked);
-      packedScale = tightScale;
       tight.CountInto(result);
       result.NormalDeviationDegrees = tighter;
-    }
-    else if (looseScale > 0.0)
-    {
-      charts = std::move(loosePacked);
-      packedScale = looseScale;
     }
   }
   result.ParameterizeSeconds = SecondsSince(parameterizeStart) - tryPackSeconds;
@@ -1715,19 +1723,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
       mergedScale < CloseEstimate * unmergedScale && unmergedScale < CloseEstimate * mergedScale;
     if (close && unmerged.size() <= CloseEstimateMaxCharts)
     {
-      // Copies: a failed packing leaves the charts as they were for the packing below to report.
-      std::vector<atlas::FlatChart> mergedPacked = charts, unmergedPacked = unmerged;
-      mergedScale = atlas::PackCharts(mergedPacked, options.Resolution, result.GutterTexels,
-        options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
-      unmergedScale = atlas::PackCharts(unmergedPacked, options.Resolution, result.GutterTexels,
-        options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
-      const bool keepMerged = mergedScale >= unmergedScale;
-      if (keepMerged ? mergedScale > 0.0 : unmergedScale > 0.0)
-      {
-        charts = std::move(keepMerged ? mergedPacked : unmergedPacked);
-        packedScale = std::max(mergedScale, unmergedScale);
-      }
-      if (!keepMerged)
+      if (KeepDenserPacking(charts, unmerged, options, result.GutterTexels, packedScale))
       {
         result.FlatMerges = 0;
         result.Attached = 0;
