@@ -514,13 +514,7 @@ private:
     if (grid.Cell == 0.0)
     {
       // Cells about twice the mean triangle's size.
-      double flat = 0.0;
-      for (const auto& tri : large.Triangles)
-      {
-        flat += std::abs((uv[2 * tri[1]] - uv[2 * tri[0]]) * (uv[2 * tri[2] + 1] - uv[2 * tri[0] + 1]) -
-          (uv[2 * tri[1] + 1] - uv[2 * tri[0] + 1]) * (uv[2 * tri[2]] - uv[2 * tri[0]]));
-      }
-      grid.Cell = 2.0 * std::sqrt(0.5 * flat / static_cast<double>(large.Triangles.size()));
+      grid.Cell = 2.0 * std::sqrt(UVArea(large) / static_cast<double>(large.Triangles.size()));
       if (!(grid.Cell > 0.0) || !std::isfinite(grid.Cell))
       {
         return false;

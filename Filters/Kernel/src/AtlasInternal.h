@@ -169,6 +169,20 @@ struct FlatChart
   std::vector<double> UV;
 };
 
+// The chart's uv area: the sum of its uv triangles' unsigned areas.
+inline double UVArea(const FlatChart& chart)
+{
+  const double* uv = chart.UV.data();
+  double area = 0.0;
+  for (const auto& tri : chart.Triangles)
+  {
+    area += 0.5 *
+      std::abs((uv[2 * tri[1]] - uv[2 * tri[0]]) * (uv[2 * tri[2] + 1] - uv[2 * tri[0] + 1]) -
+        (uv[2 * tri[1] + 1] - uv[2 * tri[0] + 1]) * (uv[2 * tri[2]] - uv[2 * tri[0]]));
+  }
+  return area;
+}
+
 // The packer's finest working grid by default, in cells per side (one cell per texel up to
 // it): AtlasOptions::MaxPackingGrid.
 constexpr int FinestWorkingGrid = 1024;

@@ -929,14 +929,7 @@ double RectangleFill(const FlatChart& chart)
 {
   const std::array<double, 2> sides = RectangleExtents(chart);
   const Point2 extent{ sides[0], sides[1] };
-  double area = 0.0;
-  for (const auto& tri : chart.Triangles)
-  {
-    const double* uv = chart.UV.data();
-    area += 0.5 *
-      std::abs((uv[2 * tri[1]] - uv[2 * tri[0]]) * (uv[2 * tri[2] + 1] - uv[2 * tri[0] + 1]) -
-        (uv[2 * tri[1] + 1] - uv[2 * tri[0] + 1]) * (uv[2 * tri[2]] - uv[2 * tri[0]]));
-  }
+  const double area = UVArea(chart);
   const double box = extent.X * extent.Y;
   return box > 0.0 ? area / box : 1.0;
 }
@@ -995,13 +988,7 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
   {
     extents[c] = AlignChart(charts[c], rotate);
     outlines[c] = FindOutline(charts[c]);
-    for (const auto& tri : charts[c].Triangles)
-    {
-      const double* uv = charts[c].UV.data();
-      area += 0.5 *
-        std::abs((uv[2 * tri[1]] - uv[2 * tri[0]]) * (uv[2 * tri[2] + 1] - uv[2 * tri[0] + 1]) -
-          (uv[2 * tri[1] + 1] - uv[2 * tri[0] + 1]) * (uv[2 * tri[2]] - uv[2 * tri[0]]));
-    }
+    area += UVArea(charts[c]);
   }
   const double margin = 0.5 * gutterTexels;
   // The scale of a perfect packing bounds the search from above (and always fails: nothing
