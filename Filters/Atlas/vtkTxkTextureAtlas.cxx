@@ -256,6 +256,10 @@ int vtkTxkTextureAtlas::RequestData(
   this->NumberOfCharts = 0;
   this->NumberOfFlippedTriangles = this->NumberOfOverlaps = 0;
   output->Initialize();
+  // A stop asked for (AbortExecute) ends that update only: VTK 9.2's pipeline leaves the flag
+  // set, which would empty every later output too (assigned: the setter would mark the filter
+  // modified).
+  this->AbortExecute = 0;
   // One piece of several: the atlas is made of every rank's piece (see the class documentation);
   // errors about the whole surface are reported by rank 0 only, a bad piece by its own rank.
   const vtkTxk::RankReduction ranks =
@@ -376,9 +380,19 @@ int vtkTxkTextureAtlas::RequestData(
   {
     options.Parallel = vtkTxk::SMPParallelFor(1);
   }
+  // Progress events as the atlas goes (it takes seconds on large meshes), and a stop when an
+  // observer sets AbortExecute: then an empty output, and no error (nothing was wrong).
+  options.Progress = [this](double fraction) {
+    this->UpdateProgress(fraction);
+    return !this->GetAbortExecute();
+  };
   const txk::AtlasResult result = txk::ComputeAtlas(mesh, options);
   if (!result.Success)
   {
+    if (this->GetAbortExecute())
+    {
+      return 1;
+    }
     if (reportWhole)
     {
       vtkErrorMacro("No atlas: " << result.Error << ".");

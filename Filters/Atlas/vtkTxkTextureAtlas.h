@@ -24,6 +24,11 @@
  * Charts are flattened on vtkSMPTools' threads (e.g. VTK_SMP_BACKEND_IN_USE=STDThread); the
  * atlas is the same, bit for bit, on every backend and thread count.
  *
+ * The filter sends progress events as it goes (between steps, and during flattening, the
+ * longest step on large meshes, as the charts are done), and stops at the next one after an
+ * observer sets AbortExecute: that update's output is empty, without an error, and the next
+ * update starts afresh.
+ *
  * Input repair (counts in the field data): polygons and triangle strips are triangulated;
  * with MergeCoincidentPoints (on), points at exactly the same position are one point for
  * charting, so meshes whose readers split the points where normals or texture coordinates

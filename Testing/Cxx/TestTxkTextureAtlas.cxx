@@ -4,7 +4,9 @@
 
 #include "vtkTxkTextureAtlas.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCommand.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -21,6 +23,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -631,4 +634,69 @@ TEST(TxkTextureAtlas, ThreadsGiveTheSequentialAtlas)
   EXPECT_EQ(charts[0], charts[1]);
   EXPECT_EQ(results[0], results[1]);
   EXPECT_FALSE(results[0].empty());
+}
+
+TEST(TxkTextureAtlas, ReportsProgressAndStopsWhenAborted)
+{
+  // A sphere of 24,000 triangles on three threads: progress events rising from 0 to 1, several
+  // during flattening (the executive sends 0 and 1 around any filter); an observer that sets AbortExecute halfway gets an empty output
+  // and no error; the next update makes the whole atlas again (the filter clears the flag).
+  auto sphere = Sphere(200, 62);
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ 3, "STDThread", false }, [&]() {
+    vtkNew<vtkTxkTextureAtlas> atlas;
+    atlas->SetInputData(sphere);
+    std::vector<double> fractions;
+    double abortAt = 2.0; // never
+    vtkNew<vtkCallbackCommand> observer;
+    struct Watch
+    {
+      std::vector<double>* Fractions;
+      double* AbortAt;
+    } watch{ &fractions, &abortAt };
+    observer->SetClientData(&watch);
+    observer->SetCallback([](vtkObject* caller, unsigned long, void* clientData, void* callData) {
+      auto* w = static_cast<Watch*>(clientData);
+      const double fraction = *static_cast<double*>(callData);
+      w->Fractions->push_back(fraction);
+      if (fraction >= *w->AbortAt)
+      {
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+      }
+    });
+    atlas->AddObserver(vtkCommand::ProgressEvent, observer);
+    {
+      TxkMessageCatcher messages;
+      atlas->Update();
+      EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+    }
+    const vtkIdType cells = atlas->GetOutput()->GetNumberOfCells();
+    EXPECT_EQ(cells, sphere->GetNumberOfCells());
+    ASSERT_FALSE(fractions.empty());
+    EXPECT_EQ(fractions.front(), 0.0);
+    EXPECT_EQ(fractions.back(), 1.0);
+    EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+    EXPECT_GE(std::count_if(fractions.begin(), fractions.end(), [](double f) { return f > 0.12 && f < 0.65; }), 5);
+
+    fractions.clear();
+    abortAt = 0.3;
+    atlas->Modified();
+    {
+      TxkMessageCatcher messages;
+      atlas->Update();
+      EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+      EXPECT_TRUE(messages.Warnings().empty());
+    }
+    EXPECT_EQ(atlas->GetOutput()->GetNumberOfCells(), 0);
+    EXPECT_EQ(atlas->GetOutput()->GetNumberOfPoints(), 0);
+    EXPECT_EQ(atlas->GetNumberOfCharts(), 0);
+    // The atlas stopped at its first report from 0.3 on (the executive adds a last 1.0).
+    EXPECT_EQ(std::count_if(fractions.begin(), fractions.end(),
+                [](double f) { return f >= 0.3 && f < 1.0; }),
+      1);
+
+    abortAt = 2.0;
+    atlas->Modified();
+    atlas->Update();
+    EXPECT_EQ(atlas->GetOutput()->GetNumberOfCells(), cells);
+  });
 }

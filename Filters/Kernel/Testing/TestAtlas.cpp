@@ -1442,6 +1442,82 @@ TEST(Atlas, ParallelFlatteningKeepsTheSharedFillSplitBudget)
   ExpectSameAtlas(serial, txk::ComputeAtlas(mesh.View(), options));
 }
 
+TEST(Atlas, ProgressRisesToOneAndChangesNothing)
+{
+  // A bumpy sphere of 12,800 triangles: six flattening slices of 2,000 triangles or more,
+  // on one thread and on three, and with MaxCharts (more flattenings, each with its own span).
+  const Mesh mesh = UVSphere(80, 80, 0.12);
+  for (const int threads : { 0, 3 })
+  {
+    for (const int maxCharts : { 0, 20 })
+    {
+      SCOPED_TRACE(testing::Message() << threads << " threads, MaxCharts " << maxCharts);
+      txk::AtlasOptions options;
+      options.MaxCharts = maxCharts;
+      if (threads > 0)
+      {
+        options.Parallel = ThreadedLoop(threads);
+      }
+      const txk::AtlasResult quiet = txk::ComputeAtlas(mesh.View(), options);
+      ExpectValidAtlas(mesh, quiet);
+      std::vector<double> fractions;
+      const std::thread::id caller = std::this_thread::get_id();
+      bool otherThread = false;
+      options.Progress = [&](double fraction) {
+        fractions.push_back(fraction);
+        otherThread |= std::this_thread::get_id() != caller;
+        return true;
+      };
+      const txk::AtlasResult reported = txk::ComputeAtlas(mesh.View(), options);
+      ExpectSameAtlas(quiet, reported);
+      EXPECT_FALSE(otherThread);
+      ASSERT_FALSE(fractions.empty());
+      EXPECT_EQ(fractions.front(), 0.0);
+      EXPECT_EQ(fractions.back(), 1.0);
+      EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+      // Flattening reports as it goes: several reports between the charting's 0.12 and 0.65.
+      const auto during = std::count_if(fractions.begin(), fractions.end(),
+        [](double f) { return f > 0.12 && f < 0.65; });
+      EXPECT_GE(during, 5);
+    }
+  }
+}
+
+TEST(Atlas, ProgressCanStopTheAtlas)
+{
+  // Stopped at the first report at or past each fraction: at the start, during flattening, at
+  // packing, before the evaluation. The result then says so and holds nothing else, and the
+  // callback is not called again.
+  const Mesh mesh = UVSphere(80, 80, 0.12);
+  for (const double at : { 0.0, 0.3, 0.8, 0.9 })
+  {
+    SCOPED_TRACE(at);
+    txk::AtlasOptions options;
+    options.Parallel = ThreadedLoop(2);
+    std::vector<double> fractions;
+    options.Progress = [&](double fraction) {
+      fractions.push_back(fraction);
+      return fraction < at;
+    };
+    const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
+    EXPECT_FALSE(result.Success);
+    EXPECT_EQ(result.Error, "stopped by the caller");
+    EXPECT_EQ(result.NumberOfCharts, 0);
+    EXPECT_TRUE(result.UV.empty());
+    EXPECT_TRUE(result.Triangles.empty());
+    EXPECT_TRUE(result.ChartOfTriangle.empty());
+    ASSERT_FALSE(fractions.empty());
+    EXPECT_GE(fractions.back(), at);
+    EXPECT_LT(fractions.back(), 1.0);
+    EXPECT_EQ(std::count_if(fractions.begin(), fractions.end(), [at](double f) { return f >= at; }), 1);
+  }
+  // A stop asked at the very end (the atlas is done) changes nothing.
+  txk::AtlasOptions options;
+  const txk::AtlasResult quiet = txk::ComputeAtlas(mesh.View(), options);
+  options.Progress = [](double fraction) { return fraction < 1.0; };
+  ExpectSameAtlas(quiet, txk::ComputeAtlas(mesh.View(), options));
+}
+
 TEST(Atlas, RigidRefinementTradesAnglesForAreas)
 {
   // A spherical cap of 60 degrees, one chart: no flattening keeps both angles and areas; the

@@ -43,6 +43,52 @@ double SecondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// AtlasOptions::Progress as the steps call it: fractions never go back, reports closer than
+// MinStep to the last one are dropped (a filter's progress events cost more than a chart), and
+// a request to stop is remembered.
+class ProgressReport
+{
+public:
+  explicit ProgressReport(const std::function<bool(double)>& callback)
+    : Callback(callback)
+  {
+  }
+
+  // False once the caller has asked to stop.
+  bool At(double fraction)
+  {
+    if (this->Stopped || !this->Callback)
+    {
+      return !this->Stopped;
+    }
+    fraction = std::min(fraction, 1.0);
+    if (fraction < this->Last + MinStep && !(fraction == 1.0 && this->Last < 1.0))
+    {
+      return true;
+    }
+    this->Last = fraction;
+    this->Stopped = !this->Callback(fraction);
+    return !this->Stopped;
+  }
+
+  // Reports that map a step's own fraction in [0, 1] onto [from, to] of the whole.
+  std::function<bool(double)> Span(double from, double to)
+  {
+    if (!this->Callback)
+    {
+      return {};
+    }
+    return [this, from, to](double part) { return this->At(from + (to - from) * part); };
+  }
+
+  bool Stopped = false;
+
+private:
+  static constexpr double MinStep = 0.005;
+  const std::function<bool(double)>& Callback;
+  double Last = -1.0;
+};
+
 // Every point at exactly the position of a lower-numbered one goes to the lowest-numbered point
 // there; non-finite points stay apart. Returns how many points were merged.
 SeamIndex MergeCoincidentPoints(const AtlasMesh& mesh, std::vector<SeamIndex>& mergedInto)
@@ -1406,6 +1452,11 @@ private:
   std::vector<std::unique_ptr<ChartWorker>> Owned;
 };
 
+// Progress reports during flattening: about this many, from slices of at least this many
+// triangles.
+constexpr double ProgressSlices = 20.0;
+constexpr double ProgressSliceMinTriangles = 2000.0;
+
 // Steps 4 and 5 for the grown charts in `pending`: every chart that is a disk is flattened (or
 // split, see txk/Atlas.h); returns the flat charts with their kept triangles, and the splits and
 // fallbacks counted. The charts go from the last one to the first, each
@@ -1415,7 +1466,8 @@ private:
 // another. The result is the same either way.
 Flattened FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
   const std::vector<std::vector<SeamIndex>>& pending, double gutterTexels, double totalArea,
-  int resolution, int rigidIterations, double maxChartStretch, const ParallelFor& parallelFor)
+  int resolution, int rigidIterations, double maxChartStretch, const ParallelFor& parallelFor,
+  const std::function<bool(double)>& partDone)
 {
   FlattenRules rules;
   rules.RigidIterations = rigidIterations;
@@ -1424,18 +1476,46 @@ Flattened FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
     (0.7 * resolution * resolution) * totalArea;
   const auto maxFillSplits = 2 * static_cast<SeamIndex>(pending.size());
   Flattened all;
+  // Progress goes by triangles (a chart's flattening costs about as much as its triangles).
+  double numTriangles = 0.0;
+  for (const std::vector<SeamIndex>& chart : pending)
+  {
+    numTriangles += static_cast<double>(chart.size());
+  }
   if (parallelFor && pending.size() > 1)
   {
     std::vector<Flattened> trees(pending.size());
     WorkerPool pool(clean, worker);
-    parallelFor(static_cast<SeamIndex>(pending.size()), [&](SeamIndex begin, SeamIndex end) {
-      ChartWorker* own = pool.Take();
-      for (auto i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i)
+    // With progress reports, the charts go to the threads a slice of about a twentieth of the
+    // triangles at a time (but at least ProgressSliceMinTriangles: each slice waits for its
+    // slowest chart), and the reports come between slices, on this thread.
+    const double sliceTriangles = partDone
+      ? std::max(numTriangles / ProgressSlices, ProgressSliceMinTriangles)
+      : std::numeric_limits<double>::infinity();
+    double done = 0.0;
+    for (std::size_t first = 0; first < pending.size();)
+    {
+      std::size_t last = first;
+      double slice = 0.0;
+      while (last < pending.size() && (last == first || slice < sliceTriangles))
       {
-        FlattenTree(clean, *own, pending[i], rules, std::numeric_limits<SeamIndex>::max(), trees[i]);
+        slice += static_cast<double>(pending[last++].size());
       }
-      pool.Give(own);
-    });
+      parallelFor(static_cast<SeamIndex>(last - first), [&](SeamIndex begin, SeamIndex end) {
+        ChartWorker* own = pool.Take();
+        for (auto i = first + static_cast<std::size_t>(begin); i < first + static_cast<std::size_t>(end); ++i)
+        {
+          FlattenTree(clean, *own, pending[i], rules, std::numeric_limits<SeamIndex>::max(), trees[i]);
+        }
+        pool.Give(own);
+      });
+      done += slice;
+      first = last;
+      if (partDone && !partDone(done / numTriangles))
+      {
+        return all;
+      }
+    }
     SeamIndex fillSplits = 0;
     for (const Flattened& tree : trees)
     {
@@ -1450,9 +1530,15 @@ Flattened FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
       return all;
     }
   }
+  double done = 0.0;
   for (std::size_t i = pending.size(); i-- > 0;)
   {
     FlattenTree(clean, worker, pending[i], rules, maxFillSplits, all);
+    done += static_cast<double>(pending[i].size());
+    if (partDone && !partDone(done / numTriangles))
+    {
+      return all;
+    }
   }
   return all;
 }
@@ -1548,6 +1634,17 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     result.Error = "the largest chart stretch must be 0 (no limit) or at least 1";
     return result;
   }
+  // Where the steps' progress reports go (the fractions: their share of ch2's 12 s).
+  ProgressReport progress(options.Progress);
+  auto stopped = []() {
+    AtlasResult empty;
+    empty.Error = "stopped by the caller";
+    return empty;
+  };
+  if (!progress.At(0.0))
+  {
+    return stopped();
+  }
   const auto chartStart = Clock::now();
   CleanMesh clean;
   Repair(mesh, options, clean, result);
@@ -1579,8 +1676,16 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     }
     return grown;
   };
+  if (!progress.At(0.05))
+  {
+    return stopped();
+  }
   std::vector<std::vector<SeamIndex>> pending = makeCharts(deviation);
   result.ChartSeconds = SecondsSince(chartStart);
+  if (!progress.At(0.12))
+  {
+    return stopped();
+  }
 
   const auto parameterizeStart = Clock::now();
   ChartWorker worker(clean);
@@ -1590,9 +1695,11 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     totalArea += a;
   }
   const double gutterTexels = AtlasGutterTexels(options);
-  auto flatten = [&](const std::vector<std::vector<SeamIndex>>& grown) {
+  // Each flattening reports over its own span of the whole.
+  auto flatten = [&](const std::vector<std::vector<SeamIndex>>& grown, double from, double to) {
     return FlattenCharts(clean, worker, grown, gutterTexels, totalArea, options.Resolution,
-      options.RigidIterations, options.MaxChartStretch, options.Parallel);
+      options.RigidIterations, options.MaxChartStretch, options.Parallel,
+      progress.Span(from, to));
   };
   // Flattened charts, merged where that saves gutters (keeping the charts before merging, to
   // compare with the merged ones in the packing below).
@@ -1602,9 +1709,9 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     std::vector<atlas::FlatChart> Unmerged;
     SeamIndex Merges = 0, Attached = 0;
   };
-  auto chartSet = [&](const std::vector<std::vector<SeamIndex>>& grown) {
-    ChartSet set{ flatten(grown), {}, 0, 0 };
-    if (options.MergeFlattenedCharts)
+  auto chartSet = [&](const std::vector<std::vector<SeamIndex>>& grown, double from, double to) {
+    ChartSet set{ flatten(grown, from, from + 0.85 * (to - from)), {}, 0, 0 };
+    if (options.MergeFlattenedCharts && !progress.Stopped)
     {
       set.Merges = MergeFlattenedCharts(clean, options, gutterTexels, worker, set.Flat.Charts,
         set.Flat.Members, &set.Unmerged, &set.Attached);
@@ -1615,18 +1722,30 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     }
     return set;
   };
-  ChartSet kept = chartSet(pending);
+  ChartSet kept = chartSet(pending, 0.12, 0.65);
   std::vector<std::vector<SeamIndex>>().swap(pending); // the charts hold the triangles now
+  if (!progress.At(0.65))
+  {
+    return stopped();
+  }
   // MaxCharts: charts grown with wider normal limits (x1.5 each time, up to 179 degrees) until
   // there are few enough. The widest limit does not always give the fewest (charts far from
   // flat are split again: not disks, flips, stretch), so the fewest are kept. The wider tries'
   // charting counts as flattening time.
+  // Their progress: each try takes half the span left before 0.75.
   auto count = [](const ChartSet& set) { return static_cast<SeamIndex>(set.Flat.Charts.size()); };
+  double triedUpTo = 0.65;
   for (double wider = deviation;
        options.MaxCharts > 0 && count(kept) > options.MaxCharts && wider < 179.0;)
   {
     wider = std::min(179.0, wider * 1.5);
-    ChartSet candidate = chartSet(makeCharts(wider));
+    const double tryEnd = 0.5 * (triedUpTo + 0.75);
+    ChartSet candidate = chartSet(makeCharts(wider), triedUpTo, tryEnd);
+    triedUpTo = tryEnd;
+    if (!progress.At(tryEnd))
+    {
+      return stopped();
+    }
     if (count(candidate) < count(kept))
     {
       kept = std::move(candidate);
@@ -1657,7 +1776,11 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
       TighterChartsMaxGutterShare)
   {
     const double tighter = deviation / TighterChartsFactor;
-    const Flattened tight = flatten(makeCharts(tighter));
+    const Flattened tight = flatten(makeCharts(tighter), 0.75, 0.78);
+    if (!progress.At(0.78))
+    {
+      return stopped();
+    }
     // Both sets are packed in full (the coarse grid's rounding misjudges a few large charts,
     // and a few charts pack quickly). With MaxCharts, only when the tighter charts are no more
     // (so a MaxCharts the charts already meet changes nothing).
@@ -1674,6 +1797,10 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     }
   }
   result.ParameterizeSeconds = SecondsSince(parameterizeStart) - tryPackSeconds;
+  if (!progress.At(0.8))
+  {
+    return stopped();
+  }
 
   const auto packStart = Clock::now();
   result.GutterTexels = gutterTexels;
@@ -1735,6 +1862,10 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
       result.FlatMerges = 0;
       result.Attached = 0;
     }
+  }
+  if (!progress.At(0.82))
+  {
+    return stopped();
   }
   result.TexelsPerUnit = packedScale > 0.0
     ? packedScale
@@ -1807,6 +1938,10 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     }
   }
   numVertices = result.VertexSource.size();
+  if (!progress.At(0.92))
+  {
+    return stopped();
+  }
 
   const auto evaluateStart = Clock::now();
   std::vector<double> vertexPoints(3 * numVertices);
@@ -1834,6 +1969,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     result.UV.data(), static_cast<SeamIndex>(keptCharts.size()), keptTriangles.data(),
     keptCharts.data());
   result.EvaluateSeconds = SecondsSince(evaluateStart);
+  progress.At(1.0); // done: a request to stop now changes nothing
   result.Success = true;
   return result;
 }

@@ -126,6 +126,7 @@
 #include "txk/SeamSplit.h" // SeamIndex, ParallelFor
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -204,6 +205,13 @@ struct AtlasOptions
   // How to spread the flattening of charts over threads (step 5; e.g. vtkSMPTools::For, one
   // chart per task); empty: one thread. The atlas is the same either way.
   ParallelFor Parallel;
+  // Called on the calling thread with the fraction of the work done, in [0, 1] and never
+  // decreasing: between steps, and during flattening as the charts are done (with Parallel,
+  // which is then handed the charts a slice of about a twentieth of the triangles at a time,
+  // after each slice). Returning false stops the atlas at that point: the result then has
+  // Success false and Error "stopped by the caller", and nothing else. The atlas does not
+  // depend on it. Empty: no reports.
+  std::function<bool(double fraction)> Progress;
 };
 
 enum class TriangleStatus : std::uint8_t
