@@ -1,4 +1,5 @@
-"""The plugin's texture-atlas proxy from pvpython: arrays, totals, seams, and the plain Python class.
+"""The plugin's texture-atlas proxy from pvpython: arrays, totals, seams, and the plain Python class
+(with progress events and a stop from a Python observer).
 
 pvpython TestTxkAtlasPlugin.py PLUGIN
 """
@@ -180,6 +181,38 @@ try:
     plain.Update()
     check(plain.GetNumberOfFlippedTriangles() == 0 and plain.GetNumberOfCharts() >= 1,
           "plain Python atlas of the atlas output")
+
+    # Progress events to a Python observer, and a stop from it (AbortExecute) halfway.
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+    big = vtkSphereSource()
+    big.SetThetaResolution(200)
+    big.SetPhiResolution(62)
+    watched = txk.vtkTxkTextureAtlas()
+    watched.SetInputConnection(big.GetOutputPort())
+    seen = []
+    stop_at = [2.0]
+
+    def on_progress(caller, event):
+        seen.append(caller.GetProgress())
+        if seen[-1] >= stop_at[0]:
+            caller.SetAbortExecute(1)
+    watched.AddObserver("ProgressEvent", on_progress)
+    watched.Update()
+    whole = watched.GetOutput().GetNumberOfCells()
+    inner = [f for f in seen if 0.0 < f < 1.0]
+    check(whole == big.GetOutput().GetNumberOfCells() and len(inner) >= 5 and inner == sorted(inner),
+          "progress to Python: %d cells, %d reports between 0 and 1, rising" % (whole, len(inner)))
+    seen.clear()
+    stop_at[0] = 0.3
+    watched.Modified()
+    watched.Update()
+    check(watched.GetOutput().GetNumberOfCells() == 0
+          and len([f for f in seen if 0.3 <= f < 1.0]) == 1,
+          "a stop from Python at 0.3: empty output after %s" % ["%.3f" % f for f in seen])
+    stop_at[0] = 2.0
+    watched.Modified()
+    watched.Update()
+    check(watched.GetOutput().GetNumberOfCells() == whole, "the next update is whole again")
 except ImportError as error:
     check(False, "import txk: %s" % error)
 
