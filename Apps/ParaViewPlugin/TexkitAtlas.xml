@@ -35,9 +35,11 @@
       <IntVectorProperty name="MaxCharts" command="SetMaxCharts" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>At most this many charts (0: no limit): the normal limit is widened until
-          the flattened and merged charts are no more, and the fewest found are kept. Wide charts
-          are split again where they are not disks, flip or stretch past MaxChartStretch, so some
-          surfaces keep more.</Documentation>
+          the flattened and merged charts are no more, and the fewest found are kept. Where that
+          is not enough (wide charts are split again where they are not disks, flip or stretch
+          past MaxChartStretch), the smallest charts merge into neighbours while each union is a
+          disk that flattens without flips within MaxChartStretch; a warning says when the count
+          is still not reached (a chart per connected piece at least).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MaxChartArea" command="SetMaxChartArea" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>

@@ -510,6 +510,20 @@ int vtkTxkTextureAtlas::RequestData(
                                         "decimate the surface, drop its small pieces), or raise "
                                         "Resolution.");
   }
+  // A chart count asked for and not reached: say why, as the output alone does not.
+  if (reportWhole && this->MaxCharts > 0 && result.NumberOfCharts > this->MaxCharts)
+  {
+    vtkWarningMacro("MaxCharts is " << this->MaxCharts << " but the atlas has "
+                                    << result.NumberOfCharts
+                                    << " charts: no more neighbouring charts could merge (their "
+                                       "union must be a disk that flattens without flips within "
+                                       "MaxChartStretch, "
+                                    << this->MaxChartStretch
+                                    << "; on large meshes merging also stops after flattening "
+                                       "8 times the triangles). Each connected piece needs a "
+                                       "chart of its own, a closed one two. A larger "
+                                       "MaxChartStretch allows more merges.");
+  }
   vtkNew<vtkFieldData> field;
   if (piece && piece->GetFieldData())
   {

@@ -96,8 +96,12 @@ public:
   /// At most this many charts (0: no limit): the normal limit is widened (x1.5 each time, up to
   /// 179 degrees) until the flattened and merged charts are no more, and the fewest found are
   /// kept. Wide charts are split again where they are not disks, flip or stretch past
-  /// MaxChartStretch, so some meshes keep more. Each wider limit is flattened in full: from 55
-  /// degrees up to four flattenings in all, more from a smaller MaxNormalDeviation.
+  /// MaxChartStretch, so where that is not enough the smallest charts merge into a neighbour,
+  /// whatever the gutters cost, while each union is a disk that flattens without flips within
+  /// MaxChartStretch (see txk/Atlas.h). A warning says when the count is still not reached
+  /// (each connected piece needs a chart, a closed one two). Each wider limit is flattened in
+  /// full: from 55 degrees up to four flattenings in all, more from a smaller
+  /// MaxNormalDeviation.
   vtkSetClampMacro(MaxCharts, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaxCharts, int);
   ///@}

@@ -700,3 +700,28 @@ TEST(TxkTextureAtlas, ReportsProgressAndStopsWhenAborted)
     EXPECT_EQ(atlas->GetOutput()->GetNumberOfCells(), cells);
   });
 }
+
+TEST(TxkTextureAtlas, MaxChartsNotReachedWarns)
+{
+  // A closed sphere is no disk: 2 charts at least. MaxCharts 1 gives 2 and says why; MaxCharts 2
+  // is met without a word.
+  auto sphere = Sphere(48, 24);
+  vtkNew<vtkTxkTextureAtlas> atlas;
+  atlas->SetInputData(sphere);
+  atlas->SetMaxCharts(1);
+  {
+    TxkMessageCatcher messages;
+    atlas->Update();
+    EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+    EXPECT_EQ(atlas->GetNumberOfCharts(), 2);
+    ASSERT_EQ(messages.Warnings().size(), 1U);
+    EXPECT_NE(messages.Warnings()[0].find("MaxCharts is 1 but the atlas has 2 charts"), std::string::npos)
+      << messages.Warnings()[0];
+  }
+  atlas->SetMaxCharts(2);
+  TxkMessageCatcher messages;
+  atlas->Update();
+  EXPECT_EQ(atlas->GetNumberOfCharts(), 2);
+  EXPECT_TRUE(messages.Warnings().empty());
+  EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+}

@@ -1765,3 +1765,50 @@ TEST(Atlas, SmallChartsAreAttachedToALargeNeighbour)
   EXPECT_EQ(apart.NumberOfCharts, 27);
   EXPECT_GE(attached.TexelsPerUnit, apart.TexelsPerUnit);
 }
+
+// Where wider normal limits do not reach MaxCharts, charts merge, the smallest first, whatever
+// the gutters cost, while each union is a disk that flattens without flips and within
+// MaxChartStretch. Six flat rings of 4 charts each (the widest limits change nothing: measured,
+// the kept deviation stays 55 degrees): MaxCharts 20 gives 20, by 4 merges. A ring is not a
+// disk, so it keeps 2 charts at least: MaxCharts 10 gives 12. A bumpy sphere's 260 charts come
+// down to 23 with MaxCharts 20 (L2 1.31); with MaxChartStretch 1.1, every chart stays within it.
+TEST(Atlas, MaxChartsMergesChartsWhereWiderLimitsDoNotReachIt)
+{
+  const Mesh rings = ThinRings(6, 96);
+  txk::AtlasOptions options;
+  const txk::AtlasResult plain = txk::ComputeAtlas(rings.View(), options);
+  ExpectValidAtlas(rings, plain);
+  EXPECT_EQ(plain.NumberOfCharts, 24);
+  options.MaxCharts = 20;
+  const txk::AtlasResult twenty = txk::ComputeAtlas(rings.View(), options);
+  ExpectValidAtlas(rings, twenty);
+  EXPECT_EQ(twenty.NumberOfCharts, 20);
+  EXPECT_EQ(twenty.FlatMerges, 4);
+  EXPECT_EQ(twenty.NormalDeviationDegrees, options.MaxNormalDeviationDegrees);
+  options.MaxCharts = 10;
+  const txk::AtlasResult ten = txk::ComputeAtlas(rings.View(), options);
+  ExpectValidAtlas(rings, ten);
+  EXPECT_EQ(ten.NumberOfCharts, 12);
+
+  const Mesh bumpy = UVSphere(40, 80, 0.3);
+  txk::AtlasOptions few;
+  few.MaxCharts = 20;
+  const txk::AtlasResult merged = txk::ComputeAtlas(bumpy.View(), few);
+  ExpectValidAtlas(bumpy, merged);
+  EXPECT_LE(merged.NumberOfCharts, 30);
+  for (const auto& chart : merged.Evaluation.Charts)
+  {
+    EXPECT_LE(chart.L2, few.MaxChartStretch);
+  }
+  few.MaxChartStretch = 1.1;
+  const txk::AtlasResult strict = txk::ComputeAtlas(bumpy.View(), few);
+  ExpectValidAtlas(bumpy, strict);
+  EXPECT_GT(strict.NumberOfCharts, merged.NumberOfCharts);
+  for (const auto& chart : strict.Evaluation.Charts)
+  {
+    EXPECT_LE(chart.L2, few.MaxChartStretch);
+  }
+  std::printf("bumpy sphere, MaxCharts 20: %d charts (L2 %.3f); MaxChartStretch 1.1: %d (L2 %.3f)\n",
+    static_cast<int>(merged.NumberOfCharts), merged.Evaluation.L2,
+    static_cast<int>(strict.NumberOfCharts), strict.Evaluation.L2);
+}

@@ -1056,6 +1056,95 @@ double GutterShareOf(const std::vector<atlas::FlatChart>& charts, double density
   return bare > 0.0 ? withGutter / bare : std::numeric_limits<double>::infinity();
 }
 
+// Flattens unions of neighbouring charts as one chart, and measures them on their own.
+class UnionFlattener
+{
+public:
+  UnionFlattener(const CleanMesh& clean, ChartWorker& worker, int rigidIterations)
+    : Clean(clean)
+    , Worker(worker)
+    , RigidIterations(rigidIterations)
+  {
+  }
+
+  // True, with the union in `flat`, when the triangles in `joined` make a disk that LSCM (and
+  // RigidIterations) flattens.
+  bool Flatten(const std::vector<SeamIndex>& joined, atlas::FlatChart& flat)
+  {
+    this->Worker.Begin(joined);
+    const bool ok = this->Worker.IsDisk(joined) &&
+      this->Worker.Flatten(joined, this->UV, this->RigidIterations);
+    if (ok)
+    {
+      flat.Points = this->Worker.Points;
+      flat.Triangles = this->Worker.Triangles;
+      flat.UV = this->UV;
+      flat.InputTriangles.clear();
+      flat.InputTriangles.reserve(joined.size());
+      for (const SeamIndex t : joined)
+      {
+        flat.InputTriangles.push_back(this->Clean.InputTriangle[t]);
+      }
+    }
+    this->Worker.End();
+    return ok;
+  }
+
+  // True when the flattened union has no flip and no overlap, and its own stretch (normalized
+  // over the union) is within maxL2 and maxLinf.
+  bool WithinLimits(const atlas::FlatChart& flat, double maxL2, double maxLinf)
+  {
+    this->VertexPoints.resize(3 * flat.Points.size());
+    for (std::size_t i = 0; i < flat.Points.size(); ++i)
+    {
+      const Vec3 p = this->Clean.Point(flat.Points[i]);
+      this->VertexPoints[3 * i] = p.x;
+      this->VertexPoints[3 * i + 1] = p.y;
+      this->VertexPoints[3 * i + 2] = p.z;
+    }
+    this->LocalTriangles.resize(3 * flat.Triangles.size());
+    for (std::size_t i = 0; i < flat.Triangles.size(); ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        this->LocalTriangles[3 * i + k] = flat.Triangles[i][k];
+      }
+    }
+    const AtlasEvaluation evaluation = EvaluateAtlas(static_cast<SeamIndex>(flat.Points.size()),
+      this->VertexPoints.data(), flat.UV.data(), static_cast<SeamIndex>(flat.Triangles.size()),
+      this->LocalTriangles.data(), nullptr);
+    return evaluation.Flipped == 0 && evaluation.OverlappingPairs == 0 &&
+      evaluation.L2 <= maxL2 && evaluation.Linf <= maxLinf;
+  }
+
+private:
+  const CleanMesh& Clean;
+  ChartWorker& Worker;
+  int RigidIterations = 0;
+  std::vector<double> UV, VertexPoints;
+  std::vector<SeamIndex> LocalTriangles;
+};
+
+// Removes the charts merged into others (no members left), keeping the order of the rest.
+void DropMergedCharts(std::vector<atlas::FlatChart>& charts, std::vector<std::vector<SeamIndex>>& members)
+{
+  std::size_t kept = 0;
+  for (std::size_t c = 0; c < charts.size(); ++c)
+  {
+    if (!members[c].empty())
+    {
+      if (kept != c)
+      {
+        charts[kept] = std::move(charts[c]);
+        members[kept] = std::move(members[c]);
+      }
+      ++kept;
+    }
+  }
+  charts.resize(kept);
+  members.resize(kept);
+}
+
 // Merges neighbouring flattened charts (txk/Atlas.h, MergeFlattenedCharts). members[c] lists
 // chart c's kept triangles in the order of charts[c].Triangles. A chart's packing cost is the
 // area of its smallest rectangle grown by the gutter and a texel of rounding, at the density of
@@ -1124,8 +1213,8 @@ SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& optio
   double budget = 0.5 * static_cast<double>(clean.Size()) + 20000.0;
   SeamIndex merges = 0;
   std::vector<std::pair<std::int32_t, int>> shared;
-  std::vector<SeamIndex> joined, localTriangles;
-  std::vector<double> uv, vertexPoints;
+  std::vector<SeamIndex> joined;
+  UnionFlattener unions(clean, worker, options.RigidIterations);
   double total = withGutter;
   for (int pass = 0; pass < 4 && budget > 0.0; ++pass)
   {
@@ -1162,54 +1251,21 @@ SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& optio
         joined = members[b];
         joined.insert(joined.end(), members[a].begin(), members[a].end());
         budget -= static_cast<double>(joined.size());
-        worker.Begin(joined);
-        bool ok = worker.IsDisk(joined) && worker.Flatten(joined, uv, options.RigidIterations);
         atlas::FlatChart flat;
         double joinedCost = 0.0, joinedShare = 0.0;
+        bool ok = unions.Flatten(joined, flat);
         if (ok)
         {
-          flat.Points = worker.Points;
-          flat.Triangles = worker.Triangles;
-          flat.UV = uv;
           joinedCost = packingCost(flat, joinedShare);
           ok = joinedCost < cost[a] + cost[b];
         }
-        if (ok)
-        {
-          // The union's own stretch, normalized over the union.
-          vertexPoints.resize(3 * flat.Points.size());
-          for (std::size_t i = 0; i < flat.Points.size(); ++i)
-          {
-            const Vec3 p = clean.Point(flat.Points[i]);
-            vertexPoints[3 * i] = p.x;
-            vertexPoints[3 * i + 1] = p.y;
-            vertexPoints[3 * i + 2] = p.z;
-          }
-          localTriangles.resize(3 * flat.Triangles.size());
-          for (std::size_t i = 0; i < flat.Triangles.size(); ++i)
-          {
-            for (int k = 0; k < 3; ++k)
-            {
-              localTriangles[3 * i + k] = flat.Triangles[i][k];
-            }
-          }
-          const AtlasEvaluation evaluation =
-            EvaluateAtlas(static_cast<SeamIndex>(flat.Points.size()), vertexPoints.data(),
-              flat.UV.data(), static_cast<SeamIndex>(flat.Triangles.size()),
-              localTriangles.data(), nullptr);
-          ok = evaluation.Flipped == 0 && evaluation.OverlappingPairs == 0 &&
-            evaluation.L2 <= atlas::MergeStretchLimit(options) &&
-            evaluation.Linf <= options.MergeMaxLinf;
-        }
-        worker.End();
-        if (!ok)
+        if (!ok ||
+          !unions.WithinLimits(flat, atlas::MergeStretchLimit(options), options.MergeMaxLinf))
         {
           continue;
         }
-        flat.InputTriangles.reserve(joined.size());
         for (const SeamIndex t : joined)
         {
-          flat.InputTriangles.push_back(clean.InputTriangle[t]);
           chartOf[t] = static_cast<std::int32_t>(b);
         }
         charts[b] = std::move(flat);
@@ -1261,21 +1317,122 @@ SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& optio
     *attached = 0;
     return 0;
   }
-  std::size_t kept = 0;
+  DropMergedCharts(charts, members);
+  return merges;
+}
+
+// MergeDownToMaxCharts flattens unions of at most this many times the mesh's triangles in all.
+constexpr double ForcedMergeBudget = 8.0;
+constexpr double ForcedMergeMinBudget = 200000.0;
+constexpr int ForcedMergeRounds = 3;
+
+// MaxCharts where wider normal limits did not get there (txk/Atlas.h, step 5): the smallest
+// chart (by area) merges into the neighbour it shares the most edges with, of up to three,
+// when their union is a disk that flattens without flips or overlaps and within
+// MaxChartStretch (L2): stretch is traded for the count asked for, whatever the gutters cost.
+// Until there are MaxCharts, no chart can merge, or the unions flattened reach
+// ForcedMergeBudget times the triangles (so a chart growing over the whole mesh stays
+// linear-ish). Returns the merges.
+SeamIndex MergeDownToMaxCharts(const CleanMesh& clean, const AtlasOptions& options,
+  ChartWorker& worker, std::vector<atlas::FlatChart>& charts,
+  std::vector<std::vector<SeamIndex>>& members)
+{
+  const std::size_t numCharts = charts.size();
+  const auto target = static_cast<std::size_t>(options.MaxCharts);
+  if (options.MaxCharts <= 0 || numCharts <= target)
+  {
+    return 0;
+  }
+  const double maxL2 =
+    options.MaxChartStretch > 0.0 ? options.MaxChartStretch : std::numeric_limits<double>::infinity();
+  const std::size_t maxTriangles = options.MaxChartTriangles > 0
+    ? static_cast<std::size_t>(options.MaxChartTriangles)
+    : std::numeric_limits<std::size_t>::max();
+  std::vector<std::int32_t> chartOf(static_cast<std::size_t>(clean.Size()), -1);
+  std::vector<double> area(numCharts, 0.0);
+  using Entry = std::pair<double, std::int32_t>; // area, chart
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> smallest;
   for (std::size_t c = 0; c < numCharts; ++c)
   {
-    if (!members[c].empty())
+    for (const SeamIndex t : members[c])
     {
-      if (kept != c)
+      chartOf[t] = static_cast<std::int32_t>(c);
+      area[c] += clean.Area[t];
+    }
+    smallest.emplace(area[c], static_cast<std::int32_t>(c));
+  }
+  double budget = ForcedMergeBudget * static_cast<double>(clean.Size()) + ForcedMergeMinBudget;
+  UnionFlattener unions(clean, worker, options.RigidIterations);
+  std::vector<std::pair<std::int32_t, int>> shared;
+  std::vector<SeamIndex> joined;
+  std::size_t alive = numCharts;
+  SeamIndex merges = 0;
+  // Charts that found no neighbour to merge with try again, in up to ForcedMergeRounds rounds,
+  // after the merges of the round before changed their neighbours.
+  std::vector<Entry> failed;
+  SeamIndex mergesBefore = 0;
+  for (int round = 1; alive > target && budget > 0.0; ++round)
+  {
+    if (smallest.empty())
+    {
+      if (round > ForcedMergeRounds || merges == mergesBefore || failed.empty())
       {
-        charts[kept] = std::move(charts[c]);
-        members[kept] = std::move(members[c]);
+        break;
       }
-      ++kept;
+      mergesBefore = merges;
+      for (const Entry& entry : failed)
+      {
+        smallest.push(entry);
+      }
+      failed.clear();
+    }
+    const auto [queuedArea, a] = smallest.top();
+    smallest.pop();
+    if (members[a].empty() || queuedArea != area[a])
+    {
+      continue; // merged away, or queued again since with its new area
+    }
+    CountSharedEdges(clean, members[a], chartOf, a, shared);
+    std::sort(shared.begin(), shared.end(), [](const auto& x, const auto& y) {
+      return x.second != y.second ? x.second > y.second : x.first < y.first;
+    });
+    bool merged = false;
+    for (const auto& entry : shared)
+    {
+      const auto b = static_cast<std::size_t>(entry.first);
+      if (members[a].size() + members[b].size() > maxTriangles)
+      {
+        continue;
+      }
+      joined = members[b];
+      joined.insert(joined.end(), members[a].begin(), members[a].end());
+      budget -= static_cast<double>(joined.size());
+      atlas::FlatChart flat;
+      if (!unions.Flatten(joined, flat) ||
+        !unions.WithinLimits(flat, maxL2, std::numeric_limits<double>::infinity()))
+      {
+        continue;
+      }
+      for (const SeamIndex t : members[a])
+      {
+        chartOf[t] = static_cast<std::int32_t>(b);
+      }
+      charts[b] = std::move(flat);
+      members[b] = joined;
+      members[a].clear();
+      area[b] += area[a];
+      smallest.emplace(area[b], static_cast<std::int32_t>(b));
+      --alive;
+      ++merges;
+      merged = true;
+      break;
+    }
+    if (!merged)
+    {
+      failed.emplace_back(queuedArea, a);
     }
   }
-  charts.resize(kept);
-  members.resize(kept);
+  DropMergedCharts(charts, members);
   return merges;
 }
 
@@ -1751,6 +1908,12 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
       kept = std::move(candidate);
       deviation = wider;
     }
+  }
+  // Still too many: merges regardless of the gutters, within MaxChartStretch.
+  if (options.MaxCharts > 0 && count(kept) > options.MaxCharts)
+  {
+    kept.Merges +=
+      MergeDownToMaxCharts(clean, options, worker, kept.Flat.Charts, kept.Flat.Members);
   }
   // The unmerged charts may pack denser, unless they are more than MaxCharts.
   if (options.MaxCharts > 0 && static_cast<SeamIndex>(kept.Unmerged.size()) > options.MaxCharts)

@@ -164,10 +164,17 @@ struct AtlasOptions
   // > 0: when flattening and merging give more charts, charting is redone with a larger normal
   // deviation (x1.5 each time, up to 179 degrees) until they are few enough, and the fewest
   // charts found are kept (with their deviation). Wider charts are split again where they are
-  // not disks, flip or stretch past MaxChartStretch, so a mesh may keep more charts than this
-  // (the Wuson keeps its 167 at 55 degrees: every wider limit gives more). Each try flattens and
-  // merges the mesh again: the ch2 isosurface with 2000 took 35 s instead of 13 (7,609 charts
-  // instead of 8,006).
+  // not disks, flip or stretch past MaxChartStretch (the Wuson keeps its 167 at 55 degrees:
+  // every wider limit gives more), so then the smallest chart (by area) merges into the
+  // neighbour it shares the most edges with that gives a disk flattening without flips or
+  // overlaps within MaxChartStretch (L2), whatever the gutters cost, again and again (a chart
+  // that finds none tries again, up to 3 rounds, after its neighbours changed) until there are
+  // MaxCharts, no chart can merge, or the unions flattened reach 8 times the triangles plus
+  // 200,000 (FlatMerges counts these merges too). Each connected piece keeps a chart at least,
+  // a closed one two. The Wuson with 100: 100 charts, L2 1.038; with 30: 69 (it has 51 pieces),
+  // L2 1.25. Each try flattens and merges the mesh again: the ch2 isosurface with 2000 took
+  // 47 s instead of 12 (3,461 charts instead of 8,006, utilization 41.2% instead of 28.0%, L2
+  // 1.137).
   SeamIndex MaxCharts = 0;
   double CompactnessWeight = 1.0; // weight of the compactness term in the growth cost
   double BoundaryWeight = 0.25;   // reward per edge a candidate shares with the chart
