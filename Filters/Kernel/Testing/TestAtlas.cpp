@@ -1511,6 +1511,23 @@ TEST(Atlas, ProgressCanStopTheAtlas)
     EXPECT_LT(fractions.back(), 1.0);
     EXPECT_EQ(std::count_if(fractions.begin(), fractions.end(), [at](double f) { return f >= at; }), 1);
   }
+  // And during MaxCharts' merges (a bumpy sphere: 260 charts, 22 with MaxCharts 20; the
+  // merges report between the wider limits' tries, which end by 0.72, and 0.75).
+  {
+    const Mesh bumpy = UVSphere(40, 80, 0.3);
+    txk::AtlasOptions few;
+    few.MaxCharts = 20;
+    std::vector<double> fractions;
+    few.Progress = [&](double fraction) {
+      fractions.push_back(fraction);
+      return fraction < 0.73;
+    };
+    const txk::AtlasResult result = txk::ComputeAtlas(bumpy.View(), few);
+    EXPECT_EQ(result.Error, "stopped by the caller");
+    ASSERT_FALSE(fractions.empty());
+    EXPECT_GE(fractions.back(), 0.73);
+    EXPECT_LT(fractions.back(), 0.75);
+  }
   // A stop asked at the very end (the atlas is done) changes nothing.
   txk::AtlasOptions options;
   const txk::AtlasResult quiet = txk::ComputeAtlas(mesh.View(), options);
@@ -1771,7 +1788,7 @@ TEST(Atlas, SmallChartsAreAttachedToALargeNeighbour)
 // MaxChartStretch. Six flat rings of 4 charts each (the widest limits change nothing: measured,
 // the kept deviation stays 55 degrees): MaxCharts 20 gives 20, by 4 merges. A ring is not a
 // disk, so it keeps 2 charts at least: MaxCharts 10 gives 12. A bumpy sphere's 260 charts come
-// down to 23 with MaxCharts 20 (L2 1.31); with MaxChartStretch 1.1, every chart stays within it.
+// down to 22 with MaxCharts 20 (L2 1.32); with MaxChartStretch 1.1, every chart stays within it.
 TEST(Atlas, MaxChartsMergesChartsWhereWiderLimitsDoNotReachIt)
 {
   const Mesh rings = ThinRings(6, 96);

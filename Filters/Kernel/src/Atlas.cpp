@@ -44,8 +44,9 @@ double SecondsSince(Clock::time_point start)
 }
 
 // AtlasOptions::Progress as the steps call it: fractions never go back, reports closer than
-// MinStep to the last one are dropped (a filter's progress events cost more than a chart), and
-// a request to stop is remembered.
+// MinStep to the last one are dropped (a filter's progress events cost more than a chart)
+// unless MaxQuietSeconds have passed since the last (so a stop is heard during a long step
+// whose share is small), and a request to stop is remembered.
 class ProgressReport
 {
 public:
@@ -61,12 +62,15 @@ public:
     {
       return !this->Stopped;
     }
-    fraction = std::min(fraction, 1.0);
-    if (fraction < this->Last + MinStep && !(fraction == 1.0 && this->Last < 1.0))
+    fraction = std::clamp(fraction, std::max(this->Last, 0.0), 1.0);
+    const auto now = Clock::now();
+    if (fraction < this->Last + MinStep && !(fraction == 1.0 && this->Last < 1.0) &&
+      std::chrono::duration<double>(now - this->LastCall).count() < MaxQuietSeconds)
     {
       return true;
     }
     this->Last = fraction;
+    this->LastCall = now;
     this->Stopped = !this->Callback(fraction);
     return !this->Stopped;
   }
@@ -85,8 +89,10 @@ public:
 
 private:
   static constexpr double MinStep = 0.005;
+  static constexpr double MaxQuietSeconds = 0.2;
   const std::function<bool(double)>& Callback;
   double Last = -1.0;
+  Clock::time_point LastCall = Clock::now();
 };
 
 // Every point at exactly the position of a lower-numbered one goes to the lowest-numbered point
@@ -1321,21 +1327,22 @@ SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& optio
   return merges;
 }
 
-// MergeDownToMaxCharts flattens unions of at most this many times the mesh's triangles in all.
+// MergeDownToMaxCharts flattens unions of at most ForcedMergeBudget times the mesh's triangles
+// plus ForcedMergeMinBudget in all, in up to ForcedMergeRounds rounds.
 constexpr double ForcedMergeBudget = 8.0;
 constexpr double ForcedMergeMinBudget = 200000.0;
 constexpr int ForcedMergeRounds = 3;
 
-// MaxCharts where wider normal limits did not get there (txk/Atlas.h, step 5): the smallest
-// chart (by area) merges into the neighbour it shares the most edges with, of up to three,
-// when their union is a disk that flattens without flips or overlaps and within
-// MaxChartStretch (L2): stretch is traded for the count asked for, whatever the gutters cost.
-// Until there are MaxCharts, no chart can merge, or the unions flattened reach
-// ForcedMergeBudget times the triangles (so a chart growing over the whole mesh stays
-// linear-ish). Returns the merges.
+// MaxCharts where wider normal limits did not get there (txk/Atlas.h, MaxCharts): the smallest
+// chart (by area) merges into the first neighbour, most shared edges first, whose union with it
+// is a disk that flattens without flips or overlaps and within MaxChartStretch (L2): stretch is
+// traded for the count asked for, whatever the gutters cost. Until there are MaxCharts, no
+// chart can merge, or the budget is spent (a chart growing over the whole mesh would otherwise
+// cost its size squared). partDone hears the share of the merges or of the budget done, the
+// larger, and stops them when it returns false. Returns the merges.
 SeamIndex MergeDownToMaxCharts(const CleanMesh& clean, const AtlasOptions& options,
   ChartWorker& worker, std::vector<atlas::FlatChart>& charts,
-  std::vector<std::vector<SeamIndex>>& members)
+  std::vector<std::vector<SeamIndex>>& members, const std::function<bool(double)>& partDone)
 {
   const std::size_t numCharts = charts.size();
   const auto target = static_cast<std::size_t>(options.MaxCharts);
@@ -1361,7 +1368,9 @@ SeamIndex MergeDownToMaxCharts(const CleanMesh& clean, const AtlasOptions& optio
     }
     smallest.emplace(area[c], static_cast<std::int32_t>(c));
   }
-  double budget = ForcedMergeBudget * static_cast<double>(clean.Size()) + ForcedMergeMinBudget;
+  const double fullBudget =
+    ForcedMergeBudget * static_cast<double>(clean.Size()) + ForcedMergeMinBudget;
+  double budget = fullBudget;
   UnionFlattener unions(clean, worker, options.RigidIterations);
   std::vector<std::pair<std::int32_t, int>> shared;
   std::vector<SeamIndex> joined;
@@ -1371,14 +1380,16 @@ SeamIndex MergeDownToMaxCharts(const CleanMesh& clean, const AtlasOptions& optio
   // after the merges of the round before changed their neighbours.
   std::vector<Entry> failed;
   SeamIndex mergesBefore = 0;
-  for (int round = 1; alive > target && budget > 0.0; ++round)
+  int round = 1;
+  while (alive > target && budget > 0.0)
   {
     if (smallest.empty())
     {
-      if (round > ForcedMergeRounds || merges == mergesBefore || failed.empty())
+      if (round == ForcedMergeRounds || merges == mergesBefore || failed.empty())
       {
         break;
       }
+      ++round;
       mergesBefore = merges;
       for (const Entry& entry : failed)
       {
@@ -1391,6 +1402,12 @@ SeamIndex MergeDownToMaxCharts(const CleanMesh& clean, const AtlasOptions& optio
     if (members[a].empty() || queuedArea != area[a])
     {
       continue; // merged away, or queued again since with its new area
+    }
+    const double done = std::max(1.0 - budget / fullBudget,
+      static_cast<double>(numCharts - alive) / static_cast<double>(numCharts - target));
+    if (partDone && !partDone(done))
+    {
+      break;
     }
     CountSharedEdges(clean, members[a], chartOf, a, shared);
     std::sort(shared.begin(), shared.end(), [](const auto& x, const auto& y) {
@@ -1889,14 +1906,15 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   // there are few enough. The widest limit does not always give the fewest (charts far from
   // flat are split again: not disks, flips, stretch), so the fewest are kept. The wider tries'
   // charting counts as flattening time.
-  // Their progress: each try takes half the span left before 0.75.
+  // Their progress: each try takes half the span left before 0.72 (the merges below have the
+  // rest up to 0.75).
   auto count = [](const ChartSet& set) { return static_cast<SeamIndex>(set.Flat.Charts.size()); };
   double triedUpTo = 0.65;
   for (double wider = deviation;
        options.MaxCharts > 0 && count(kept) > options.MaxCharts && wider < 179.0;)
   {
     wider = std::min(179.0, wider * 1.5);
-    const double tryEnd = 0.5 * (triedUpTo + 0.75);
+    const double tryEnd = 0.5 * (triedUpTo + 0.72);
     ChartSet candidate = chartSet(makeCharts(wider), triedUpTo, tryEnd);
     triedUpTo = tryEnd;
     if (!progress.At(tryEnd))
@@ -1909,11 +1927,16 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
       deviation = wider;
     }
   }
-  // Still too many: merges regardless of the gutters, within MaxChartStretch.
+  // Still too many: merges regardless of the gutters, within MaxChartStretch (their progress
+  // fills the rest of the span before 0.75).
   if (options.MaxCharts > 0 && count(kept) > options.MaxCharts)
   {
-    kept.Merges +=
-      MergeDownToMaxCharts(clean, options, worker, kept.Flat.Charts, kept.Flat.Members);
+    kept.Merges += MergeDownToMaxCharts(clean, options, worker, kept.Flat.Charts,
+      kept.Flat.Members, progress.Span(triedUpTo, 0.75));
+    if (!progress.At(0.75))
+    {
+      return stopped();
+    }
   }
   // The unmerged charts may pack denser, unless they are more than MaxCharts.
   if (options.MaxCharts > 0 && static_cast<SeamIndex>(kept.Unmerged.size()) > options.MaxCharts)

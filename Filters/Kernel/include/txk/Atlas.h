@@ -173,8 +173,9 @@ struct AtlasOptions
   // 200,000 (FlatMerges counts these merges too). Each connected piece keeps a chart at least,
   // a closed one two. The Wuson with 100: 100 charts, L2 1.038; with 30: 69 (it has 51 pieces),
   // L2 1.25. Each try flattens and merges the mesh again: the ch2 isosurface with 2000 took
-  // 47 s instead of 12 (3,461 charts instead of 8,006, utilization 41.2% instead of 28.0%, L2
-  // 1.137).
+  // 46 s instead of 12 (3,461 charts instead of 8,006, utilization 41.2% instead of 28.0%, L2
+  // 1.137; 1000 gives the same, as the budget runs out first: 3 times the budget gave 3,243
+  // charts and 49.6% in 68 s).
   SeamIndex MaxCharts = 0;
   double CompactnessWeight = 1.0; // weight of the compactness term in the growth cost
   double BoundaryWeight = 0.25;   // reward per edge a candidate shares with the chart
@@ -213,9 +214,10 @@ struct AtlasOptions
   // chart per task); empty: one thread. The atlas is the same either way.
   ParallelFor Parallel;
   // Called on the calling thread with the fraction of the work done, in [0, 1] and never
-  // decreasing: between steps, and during flattening as the charts are done (with Parallel,
-  // which is then handed the charts a slice of about a twentieth of the triangles at a time,
-  // after each slice). Returning false stops the atlas at that point: the result then has
+  // decreasing: between steps, during flattening as the charts are done (with Parallel, which
+  // is then handed the charts a slice of about a twentieth of the triangles at a time, after
+  // each slice) and during MaxCharts' merges; every half percent, or after 0.2 s without a
+  // call. Returning false stops the atlas at that point: the result then has
   // Success false and Error "stopped by the caller", and nothing else. The atlas does not
   // depend on it. Empty: no reports.
   std::function<bool(double fraction)> Progress;
