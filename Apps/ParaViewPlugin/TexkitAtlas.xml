@@ -43,7 +43,8 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="MaxChartArea" command="SetMaxChartArea" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
-        <Documentation>Largest chart area in the surface's units (0: no limit).</Documentation>
+        <Documentation>Largest chart area in the surface's units (0: no limit); merged and
+          attached charts keep it too, as they keep MaxChartTriangles.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaxChartTriangles" command="SetMaxChartTriangles" number_of_elements="1" default_values="20000">
         <IntRangeDomain name="range" min="0"/>

@@ -107,7 +107,8 @@ public:
   ///@}
 
   ///@{
-  /// Largest chart area in the mesh's units (0: no limit).
+  /// Largest chart area in the mesh's units (0: no limit); merged and attached charts keep it
+  /// too, as they keep MaxChartTriangles.
   vtkSetClampMacro(MaxChartArea, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaxChartArea, double);
   ///@}

@@ -1829,3 +1829,48 @@ TEST(Atlas, MaxChartsMergesChartsWhereWiderLimitsDoNotReachIt)
     static_cast<int>(merged.NumberOfCharts), merged.Evaluation.L2,
     static_cast<int>(strict.NumberOfCharts), strict.Evaluation.L2);
 }
+
+// MaxChartArea and MaxChartTriangles bound every chart, merged and attached ones too, and
+// MaxCharts' merges as well. Measured on this bumpy sphere with a 40th of its area as the limit:
+// before, merges made charts of up to 0.72 (limit 0.61) and MaxCharts 20 one of 4.48.
+TEST(Atlas, MergesKeepTheChartAreaAndTriangleLimits)
+{
+  const Mesh bumpy = UVSphere(40, 80, 0.3);
+  txk::AtlasOptions options;
+  const txk::AtlasResult plain = txk::ComputeAtlas(bumpy.View(), options);
+  double total = 0.0;
+  for (const auto& chart : plain.Evaluation.Charts)
+  {
+    total += chart.SurfaceArea;
+  }
+  for (const int resolution : { 1024, 128 })
+  {
+    for (const int maxCharts : { 0, 20 })
+    {
+      SCOPED_TRACE(testing::Message() << resolution << " texels, MaxCharts " << maxCharts);
+      txk::AtlasOptions limited;
+      limited.Resolution = resolution;
+      limited.MaxCharts = maxCharts;
+      limited.MaxChartArea = total / 40.0;
+      const txk::AtlasResult byArea = txk::ComputeAtlas(bumpy.View(), limited);
+      ExpectValidAtlas(bumpy, byArea);
+      EXPECT_GT(byArea.FlatMerges, 0);
+      for (const auto& chart : byArea.Evaluation.Charts)
+      {
+        EXPECT_LE(chart.SurfaceArea, limited.MaxChartArea * (1.0 + 1e-12));
+      }
+      limited.MaxChartArea = 0.0;
+      limited.MaxChartTriangles = 150;
+      const txk::AtlasResult byCount = txk::ComputeAtlas(bumpy.View(), limited);
+      ExpectValidAtlas(bumpy, byCount);
+      if (resolution == 128 || maxCharts > 0)
+      {
+        EXPECT_GT(byCount.FlatMerges, 0); // at 1024 texels the charts pack denser apart
+      }
+      for (const auto& chart : byCount.Evaluation.Charts)
+      {
+        EXPECT_LE(chart.NumberOfTriangles, limited.MaxChartTriangles);
+      }
+    }
+  }
+}

@@ -323,10 +323,7 @@ std::vector<std::vector<SeamIndex>> GrowCharts(
   const SeamIndex n = clean.Size();
   const double cosMax = std::cos(maxDeviationDegrees * 3.14159265358979323846 / 180.0);
   const double normalScale = 1.0 / std::max(1e-6, 1.0 - cosMax);
-  const double maxArea = options.MaxChartArea > 0.0 ? options.MaxChartArea
-                                                    : std::numeric_limits<double>::infinity();
-  const SeamIndex maxTriangles = options.MaxChartTriangles > 0 ? options.MaxChartTriangles
-                                                               : std::numeric_limits<SeamIndex>::max();
+  const atlas::ChartLimits limits(options);
   std::vector<std::int32_t> chartOf(static_cast<std::size_t>(n), -1);
   std::vector<std::vector<SeamIndex>> charts;
   using Entry = std::pair<double, SeamIndex>;
@@ -384,8 +381,8 @@ std::vector<std::vector<SeamIndex>> GrowCharts(
         continue;
       }
       const Vec3 mean = glm::normalize(normalSum);
-      if (glm::dot(mean, clean.Normal[t]) < cosMax || area + clean.Area[t] > maxArea ||
-        static_cast<SeamIndex>(members.size()) >= maxTriangles)
+      if (glm::dot(mean, clean.Normal[t]) < cosMax || area + clean.Area[t] > limits.MaxArea ||
+        members.size() >= limits.MaxTriangles)
       {
         continue; // may come back through another neighbour while the mean normal moves
       }
@@ -408,11 +405,7 @@ std::vector<std::vector<SeamIndex>> GrowCharts(
 void MergeSmallCharts(const CleanMesh& clean, const AtlasOptions& options,
   std::vector<std::vector<SeamIndex>>& charts, double maxConeDegrees)
 {
-  const double maxArea = options.MaxChartArea > 0.0 ? options.MaxChartArea
-                                                    : std::numeric_limits<double>::infinity();
-  const std::size_t maxTriangles = options.MaxChartTriangles > 0
-    ? static_cast<std::size_t>(options.MaxChartTriangles)
-    : std::numeric_limits<std::size_t>::max();
+  const atlas::ChartLimits limits(options);
   const std::size_t numCharts = charts.size();
   if (numCharts < 2)
   {
@@ -483,8 +476,8 @@ void MergeSmallCharts(const CleanMesh& clean, const AtlasOptions& options,
         const Vec3 axis = sum / length;
         const double cone = std::max(angle(axis, info[c].Axis) + info[c].HalfAngle,
           angle(axis, target.Axis) + target.HalfAngle);
-        if (cone > maxCone || target.Area + info[c].Area > maxArea ||
-          charts[d].size() + charts[c].size() > maxTriangles)
+        if (cone > maxCone || target.Area + info[c].Area > limits.MaxArea ||
+          charts[d].size() + charts[c].size() > limits.MaxTriangles)
         {
           continue;
         }
@@ -1188,9 +1181,8 @@ SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& optio
   // Unions of at most 500 triangles: re-flattening costs grow with the union, and on the
   // benchmark's meshes merges of larger charts (bumpy spheres of 100k and 1M triangles, with
   // charts of 130 and 730 triangles on average) cost time and never packed denser.
-  const std::size_t maxTriangles = std::min<std::size_t>(500,
-    options.MaxChartTriangles > 0 ? static_cast<std::size_t>(options.MaxChartTriangles)
-                                  : std::numeric_limits<std::size_t>::max());
+  const atlas::ChartLimits limits(options);
+  const std::size_t maxTriangles = std::min<std::size_t>(500, limits.MaxTriangles);
   std::vector<double> cost(numCharts), gutterShare(numCharts);
   std::vector<std::int32_t> chartOf(static_cast<std::size_t>(clean.Size()), -1);
   for (std::size_t c = 0; c < numCharts; ++c)
@@ -1250,7 +1242,8 @@ SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& optio
       for (const auto& entry : shared)
       {
         const auto b = static_cast<std::size_t>(entry.first);
-        if (members[a].size() + members[b].size() > maxTriangles)
+        if (members[a].size() + members[b].size() > maxTriangles ||
+          !limits.AllowUnion(clean, members[a], members[b]))
         {
           continue;
         }
@@ -1352,9 +1345,7 @@ SeamIndex MergeDownToMaxCharts(const CleanMesh& clean, const AtlasOptions& optio
   }
   const double maxL2 =
     options.MaxChartStretch > 0.0 ? options.MaxChartStretch : std::numeric_limits<double>::infinity();
-  const std::size_t maxTriangles = options.MaxChartTriangles > 0
-    ? static_cast<std::size_t>(options.MaxChartTriangles)
-    : std::numeric_limits<std::size_t>::max();
+  const atlas::ChartLimits limits(options);
   std::vector<std::int32_t> chartOf(static_cast<std::size_t>(clean.Size()), -1);
   std::vector<double> area(numCharts, 0.0);
   using Entry = std::pair<double, std::int32_t>; // area, chart
@@ -1417,7 +1408,7 @@ SeamIndex MergeDownToMaxCharts(const CleanMesh& clean, const AtlasOptions& optio
     for (const auto& entry : shared)
     {
       const auto b = static_cast<std::size_t>(entry.first);
-      if (members[a].size() + members[b].size() > maxTriangles)
+      if (!limits.AllowUnion(clean, members[a], members[b]))
       {
         continue;
       }

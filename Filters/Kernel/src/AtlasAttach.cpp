@@ -29,7 +29,8 @@ constexpr int AttachRounds = 3;
 // edges and no other point (two disks joined along one boundary arc make a disk), and the
 // attached triangles are neither flipped nor overlapping (each other or the neighbour's: a
 // hashed grid per neighbour finds the triangles near them), with an L2 stretch of at most
-// MergeMaxStretch (and MaxChartStretch) and an Linf of at most MergeMaxLinf among them.
+// MergeMaxStretch (and MaxChartStretch) and an Linf of at most MergeMaxLinf among them; the
+// union stays within MaxChartTriangles and MaxChartArea (ChartLimits).
 class ChartAttacher
 {
 public:
@@ -38,6 +39,7 @@ public:
     std::vector<std::int32_t>& chartOf)
     : Clean(clean)
     , Options(options)
+    , Limits(options)
     , Charts(charts)
     , Members(members)
     , ChartOf(chartOf)
@@ -121,7 +123,8 @@ public:
         for (const auto& entry : shared)
         {
           const auto b = static_cast<std::size_t>(entry.first);
-          if (this->Members[b].size() < this->Members[a].size())
+          if (this->Members[b].size() < this->Members[a].size() ||
+            !this->Limits.AllowUnion(this->Clean, this->Members[a], this->Members[b]))
           {
             continue;
           }
@@ -580,6 +583,7 @@ private:
 
   const CleanMesh& Clean;
   const AtlasOptions& Options;
+  const ChartLimits Limits;
   std::vector<FlatChart>& Charts;
   std::vector<std::vector<SeamIndex>>& Members;
   std::vector<std::int32_t>& ChartOf;

@@ -225,6 +225,46 @@ inline double MergeStretchLimit(const AtlasOptions& options)
                                        : options.MergeMaxStretch;
 }
 
+// The limits every chart keeps however it is made (grown, merged or attached): at most
+// MaxChartTriangles triangles and MaxChartArea of surface (0: no limit).
+struct ChartLimits
+{
+  explicit ChartLimits(const AtlasOptions& options)
+    : MaxTriangles(options.MaxChartTriangles > 0 ? static_cast<std::size_t>(options.MaxChartTriangles)
+                                                 : std::numeric_limits<std::size_t>::max())
+    , MaxArea(options.MaxChartArea > 0.0 ? options.MaxChartArea
+                                         : std::numeric_limits<double>::infinity())
+  {
+  }
+
+  // Whether one chart of the triangles of a and b stays within both.
+  bool AllowUnion(const CleanMesh& clean, const std::vector<SeamIndex>& a,
+    const std::vector<SeamIndex>& b) const
+  {
+    if (a.size() + b.size() > this->MaxTriangles)
+    {
+      return false;
+    }
+    if (this->MaxArea == std::numeric_limits<double>::infinity())
+    {
+      return true;
+    }
+    double area = 0.0;
+    for (const SeamIndex t : a)
+    {
+      area += clean.Area[t];
+    }
+    for (const SeamIndex t : b)
+    {
+      area += clean.Area[t];
+    }
+    return area <= this->MaxArea;
+  }
+
+  std::size_t MaxTriangles;
+  double MaxArea;
+};
+
 // Charts of at most this many triangles are attached to a neighbour (AttachSmallCharts).
 constexpr std::size_t AttachMaxTriangles = 128;
 

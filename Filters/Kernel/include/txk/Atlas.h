@@ -157,6 +157,7 @@ struct AtlasOptions
   bool MergeCoincidentPoints = true;
   double MaxNormalDeviationDegrees = 55.0; // in (0, 180)
   double FeatureAngleDegrees = 0.0;        // > 0: edges with a larger dihedral angle are cuts
+  // MaxChartArea and MaxChartTriangles bound every chart, grown, merged or attached.
   double MaxChartArea = 0.0;               // > 0: in the mesh's area units; 0: no limit
   // > 0: a limit; 0: none. The default bounds the cost of each chart's sparse factorization,
   // which grows faster than linearly with the chart's size, so big meshes stay linear overall.
@@ -173,7 +174,7 @@ struct AtlasOptions
   // 200,000 (FlatMerges counts these merges too). Each connected piece keeps a chart at least,
   // a closed one two. The Wuson with 100: 100 charts, L2 1.038; with 30: 69 (it has 51 pieces),
   // L2 1.25. Each try flattens and merges the mesh again: the ch2 isosurface with 2000 took
-  // 46 s instead of 12 (3,461 charts instead of 8,006, utilization 41.2% instead of 28.0%, L2
+  // 46 s instead of 12 (3,461 charts instead of 8,007, utilization 41.2% instead of 28.0%, L2
   // 1.137; 1000 gives the same, as the budget runs out first: 3 times the budget gave 3,243
   // charts and 49.6% in 68 s).
   SeamIndex MaxCharts = 0;
