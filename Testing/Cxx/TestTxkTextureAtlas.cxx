@@ -467,9 +467,10 @@ TEST(TxkTextureAtlas, MaterialBoundariesAndFeatureEdgesSplitCharts)
   EXPECT_EQ(sharp->GetNumberOfFlippedTriangles(), 0);
 }
 
-TEST(TxkTextureAtlas, MaxChartTrianglesBoundsEveryChart)
+TEST(TxkTextureAtlas, MaxChartTrianglesAndAreaBoundEveryChart)
 {
-  // A flat square: one chart without a limit, several of at most 50 triangles with one.
+  // A flat square: one chart without a limit, several of at most 50 triangles with one, or of
+  // at most 0.2 of area.
   vtkNew<vtkPlaneSource> plane;
   plane->SetResolution(10, 10);
   vtkNew<vtkTxkTextureAtlas> atlas;
@@ -489,6 +490,20 @@ TEST(TxkTextureAtlas, MaxChartTrianglesBoundsEveryChart)
     EXPECT_GE(counts->GetTuple1(c), 1.0);
   }
   EXPECT_EQ(atlas->GetNumberOfFlippedTriangles(), 0);
+  EXPECT_EQ(atlas->GetOutput()->GetNumberOfPolys(), 200);
+
+  // MaxChartArea likewise: the unit square in charts of at most 0.2.
+  atlas->SetMaxChartTriangles(0);
+  atlas->SetMaxChartArea(0.2);
+  atlas->Update();
+  EXPECT_GE(atlas->GetNumberOfCharts(), 5);
+  vtkDataArray* areas = atlas->GetOutput()->GetFieldData()->GetArray("ChartSurfaceArea");
+  ASSERT_NE(areas, nullptr);
+  EXPECT_EQ(areas->GetNumberOfTuples(), atlas->GetNumberOfCharts());
+  for (vtkIdType c = 0; c < areas->GetNumberOfTuples(); ++c)
+  {
+    EXPECT_LE(areas->GetTuple1(c), 0.2 * (1.0 + 1e-12));
+  }
   EXPECT_EQ(atlas->GetOutput()->GetNumberOfPolys(), 200);
 }
 
