@@ -174,9 +174,9 @@ struct AtlasOptions
   // 200,000 (FlatMerges counts these merges too). Each connected piece keeps a chart at least,
   // a closed one two. The Wuson with 100: 100 charts, L2 1.038; with 30: 69 (it has 51 pieces),
   // L2 1.25. Each try flattens and merges the mesh again: the ch2 isosurface with 2000 took
-  // 46 s instead of 12 (3,461 charts instead of 8,007, utilization 41.2% instead of 28.0%, L2
-  // 1.137; 1000 gives the same, as the budget runs out first: 3 times the budget gave 3,243
-  // charts and 49.6% in 68 s).
+  // 45-57 s instead of 12 (3,464 charts instead of 8,007, utilization 41.2% instead of 28.0%, L2
+  // 1.137): the merges' budget runs out first (3 times the budget gave 3,243 charts and 49.6%
+  // in 68 s).
   SeamIndex MaxCharts = 0;
   double CompactnessWeight = 1.0; // weight of the compactness term in the growth cost
   double BoundaryWeight = 0.25;   // reward per edge a candidate shares with the chart
