@@ -519,7 +519,8 @@ int vtkTxkTextureAtlas::RequestData(
                                        "union must be a disk that flattens without flips within "
                                        "MaxChartStretch, "
                                     << this->MaxChartStretch
-                                    << "; on large meshes merging also stops after flattening "
+                                    << ", and keep MaxChartArea and MaxChartTriangles; on large "
+                                       "meshes merging also stops after flattening "
                                        "8 times the triangles). Each connected piece needs a "
                                        "chart of its own, a closed one two. A larger "
                                        "MaxChartStretch allows more merges.");
