@@ -381,8 +381,8 @@ std::vector<std::vector<SeamIndex>> GrowCharts(
         continue;
       }
       const Vec3 mean = glm::normalize(normalSum);
-      if (glm::dot(mean, clean.Normal[t]) < cosMax || area + clean.Area[t] > limits.MaxArea ||
-        members.size() >= limits.MaxTriangles)
+      if (glm::dot(mean, clean.Normal[t]) < cosMax ||
+        !limits.Allow(members.size() + 1, area + clean.Area[t]))
       {
         continue; // may come back through another neighbour while the mean normal moves
       }
@@ -476,8 +476,8 @@ void MergeSmallCharts(const CleanMesh& clean, const AtlasOptions& options,
         const Vec3 axis = sum / length;
         const double cone = std::max(angle(axis, info[c].Axis) + info[c].HalfAngle,
           angle(axis, target.Axis) + target.HalfAngle);
-        if (cone > maxCone || target.Area + info[c].Area > limits.MaxArea ||
-          charts[d].size() + charts[c].size() > limits.MaxTriangles)
+        if (cone > maxCone ||
+          !limits.Allow(charts[d].size() + charts[c].size(), target.Area + info[c].Area))
         {
           continue;
         }
@@ -1408,7 +1408,7 @@ SeamIndex MergeDownToMaxCharts(const CleanMesh& clean, const AtlasOptions& optio
     for (const auto& entry : shared)
     {
       const auto b = static_cast<std::size_t>(entry.first);
-      if (!limits.AllowUnion(clean, members[a], members[b]))
+      if (!limits.Allow(members[a].size() + members[b].size(), area[a] + area[b]))
       {
         continue;
       }

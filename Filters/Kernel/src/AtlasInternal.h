@@ -237,17 +237,20 @@ struct ChartLimits
   {
   }
 
-  // Whether one chart of the triangles of a and b stays within both.
+  // Whether a chart of this many triangles and this much surface stays within both.
+  bool Allow(std::size_t triangles, double area) const
+  {
+    return triangles <= this->MaxTriangles && area <= this->MaxArea;
+  }
+
+  // The same for one chart of the triangles of a and b, where their areas are not kept.
   bool AllowUnion(const CleanMesh& clean, const std::vector<SeamIndex>& a,
     const std::vector<SeamIndex>& b) const
   {
-    if (a.size() + b.size() > this->MaxTriangles)
+    const std::size_t triangles = a.size() + b.size();
+    if (triangles > this->MaxTriangles || this->MaxArea == std::numeric_limits<double>::infinity())
     {
-      return false;
-    }
-    if (this->MaxArea == std::numeric_limits<double>::infinity())
-    {
-      return true;
+      return this->Allow(triangles, 0.0);
     }
     double area = 0.0;
     for (const SeamIndex t : a)
@@ -258,7 +261,7 @@ struct ChartLimits
     {
       area += clean.Area[t];
     }
-    return area <= this->MaxArea;
+    return this->Allow(triangles, area);
   }
 
   std::size_t MaxTriangles;
