@@ -203,6 +203,8 @@ void ExpectValidAtlas(const Mesh& mesh, const txk::AtlasResult& result)
   for (std::size_t t = 0; t < numTriangles; ++t)
   {
     const std::int32_t chart = result.ChartOfTriangle[t];
+    // Exactly the triangles repair keeps are in a chart.
+    EXPECT_EQ(chart >= 0, result.Status[t] == txk::TriangleStatus::Kept) << "triangle " << t;
     if (chart < 0)
     {
       continue;
@@ -1828,6 +1830,25 @@ TEST(Atlas, MaxChartsMergesChartsWhereWiderLimitsDoNotReachIt)
   std::printf("bumpy sphere, MaxCharts 20: %d charts (L2 %.3f); MaxChartStretch 1.1: %d (L2 %.3f)\n",
     static_cast<int>(merged.NumberOfCharts), merged.Evaluation.L2,
     static_cast<int>(strict.NumberOfCharts), strict.Evaluation.L2);
+}
+
+// MaxCharts' merges start from the flattened charts. Where MergeFlattenedCharts undid its
+// merges (they saved under 5%), it restored the charts but not their triangle lists, and the
+// merges that followed lost triangles: 114 of this sphere's 528 were in no chart, with
+// MaxCharts anywhere from 4 to 23 (found by random inputs).
+TEST(Atlas, MaxChartsAfterUndoneMergesKeepsEveryTriangle)
+{
+  const Mesh bumpy = UVSphere(12, 24, 0.3);
+  txk::AtlasOptions options;
+  options.MipLevels = 4;
+  options.MaxChartTriangles = 27;
+  for (const txk::SeamIndex maxCharts : { 4, 16, 23 })
+  {
+    options.MaxCharts = maxCharts;
+    const txk::AtlasResult result = txk::ComputeAtlas(bumpy.View(), options);
+    ExpectValidAtlas(bumpy, result);
+    EXPECT_EQ(std::count(result.ChartOfTriangle.begin(), result.ChartOfTriangle.end(), -1), 0);
+  }
 }
 
 // MaxChartArea and MaxChartTriangles bound every chart, merged and attached ones too, and

@@ -1208,6 +1208,8 @@ SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& optio
     return 0;
   }
   *before = charts;
+  // Kept with the charts as they were: the merges change both, and an undo restores both.
+  std::vector<std::vector<SeamIndex>> membersBefore = members;
   double budget = 0.5 * static_cast<double>(clean.Size()) + 20000.0;
   SeamIndex merges = 0;
   std::vector<std::pair<std::int32_t, int>> shared;
@@ -1312,6 +1314,7 @@ SeamIndex MergeFlattenedCharts(const CleanMesh& clean, const AtlasOptions& optio
   if (!(total <= 0.95 * withGutter))
   {
     charts = std::move(*before);
+    members = std::move(membersBefore);
     before->clear();
     *attached = 0;
     return 0;
