@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <map>
+#include <random>
 #include <set>
 #include <string>
 #include <thread>
@@ -219,16 +222,26 @@ void ExpectValidAtlas(const Mesh& mesh, const txk::AtlasResult& result)
       chartOfVertex[v] = chart;
     }
   }
+  // A chart's points: its vertices, where those at one position with one uv are one point
+  // (MergeCoincidentPoints gives coincident input points vertices of their own with one uv).
+  std::map<std::array<double, 5>, txk::SeamIndex> pointOf;
+  auto point = [&](txk::SeamIndex v) {
+    const double* p = &mesh.Points[3 * static_cast<std::size_t>(result.VertexSource[v])];
+    const std::array<double, 5> key{ p[0], p[1], p[2], result.UV[2 * v], result.UV[2 * v + 1] };
+    return pointOf.emplace(key, static_cast<txk::SeamIndex>(pointOf.size())).first->second;
+  };
   for (std::int32_t c = 0; c < result.NumberOfCharts; ++c)
   {
     std::set<std::pair<txk::SeamIndex, txk::SeamIndex>> directed;
     std::set<txk::SeamIndex> vertices;
+    pointOf.clear();
     for (txk::SeamIndex t : chartTriangles[c])
     {
       for (int k = 0; k < 3; ++k)
       {
-        directed.emplace(result.Triangles[3 * t + k], result.Triangles[3 * t + (k + 1) % 3]);
-        vertices.insert(result.Triangles[3 * t + k]);
+        const txk::SeamIndex a = point(result.Triangles[3 * t + k]);
+        directed.emplace(a, point(result.Triangles[3 * t + (k + 1) % 3]));
+        vertices.insert(a);
       }
     }
     std::size_t boundary = 0, interior = 0;
@@ -1894,4 +1907,206 @@ TEST(Atlas, MergesKeepTheChartAreaAndTriangleLimits)
       }
     }
   }
+}
+
+namespace
+{
+// A random input for RandomInputsGiveValidAtlasesOrErrors: a triangle soup with indices out of
+// range, or a bent grid (plane, open cylinder, sphere or torus: its seams not shared, the
+// sphere's poles rows of coincident points) with holes, duplicate and flipped triangles, fins
+// on its edges (non-manifold), stray triangles, now and then a NaN or infinite point, at
+// scales from 1e-30 to 1e30 and offsets up to 1e12. And random options.
+struct RandomCase
+{
+  Mesh Input;
+  std::vector<int> Groups;
+  txk::AtlasOptions Options;
+};
+
+RandomCase MakeRandomCase(unsigned seed)
+{
+  std::mt19937_64 random(seed);
+  auto uniform = [&](double low, double high) {
+    return low + (high - low) * static_cast<double>(random() >> 11) * 0x1.0p-53;
+  };
+  auto pick = [&](int n) { return static_cast<int>(random() % static_cast<unsigned>(n)); };
+  RandomCase c;
+  Mesh& mesh = c.Input;
+  if (pick(6) == 0)
+  {
+    const int points = 3 + pick(200);
+    for (int i = 0; i < points; ++i)
+    {
+      const double x = uniform(-1, 1), y = uniform(-1, 1), z = uniform(-1, 1);
+      mesh.AddPoint(x, y, z);
+    }
+    for (int t = 1 + pick(300); t > 0; --t)
+    {
+      auto index = [&] { return static_cast<txk::SeamIndex>(pick(points + 2) - (pick(20) == 0)); };
+      const txk::SeamIndex a = index(), b = index(), d = index();
+      mesh.AddTriangle(a, b, d);
+    }
+  }
+  else
+  {
+    const int nx = 2 + pick(40), ny = 2 + pick(40);
+    const double bend = pick(3) == 0 ? uniform(0, 3) : uniform(0, 0.3);
+    const int shape = pick(4);
+    for (int j = 0; j <= ny; ++j)
+    {
+      for (int i = 0; i <= nx; ++i)
+      {
+        const double u = static_cast<double>(i) / nx, v = static_cast<double>(j) / ny;
+        double x = u, y = v, z = bend * std::sin(7 * u + 3 * v) * std::cos(5 * v);
+        if (shape == 1)
+        {
+          x = std::cos(2 * Pi * u), y = std::sin(2 * Pi * u), z = v;
+        }
+        else if (shape == 2)
+        {
+          x = std::sin(Pi * v) * std::cos(2 * Pi * u), y = std::sin(Pi * v) * std::sin(2 * Pi * u);
+          z = std::cos(Pi * v);
+        }
+        else if (shape == 3)
+        {
+          const double r = 2 + std::cos(2 * Pi * v);
+          x = r * std::cos(2 * Pi * u), y = r * std::sin(2 * Pi * u), z = std::sin(2 * Pi * v);
+        }
+        // One call after another (argument order is unspecified): a seed gives one mesh.
+        const double dx = 0.01 * uniform(-1, 1) * pick(2);
+        const double dy = 0.01 * uniform(-1, 1) * pick(2);
+        mesh.AddPoint(x + dx, y + dy, z);
+      }
+    }
+    auto id = [&](int i, int j) { return static_cast<txk::SeamIndex>(j * (nx + 1) + i); };
+    const double holes = pick(3) == 0 ? uniform(0, 0.4) : 0.0;
+    for (int j = 0; j < ny; ++j)
+    {
+      for (int i = 0; i < nx; ++i)
+      {
+        if (uniform(0, 1) < holes)
+        {
+          continue;
+        }
+        const txk::SeamIndex a = id(i, j), b = id(i + 1, j), d = id(i + 1, j + 1), e = id(i, j + 1);
+        if (pick(2))
+        {
+          mesh.AddTriangle(a, b, d), mesh.AddTriangle(a, d, e);
+        }
+        else
+        {
+          mesh.AddTriangle(a, b, e), mesh.AddTriangle(b, d, e);
+        }
+      }
+    }
+    const auto points = static_cast<int>(mesh.Points.size() / 3);
+    for (int extra = pick(4) == 0 ? pick(30) : 0; extra > 0 && !mesh.Triangles.empty(); --extra)
+    {
+      const std::size_t t = 3 * static_cast<std::size_t>(pick(static_cast<int>(mesh.Triangles.size() / 3)));
+      const txk::SeamIndex a = mesh.Triangles[t], b = mesh.Triangles[t + 1], d = mesh.Triangles[t + 2];
+      switch (pick(4))
+      {
+        case 0:
+          mesh.AddTriangle(a, b, d);
+          break;
+        case 1:
+          mesh.AddTriangle(b, a, d);
+          break;
+        case 2:
+        {
+          const double x = uniform(-1, 1), y = uniform(-1, 1), z = uniform(-1, 1);
+          mesh.AddTriangle(a, b, mesh.AddPoint(x, y, z));
+          break;
+        }
+        default:
+        {
+          const txk::SeamIndex p = pick(points), q = pick(points), r = pick(points);
+          mesh.AddTriangle(p, q, r);
+          break;
+        }
+      }
+    }
+    if (pick(10) == 0)
+    {
+      mesh.Points[3 * static_cast<std::size_t>(pick(points))] = std::numeric_limits<double>::quiet_NaN();
+    }
+    if (pick(10) == 0)
+    {
+      mesh.Points[3 * static_cast<std::size_t>(pick(points)) + 1] = std::numeric_limits<double>::infinity();
+    }
+    const double scale = pick(5) == 0 ? std::pow(10.0, uniform(-30, 30)) : 1.0;
+    const double offset = pick(5) == 0 ? std::pow(10.0, uniform(0, 12)) : 0.0;
+    for (double& p : mesh.Points)
+    {
+      p = p * scale + offset;
+    }
+  }
+  if (pick(4) == 0)
+  {
+    c.Groups.resize(mesh.Triangles.size() / 3);
+    for (int& group : c.Groups)
+    {
+      group = pick(3);
+    }
+  }
+  txk::AtlasOptions& options = c.Options;
+  options.Resolution = 8 << pick(9);
+  options.MipLevels = pick(6);
+  options.GutterTexels = pick(4) == 0 ? uniform(0, 10) : -1.0;
+  options.MaxCharts = pick(3) == 0 ? 1 + pick(50) : 0;
+  options.MaxChartTriangles = pick(4) == 0 ? 1 + pick(100) : options.MaxChartTriangles;
+  options.MaxChartArea = pick(5) == 0 ? uniform(0.001, 0.5) : 0.0;
+  options.RigidIterations = pick(4) == 0 ? 1 + pick(5) : 0;
+  options.MaxNormalDeviationDegrees = pick(4) == 0 ? uniform(1, 179) : 55.0;
+  options.FeatureAngleDegrees = pick(4) == 0 ? uniform(1, 120) : 0.0;
+  options.MergeCoincidentPoints = pick(4) != 0;
+  options.MergeSmallCharts = pick(5) != 0;
+  options.MergeFlattenedCharts = pick(5) != 0;
+  options.RotateCharts = pick(5) != 0;
+  options.TryTighterCharts = pick(5) != 0;
+  options.MaxChartStretch = pick(4) == 0 ? (pick(2) ? 0.0 : uniform(1, 3)) : 1.5;
+  options.MaxPackingGrid = pick(6) == 0 ? 128 << pick(4) : 1024;
+  return c;
+}
+} // namespace
+
+// No crash, hang or partial result on random inputs (run under the sanitizers in CI): an atlas
+// that passes every check of ExpectValidAtlas (every kept triangle charted, no flips or
+// overlaps, uv in the square, charts that are disks), the same on three threads as on one, or
+// an error and nothing else. TXK_ATLAS_RANDOM_SEEDS=N runs N seeds instead of 48, from
+// TXK_ATLAS_RANDOM_FIRST (default 0): 1500 seeds (968 atlases, 532 errors) passed under
+// AddressSanitizer and UndefinedBehaviorSanitizer. A first version of these inputs found
+// MaxChartsAfterUndoneMergesKeepsEveryTriangle's bug (in 36 of 2000 seeds: too rare for these
+// 48 to find it again).
+TEST(Atlas, RandomInputsGiveValidAtlasesOrErrors)
+{
+  const char* seedsVariable = std::getenv("TXK_ATLAS_RANDOM_SEEDS");
+  const unsigned seeds = seedsVariable ? static_cast<unsigned>(std::atoi(seedsVariable)) : 48U;
+  int atlases = 0;
+  const char* firstVariable = std::getenv("TXK_ATLAS_RANDOM_FIRST");
+  const unsigned first = firstVariable ? static_cast<unsigned>(std::atoi(firstVariable)) : 0U;
+  for (unsigned seed = first; seed < first + seeds; ++seed)
+  {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    RandomCase c = MakeRandomCase(seed);
+    txk::AtlasMesh mesh = c.Input.View();
+    mesh.TriangleGroup = c.Groups.empty() ? nullptr : c.Groups.data();
+    const txk::AtlasResult serial = txk::ComputeAtlas(mesh, c.Options);
+    c.Options.Parallel = ThreadedLoop(3);
+    const txk::AtlasResult threaded = txk::ComputeAtlas(mesh, c.Options);
+    EXPECT_EQ(threaded.Success, serial.Success);
+    EXPECT_EQ(threaded.UV, serial.UV);
+    EXPECT_EQ(threaded.Triangles, serial.Triangles);
+    if (!serial.Success)
+    {
+      EXPECT_FALSE(serial.Error.empty());
+      EXPECT_TRUE(serial.UV.empty());
+      EXPECT_EQ(serial.NumberOfCharts, 0);
+      continue;
+    }
+    ++atlases;
+    ExpectValidAtlas(c.Input, serial);
+  }
+  std::printf("random inputs: %d atlases, %d errors\n", atlases, static_cast<int>(seeds) - atlases);
+  EXPECT_GE(atlases, static_cast<int>(seeds) / 3); // the cases are not mostly errors
 }
