@@ -1909,6 +1909,30 @@ TEST(Atlas, MergesKeepTheChartAreaAndTriangleLimits)
   }
 }
 
+// A sliver: its area alone would allow a scale 100 times larger than the one at which its
+// length spans the atlas, and the scale search gave up before coming down that far ("the
+// charts do not fit into the atlas at any scale", found by random inputs). The longest chart
+// now bounds the search too.
+TEST(Atlas, ThinSliverPacks)
+{
+  for (const double width : { 1e-2, 1e-4, 1e-8 })
+  {
+    SCOPED_TRACE(testing::Message() << "width " << width);
+    Mesh strip;
+    const txk::SeamIndex a = strip.AddPoint(0, 0, 0), b = strip.AddPoint(1, 0, 0);
+    const txk::SeamIndex c = strip.AddPoint(1, width, 0), d = strip.AddPoint(0, width, 0);
+    strip.AddTriangle(a, b, c);
+    strip.AddTriangle(a, c, d);
+    txk::AtlasOptions options;
+    options.Resolution = 2048;
+    const txk::AtlasResult result = txk::ComputeAtlas(strip.View(), options);
+    ExpectValidAtlas(strip, result);
+    EXPECT_EQ(result.NumberOfCharts, 1);
+    // The strip's length spans the atlas but for the gutter.
+    EXPECT_GT(result.TexelsPerUnit, 0.95 * (options.Resolution - result.GutterTexels));
+  }
+}
+
 namespace
 {
 // A random input for RandomInputsGiveValidAtlasesOrErrors: a triangle soup with indices out of

@@ -992,9 +992,26 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
   }
   const double margin = 0.5 * gutterTexels;
   // The scale of a perfect packing bounds the search from above (and always fails: nothing
-  // fills every texel); the first guess is the scale where the rectangles around the charts,
-  // with their gutters, fill 85% of the square.
-  const double upper = resolution / std::sqrt(area);
+  // fills every texel), and so does the scale at which the longest chart, with its gutter,
+  // spans the square (a sliver: its area alone would allow far more, and the search would
+  // give up before coming down to a scale that packs); the first guess is the scale where the
+  // rectangles around the charts, with their gutters, fill 85% of the square.
+  double longest = 0.0;
+  for (const Point2& e : extents)
+  {
+    longest = std::max({ longest, e.X, e.Y });
+  }
+  const double upper = std::min(resolution / std::sqrt(area),
+    longest > 0.0 ? (resolution - gutterTexels) / longest : std::numeric_limits<double>::infinity());
+  if (!(upper > 0.0))
+  {
+    if (error)
+    {
+      *error = "the charts do not fit into the atlas at any scale (is the gutter too large for "
+               "the resolution or the chart count?)";
+    }
+    return 0.0;
+  }
   // Rectangles around the charts at a scale, each grown by `grow` texels (the gutter plus
   // about a cell of rounding), filling `fill` of the square: solve
   // sum (w s + grow)(h s + grow) = fill R^2 for s.
