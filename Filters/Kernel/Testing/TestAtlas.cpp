@@ -594,6 +594,30 @@ TEST(Atlas, ChartsTooManyForTheCoarseGridsStillPack)
   EXPECT_NE(tooMany.Error.find("2200 charts cover at least"), std::string::npos) << tooMany.Error;
 }
 
+// The same 2,200 triangles at 248 texels. The scale search came down from 5.2 texels per unit a
+// few percent a try while the rows used stayed at 270 (the masks of charts about a texel across,
+// mostly their margins, stop shrinking), and gave up at 0.99 with "do not fit at any scale"
+// (found by random inputs). Now it tries again from the scale at which the charts are half a
+// cell across. At 224 texels they still do not fit.
+TEST(Atlas, TinyChartsPackBelowTheScalePlateau)
+{
+  Mesh mesh;
+  for (int k = 0; k < 2200; ++k)
+  {
+    const double x = 3.0 * (k % 50), y = 3.0 * (k / 50);
+    mesh.AddTriangle(mesh.AddPoint(x, y, 0), mesh.AddPoint(x + 1, y, 0), mesh.AddPoint(x, y + 1, 0));
+  }
+  txk::AtlasOptions options;
+  options.Resolution = 248;
+  const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, result);
+  EXPECT_EQ(result.NumberOfCharts, 2200);
+  options.Resolution = 224;
+  const txk::AtlasResult tooSmall = txk::ComputeAtlas(mesh.View(), options);
+  EXPECT_FALSE(tooSmall.Success);
+  EXPECT_NE(tooSmall.Error.find("at any scale"), std::string::npos) << tooSmall.Error;
+}
+
 // 12,000 small charts beside a large square: the small ones keep a footprint of their own at
 // any scale, so the rows a packing uses grow like a constant plus the scale squared. The scale
 // search models that, and the packing fills the atlas's height (measured: 95% of it, 12.9%

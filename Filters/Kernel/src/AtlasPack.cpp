@@ -1003,14 +1003,17 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
   }
   const double upper = std::min(resolution / std::sqrt(area),
     longest > 0.0 ? (resolution - gutterTexels) / longest : std::numeric_limits<double>::infinity());
-  if (!(upper > 0.0))
-  {
+  auto fitsAtNoScale = [error]() {
     if (error)
     {
       *error = "the charts do not fit into the atlas at any scale (is the gutter too large for "
                "the resolution or the chart count?)";
     }
     return 0.0;
+  };
+  if (!(upper > 0.0))
+  {
+    return fitsAtNoScale();
   }
   // Rectangles around the charts at a scale, each grown by `grow` texels (the gutter plus
   // about a cell of rounding), filling `fill` of the square: solve
@@ -1164,6 +1167,16 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
     }
     coarseGrid = fineGrid >> --coarseLevel;
   }
+  // Where no scale tried packs even on the finest grid, the search may have stopped on a
+  // plateau: charts under a cell across keep the same masks (their margins) at every scale
+  // below, so the rows used stop shrinking while the scale comes down a few percent at a time.
+  // One more search starts where the longest chart spans half a cell: if that does not pack,
+  // no scale does.
+  if (!(best.Scale > 0.0) && longest > 0.0)
+  {
+    const double cell = static_cast<double>(resolution) / coarseGrid;
+    search(coarseGrid, 0, std::min(0.95 * upper, 0.5 * cell / longest), maxGrid > 0 ? 4 : 10, false);
+  }
   // The challengers' first tries are all at the same scale, so the rows they used rank them.
   std::vector<std::pair<int, std::size_t>> ranked;
   const double probe = std::min(0.999 * upper, best.Scale * 1.005);
@@ -1204,12 +1217,7 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
   }
   if (!(best.Scale > 0.0))
   {
-    if (error)
-    {
-      *error = "the charts do not fit into the atlas at any scale (is the gutter too large for "
-               "the resolution or the chart count?)";
-    }
-    return 0.0;
+    return fitsAtNoScale();
   }
   const double inverse = 1.0 / resolution;
   for (std::size_t c = 0; c < charts.size(); ++c)
