@@ -105,7 +105,11 @@
 //     packing's height predicting the next scale (a height growing with the scale squared; when
 //     the smallest masks alone fill over a tenth of the grid, a constant plus that, fitted to
 //     the last two packings); a packing valid on a coarse grid is valid
-//     on the finer ones, so the best is kept. Greedy packings of few charts depend much on
+//     on the finer ones, so the best is kept. The scale stays below both that of a perfect
+//     packing and that at which the longest chart, with its gutter, spans the atlas (a thin
+//     strip's area alone allows far more); where no scale tried packs on the finest grid, one
+//     more search starts where the longest chart is half a cell across (below about a cell,
+//     masks are mostly margins and stop shrinking with the scale). Greedy packings of few charts depend much on
 //     their order, so several orders (rectangle area, longest side, half perimeter, and
 //     rectangle areas jittered with a fixed seed: up to 64 orders, more the fewer the charts)
 //     are ranked on the coarsest grid and the best ones refined.
