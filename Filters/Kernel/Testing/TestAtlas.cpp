@@ -2122,7 +2122,7 @@ RandomCase MakeRandomCase(unsigned seed)
 // that passes every check of ExpectValidAtlas (every kept triangle charted, no flips or
 // overlaps, uv in the square, charts that are disks), the same on three threads as on one, or
 // an error and nothing else. TXK_ATLAS_RANDOM_SEEDS=N runs N seeds instead of 48, from
-// TXK_ATLAS_RANDOM_FIRST (default 0): 1500 seeds (968 atlases, 532 errors) passed under
+// TXK_ATLAS_RANDOM_FIRST (default 0): 1500 seeds (979 atlases, 521 errors) passed under
 // AddressSanitizer and UndefinedBehaviorSanitizer. A first version of these inputs found
 // MaxChartsAfterUndoneMergesKeepsEveryTriangle's bug (in 36 of 2000 seeds: too rare for these
 // 48 to find it again).
