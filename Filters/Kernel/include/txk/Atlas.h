@@ -109,10 +109,10 @@
 //     packing and that at which the longest chart, with its gutter, spans the atlas (a thin
 //     strip's area alone allows far more); where no scale tried packs on the finest grid, one
 //     more search starts where the longest chart is half a cell across (below about a cell,
-//     masks are mostly margins and stop shrinking with the scale). Greedy packings of few charts depend much on
-//     their order, so several orders (rectangle area, longest side, half perimeter, and
-//     rectangle areas jittered with a fixed seed: up to 64 orders, more the fewer the charts)
-//     are ranked on the coarsest grid and the best ones refined.
+//     masks are mostly margins and stop shrinking with the scale). Greedy packings of few
+//     charts depend much on their order, so several orders (rectangle area, longest side, half
+//     perimeter, and rectangle areas jittered with a fixed seed: up to 64 orders, more the
+//     fewer the charts) are ranked on the coarsest grid and the best ones refined.
 //     The gutter: any two charts are at least GutterTexels texels apart at level 0, and half that
 //     from the border. A level-k texel of a mip pyramid is a 2^k x 2^k block of level-0 texels,
 //     so charts g texels apart never share a texel at level k while g >= 2^k. With GutterTexels
