@@ -569,18 +569,28 @@ TEST(Atlas, ManyTinyChartsAtExtremeResolutions)
   EXPECT_FALSE(tooSmall.Error.empty());
 }
 
+namespace
+{
+// `count` unit right triangles, apart, in rows of 50.
+Mesh SeparateTriangles(int count)
+{
+  Mesh mesh;
+  for (int k = 0; k < count; ++k)
+  {
+    const double x = 3.0 * (k % 50), y = 3.0 * (k / 50);
+    mesh.AddTriangle(mesh.AddPoint(x, y, 0), mesh.AddPoint(x + 1, y, 0), mesh.AddPoint(x, y + 1, 0));
+  }
+  return mesh;
+}
+} // namespace
+
 // Charts too many for the coarse working grids (each grid of the scale search holds a mask of
 // at least the gutter's size per chart, 2,200 x 9 cells against 128^2 at 2 texels per cell) but
 // not for the finest: the search starts on the first grid that can hold them. And charts too
 // many for any scale give an error saying so.
 TEST(Atlas, ChartsTooManyForTheCoarseGridsStillPack)
 {
-  Mesh mesh;
-  for (int k = 0; k < 2200; ++k)
-  {
-    const double x = 3.0 * (k % 50), y = 3.0 * (k / 50);
-    mesh.AddTriangle(mesh.AddPoint(x, y, 0), mesh.AddPoint(x + 1, y, 0), mesh.AddPoint(x, y + 1, 0));
-  }
+  const Mesh mesh = SeparateTriangles(2200);
   txk::AtlasOptions options;
   options.Resolution = 256; // a 4-texel gutter (2 mip levels)
   const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
@@ -601,12 +611,7 @@ TEST(Atlas, ChartsTooManyForTheCoarseGridsStillPack)
 // cell across. At 224 texels they still do not fit.
 TEST(Atlas, TinyChartsPackBelowTheScalePlateau)
 {
-  Mesh mesh;
-  for (int k = 0; k < 2200; ++k)
-  {
-    const double x = 3.0 * (k % 50), y = 3.0 * (k / 50);
-    mesh.AddTriangle(mesh.AddPoint(x, y, 0), mesh.AddPoint(x + 1, y, 0), mesh.AddPoint(x, y + 1, 0));
-  }
+  const Mesh mesh = SeparateTriangles(2200);
   txk::AtlasOptions options;
   options.Resolution = 248;
   const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
