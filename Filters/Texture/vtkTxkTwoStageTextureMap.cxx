@@ -7,6 +7,8 @@
 #include "vtkTxkPointDuplicator.h"
 #include "vtkTxkSMPParallelFor.h"
 
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -424,8 +426,27 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
       vtkWarningMacro("The input brought no ghost cells: normals on this piece's boundary see "
                       "only this piece (add a Ghost Cells Generator upstream).");
     }
+    // The points with the polygons and strips of three or more points: VTK 9.2's
+    // vtkPolyDataNormals crashes (in its orientation traversal) on polygons of one or two.
     vtkNew<vtkPolyData> copy;
-    copy->ShallowCopy(polyData);
+    copy->SetPoints(polyData->GetPoints());
+    auto surfaceCells = [](vtkCellArray* cells) {
+      vtkNew<vtkCellArray> kept;
+      vtkSmartPointer<vtkCellArrayIterator> cell = vtk::TakeSmartPointer(cells->NewIterator());
+      for (cell->GoToFirstCell(); !cell->IsDoneWithTraversal(); cell->GoToNextCell())
+      {
+        vtkIdType size = 0;
+        const vtkIdType* ids = nullptr;
+        cell->GetCurrentCell(size, ids);
+        if (size >= 3)
+        {
+          kept->InsertNextCell(size, ids);
+        }
+      }
+      return vtkSmartPointer<vtkCellArray>(kept);
+    };
+    copy->SetPolys(surfaceCells(polyData->GetPolys()));
+    copy->SetStrips(surfaceCells(polyData->GetStrips()));
     vtkNew<vtkPolyDataNormals> normalsFilter;
     normalsFilter->SetInputData(copy);
     normalsFilter->SplittingOff(); // keep every point as it is: the output shares the input's points

@@ -487,6 +487,47 @@ TEST(TxkTwoStageTextureMapBadInput, PolyDataWithoutPolygonsHasNoNormals)
   ExpectOneErrorAndEmptyOutput(map, "no polygons");
 }
 
+// Polygons of one and two points beside others, some with a point twice: VTK 9.2's
+// vtkPolyDataNormals, which computes the object normals, crashed on this mesh (found by random
+// inputs). The normals come from the polygons of three or more points, and every point gets
+// finite texture coordinates.
+TEST(TxkTwoStageTextureMap, PolygonsOfOneOrTwoPointsDoNotStopTheNormals)
+{
+  vtkNew<vtkPolyData> mesh;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0.746719336476199, 0.2514298098483809, -0.6471009758937183);
+  points->InsertNextPoint(-0.6454091379319244, -0.3389901625263656, -0.6307531617791446);
+  points->InsertNextPoint(-0.8833584982749205, 0.45308037055518957, 0.7442463756614572);
+  points->InsertNextPoint(-0.13619600526145903, -0.7391168769538741, -0.05870533840946934);
+  points->InsertNextPoint(0.774707477584532, -0.3211731992495477, 0.1765715961059453);
+  mesh->SetPoints(points);
+  vtkNew<vtkCellArray> polys;
+  const std::vector<std::vector<vtkIdType>> cells = { { 1, 3, 0 }, { 1, 3, 4 }, { 1, 2, 0 },
+    { 0, 1, 2 }, { 2, 2, 4 }, { 0, 4, 1, 0 }, { 2, 3, 4, 0, 4 }, { 1, 1 }, { 1 } };
+  for (const auto& cell : cells)
+  {
+    polys->InsertNextCell(static_cast<vtkIdType>(cell.size()), cell.data());
+  }
+  mesh->SetPolys(polys);
+  for (const int projection :
+    { vtkTxkTwoStageTextureMap::OBJECT_NORMAL, vtkTxkTwoStageTextureMap::REFLECTED_RAY })
+  {
+    vtkNew<vtkTxkTwoStageTextureMap> map;
+    map->SetInputData(mesh);
+    map->SetProjection(projection);
+    TxkMessageCatcher catcher;
+    map->Update();
+    EXPECT_TRUE(catcher.Errors().empty()) << catcher.AllErrors();
+    vtkDataArray* tc = map->GetOutput()->GetPointData()->GetTCoords();
+    ASSERT_NE(tc, nullptr);
+    ASSERT_GE(tc->GetNumberOfTuples(), 5); // and copies of the points on a seam
+    for (vtkIdType id = 0; id < tc->GetNumberOfTuples(); ++id)
+    {
+      EXPECT_TRUE(std::isfinite(tc->GetComponent(id, 0)) && std::isfinite(tc->GetComponent(id, 1)));
+    }
+  }
+}
+
 TEST(TxkTwoStageTextureMapBadInput, ZeroAxis)
 {
   vtkNew<vtkTxkTwoStageTextureMap> map;
