@@ -104,7 +104,8 @@
         <IntRangeDomain name="range" min="128" max="16384"/>
         <Documentation>The packer's finest working grid in cells per side: charts are placed to the
           texel up to that resolution, to Resolution / MaxPackingGrid texels above it. Raising it
-          with a larger Resolution packs denser, at a cost that grows faster than the cells.</Documentation>
+          with a larger Resolution packs denser, at a cost that grows faster than the cells;
+          lowering it packs faster and less densely.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MipLevels" command="SetMipLevels" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="10"/>

@@ -183,7 +183,8 @@ public:
   /// Resolution above 1024 packs denser (measured at 4096: the Wuson 74.6% -> 76.0% in 0.05 ->
   /// 0.22 s, the 100k bumpy sphere 76.0% -> 78.8% in 0.42 -> 0.55 s); the cost grows faster
   /// than the cells with many small charts (a head MRI isosurface's 9,705 charts: 58.8% ->
-  /// 65.8% in about 14 -> 66 s).
+  /// 65.8% in about 14 -> 66 s). Lowering it trades density for speed (at 1024, one thread:
+  /// the Wuson 71.1% in 0.068 s, 69.1% in 0.046 s at 512, 67.1% in 0.031 s at 256).
   vtkSetClampMacro(MaxPackingGrid, int, 128, 16384);
   vtkGetMacro(MaxPackingGrid, int);
   ///@}
