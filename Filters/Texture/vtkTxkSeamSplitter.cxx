@@ -200,7 +200,10 @@ vtkSmartPointer<vtkAbstractArray> Extended(vtkAbstractArray* array, vtkIdType ke
   {
     out->InsertTuples(0, keep, 0, array);
   }
-  out->InsertTuplesStartingAt(keep, appended, array);
+  if (appended->GetNumberOfIds() > 0) // VTK 9.2 reads the first id of an empty list
+  {
+    out->InsertTuplesStartingAt(keep, appended, array);
+  }
   return out;
 }
 
@@ -215,7 +218,10 @@ vtkSmartPointer<vtkAbstractArray> ExtendedInPlace(
   // gives the excess back, again without moving the kept values.
   array->Resize(total);
   array->SetNumberOfTuples(total);
-  array->InsertTuplesStartingAt(keep, appended, array); // sources all lie below keep
+  if (appended->GetNumberOfIds() > 0) // VTK 9.2 reads the first id of an empty list
+  {
+    array->InsertTuplesStartingAt(keep, appended, array); // sources all lie below keep
+  }
   array->Squeeze();
   array->Modified();
   return array;

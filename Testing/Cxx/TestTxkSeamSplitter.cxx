@@ -411,6 +411,32 @@ TEST(TxkSeamSplitter, SphereOfStripsBecomesTriangles)
   }
 }
 
+// Strips of one and two points make no triangle: the strips' cell data then shrink to nothing
+// (VTK 9.2's InsertTuplesStartingAt crashed on the empty list of appended tuples; found by random
+// inputs to the mapping filters).
+TEST(TxkSeamSplitter, StripsWithoutTrianglesLoseTheirCells)
+{
+  auto sphere = Sphere(12, 6);
+  vtkNew<vtkCellArray> strips;
+  const vtkIdType one[1] = { 3 }, two[2] = { 4, 5 };
+  strips->InsertNextCell(1, one);
+  strips->InsertNextCell(2, two);
+  sphere->SetStrips(strips);
+  const vtkIdType numPolys = sphere->GetNumberOfPolys();
+  const auto isPole = Decorate<vtkDoubleArray>(sphere);
+  std::string error;
+  ASSERT_TRUE(vtkTxk::SplitSeamsAndPoles(sphere, isPole, vtkTxk::SeamOptions{}, &error)) << error;
+  EXPECT_EQ(sphere->GetNumberOfStrips(), 0);
+  EXPECT_EQ(sphere->GetNumberOfCells(), numPolys);
+  auto* cellId = vtkIntArray::SafeDownCast(sphere->GetCellData()->GetArray("CellId"));
+  ASSERT_NE(cellId, nullptr);
+  ASSERT_EQ(cellId->GetNumberOfTuples(), numPolys);
+  for (vtkIdType c = 0; c < numPolys; ++c)
+  {
+    EXPECT_EQ(cellId->GetValue(c), c);
+  }
+}
+
 // A ring of hexahedra around the z axis (columns of 4 points at radii 1, 2 and heights 0, 1),
 // one extra polyhedron over the seam column, a quad and a line across the seam.
 vtkSmartPointer<vtkUnstructuredGrid> HexRing(int columns)
