@@ -1,6 +1,7 @@
 #include "vtkTxkPointDuplicator.h"
 
 #include "vtkTxkCellStreams.h"
+#include "vtkTxkLargeArray.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -54,37 +55,24 @@ void AppendCellArray(vtkCellArray* cells, vtkTxk::DuplicableCells& out)
   }
 }
 
-// A new array like `array` with its first `keep` tuples, then copies of its tuples `appended`.
-vtkSmartPointer<vtkAbstractArray> Extended(
+// `array` itself holding its first `keep` tuples, then copies of its tuples `appended`: for arrays
+// nobody else shares. The growth reallocates (large blocks are remapped, not copied), so only
+// the appended tuples are written.
+vtkSmartPointer<vtkAbstractArray> ExtendedInPlace(
   vtkAbstractArray* array, vtkIdType keep, vtkIdList* appended)
 {
-  auto out = vtkSmartPointer<vtkAbstractArray>::Take(array->NewInstance());
-  out->SetNumberOfComponents(array->GetNumberOfComponents());
-  out->SetName(array->GetName());
-  out->CopyComponentNames(array);
-  if (array->HasInformation())
+  const vtkIdType total = keep + appended->GetNumberOfIds();
+  // Resize keeps the values (SetNumberOfTuples alone would not); it over-allocates, and Squeeze
+  // gives the excess back, again without moving the kept values.
+  array->Resize(total);
+  array->SetNumberOfTuples(total);
+  if (appended->GetNumberOfIds() > 0) // VTK 9.2 reads the first id of an empty list
   {
-    out->CopyInformation(array->GetInformation(), 1);
+    array->InsertTuplesStartingAt(keep, appended, array); // sources all lie below keep
   }
-  out->SetNumberOfTuples(keep + appended->GetNumberOfIds());
-  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
-  if (data && data->HasStandardMemoryLayout() && data->GetDataType() != VTK_BIT && keep > 0)
-  {
-    // Plain values in one block: copy the kept part in parallel.
-    const std::size_t tupleBytes =
-      static_cast<std::size_t>(data->GetNumberOfComponents()) * data->GetDataTypeSize();
-    const auto* from = static_cast<const unsigned char*>(data->GetVoidPointer(0));
-    auto* to = static_cast<unsigned char*>(out->GetVoidPointer(0));
-    vtkSMPTools::For(0, keep, [&](vtkIdType begin, vtkIdType end) {
-      std::memcpy(to + begin * tupleBytes, from + begin * tupleBytes, (end - begin) * tupleBytes);
-    });
-  }
-  else if (keep > 0)
-  {
-    out->InsertTuples(0, keep, 0, array);
-  }
-  out->InsertTuplesStartingAt(keep, appended, array);
-  return out;
+  array->Squeeze();
+  array->Modified();
+  return array;
 }
 
 vtkSmartPointer<vtkCellArray> MakeCells(const std::vector<vtkIdType>& offsets, std::size_t first,
@@ -161,14 +149,63 @@ bool GatherDuplicableCells(vtkPointSet* mesh, DuplicableCells& cells, std::strin
   return false;
 }
 
-void ExtendAttributes(vtkDataSetAttributes* attributes, vtkIdType keep, vtkIdList* appended)
+vtkSmartPointer<vtkAbstractArray> ExtendedArray(
+  vtkAbstractArray* array, vtkIdType keep, vtkIdList* appended)
 {
-  auto extended = vtkSmartPointer<vtkDataSetAttributes>::Take(attributes->NewInstance());
+  auto out = vtkSmartPointer<vtkAbstractArray>::Take(array->NewInstance());
+  out->SetNumberOfComponents(array->GetNumberOfComponents());
+  out->SetName(array->GetName());
+  out->CopyComponentNames(array);
+  if (array->HasInformation())
+  {
+    out->CopyInformation(array->GetInformation(), 1);
+  }
+  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
+  if (vtkDataArray* dataOut = vtkDataArray::SafeDownCast(out))
+  {
+    vtkTxk::AllocateLargeArray(dataOut, keep + appended->GetNumberOfIds());
+  }
+  else
+  {
+    out->SetNumberOfTuples(keep + appended->GetNumberOfIds());
+  }
+  if (data && data->HasStandardMemoryLayout() && data->GetDataType() != VTK_BIT && keep > 0)
+  {
+    // Plain values in one block: copy the kept part in parallel (a large fresh array costs
+    // mostly page faults, which then spread over the threads).
+    const std::size_t tupleBytes =
+      static_cast<std::size_t>(data->GetNumberOfComponents()) * data->GetDataTypeSize();
+    const auto* from = static_cast<const unsigned char*>(data->GetVoidPointer(0));
+    auto* to = static_cast<unsigned char*>(out->GetVoidPointer(0));
+    vtkSMPTools::For(0, keep, [&](vtkIdType begin, vtkIdType end) {
+      std::memcpy(to + begin * tupleBytes, from + begin * tupleBytes, (end - begin) * tupleBytes);
+    });
+  }
+  else if (keep > 0)
+  {
+    out->InsertTuples(0, keep, 0, array);
+  }
+  if (appended->GetNumberOfIds() > 0) // VTK 9.2 reads the first id of an empty list
+  {
+    out->InsertTuplesStartingAt(keep, appended, array);
+  }
+  return out;
+}
+
+void ExtendAttributes(vtkDataSetAttributes* attributes, vtkIdType keep, vtkIdList* appended,
+  const std::vector<vtkAbstractArray*>& unshared)
+{
+  vtkSmartPointer<vtkDataSetAttributes> extended =
+    vtkSmartPointer<vtkDataSetAttributes>::Take(attributes->NewInstance());
   const int numArrays = attributes->GetNumberOfArrays();
   std::vector<int> newIndex(numArrays, -1);
   for (int i = 0; i < numArrays; ++i)
   {
-    newIndex[i] = extended->AddArray(Extended(attributes->GetAbstractArray(i), keep, appended));
+    vtkAbstractArray* array = attributes->GetAbstractArray(i);
+    const bool inPlace = array->GetNumberOfTuples() == keep &&
+      std::find(unshared.begin(), unshared.end(), array) != unshared.end();
+    newIndex[i] = extended->AddArray(
+      inPlace ? ExtendedInPlace(array, keep, appended) : ExtendedArray(array, keep, appended));
   }
   for (int type = 0; type < vtkDataSetAttributes::NUM_ATTRIBUTES; ++type)
   {
@@ -195,7 +232,7 @@ void AppendPointCopies(vtkPointSet* mesh, const std::vector<vtkIdType>& sources)
   ids->SetNumberOfIds(static_cast<vtkIdType>(sources.size()));
   std::copy(sources.begin(), sources.end(), ids->GetPointer(0));
   vtkNew<vtkPoints> points;
-  points->SetData(vtkDataArray::SafeDownCast(Extended(mesh->GetPoints()->GetData(), numPoints, ids)));
+  points->SetData(vtkDataArray::SafeDownCast(ExtendedArray(mesh->GetPoints()->GetData(), numPoints, ids)));
   ExtendAttributes(mesh->GetPointData(), numPoints, ids);
   mesh->SetPoints(points);
 }

@@ -15,11 +15,13 @@
 #ifndef vtkTxkPointDuplicator_h
 #define vtkTxkPointDuplicator_h
 
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <string>
 #include <vector>
 
+class vtkAbstractArray;
 class vtkDataSetAttributes;
 class vtkIdList;
 class vtkPointSet;
@@ -44,9 +46,16 @@ bool GatherDuplicableCells(vtkPointSet* mesh, DuplicableCells& cells, std::strin
 // Appends one point per entry of sources, a copy of that point with every point array.
 void AppendPointCopies(vtkPointSet* mesh, const std::vector<vtkIdType>& sources);
 
+// A new array like `array` holding its first `keep` tuples, then copies of its tuples `appended`
+// (fresh memory from AllocateLargeArray).
+vtkSmartPointer<vtkAbstractArray> ExtendedArray(
+  vtkAbstractArray* array, vtkIdType keep, vtkIdList* appended);
+
 // Replaces the tuples of every array of attributes by its first `keep` tuples followed by copies
-// of the tuples `appended` (new arrays; active attributes kept).
-void ExtendAttributes(vtkDataSetAttributes* attributes, vtkIdType keep, vtkIdList* appended);
+// of the tuples `appended` (active attributes kept). The arrays are new, except those listed in
+// `unshared` (nobody else holds them) with exactly `keep` tuples: those grow in place.
+void ExtendAttributes(vtkDataSetAttributes* attributes, vtkIdType keep, vtkIdList* appended,
+  const std::vector<vtkAbstractArray*>& unshared = {});
 
 // Makes the mesh's cells those of `cells` with the point indices of `connectivity` (same layout).
 void ReplaceCells(

@@ -2,6 +2,7 @@
 
 #include "vtkTxkCellStreams.h"
 #include "vtkTxkLargeArray.h"
+#include "vtkTxkPointDuplicator.h"
 #include "vtkTxkSMPParallelFor.h"
 
 #include "vtkArrayDispatch.h"
@@ -163,100 +164,6 @@ struct GatherUV
     });
   }
 };
-
-// A new array like `array` holding its first `keep` tuples, then copies of its tuples `appended`.
-vtkSmartPointer<vtkAbstractArray> Extended(vtkAbstractArray* array, vtkIdType keep, vtkIdList* appended)
-{
-  auto out = vtkSmartPointer<vtkAbstractArray>::Take(array->NewInstance());
-  out->SetNumberOfComponents(array->GetNumberOfComponents());
-  out->SetName(array->GetName());
-  out->CopyComponentNames(array);
-  if (array->HasInformation())
-  {
-    out->CopyInformation(array->GetInformation(), 1);
-  }
-  vtkDataArray* data = vtkDataArray::SafeDownCast(array);
-  if (vtkDataArray* dataOut = vtkDataArray::SafeDownCast(out))
-  {
-    vtkTxk::AllocateLargeArray(dataOut, keep + appended->GetNumberOfIds());
-  }
-  else
-  {
-    out->SetNumberOfTuples(keep + appended->GetNumberOfIds());
-  }
-  if (data && data->HasStandardMemoryLayout() && data->GetDataType() != VTK_BIT && keep > 0)
-  {
-    // Plain values in one block: copy the kept part in parallel (a large fresh array costs
-    // mostly page faults, which then spread over the threads).
-    const std::size_t tupleBytes =
-      static_cast<std::size_t>(data->GetNumberOfComponents()) * data->GetDataTypeSize();
-    const auto* from = static_cast<const unsigned char*>(data->GetVoidPointer(0));
-    auto* to = static_cast<unsigned char*>(out->GetVoidPointer(0));
-    vtkSMPTools::For(0, keep, [&](vtkIdType begin, vtkIdType end) {
-      std::memcpy(to + begin * tupleBytes, from + begin * tupleBytes, (end - begin) * tupleBytes);
-    });
-  }
-  else
-  {
-    out->InsertTuples(0, keep, 0, array);
-  }
-  if (appended->GetNumberOfIds() > 0) // VTK 9.2 reads the first id of an empty list
-  {
-    out->InsertTuplesStartingAt(keep, appended, array);
-  }
-  return out;
-}
-
-// `array` itself holding its first `keep` tuples, then copies of its tuples `appended`: for arrays
-// nobody else shares. The growth reallocates (large blocks are remapped, not copied), so only
-// the appended tuples are written.
-vtkSmartPointer<vtkAbstractArray> ExtendedInPlace(
-  vtkAbstractArray* array, vtkIdType keep, vtkIdList* appended)
-{
-  const vtkIdType total = keep + appended->GetNumberOfIds();
-  // Resize keeps the values (SetNumberOfTuples alone would not); it over-allocates, and Squeeze
-  // gives the excess back, again without moving the kept values.
-  array->Resize(total);
-  array->SetNumberOfTuples(total);
-  if (appended->GetNumberOfIds() > 0) // VTK 9.2 reads the first id of an empty list
-  {
-    array->InsertTuplesStartingAt(keep, appended, array); // sources all lie below keep
-  }
-  array->Squeeze();
-  array->Modified();
-  return array;
-}
-
-// Replaces every array of `attributes` with its Extended version, keeping the active attributes;
-// the arrays listed in `unshared` are extended in place.
-void ExtendAttributes(vtkDataSetAttributes* attributes, vtkIdType keep, vtkIdList* appended,
-  const std::vector<vtkAbstractArray*>& unshared = {})
-{
-  vtkSmartPointer<vtkDataSetAttributes> extended =
-    vtkSmartPointer<vtkDataSetAttributes>::Take(attributes->NewInstance());
-  const int numArrays = attributes->GetNumberOfArrays();
-  std::vector<int> newIndex(numArrays, -1);
-  for (int i = 0; i < numArrays; ++i)
-  {
-    vtkAbstractArray* array = attributes->GetAbstractArray(i);
-    const bool inPlace = array->GetNumberOfTuples() == keep &&
-      std::find(unshared.begin(), unshared.end(), array) != unshared.end();
-    newIndex[i] = extended->AddArray(
-      inPlace ? ExtendedInPlace(array, keep, appended) : Extended(array, keep, appended));
-  }
-  for (int type = 0; type < vtkDataSetAttributes::NUM_ATTRIBUTES; ++type)
-  {
-    vtkAbstractArray* active = attributes->GetAbstractAttribute(type);
-    for (int i = 0; active && i < numArrays; ++i)
-    {
-      if (attributes->GetAbstractArray(i) == active)
-      {
-        extended->SetActiveAttribute(newIndex[i], type);
-      }
-    }
-  }
-  attributes->ShallowCopy(extended);
-}
 
 vtkSmartPointer<vtkCellArray> MakeCells(const CellLists& lists, vtkTypeInt64Array* connectivity)
 {
@@ -455,8 +362,8 @@ bool SplitSeamsAndPoles(vtkPointSet* mesh, const std::vector<unsigned char>& isP
   std::copy(split->SourcePoints.begin(), split->SourcePoints.end(), sources->GetPointer(0));
   vtkNew<vtkPoints> points;
   points->SetData(
-    vtkDataArray::SafeDownCast(Extended(mesh->GetPoints()->GetData(), numPoints, sources)));
-  ExtendAttributes(mesh->GetPointData(), numPoints, sources, options.UnsharedPointArrays);
+    vtkDataArray::SafeDownCast(vtkTxk::ExtendedArray(mesh->GetPoints()->GetData(), numPoints, sources)));
+  vtkTxk::ExtendAttributes(mesh->GetPointData(), numPoints, sources, options.UnsharedPointArrays);
   vtkDataArray* newTCoords = mesh->GetPointData()->GetTCoords();
   for (vtkIdType copy = 0; copy < numCopies; ++copy)
   {
@@ -480,7 +387,7 @@ bool SplitSeamsAndPoles(vtkPointSet* mesh, const std::vector<unsigned char>& isP
       {
         stripCells->SetId(static_cast<vtkIdType>(t), firstStrip + stripOfTriangle[t]);
       }
-      ExtendAttributes(polyData->GetCellData(), firstStrip, stripCells);
+      vtkTxk::ExtendAttributes(polyData->GetCellData(), firstStrip, stripCells);
       polyData->SetStrips(vtkNew<vtkCellArray>());
     }
     polyData->SetPolys(cells);
