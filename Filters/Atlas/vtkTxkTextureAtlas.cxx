@@ -271,11 +271,16 @@ int vtkTxkTextureAtlas::RequestData(
     const vtkIdType badPoint = piece && piece->GetPoints()
       ? vtkTxk::FindFirstNonFiniteTuple(piece->GetPoints()->GetData())
       : -1;
+    const std::string mismatch = vtkTxk::DescribeArrayLengthMismatch(piece);
     if (badPoint >= 0)
     {
       vtkErrorMacro("Point " << badPoint << " of this rank's piece of the input is NaN or infinite.");
     }
-    if (ranks.Any(badPoint >= 0))
+    else if (!mismatch.empty())
+    {
+      vtkErrorMacro("This rank's piece of the input: " << mismatch << ".");
+    }
+    if (ranks.Any(badPoint >= 0 || !mismatch.empty()))
     {
       return 1;
     }
@@ -294,6 +299,12 @@ int vtkTxkTextureAtlas::RequestData(
   if (badPoint >= 0)
   {
     vtkErrorMacro("Point " << badPoint << " of the input is NaN or infinite.");
+    return 1;
+  }
+  const std::string mismatch = vtkTxk::DescribeArrayLengthMismatch(input);
+  if (!mismatch.empty())
+  {
+    vtkErrorMacro(<< mismatch << ".");
     return 1;
   }
 

@@ -123,6 +123,7 @@ int vtkTxkApplySolidTexture::RequestData(
   const bool atCells = this->OutputAssociation == CELLS;
   vtkDataArray* objectCoordinates = nullptr;
   std::ostringstream error;
+  const std::string mismatch = vtkTxk::DescribeArrayLengthMismatch(input);
   if (!this->Texture)
   {
     error << "No Texture is set.";
@@ -130,6 +131,10 @@ int vtkTxkApplySolidTexture::RequestData(
   else if (numPoints == 0)
   {
     error << "The input has no points.";
+  }
+  else if (!mismatch.empty())
+  {
+    error << mismatch << '.';
   }
   else if (atCells && input->GetNumberOfCells() == 0)
   {

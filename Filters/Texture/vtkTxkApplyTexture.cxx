@@ -347,6 +347,12 @@ int vtkTxkApplyTexture::RequestData(
     vtkErrorMacro("The input has no points: there is nothing to texture.");
     return 1;
   }
+  const std::string mismatch = vtkTxk::DescribeArrayLengthMismatch(input);
+  if (!mismatch.empty())
+  {
+    vtkErrorMacro(<< mismatch << ".");
+    return 1;
+  }
   const std::string tcoordsName = ArrayName(this->TCoordsArrayName);
   vtkDataArray* tcoords = tcoordsName.empty() ? input->GetPointData()->GetTCoords()
                                               : input->GetPointData()->GetArray(tcoordsName.c_str());

@@ -1,11 +1,13 @@
 #include "vtkTxkArrayChecks.h"
 
 #include "vtkArrayDispatch.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDataSet.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkSMPThreadLocal.h"
@@ -14,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace
 {
@@ -75,6 +78,47 @@ vtkIdType FindFirstNonFiniteTuple(vtkDataArray* array)
     worker(array, result); // any other real-valued array type, through the generic API
   }
   return result;
+}
+
+std::string DescribeArrayLengthMismatch(vtkDataSet* input)
+{
+  if (!input)
+  {
+    return std::string();
+  }
+  const struct
+  {
+    vtkDataSetAttributes* Attributes;
+    vtkIdType Count;
+    const char* Kind;
+  } checks[] = { { input->GetPointData(), input->GetNumberOfPoints(), "point" },
+    { input->GetCellData(), input->GetNumberOfCells(), "cell" } };
+  for (const auto& check : checks)
+  {
+    for (int i = 0; i < check.Attributes->GetNumberOfArrays(); ++i)
+    {
+      vtkAbstractArray* array = check.Attributes->GetAbstractArray(i);
+      if (!array || array->GetNumberOfTuples() == check.Count)
+      {
+        continue;
+      }
+      std::ostringstream message;
+      message << (check.Kind[0] == 'p' ? "Point" : "Cell") << " array ";
+      if (array->GetName() && *array->GetName())
+      {
+        message << "'" << array->GetName() << "'";
+      }
+      else
+      {
+        message << i << " (unnamed)";
+      }
+      message << " has " << array->GetNumberOfTuples() << " tuples for " << check.Count << " "
+              << check.Kind << "s: each " << check.Kind << " array needs one tuple per "
+              << check.Kind;
+      return message.str();
+    }
+  }
+  return std::string();
 }
 } // namespace vtkTxk
 

@@ -4,13 +4,22 @@
 
 #include "vtkType.h"
 
+#include <string>
+
 class vtkDataArray;
+class vtkDataSet;
 class vtkInformationVector;
 
 namespace vtkTxk
 {
 /// Index of the lowest tuple with a NaN or infinite component, or -1 when every value is finite.
 vtkIdType FindFirstNonFiniteTuple(vtkDataArray* array);
+
+/// "" when every point array has one tuple per point and every cell array one per cell; else
+/// names the first that does not ("Point array 'Height' has 9 tuples for 10 points: ...", without
+/// a final period). The
+/// filters copy tuples by point and cell id, so a short array would be read past its end.
+std::string DescribeArrayLengthMismatch(vtkDataSet* input);
 
 /// For a vtkDataSetAlgorithm's RequestDataObject: when input port 0 holds something that is not a
 /// vtkDataSet (a vtkTable, say), gives output 0 an empty vtkPolyData and returns true, so that the

@@ -80,6 +80,11 @@ bool ReadSurfaceDetailInput(vtkPolyData* input, vtkImageData* image, TexturePyra
     *error = "The input has no points";
     return false;
   }
+  *error = vtkTxk::DescribeArrayLengthMismatch(input);
+  if (!error->empty())
+  {
+    return false;
+  }
   vtkDataArray* tcoords = needsTCoords ? input->GetPointData()->GetTCoords() : nullptr;
   if (needsTCoords &&
     (!tcoords || tcoords->GetNumberOfComponents() < 2 || tcoords->GetNumberOfComponents() > 3))

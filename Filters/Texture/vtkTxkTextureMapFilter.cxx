@@ -37,7 +37,7 @@ int vtkTxkTextureMapFilter::RequestData(
     const bool bad = input->GetNumberOfPoints() > 0 && !this->ValidateInput(input);
     if (ranks.Any(bad))
     {
-      vtkDebugMacro("Another piece has a non-finite point: this piece stays empty too.");
+      vtkDebugMacro("Another piece has bad input (a non-finite point or a short array): this piece stays empty too.");
       return 1;
     }
   }
@@ -68,6 +68,12 @@ bool vtkTxkTextureMapFilter::ValidateInput(vtkDataSet* input)
   if (input->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro("The input has no points: there is nothing to texture.");
+    return false;
+  }
+  const std::string mismatch = vtkTxk::DescribeArrayLengthMismatch(input);
+  if (!mismatch.empty())
+  {
+    vtkErrorMacro(<< mismatch << ".");
     return false;
   }
   vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);

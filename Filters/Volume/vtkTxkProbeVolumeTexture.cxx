@@ -1,4 +1,5 @@
 #include "vtkTxkProbeVolumeTexture.h"
+#include "vtkTxkArrayChecks.h"
 #include "vtkTxkPieceRequests.h"
 
 #include "vtkTxkVolumeConversion.h"
@@ -129,6 +130,12 @@ int vtkTxkProbeVolumeTexture::RequestData(
     return 1;
   }
 
+  const std::string mismatch = vtkTxk::DescribeArrayLengthMismatch(input);
+  if (!mismatch.empty())
+  {
+    vtkErrorMacro(<< mismatch << ".");
+    return 1;
+  }
   const vtkIdType numPoints = input->GetNumberOfPoints();
   for (vtkIdType id = 0; id < numPoints; ++id)
   {

@@ -1,5 +1,6 @@
 // vtkTxkApplyTexture and vtkTxkTextureRenderer: sampled values against hand-computed texels, wrap and
 // application modes, sRGB handling, the three footprint sources, caching, and bad input.
+#include "TxkBadInput.h"
 #include "TxkMessageCatcher.h"
 
 #include "vtkTxkApplyTexture.h"
@@ -751,6 +752,9 @@ TEST(TxkApplyTexture, BadInputGivesOneErrorAndAnEmptyOutput)
   j4->FillValue(0.0f);
   shortJacobian->GetPointData()->AddArray(j4);
   auto empty = vtkSmartPointer<vtkPolyData>::New();
+  auto shortArray = vtkSmartPointer<vtkPolyData>::New();
+  shortArray->DeepCopy(good);
+  txktest::AddArrayOfLength(shortArray->GetPointData(), "Short", 1);
 
   auto volume = ByteImage(2, 2, 1, [](int, int, int) { return 1; });
   volume->SetDimensions(2, 2, 2);
@@ -768,6 +772,7 @@ TEST(TxkApplyTexture, BadInputGivesOneErrorAndAnEmptyOutput)
 
   const BadCase cases[] = {
     { "no points", empty, texture, NoConfiguration },
+    { "point array of 1 tuple for 2 points", shortArray, texture, NoConfiguration },
     { "no texture coordinates", noTCoords, texture, NoConfiguration },
     { "named texture coordinates missing", good, texture,
       [](vtkTxkApplyTexture* a) { a->SetTCoordsArrayName("Nothing"); } },

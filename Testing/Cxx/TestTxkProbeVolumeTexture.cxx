@@ -2,6 +2,7 @@
 // (non-unit spacing, a rotated direction matrix, several scalar types), wrap modes outside, the
 // sparse multiblock form against the dense image, the three footprint sources, the pyramid's
 // build report, and bad input (one error, empty output).
+#include "TxkBadInput.h"
 #include "TxkMessageCatcher.h"
 
 #include "vtkTxkProbeVolumeTexture.h"
@@ -488,6 +489,13 @@ TEST(TxkProbeVolumeTexture, BadInputGivesOneErrorAndAnEmptyOutput)
     bad->DeepCopy(points);
     bad->GetPoints()->SetPoint(3, 0, std::numeric_limits<double>::quiet_NaN(), 0);
     ExpectOneError(f, bad, image, "Point 3");
+  }
+  {
+    vtkNew<vtkTxkProbeVolumeTexture> f;
+    auto bad = vtkSmartPointer<vtkPolyData>::New();
+    bad->DeepCopy(points);
+    txktest::AddArrayOfLength(bad->GetPointData(), "Short", 7);
+    ExpectOneError(f, bad, image, "Point array 'Short' has 7 tuples for 20 points");
   }
   {
     vtkNew<vtkTxkProbeVolumeTexture> f;

@@ -1,6 +1,7 @@
 // Texkit::FiltersProcedural: the solid-texture interface (transform, footprints, array API,
 // thread-safe evaluation), the procedural and hypertexture materials, sampling into images
 // (requested extent only) and colouring meshes, and one error for every kind of bad input.
+#include "TxkBadInput.h"
 #include "TxkMessageCatcher.h"
 
 #include "vtkTxkApplySolidTexture.h"
@@ -541,6 +542,9 @@ TEST(ApplySolidTexture, BadInputGivesOneErrorAndAnEmptyOutput)
   auto withNaN = Triangle(1.0);
   withNaN->GetPoints()->SetPoint(1, std::numeric_limits<double>::quiet_NaN(), 0, 0);
   run(withNaN, [](vtkTxkApplySolidTexture*) {}, "NaN point");
+  auto longCellArray = Triangle(1.0);
+  txktest::AddArrayOfLength(longCellArray->GetCellData(), "Long", 2);
+  run(longCellArray, [](vtkTxkApplySolidTexture*) {}, "cell array of 2 tuples for 1 cell");
   run(mesh, [](vtkTxkApplySolidTexture* a) { a->SetObjectCoordinatesArrayName("Missing"); }, "missing array");
   run(mesh,
     [](vtkTxkApplySolidTexture* a) {

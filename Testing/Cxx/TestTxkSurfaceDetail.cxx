@@ -1,6 +1,7 @@
 // vtkTxkDisplacementMap and vtkTxkBumpMap: displaced points and perturbed normals against the
 // analytic geometry of planes and spheres, rotated and mirrored uv layouts, minified bumps, the
 // pyramid cache, and bad input (one error, empty output).
+#include "TxkBadInput.h"
 #include "TxkMessageCatcher.h"
 
 #include "vtkTxkBumpMap.h"
@@ -499,6 +500,11 @@ TEST(TxkSurfaceDetail, BadInputGivesOneErrorAndAnEmptyOutput)
       good },
     { "NaN point", [](vtkPolyData* p) { p->GetPoints()->SetPoint(2, kNaN, 0, 0); }, good },
     { "no points", [](vtkPolyData* p) { p->Initialize(); }, good },
+    { "short point array",
+      [](vtkPolyData* p) {
+        txktest::AddArrayOfLength(p->GetPointData(), "Short", p->GetNumberOfPoints() - 1);
+      },
+      good },
     { "1-channel normal map", nothing, gray, true },
     { "NaN scale", nothing, good, false, kNaN },
   };

@@ -1,5 +1,6 @@
 // vtkTxkTextureAtlas: atlases of VTK surfaces, seam splitting with every array carried, the
 // distortion arrays and totals, input repair and bad input.
+#include "TxkBadInput.h"
 #include "TxkMessageCatcher.h"
 
 #include "vtkTxkTextureAtlas.h"
@@ -543,6 +544,19 @@ TEST(TxkTextureAtlas, BadInputGivesOneErrorAndAnEmptyOutput)
     atlas->SetInputData(flat);
     atlas->Update();
     EXPECT_EQ(messages.Errors().size(), 1U) << messages.AllErrors();
+    EXPECT_EQ(atlas->GetOutput()->GetNumberOfCells(), 0);
+  }
+  {
+    // A point array one short: the output's point copies would read past its end.
+    TxkMessageCatcher messages;
+    auto sphere = Sphere(8, 6);
+    txktest::AddArrayOfLength(sphere->GetPointData(), "Short", sphere->GetNumberOfPoints() - 1);
+    atlas->SetInputData(sphere);
+    atlas->Update();
+    ASSERT_EQ(messages.Errors().size(), 1U) << messages.AllErrors();
+    EXPECT_NE(messages.Errors()[0].find("Point array 'Short' has"), std::string::npos)
+      << messages.Errors()[0];
+    EXPECT_EQ(atlas->GetOutput()->GetNumberOfPoints(), 0);
     EXPECT_EQ(atlas->GetOutput()->GetNumberOfCells(), 0);
   }
   {

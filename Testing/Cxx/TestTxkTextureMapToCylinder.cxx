@@ -1,10 +1,12 @@
 // vtkTxkTextureMapToCylinder: the lecture's cylinder parameterization on real meshes, the seam,
 // points on the axis, the automatic frame, optional outputs, extremes and bad input.
+#include "TxkBadInput.h"
 #include "TxkPeriodicChecks.h"
 
 #include "vtkTxkTextureMapToCylinder.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCylinderSource.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -12,6 +14,7 @@
 
 #include <limits>
 #include <set>
+#include <string>
 
 namespace
 {
@@ -454,6 +457,24 @@ TEST(TxkTextureMapToCylinderBadInput, EmptyMesh)
   vtkNew<vtkTxkTextureMapToCylinder> map;
   map->SetInputData(empty);
   ExpectOneErrorAndEmptyOutput(map, "no points");
+}
+
+// An array shorter or longer than the points or cells: the seam split copies tuples by point
+// id, and read past the end of a short one.
+TEST(TxkTextureMapToCylinderBadInput, ArrayOfTheWrongLength)
+{
+  auto shortPointArray = Cylinder(1.0, 1.0);
+  txktest::AddArrayOfLength(
+    shortPointArray->GetPointData(), "Height", shortPointArray->GetNumberOfPoints() - 1);
+  auto longCellArray = Cylinder(1.0, 1.0);
+  txktest::AddArrayOfLength(longCellArray->GetCellData(), nullptr, longCellArray->GetNumberOfCells() + 1);
+  const std::string lengths = std::to_string(shortPointArray->GetNumberOfPoints() - 1) +
+    " tuples for " + std::to_string(shortPointArray->GetNumberOfPoints()) + " points";
+  vtkNew<vtkTxkTextureMapToCylinder> map;
+  map->SetInputData(shortPointArray);
+  ExpectOneErrorAndEmptyOutput(map, ("Point array 'Height' has " + lengths).c_str());
+  map->SetInputData(longCellArray);
+  ExpectOneErrorAndEmptyOutput(map, "Cell array 0 (unnamed) has");
 }
 
 TEST(TxkTextureMapToCylinderBadInput, NaNPoint)
