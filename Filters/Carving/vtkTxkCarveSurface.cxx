@@ -118,6 +118,15 @@ int vtkTxkCarveSurface::RequestData(
     vtkErrorMacro(<< volumeError);
     return 1;
   }
+  int dimensions[3];
+  input->GetDimensions(dimensions);
+  if (std::min({ dimensions[0], dimensions[1], dimensions[2] }) < 2)
+  {
+    vtkErrorMacro("The density volume is " << dimensions[0] << " x " << dimensions[1] << " x "
+                                           << dimensions[2]
+                                           << " samples: a surface needs at least two along every axis.");
+    return 1;
+  }
   if (!std::isfinite(this->IsoValue))
   {
     vtkErrorMacro("IsoValue is " << this->IsoValue << ": the surface's density must be finite.");

@@ -1,5 +1,7 @@
 #include "vtkTxkCarvingHelpers.h"
 
+#include "vtkTxkArrayChecks.h"
+
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
@@ -69,6 +71,11 @@ std::string CheckDensityVolume(vtkImageData* volume, vtkDataArray** density, Den
   if (!volume || volume->GetNumberOfPoints() == 0)
   {
     return "The density volume is empty: there is nothing to carve.";
+  }
+  const std::string geometryError = vtkTxk::DescribeNonFiniteImageGeometry(volume);
+  if (!geometryError.empty())
+  {
+    return "The density volume's points are not finite (" + geometryError + ").";
   }
   vtkDataArray* scalars = volume->GetPointData()->GetScalars();
   if (!scalars || scalars->GetNumberOfTuples() != volume->GetNumberOfPoints())

@@ -19,7 +19,7 @@ struct DensityRange
   double Max = 0.0;
 };
 
-/// Checks that the volume has points and one finite scalar component per point. Returns "" and
+/// Checks that the volume has points, all finite, and one finite scalar component per point. Returns "" and
 /// sets *density and *range when it does, else one sentence for the caller's error message.
 std::string CheckDensityVolume(vtkImageData* volume, vtkDataArray** density, DensityRange* range);
 

@@ -5,8 +5,10 @@
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDataSet.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMatrix4x4.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -119,6 +121,36 @@ std::string DescribeArrayLengthMismatch(vtkDataSet* input)
     }
   }
   return std::string();
+}
+
+std::string DescribeNonFiniteImageGeometry(vtkImageData* image)
+{
+  if (!image)
+  {
+    return std::string();
+  }
+  const double* m = image->GetIndexToPhysicalMatrix()->GetData();
+  bool finite = std::all_of(m, m + 16, [](double v) { return std::isfinite(v); });
+  int extent[6];
+  image->GetExtent(extent);
+  for (int corner = 0; finite && corner < 8; ++corner)
+  {
+    double index[3] = { static_cast<double>(extent[corner & 1 ? 1 : 0]),
+      static_cast<double>(extent[corner & 2 ? 3 : 2]), static_cast<double>(extent[corner & 4 ? 5 : 4]) };
+    double p[3];
+    image->TransformContinuousIndexToPhysicalPoint(index, p);
+    finite = std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+  }
+  if (finite)
+  {
+    return std::string();
+  }
+  const double* origin = image->GetOrigin();
+  const double* spacing = image->GetSpacing();
+  std::ostringstream message;
+  message << "origin " << origin[0] << ", " << origin[1] << ", " << origin[2] << "; spacing "
+          << spacing[0] << ", " << spacing[1] << ", " << spacing[2] << "; or the direction matrix";
+  return message.str();
 }
 } // namespace vtkTxk
 

@@ -8,6 +8,7 @@
 
 class vtkDataArray;
 class vtkDataSet;
+class vtkImageData;
 class vtkInformationVector;
 
 namespace vtkTxk
@@ -20,6 +21,12 @@ vtkIdType FindFirstNonFiniteTuple(vtkDataArray* array);
 /// a final period). The
 /// filters copy tuples by point and cell id, so a short array would be read past its end.
 std::string DescribeArrayLengthMismatch(vtkDataSet* input);
+
+/// "" when every point of the image is finite (its index-to-physical matrix and its corners
+/// are); else its origin and spacing, to quote in an error ("origin 0, 0, 0; spacing nan, 1, 1;
+/// or the direction matrix"). Image points are implicit: a NaN spacing makes every one NaN
+/// without a NaN in any array.
+std::string DescribeNonFiniteImageGeometry(vtkImageData* image);
 
 /// For a vtkDataSetAlgorithm's RequestDataObject: when input port 0 holds something that is not a
 /// vtkDataSet (a vtkTable, say), gives output 0 an empty vtkPolyData and returns true, so that the

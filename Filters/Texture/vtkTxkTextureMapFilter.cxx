@@ -3,10 +3,13 @@
 #include "vtkTxkArrayChecks.h"
 #include "vtkTxkRankReduction.h"
 
+#include "vtkDataArray.h"
 #include "vtkDataSet.h"
+#include "vtkImageData.h"
 #include "vtkInformationVector.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
+#include "vtkRectilinearGrid.h"
 
 vtkTxkTextureMapFilter::vtkTxkTextureMapFilter()
 {
@@ -87,6 +90,31 @@ bool vtkTxkTextureMapFilter::ValidateInput(vtkDataSet* input)
       vtkErrorMacro("Input point " << bad << " is not finite (" << p[0] << ", " << p[1] << ", " << p[2]
                                    << "): no texture coordinates are computed.");
       return false;
+    }
+  }
+  // Implicit points: finite when the image's geometry or the grid's coordinates are.
+  const std::string imageError =
+    vtkTxk::DescribeNonFiniteImageGeometry(vtkImageData::SafeDownCast(input));
+  if (!imageError.empty())
+  {
+    vtkErrorMacro("The input image's points are not finite (" << imageError
+                                                               << "): no texture coordinates are computed.");
+    return false;
+  }
+  if (auto* grid = vtkRectilinearGrid::SafeDownCast(input))
+  {
+    vtkDataArray* coordinates[3] = { grid->GetXCoordinates(), grid->GetYCoordinates(),
+      grid->GetZCoordinates() };
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const vtkIdType bad = vtkTxk::FindFirstNonFiniteTuple(coordinates[axis]);
+      if (bad >= 0)
+      {
+        vtkErrorMacro("The input grid's " << "xyz"[axis] << " coordinate " << bad << " is "
+                                          << coordinates[axis]->GetComponent(bad, 0)
+                                          << ": no texture coordinates are computed.");
+        return false;
+      }
     }
   }
   return true;

@@ -199,4 +199,22 @@ TEST(CarveSurface, BadInputGivesOneErrorAndAnEmptyOutput)
     carve->SetIsoValue(std::numeric_limits<double>::infinity());
     expectError(carve, "IsoValue");
   }
+  {
+    // Every point NaN, though no density is: the surface's points and normals were NaN.
+    vtkSmartPointer<vtkImageData> volume = RadialVolume();
+    volume->SetSpacing(std::numeric_limits<double>::quiet_NaN(), 1.0, 1.0);
+    vtkNew<vtkTxkCarveSurface> carve;
+    carve->SetInputData(volume);
+    expectError(carve, "spacing nan, 1, 1");
+  }
+  {
+    // One slice: the contouring refused it, with only the pipeline's "returned failure".
+    vtkNew<vtkImageData> slice;
+    slice->SetDimensions(2, 1, 4);
+    slice->AllocateScalars(VTK_FLOAT, 1);
+    vtkFloatArray::SafeDownCast(slice->GetPointData()->GetScalars())->FillValue(200.0f);
+    vtkNew<vtkTxkCarveSurface> carve;
+    carve->SetInputData(slice);
+    expectError(carve, "2 x 1 x 4 samples");
+  }
 }

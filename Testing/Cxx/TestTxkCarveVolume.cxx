@@ -474,6 +474,15 @@ TEST(CarveVolume, BadInputGivesOneErrorAndAnEmptyOutput)
     ExpectOneErrorAndEmptyOutput(carve, "finite");
   }
   {
+    vtkSmartPointer<vtkImageData> ball = Ball(6);
+    ball->SetOrigin(0.0, std::numeric_limits<double>::infinity(), 0.0);
+    vtkNew<vtkTxkCarveVolume> carve;
+    carve->SetInputData(ball);
+    carve->SetSolidTexture(texture);
+    carve->SetOpacityFunction(Step());
+    ExpectOneErrorAndEmptyOutput(carve, "origin 0, inf, 0");
+  }
+  {
     vtkNew<vtkTxkCarveVolume> carve;
     carve->SetInputData(Ball(6));
     carve->SetOpacityFunction(Step());

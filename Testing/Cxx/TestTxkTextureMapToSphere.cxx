@@ -9,6 +9,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkRectilinearGrid.h"
 #include "vtkSphereSource.h"
 
 #include <limits>
@@ -550,6 +551,37 @@ TEST(TxkTextureMapToSphereBadInput, NaNPoint)
     map->SetInputData(mesh);
     map->SetAutomaticCenter(center);
     ExpectOneErrorAndEmptyOutput(map, "point 7 is not finite");
+  }
+}
+
+// Datasets with implicit points: an image whose spacing is NaN, a rectilinear grid with a NaN
+// coordinate. No point array holds a NaN, yet every point (or a plane of them) is one: the maps
+// gave NaN texture coordinates before.
+TEST(TxkTextureMapToSphereBadInput, NaNImplicitPoints)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(4, 5, 2);
+  image->SetSpacing(std::numeric_limits<double>::quiet_NaN(), 1.0, 1.0);
+  vtkNew<vtkRectilinearGrid> grid;
+  grid->SetDimensions(3, 2, 2);
+  vtkNew<vtkDoubleArray> x, yz;
+  for (double v : { 0.0, std::numeric_limits<double>::quiet_NaN(), 2.0 })
+  {
+    x->InsertNextValue(v);
+  }
+  yz->InsertNextValue(0.0);
+  yz->InsertNextValue(1.0);
+  grid->SetXCoordinates(x);
+  grid->SetYCoordinates(yz);
+  grid->SetZCoordinates(yz);
+  for (int center : { int(vtkTxkTextureMapToSphere::OFF), int(vtkTxkTextureMapToSphere::AREA_WEIGHTED_CENTROID) })
+  {
+    vtkNew<vtkTxkTextureMapToSphere> map;
+    map->SetAutomaticCenter(center);
+    map->SetInputData(image);
+    ExpectOneErrorAndEmptyOutput(map, "spacing nan, 1, 1");
+    map->SetInputData(grid);
+    ExpectOneErrorAndEmptyOutput(map, "x coordinate 1 is nan");
   }
 }
 
