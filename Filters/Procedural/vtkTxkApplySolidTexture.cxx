@@ -110,6 +110,14 @@ double Distance(const double* a, const double* b)
 }
 } // namespace
 
+int vtkTxkApplySolidTexture::RequestDataObject(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return vtkTxk::GiveWrongInputAnEmptyOutput(inputVector, outputVector)
+    ? 1
+    : this->Superclass::RequestDataObject(request, inputVector, outputVector);
+}
+
 int vtkTxkApplySolidTexture::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

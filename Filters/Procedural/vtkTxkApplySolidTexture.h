@@ -102,6 +102,8 @@ protected:
   vtkTxkApplySolidTexture();
   ~vtkTxkApplySolidTexture() override;
 
+  /// No input or a non-dataset one gets an empty output, so the executive names the problem.
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkTxkSolidTexture* Texture = nullptr;

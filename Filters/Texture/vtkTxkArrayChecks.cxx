@@ -159,7 +159,7 @@ bool vtkTxk::GiveWrongInputAnEmptyOutput(
 {
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkDataObject* input = inInfo ? inInfo->Get(vtkDataObject::DATA_OBJECT()) : nullptr;
-  if (!input || vtkDataSet::SafeDownCast(input))
+  if (vtkDataSet::SafeDownCast(input))
   {
     return false;
   }

@@ -28,10 +28,11 @@ std::string DescribeArrayLengthMismatch(vtkDataSet* input);
 /// without a NaN in any array.
 std::string DescribeNonFiniteImageGeometry(vtkImageData* image);
 
-/// For a vtkDataSetAlgorithm's RequestDataObject: when input port 0 holds something that is not a
-/// vtkDataSet (a vtkTable, say), gives output 0 an empty vtkPolyData and returns true, so that the
-/// executive then names the wrong type ("... is of type vtkTable, but a vtkDataSet is required")
-/// instead of a bare "returned failure for request". False otherwise: do the usual thing.
+/// For a vtkDataSetAlgorithm's RequestDataObject: when input port 0 holds nothing or something
+/// that is not a vtkDataSet (a vtkTable, say), gives output 0 an empty vtkPolyData and returns
+/// true, so that the executive then names the problem ("Input port 0 ... has 0 connections but is
+/// not optional", "... is of type vtkTable, but a vtkDataSet is required") instead of a bare
+/// "returned failure for request". False otherwise: do the usual thing.
 bool GiveWrongInputAnEmptyOutput(vtkInformationVector** inputVector, vtkInformationVector* outputVector);
 }
 

@@ -48,8 +48,8 @@ protected:
   ~vtkTxkTextureMapFilter() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  /// An input that is not a vtkDataSet (a vtkTable, say) gets an empty polydata output here, so
-  /// that the executive reports the wrong type by name instead of a bare "returned failure".
+  /// No input, or one that is not a vtkDataSet (a vtkTable, say), gets an empty polydata output
+  /// here, so that the executive names the problem instead of a bare "returned failure".
   int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   /// Fills output (empty on entry) from input, whose points exist and are finite. Returns what

@@ -89,6 +89,14 @@ void AddLevelArray(vtkFieldData* fd, const char* name, const txk::VolumePyramid&
 }
 } // namespace
 
+int vtkTxkProbeVolumeTexture::RequestDataObject(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return vtkTxk::GiveWrongInputAnEmptyOutput(inputVector, outputVector)
+    ? 1
+    : this->Superclass::RequestDataObject(request, inputVector, outputVector);
+}
+
 int vtkTxkProbeVolumeTexture::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

@@ -90,7 +90,8 @@ try:
 except AttributeError as error:
     check("SeemMode" in str(error), "a misspelt property raises AttributeError: %s" % error)
 
-# 6. The plain VTK classes: a vtkTable is no dataset; an image reader with no file name.
+# 6. The plain VTK classes: a vtkTable is no dataset, nor is no input; an image reader with no
+# file name.
 plane = txk.vtkTxkTextureMapToPlane()
 plane.SetInputData(vtkTable())
 text = captured(plane.Update)
@@ -101,6 +102,14 @@ apply_table.SetInputData(vtkTable())
 text = captured(apply_table.Update)
 check("vtkTable" in text and "vtkDataSet" in text and text.count("ERROR") == 1,
       "txk apply on a vtkTable: one message naming both types: %r" % text.strip()[-200:])
+# No input at all: the executive's message naming the port, not a bare "returned failure".
+for unconnected in (txk.vtkTxkTextureMapToSphere(), txk.vtkTxkApplyTexture(),
+                    txk.vtkTxkApplySolidTexture(), txk.vtkTxkProbeVolumeTexture()):
+    text = captured(unconnected.Update)
+    check("has 0 connections" in text and "returned failure" not in text
+          and text.count("ERROR") == 1
+          and unconnected.GetOutputDataObject(0).GetNumberOfPoints() == 0,
+          "%s without an input: %r" % (unconnected.GetClassName(), text.strip()[-160:]))
 reader = txk.vtkTxkImageReader()
 text = captured(reader.Update)
 check("No FileName" in text and reader.GetOutput().GetNumberOfPoints() == 0,
