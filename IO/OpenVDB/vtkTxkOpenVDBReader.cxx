@@ -15,6 +15,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
@@ -23,8 +24,12 @@
 #include <openvdb/tools/Dense.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 #include <sys/stat.h>
 
 vtkStandardNewMacro(vtkTxkOpenVDBReader);
@@ -136,6 +141,57 @@ vtkSmartPointer<vtkDoubleArray> BackgroundArray(const GridT& grid)
   background->SetNumberOfTuples(1);
   background->SetTypedTuple(0, value);
   return background.GetPointer();
+}
+
+// Loads every leaf node's values that delayed loading left in the file, each in its own try, and
+// returns false with *error when one cannot be read (a corrupt file). OpenVDB 10's LeafBuffer::doLoad
+// has then already put the new value array where the file record was, while the buffer still says
+// out of core: destroying that leaf would delete the array as the record (heap corruption, found by
+// corrupted files). Such a buffer is swapped for a fresh one and deliberately never destroyed (a
+// leak of one leaf per failure), so the grid can go.
+template <typename GridT>
+bool LoadLeafValues(GridT& grid, std::string* error)
+{
+  using LeafT = typename GridT::TreeType::LeafNodeType;
+  using BufferT = typename LeafT::Buffer;
+  std::vector<LeafT*> leaves;
+  grid.tree().getNodes(leaves);
+  std::vector<std::string> failures(leaves.size());
+  std::atomic<bool> failed(false); // the first failure stops the loading: the rest stay in the file
+  vtkSMPTools::For(0, static_cast<vtkIdType>(leaves.size()), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end && !failed; ++i)
+    {
+      try
+      {
+        leaves[i]->buffer().data(); // loads the values
+      }
+      catch (const std::exception& e)
+      {
+        failures[i] = Describe(e);
+        failed = true;
+      }
+      catch (...)
+      {
+        failures[i] = "an unknown error";
+        failed = true;
+      }
+    }
+  });
+  bool loaded = true;
+  for (std::size_t i = 0; i < leaves.size(); ++i)
+  {
+    if (!failures[i].empty())
+    {
+      if (loaded)
+      {
+        *error = failures[i];
+      }
+      loaded = false;
+      auto* broken = new BufferT;
+      broken->swap(leaves[i]->buffer()); // `broken` now holds the bad state: never deleted
+    }
+  }
+  return loaded;
 }
 
 // The voxels of `extent` (inclusive, in the grid's index space) into a new point array, background
@@ -664,8 +720,13 @@ int vtkTxkOpenVDBReader::RequestData(
   vtkSmartPointer<vtkDoubleArray> tiles;
   try
   {
-    const auto read = [&](const auto& typed) {
+    std::string leafError;
+    const auto read = [&](auto& typed) {
       leafNodes = static_cast<vtkIdType>(typed.tree().leafCount());
+      if (!LoadLeafValues(typed, &leafError))
+      {
+        return;
+      }
       background = BackgroundArray(typed);
       if (image)
       {
@@ -709,6 +770,10 @@ int vtkTxkOpenVDBReader::RequestData(
                              << "vec3s (Vec3f) grids.");
       this->SetErrorCode(vtkErrorCode::FileFormatError);
       return 1;
+    }
+    if (!leafError.empty())
+    {
+      throw std::runtime_error(leafError);
     }
   }
   catch (const std::exception& e)

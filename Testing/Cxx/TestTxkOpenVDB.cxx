@@ -746,6 +746,12 @@ TEST_F(OpenVDBTest, BadFilesGiveOneErrorAndAnEmptyOutput)
     corrupt[b] = static_cast<char>(corrupt[b] ^ 0x5a);
   }
   cases.push_back({ "corrupt.vdb", corrupt });
+  // Bytes inserted among the last leaf nodes' values: the topology reads, and a leaf's values fail
+  // only when loaded (delayed loading). OpenVDB 10 then left that leaf to corrupt the heap when
+  // the grid went (found by corrupted files); reads of it below repeat to make that show.
+  std::vector<char> corruptLeaf = bytes;
+  corruptLeaf.insert(corruptLeaf.end() - 200, 8, static_cast<char>(0xff));
+  cases.push_back({ "corrupt-leaf.vdb", corruptLeaf });
   for (const auto& c : cases)
   {
     save(TempPath(c.first), c.second);
@@ -755,7 +761,8 @@ TEST_F(OpenVDBTest, BadFilesGiveOneErrorAndAnEmptyOutput)
 
   for (const auto& c : cases)
   {
-    for (int mode : { 0, 1 })
+    const bool leaf = c.first == "corrupt-leaf.vdb";
+    for (int mode : leaf ? std::vector<int>{ 0, 1, 1, 1, 1, 1, 1, 1, 1 } : std::vector<int>{ 0, 1 })
     {
       FailedRead failed = ReadExpectingError(TempPath(c.first), nullptr, mode);
       ASSERT_EQ(failed.Errors.size(), 1u) << c.first << " mode " << mode << ":\n"
@@ -766,6 +773,10 @@ TEST_F(OpenVDBTest, BadFilesGiveOneErrorAndAnEmptyOutput)
                                                return all;
                                              }();
       EXPECT_NE(failed.Errors[0].find(c.first), std::string::npos) << failed.Errors[0];
+      if (leaf && mode == 1)
+      {
+        EXPECT_NE(failed.Errors[0].find("Cannot read the voxels"), std::string::npos) << failed.Errors[0];
+      }
       EXPECT_NE(failed.ErrorCode, 0) << c.first;
       ExpectEmpty(failed.Output);
     }
