@@ -19,8 +19,9 @@ struct DensityRange
   double Max = 0.0;
 };
 
-/// Checks that the volume has points, all finite, and one finite scalar component per point. Returns "" and
-/// sets *density and *range when it does, else one sentence for the caller's error message.
+/// Checks that the volume has points, all finite, and one finite scalar component per point.
+/// Returns "" and sets *density and *range when it does, else one sentence for the caller's error
+/// message.
 std::string CheckDensityVolume(vtkImageData* volume, vtkDataArray** density, DensityRange* range);
 
 /// Index -> physical position of a vtkImageData (origin, spacing and direction), copied so

@@ -40,7 +40,7 @@ int vtkTxkTextureMapFilter::RequestData(
     const bool bad = input->GetNumberOfPoints() > 0 && !this->ValidateInput(input);
     if (ranks.Any(bad))
     {
-      vtkDebugMacro("Another piece has bad input (a non-finite point or a short array): this piece stays empty too.");
+      vtkDebugMacro("Another piece has bad input: this piece stays empty too.");
       return 1;
     }
   }
