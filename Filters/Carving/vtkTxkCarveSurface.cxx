@@ -127,6 +127,15 @@ int vtkTxkCarveSurface::RequestData(
                                            << " samples: a surface needs at least two along every axis.");
     return 1;
   }
+  const double* step = input->GetSpacing();
+  if (step[0] == 0.0 || step[1] == 0.0 || step[2] == 0.0)
+  {
+    // Coincident samples along an axis: the surface's triangles would have no area, and no normal.
+    vtkErrorMacro("The density volume's spacing is "
+      << step[0] << ", " << step[1] << ", " << step[2]
+      << ": a surface needs a nonzero one along every axis.");
+    return 1;
+  }
   if (!std::isfinite(this->IsoValue))
   {
     vtkErrorMacro("IsoValue is " << this->IsoValue << ": the surface's density must be finite.");

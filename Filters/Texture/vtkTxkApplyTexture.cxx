@@ -29,6 +29,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -425,6 +426,23 @@ int vtkTxkApplyTexture::RequestData(
     {
       vtkErrorMacro("SampleSpacing is " << this->SampleSpacing
                                         << ": the Jacobian footprint needs a positive spacing.");
+      return 1;
+    }
+  }
+  // The colours and the bias enter every sample: one NaN would make every output colour NaN.
+  const struct
+  {
+    const char* Name;
+    const double* Values;
+    int Count;
+  } parameters[] = { { "BorderColor", this->BorderColor, 4 }, { "BlendColor", this->BlendColor, 3 },
+    { "SurfaceColor", this->SurfaceColor, 4 }, { "LodBias", &this->LodBias, 1 } };
+  for (const auto& parameter : parameters)
+  {
+    if (!std::all_of(parameter.Values, parameter.Values + parameter.Count,
+          [](double v) { return std::isfinite(v); }))
+    {
+      vtkErrorMacro(<< parameter.Name << " is not finite: every component must be.");
       return 1;
     }
   }

@@ -799,6 +799,17 @@ TEST(TxkApplyTexture, BadInputGivesOneErrorAndAnEmptyOutput)
       } },
     { "Jacobian without a spacing", GridPlane(true), texture,
       [](vtkTxkApplyTexture* a) { a->SetFootprintSource(vtkTxkApplyTexture::FOOTPRINT_JACOBIAN); } },
+    { "NaN surface colour (it made every output colour NaN)", good, texture,
+      [](vtkTxkApplyTexture* a) {
+        a->SetApplicationMode(vtkTxkApplyTexture::MODULATE);
+        a->SetSurfaceColor(std::numeric_limits<double>::quiet_NaN(), 0.5, 0.5, 1.0);
+      } },
+    { "infinite border colour", good, texture,
+      [](vtkTxkApplyTexture* a) { a->SetBorderColor(0, 0, std::numeric_limits<double>::infinity(), 1); } },
+    { "NaN blend colour", good, texture,
+      [](vtkTxkApplyTexture* a) { a->SetBlendColor(0, std::numeric_limits<double>::quiet_NaN(), 0); } },
+    { "NaN LodBias", good, texture,
+      [](vtkTxkApplyTexture* a) { a->SetLodBias(std::numeric_limits<double>::quiet_NaN()); } },
     { "missing surface colour array", good, texture,
       [](vtkTxkApplyTexture* a) {
         a->SetApplicationMode(vtkTxkApplyTexture::MODULATE);

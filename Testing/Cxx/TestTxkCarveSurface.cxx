@@ -217,4 +217,12 @@ TEST(CarveSurface, BadInputGivesOneErrorAndAnEmptyOutput)
     carve->SetInputData(slice);
     expectError(carve, "2 x 1 x 4 samples");
   }
+  {
+    // Coincident samples along x: the surface's normals were NaN.
+    vtkSmartPointer<vtkImageData> volume = RadialVolume();
+    volume->SetSpacing(0.0, 1.0, 1.0);
+    vtkNew<vtkTxkCarveSurface> carve;
+    carve->SetInputData(volume);
+    expectError(carve, "spacing is 0, 1, 1");
+  }
 }
