@@ -429,7 +429,7 @@ int vtkTxkApplyTexture::RequestData(
       return 1;
     }
   }
-  // The colours and the bias enter every sample: one NaN would make every output colour NaN.
+  // Refused whatever the mode: wherever a non-finite colour or bias is used, the output is NaN.
   const struct
   {
     const char* Name;
