@@ -27,6 +27,8 @@
 #include <atomic>
 #include <cstdint>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -156,42 +158,42 @@ bool LoadLeafValues(GridT& grid, std::string* error)
   using BufferT = typename LeafT::Buffer;
   std::vector<LeafT*> leaves;
   grid.tree().getNodes(leaves);
-  std::vector<std::string> failures(leaves.size());
+  // The failures, by leaf index (a successful read, the common case, stores nothing per leaf).
+  std::map<std::size_t, std::string> failures;
+  std::mutex failuresMutex;
   std::atomic<bool> failed(false); // the first failure stops the loading: the rest stay in the file
   vtkSMPTools::For(0, static_cast<vtkIdType>(leaves.size()), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end && !failed; ++i)
     {
+      std::string failure;
       try
       {
         leaves[i]->buffer().data(); // loads the values
+        continue;
       }
       catch (const std::exception& e)
       {
-        failures[i] = Describe(e);
-        failed = true;
+        failure = Describe(e);
       }
       catch (...)
       {
-        failures[i] = "an unknown error";
-        failed = true;
+        failure = "an unknown error";
       }
+      failed = true;
+      const std::lock_guard<std::mutex> lock(failuresMutex);
+      failures.emplace(static_cast<std::size_t>(i), failure);
     }
   });
-  bool loaded = true;
-  for (std::size_t i = 0; i < leaves.size(); ++i)
+  for (const auto& entry : failures)
   {
-    if (!failures[i].empty())
-    {
-      if (loaded)
-      {
-        *error = failures[i];
-      }
-      loaded = false;
-      auto* broken = new BufferT;
-      broken->swap(leaves[i]->buffer()); // `broken` now holds the bad state: never deleted
-    }
+    auto* broken = new BufferT;
+    broken->swap(leaves[entry.first]->buffer()); // `broken` now holds the bad state: never deleted
   }
-  return loaded;
+  if (!failures.empty())
+  {
+    *error = failures.begin()->second; // of the lowest leaf that failed
+  }
+  return failures.empty();
 }
 
 // The voxels of `extent` (inclusive, in the grid's index space) into a new point array, background
