@@ -21,8 +21,9 @@
  *  - the gutter: charts are at least 2^MipLevels texels apart at level 0 (GutterTexels >= 0
  *    sets it directly), so no texel of levels 0..MipLevels mixes two charts.
  *
- * Charts are flattened on vtkSMPTools' threads (e.g. VTK_SMP_BACKEND_IN_USE=STDThread); the
- * atlas is the same, bit for bit, on every backend and thread count.
+ * Charts are flattened on vtkSMPTools' threads (e.g. VTK_SMP_BACKEND_IN_USE=STDThread), and two
+ * chart sets compared by packing are packed at the same time; the atlas is the same, bit for
+ * bit, on every backend and thread count.
  *
  * The filter sends progress events as it goes (between steps, and during flattening, the
  * longest step on large meshes, as the charts are done), and stops at the next one after an

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <mutex>
 #include <limits>
 #include <map>
 #include <random>
@@ -1471,6 +1472,47 @@ TEST(Atlas, ParallelFlatteningGivesTheSameAtlas)
   ExpectValidAtlas(mesh, rigidSerial);
   options.Parallel = ThreadedLoop(3);
   ExpectSameAtlas(rigidSerial, txk::ComputeAtlas(mesh.View(), options));
+}
+
+// The chart sets that are both packed (tighter and looser charts, merged and unmerged ones:
+// estimates and full packings) are packed at the same time when there are threads, with the
+// same atlas as one after the other.
+TEST(Atlas, ParallelPackingGivesTheSameAtlas)
+{
+  const Mesh sphere = UVSphere(40, 80, 0.0); // few large charts: tighter ones are tried
+  const Mesh leg = Prism(6, 8, 0.05, 2.0);
+  Mesh legs; // thin sides that merge: merged and unmerged charts are estimated
+  for (int k = 0; k < 8; ++k)
+  {
+    AppendMoved(legs, leg, 1.0 * k, 0.0, 0.0);
+  }
+  for (const Mesh* mesh : std::array<const Mesh*, 2>{ &sphere, &legs })
+  {
+    SCOPED_TRACE(mesh == &sphere ? "sphere" : "legs");
+    txk::AtlasOptions options;
+    if (mesh == &legs)
+    {
+      options.Resolution = 256;
+      options.MaxNormalDeviationDegrees = 40.0; // as in ThinStripsMergeIntoWiderChartsWithoutFlips
+    }
+    const txk::AtlasResult serial = txk::ComputeAtlas(mesh->View(), options);
+    ExpectValidAtlas(*mesh, serial);
+    std::mutex sizesMutex;
+    std::vector<txk::SeamIndex> sizes;
+    const txk::ParallelFor threads = ThreadedLoop(2);
+    options.Parallel = [&](txk::SeamIndex n,
+                         const std::function<void(txk::SeamIndex, txk::SeamIndex)>& body) {
+      {
+        const std::lock_guard<std::mutex> lock(sizesMutex);
+        sizes.push_back(n);
+      }
+      threads(n, body);
+    };
+    const txk::AtlasResult parallel = txk::ComputeAtlas(mesh->View(), options);
+    // Two chart sets packed side by side (flattening spreads 1 or 8 connected parts).
+    EXPECT_NE(std::find(sizes.begin(), sizes.end(), 2), sizes.end());
+    ExpectSameAtlas(serial, parallel);
+  }
 }
 
 TEST(Atlas, ParallelFlatteningKeepsTheSharedFillSplitBudget)

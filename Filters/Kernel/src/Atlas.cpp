@@ -20,6 +20,7 @@
 #include <mutex>
 #include <numeric>
 #include <queue>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -1711,6 +1712,35 @@ Flattened FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
   return all;
 }
 
+// Packs two chart sets (quickGrid as PackCharts' maxGrid: 0 in full, else a quick estimate on
+// that grid) and returns their scales, 0 for a set that does not pack. The two packings run at
+// the same time when options.Parallel has threads: each depends only on its own charts, so the
+// result is the same on any number of threads.
+std::array<double, 2> PackTwo(std::vector<atlas::FlatChart>& first,
+  std::vector<atlas::FlatChart>& second, const AtlasOptions& options, double gutterTexels,
+  int quickGrid)
+{
+  std::array<std::vector<atlas::FlatChart>*, 2> sets{ &first, &second };
+  std::array<double, 2> scales{ 0.0, 0.0 };
+  const auto pack = [&](SeamIndex begin, SeamIndex end) {
+    for (SeamIndex i = begin; i < end; ++i)
+    {
+      std::string ignored;
+      scales[i] = atlas::PackCharts(*sets[i], options.Resolution, gutterTexels,
+        options.RotateCharts, &ignored, quickGrid, options.MaxPackingGrid);
+    }
+  };
+  if (options.Parallel)
+  {
+    options.Parallel(2, pack);
+  }
+  else
+  {
+    pack(0, 2);
+  }
+  return scales;
+}
+
 // Packs copies of `charts` and of `other` in full (copies: a failed packing leaves the charts as
 // they were for the packing after to report) and keeps the denser packing in `charts`, with its
 // scale in packedScale; the charts keep their own on a tie, and stay unpacked when neither
@@ -1719,12 +1749,8 @@ bool KeepDenserPacking(std::vector<atlas::FlatChart>& charts,
   const std::vector<atlas::FlatChart>& other, const AtlasOptions& options, double gutterTexels,
   double& packedScale)
 {
-  std::string ignored;
   std::vector<atlas::FlatChart> first = charts, second = other;
-  const double firstScale = atlas::PackCharts(first, options.Resolution, gutterTexels,
-    options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
-  const double secondScale = atlas::PackCharts(second, options.Resolution, gutterTexels,
-    options.RotateCharts, &ignored, 0, options.MaxPackingGrid);
+  const auto [firstScale, secondScale] = PackTwo(first, second, options, gutterTexels, 0);
   if (secondScale > firstScale)
   {
     charts = std::move(second);
@@ -1998,8 +2024,6 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
     // denser kept (3DSMaxExport: 99 charts and 69.4% instead of 181 and 66.4%).
     // Where neither set packs on that grid (so many charts that their gutters alone fill it),
     // the estimates move to finer grids until one set packs.
-    std::vector<atlas::FlatChart> trial;
-    std::string ignored;
     double mergedScale = 0.0, unmergedScale = 0.0;
     const int finestEstimate = std::min(options.Resolution, options.MaxPackingGrid);
     for (int grid = std::min(CoarsePackingGrid, finestEstimate);; grid *= 2)
@@ -2015,12 +2039,11 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
         }
         continue;
       }
-      trial = charts;
-      mergedScale = atlas::PackCharts(trial, options.Resolution, result.GutterTexels,
-        options.RotateCharts, &ignored, grid, options.MaxPackingGrid);
-      trial = unmerged;
-      unmergedScale = atlas::PackCharts(trial, options.Resolution, result.GutterTexels,
-        options.RotateCharts, &ignored, grid, options.MaxPackingGrid);
+      std::vector<atlas::FlatChart> mergedTrial = charts, unmergedTrial = unmerged;
+      const std::array<double, 2> scales =
+        PackTwo(mergedTrial, unmergedTrial, options, result.GutterTexels, grid);
+      mergedScale = scales[0];
+      unmergedScale = scales[1];
       if (mergedScale > 0.0 || unmergedScale > 0.0 || 2 * grid > finestEstimate)
       {
         break;

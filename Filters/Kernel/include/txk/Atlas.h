@@ -216,7 +216,8 @@ struct AtlasOptions
   // disk, and its pieces flattened again; 0: no limit.
   double MaxChartStretch = 1.5;
   // How to spread the flattening of charts over threads (step 5; e.g. vtkSMPTools::For, one
-  // chart per task); empty: one thread. The atlas is the same either way.
+  // chart per task), and the packings of two chart sets compared (step 6: tighter and looser
+  // charts, merged and unmerged ones); empty: one thread. The atlas is the same either way.
   ParallelFor Parallel;
   // Called on the calling thread with the fraction of the work done, in [0, 1] and never
   // decreasing: between steps, during flattening as the charts are done (with Parallel, which
