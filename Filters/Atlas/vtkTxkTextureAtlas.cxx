@@ -506,8 +506,20 @@ int vtkTxkTextureAtlas::RequestData(
   // take a quarter of the atlas, the chart count, not the packing, caps the utilization.
   const double gutterShare = static_cast<double>(result.NumberOfCharts) * result.GutterTexels *
     result.GutterTexels / (static_cast<double>(this->Resolution) * this->Resolution);
-  // Or whatever the reason, a texture a tenth covered deserves a word.
-  if (reportWhole && (gutterShare > 0.25 || e.Utilization < 0.1))
+  // Or whatever the reason, a texture a tenth covered deserves a word. With gutters that take
+  // little, the reason is a chart that spans the texture: one much longer than wide, which the
+  // packing cuts across its length unless MaxCharts forbids more charts.
+  if (reportWhole && gutterShare < 0.05 && e.Utilization < 0.1)
+  {
+    vtkWarningMacro("The charts cover " << 0.1 * std::round(1000.0 * e.Utilization) << "% of the "
+                                        << this->Resolution << " x " << this->Resolution
+                                        << " texture: a chart much longer than wide spans it. "
+                                        << (this->MaxCharts > 0
+                                               ? "MaxCharts keeps long charts from being cut: "
+                                                 "raise it."
+                                               : "Cut the surface into shorter pieces."));
+  }
+  else if (reportWhole && (gutterShare > 0.25 || e.Utilization < 0.1))
   {
     vtkWarningMacro("The atlas has " << result.NumberOfCharts << " charts: their gutters ("
                                      << result.GutterTexels

@@ -26,7 +26,8 @@
 // xatlas crashes) and 1M triangles; bumpy spheres
 // (radius 1 + 0.05 sin(12 theta) sin(12 phi), the same tessellation) of about 100k and 1M; and
 // the isosurface of a real head MRI (mricron-data's ch2.nii.gz at grey level 40, flying edges):
-// 1.27M triangles with the scan's noise, thousands of small charts.
+// 1.27M triangles with the scan's noise, thousands of small charts; and a flat strip 100 times
+// longer than wide (200 x 2 squares), a chart that alone would bound the packing.
 // Columns: triangles kept, seconds (wall clock; the median of --repeat runs), the same run's
 // CPU seconds (with one thread this thread's CPU clock, what to compare when the cores are
 // shared; with --threads the process's, all threads together),
@@ -85,6 +86,30 @@ struct Mesh
   // note).
   std::string Anchor;
 };
+
+// A flat strip `length` x 1 units of columns x rows squares, two triangles each (a road, a
+// wall): one chart that alone would bound the packing.
+Mesh Strip(const std::string& name, double length, int columns, int rows)
+{
+  Mesh mesh;
+  mesh.Name = name;
+  for (int j = 0; j <= rows; ++j)
+  {
+    for (int i = 0; i <= columns; ++i)
+    {
+      mesh.Points.insert(mesh.Points.end(), { length * i / columns, double(j) / rows, 0.0 });
+    }
+  }
+  for (int j = 0; j < rows; ++j)
+  {
+    for (int i = 0; i < columns; ++i)
+    {
+      const txk::SeamIndex a = j * (columns + 1) + i, b = a + 1, c = a + columns + 1, d = c + 1;
+      mesh.Triangles.insert(mesh.Triangles.end(), { a, b, d, a, d, c });
+    }
+  }
+  return mesh;
+}
 
 Mesh Sphere(const std::string& name, int rings, double bump)
 {
@@ -378,6 +403,7 @@ int main(int argc, char* argv[])
     std::string Name, File, Anchor;
     int Rings = 0;
     double Bump = 0.0;
+    double StripLength = 0.0; // > 0: a flat strip this many times longer than wide
   };
   std::vector<Input> inputs;
   inputs.push_back({ "Wuson.ply", "PLY/Wuson.ply", "xatlas 0.17 s, L2 1.017, util 65%" });
@@ -386,6 +412,7 @@ int main(int argc, char* argv[])
     inputs.push_back({ "spider.obj", "OBJ/spider.obj", "" });
     inputs.push_back({ "sphereWithHole.stl", "STL/sphereWithHole.stl", "" });
     inputs.push_back({ "3DSMaxExport.STL", "STL/3DSMaxExport.STL", "" });
+    inputs.push_back({ "flat strip 100:1", "", "", 0, 0.0, 100.0 });
     if (maxTriangles >= MriTriangles)
     {
       inputs.push_back({ "ch2 isosurface", mri, "" });
@@ -460,6 +487,10 @@ int main(int argc, char* argv[])
       }
       mesh.Name = input.Name;
     }
+    else if (input.StripLength > 0.0)
+    {
+      mesh = Strip(input.Name, input.StripLength, 200, 2);
+    }
     else
     {
       mesh = Sphere(input.Name, input.Rings, input.Bump);
@@ -502,14 +533,14 @@ int main(int argc, char* argv[])
       e.Area, 100.0 * e.Utilization, static_cast<long long>(e.Flipped),
       static_cast<long long>(e.OverlappingPairs), input.Anchor.c_str());
     std::printf("%-20s   repair: %lld merged points, %lld bad, %lld degenerate, %lld duplicate; %lld non-manifold and %lld "
-                "inconsistent edges; splits: %lld disk, %lld flip/overlap, %lld low fill, %lld stretch; %lld planar fallbacks; %lld merges (%lld by attaching)\n",
+                "inconsistent edges; splits: %lld disk, %lld flip/overlap, %lld low fill, %lld stretch; %lld planar fallbacks; %lld merges (%lld by attaching); %lld long charts cut\n",
       "", static_cast<long long>(result.MergedPoints), static_cast<long long>(result.DroppedBadIndex),
       static_cast<long long>(result.DroppedDegenerate), static_cast<long long>(result.DroppedDuplicate),
       static_cast<long long>(result.NonManifoldEdges), static_cast<long long>(result.InconsistentEdges),
       static_cast<long long>(result.DiskSplits), static_cast<long long>(result.FlipSplits),
       static_cast<long long>(result.FillSplits), static_cast<long long>(result.StretchSplits),
       static_cast<long long>(result.PlanarFallbacks), static_cast<long long>(result.FlatMerges),
-      static_cast<long long>(result.Attached));
+      static_cast<long long>(result.Attached), static_cast<long long>(result.LongChartCuts));
     std::fflush(stdout);
     if (csv)
     {

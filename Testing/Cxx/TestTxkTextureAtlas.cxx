@@ -288,6 +288,40 @@ TEST(TxkTextureAtlas, ManyChartsWarnThatGuttersCapTheUtilization)
   EXPECT_NE(low.Warnings()[0].find("the charts cover"), std::string::npos) << low.Warnings()[0];
 }
 
+TEST(TxkTextureAtlas, LongStripsAreCutUnlessMaxChartsForbids)
+{
+  // A flat strip 100 times longer than wide: whole, it would cover 1% of the texture; cut across
+  // its length into pieces side by side, most of it. With MaxCharts 1 it stays whole, and the
+  // warning says why.
+  vtkNew<vtkPlaneSource> strip;
+  strip->SetOrigin(0, 0, 0);
+  strip->SetPoint1(100, 0, 0);
+  strip->SetPoint2(0, 1, 0);
+  strip->SetResolution(200, 2);
+  vtkNew<vtkTxkTextureAtlas> atlas;
+  atlas->SetInputConnection(strip->GetOutputPort());
+  {
+    TxkMessageCatcher messages;
+    atlas->Update();
+    EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+    EXPECT_TRUE(messages.Warnings().empty());
+    EXPECT_GT(atlas->GetNumberOfCharts(), 1);
+    EXPECT_GT(atlas->GetUtilization(), 0.65);
+    EXPECT_EQ(atlas->GetNumberOfOverlaps(), 0);
+    EXPECT_EQ(atlas->GetNumberOfFlippedTriangles(), 0);
+  }
+  TxkMessageCatcher messages;
+  atlas->SetMaxCharts(1);
+  atlas->Update();
+  EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+  EXPECT_EQ(atlas->GetNumberOfCharts(), 1);
+  EXPECT_LT(atlas->GetUtilization(), 0.02);
+  ASSERT_EQ(messages.Warnings().size(), 1U);
+  EXPECT_NE(messages.Warnings()[0].find("much longer than wide"), std::string::npos)
+    << messages.Warnings()[0];
+  EXPECT_NE(messages.Warnings()[0].find("MaxCharts"), std::string::npos) << messages.Warnings()[0];
+}
+
 TEST(TxkTextureAtlas, MergeChartsJoinsFoldedPairs)
 {
   // 300 hinges (two right triangles folded at 90 degrees along a leg), far apart, at 256 x 256:

@@ -49,28 +49,34 @@ struct Mesh
   }
 };
 
-// An n x n grid of squares (two triangles each) on [0,1]^2 in the plane z = 0, counter-clockwise
-// seen from +z.
-Mesh PlanarSquare(int n, double offset = 0.0)
+// A grid of columns x rows rectangles (two triangles each) on [0,length] x [0,1] in the plane
+// z = 0, moved by `offset` along every axis, counter-clockwise seen from +z.
+Mesh PlanarGrid(double length, int columns, int rows, double offset = 0.0)
 {
   Mesh mesh;
-  for (int j = 0; j <= n; ++j)
+  for (int j = 0; j <= rows; ++j)
   {
-    for (int i = 0; i <= n; ++i)
+    for (int i = 0; i <= columns; ++i)
     {
-      mesh.AddPoint(offset + double(i) / n, offset + double(j) / n, offset);
+      mesh.AddPoint(offset + length * i / columns, offset + double(j) / rows, offset);
     }
   }
-  for (int j = 0; j < n; ++j)
+  for (int j = 0; j < rows; ++j)
   {
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < columns; ++i)
     {
-      const txk::SeamIndex a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      const txk::SeamIndex a = j * (columns + 1) + i, b = a + 1, c = a + columns + 1, d = c + 1;
       mesh.AddTriangle(a, b, d);
       mesh.AddTriangle(a, d, c);
     }
   }
   return mesh;
+}
+
+// An n x n grid of squares on [0,1]^2 (PlanarGrid).
+Mesh PlanarSquare(int n, double offset = 0.0)
+{
+  return PlanarGrid(1.0, n, n, offset);
 }
 
 // A closed unit cube with every face an n x n grid; shared points, outward orientation.
@@ -1341,6 +1347,65 @@ TEST(Atlas, TurnedMasksWiderThanAWordKeepTheGutter)
   EXPECT_EQ(again.UV, result.UV);
 }
 
+// A chart so long that it alone bounds the packing (whole, a strip 20 times longer than wide
+// covered 4.9% of the atlas) is cut across its length into disks that pack side by side
+// (measured: 4 to 1000 times longer than wide, 78-98% covered).
+TEST(Atlas, LongChartsAreCutToPackDenser)
+{
+  for (const double length : { 4.0, 8.0, 20.0, 100.0, 1000.0 })
+  {
+    SCOPED_TRACE(length);
+    // Up to 250 columns (the distance check below compares every pair of charts' triangles).
+    const Mesh strip = PlanarGrid(length, static_cast<int>(std::min(250.0, 5.0 * length)), 4);
+    txk::AtlasOptions options;
+    const txk::AtlasResult result = txk::ComputeAtlas(strip.View(), options);
+    ExpectValidAtlas(strip, result);
+    EXPECT_GT(result.LongChartCuts, 0);
+    EXPECT_GT(result.NumberOfCharts, 1);
+    EXPECT_GT(result.Evaluation.Utilization, 0.65);
+    EXPECT_LT(result.Evaluation.L2, 1.0 + 1e-6);
+    EXPECT_GE(ClosestChartDistance(result, options.Resolution, 4.0), 4.0 - 1e-6);
+    // With MaxCharts, no more charts than it allows.
+    options.MaxCharts = 1;
+    const txk::AtlasResult one = txk::ComputeAtlas(strip.View(), options);
+    ExpectValidAtlas(strip, one);
+    EXPECT_EQ(one.NumberOfCharts, 1);
+    EXPECT_EQ(one.LongChartCuts, 0);
+  }
+  // A flat half ring 10 units across and 1 wide: its pieces are arcs, cut again while they
+  // fill little of their rectangles.
+  Mesh arc;
+  const int segments = 120;
+  for (int s = 0; s <= segments; ++s)
+  {
+    const double a = Pi * s / segments;
+    for (const double r : { 9.5, 10.0, 10.5 })
+    {
+      arc.AddPoint(r * std::cos(a), r * std::sin(a), 0.0);
+    }
+  }
+  for (int s = 0; s < segments; ++s)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      const txk::SeamIndex a = 3 * s + k, b = a + 3;
+      arc.AddTriangle(a, b, b + 1);
+      arc.AddTriangle(a, b + 1, a + 1);
+    }
+  }
+  const txk::AtlasResult arcAtlas = txk::ComputeAtlas(arc.View(), txk::AtlasOptions{});
+  ExpectValidAtlas(arc, arcAtlas);
+  EXPECT_GT(arcAtlas.LongChartCuts, 0);
+  EXPECT_GT(arcAtlas.Evaluation.Utilization, 0.6); // measured: 7 charts, 68%
+  // Twice as long as wide: halves side by side are as long again, so the cut is not kept.
+  const Mesh twoByOne = PlanarGrid(2.0, 20, 10);
+  const txk::AtlasResult whole = txk::ComputeAtlas(twoByOne.View(), txk::AtlasOptions{});
+  ExpectValidAtlas(twoByOne, whole);
+  EXPECT_EQ(whole.NumberOfCharts, 1);
+  EXPECT_EQ(whole.LongChartCuts, 0);
+  EXPECT_GT(whole.Evaluation.Utilization, 0.48);
+}
+
 // TryTighterCharts: a smooth sphere's few large charts cost little in gutters, so charts grown
 // with a deviation 1.375 times smaller are tried too; under 64 charts both sets are packed in
 // full, so the kept one packs at least as densely as the looser one alone, and its deviation is
@@ -1881,7 +1946,11 @@ TEST(Atlas, MaxChartsMergesChartsWhereWiderLimitsDoNotReachIt)
   txk::AtlasOptions options;
   const txk::AtlasResult plain = txk::ComputeAtlas(rings.View(), options);
   ExpectValidAtlas(rings, plain);
-  EXPECT_EQ(plain.NumberOfCharts, 24);
+  // 24 arcs, 10 of them cut across their length for the packing, and their pieces that fill
+  // little of their rectangles in two again: 94 charts (66% covered; 15% uncut).
+  EXPECT_EQ(plain.NumberOfCharts, 94);
+  EXPECT_EQ(plain.LongChartCuts, 10);
+  EXPECT_GT(plain.Evaluation.Utilization, 0.6);
   options.MaxCharts = 20;
   const txk::AtlasResult twenty = txk::ComputeAtlas(rings.View(), options);
   ExpectValidAtlas(rings, twenty);

@@ -1712,22 +1712,32 @@ Flattened FlattenCharts(const CleanMesh& clean, ChartWorker& worker,
   return all;
 }
 
+// PackCharts with the options' limits; *cutCharts: the long charts it cut.
+double PackWithOptions(std::vector<atlas::FlatChart>& charts, const AtlasOptions& options,
+  double gutterTexels, int quickGrid, std::string* error, std::size_t* cutCharts)
+{
+  const auto maxCharts = static_cast<std::size_t>(std::max<SeamIndex>(0, options.MaxCharts));
+  return atlas::PackCharts(charts, options.Resolution, gutterTexels, options.RotateCharts, error,
+    quickGrid, options.MaxPackingGrid, maxCharts, cutCharts);
+}
+
 // Packs two chart sets (quickGrid as PackCharts' maxGrid: 0 in full, else a quick estimate on
-// that grid) and returns their scales, 0 for a set that does not pack. The two packings run at
-// the same time when options.Parallel has threads: each depends only on its own charts, so the
-// result is the same on any number of threads.
+// that grid) and returns their scales, 0 for a set that does not pack, and in *cutCharts the
+// long charts each cut. The two packings run at the same time when options.Parallel has
+// threads: each depends only on its own charts, so the result is the same on any number of
+// threads.
 std::array<double, 2> PackTwo(std::vector<atlas::FlatChart>& first,
   std::vector<atlas::FlatChart>& second, const AtlasOptions& options, double gutterTexels,
-  int quickGrid)
+  int quickGrid, std::array<std::size_t, 2>* cutCharts = nullptr)
 {
   std::array<std::vector<atlas::FlatChart>*, 2> sets{ &first, &second };
   std::array<double, 2> scales{ 0.0, 0.0 };
+  std::array<std::size_t, 2> cuts{ 0, 0 };
   const auto pack = [&](SeamIndex begin, SeamIndex end) {
     for (SeamIndex i = begin; i < end; ++i)
     {
       std::string ignored;
-      scales[i] = atlas::PackCharts(*sets[i], options.Resolution, gutterTexels,
-        options.RotateCharts, &ignored, quickGrid, options.MaxPackingGrid);
+      scales[i] = PackWithOptions(*sets[i], options, gutterTexels, quickGrid, &ignored, &cuts[i]);
     }
   };
   if (options.Parallel)
@@ -1738,29 +1748,36 @@ std::array<double, 2> PackTwo(std::vector<atlas::FlatChart>& first,
   {
     pack(0, 2);
   }
+  if (cutCharts)
+  {
+    *cutCharts = cuts;
+  }
   return scales;
 }
 
 // Packs copies of `charts` and of `other` in full (copies: a failed packing leaves the charts as
 // they were for the packing after to report) and keeps the denser packing in `charts`, with its
 // scale in packedScale; the charts keep their own on a tie, and stay unpacked when neither
-// packs. True when `other` packed denser.
+// packs; cutCharts: the long charts the kept packing cut. True when `other` packed denser.
 bool KeepDenserPacking(std::vector<atlas::FlatChart>& charts,
   const std::vector<atlas::FlatChart>& other, const AtlasOptions& options, double gutterTexels,
-  double& packedScale)
+  double& packedScale, std::size_t& cutCharts)
 {
   std::vector<atlas::FlatChart> first = charts, second = other;
-  const auto [firstScale, secondScale] = PackTwo(first, second, options, gutterTexels, 0);
+  std::array<std::size_t, 2> cuts{ 0, 0 };
+  const auto [firstScale, secondScale] = PackTwo(first, second, options, gutterTexels, 0, &cuts);
   if (secondScale > firstScale)
   {
     charts = std::move(second);
     packedScale = secondScale;
+    cutCharts = cuts[1];
     return true;
   }
   if (firstScale > 0.0)
   {
     charts = std::move(first);
     packedScale = firstScale;
+    cutCharts = cuts[0];
   }
   return false;
 }
@@ -1975,6 +1992,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   // density is kept, packed (the same triangles: the higher utilization).
   result.NormalDeviationDegrees = deviation;
   double packedScale = 0.0; // > 0: `charts` are packed already, at this scale
+  std::size_t cutCharts = 0; // long charts the packing of `charts` cut (PackCharts)
   double tryPackSeconds = 0.0;
   if (options.TryTighterCharts && unmerged.empty() &&
     charts.size() < TighterChartsMaxCharts &&
@@ -1994,7 +2012,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
       options.MaxCharts == 0 || static_cast<SeamIndex>(tight.Charts.size()) <= options.MaxCharts;
     const auto tryPackStart = Clock::now();
     const bool tighterWins = tightAllowed &&
-      KeepDenserPacking(charts, tight.Charts, options, gutterTexels, packedScale);
+      KeepDenserPacking(charts, tight.Charts, options, gutterTexels, packedScale, cutCharts);
     tryPackSeconds = SecondsSince(tryPackStart);
     if (tighterWins)
     {
@@ -2053,7 +2071,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
       mergedScale < CloseEstimate * unmergedScale && unmergedScale < CloseEstimate * mergedScale;
     if (close && unmerged.size() <= CloseEstimateMaxCharts)
     {
-      if (KeepDenserPacking(charts, unmerged, options, result.GutterTexels, packedScale))
+      if (KeepDenserPacking(charts, unmerged, options, result.GutterTexels, packedScale, cutCharts))
       {
         result.FlatMerges = 0;
         result.Attached = 0;
@@ -2072,8 +2090,8 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   }
   result.TexelsPerUnit = packedScale > 0.0
     ? packedScale
-    : atlas::PackCharts(charts, options.Resolution, result.GutterTexels, options.RotateCharts,
-        &result.Error, 0, options.MaxPackingGrid);
+    : PackWithOptions(charts, options, result.GutterTexels, 0, &result.Error, &cutCharts);
+  result.LongChartCuts = static_cast<SeamIndex>(cutCharts);
   result.PackSeconds = tryPackSeconds + SecondsSince(packStart);
   if (!(result.TexelsPerUnit > 0.0))
   {

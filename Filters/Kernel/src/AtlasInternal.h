@@ -193,8 +193,14 @@ constexpr int FinestWorkingGrid = 1024;
 // quick conservative estimate: one packing order, four scales, on the working grid of
 // min(maxGrid, resolution, finestGrid) cells alone (a packing valid on a coarse grid is valid
 // on every finer one).
+// Long charts: where a chart is so long that it, with its gutter spanning the atlas, keeps the
+// scale under 0.9 of a perfect packing's (every texel covered), the charts are also packed
+// with the long ones cut across their length (see txk/Atlas.h, step 6), and that set is kept
+// when it packs 1% denser (*cutCharts: how many were cut), unless it has more than maxCharts
+// (> 0) charts.
 double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
-  bool rotate, std::string* error, int maxGrid = 0, int finestGrid = FinestWorkingGrid);
+  bool rotate, std::string* error, int maxGrid = 0, int finestGrid = FinestWorkingGrid,
+  std::size_t maxCharts = 0, std::size_t* cutCharts = nullptr);
 
 // The cells of a working grid of gridSize cells per side that the charts' masks cover at any
 // scale: each covers at least a point grown by the margin (half the gutter), a square of about

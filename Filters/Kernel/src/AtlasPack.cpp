@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <numeric>
 #include <string>
@@ -334,14 +335,17 @@ struct ChartOutline
   bool Manifold = true; // no edge used by more than two triangles: the edges bound the chart
 };
 
-ChartOutline FindOutline(const FlatChart& chart)
+// A side of a chart's triangle: its end points (Low < High) and the triangle.
+struct ChartEdge
 {
-  struct Edge
-  {
-    std::int32_t Low, High;
-    std::size_t Triangle;
-  };
-  std::vector<Edge> edges;
+  std::int32_t Low, High;
+  std::size_t Triangle;
+};
+
+// Every side of the chart's triangles, sorted: the sides of one edge are side by side.
+std::vector<ChartEdge> SortedEdges(const FlatChart& chart)
+{
+  std::vector<ChartEdge> edges;
   edges.reserve(3 * chart.Triangles.size());
   for (std::size_t t = 0; t < chart.Triangles.size(); ++t)
   {
@@ -351,9 +355,19 @@ ChartOutline FindOutline(const FlatChart& chart)
       edges.push_back({ std::min(a, b), std::max(a, b), t });
     }
   }
-  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
-    return x.Low != y.Low ? x.Low < y.Low : x.High < y.High;
+  std::sort(edges.begin(), edges.end(), [](const ChartEdge& x, const ChartEdge& y) {
+    if (x.Low != y.Low)
+    {
+      return x.Low < y.Low;
+    }
+    return x.High != y.High ? x.High < y.High : x.Triangle < y.Triangle;
   });
+  return edges;
+}
+
+ChartOutline FindOutline(const FlatChart& chart)
+{
+  const std::vector<ChartEdge> edges = SortedEdges(chart);
   ChartOutline outline;
   outline.OnBoundary.assign(chart.Triangles.size(), 0);
   for (std::size_t i = 0; i < edges.size();)
@@ -940,7 +954,11 @@ double SmallestCover(std::size_t numCharts, int resolution, double gutterTexels,
   return static_cast<double>(numCharts) * side * side;
 }
 
-double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
+namespace
+{
+
+// PackCharts for one chart set, as it is.
+double PackChartSet(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
   bool rotate, std::string* error, int maxGrid, int finestGrid)
 {
   if (charts.empty())
@@ -1237,6 +1255,304 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
     }
   }
   return best.Scale;
+}
+
+// A topological disk: no edge in more than two triangles, one boundary loop through no vertex
+// twice, V - E + F = 1.
+bool IsDisk(const FlatChart& chart)
+{
+  const ChartOutline outline = FindOutline(chart);
+  const std::size_t faces = chart.Triangles.size();
+  const std::size_t edges = (3 * faces + outline.Edges.size()) / 2;
+  if (!outline.Manifold || outline.Edges.empty() || chart.Points.size() + faces != edges + 1)
+  {
+    return false;
+  }
+  // Every boundary vertex on two boundary edges, and one walk visits them all.
+  std::vector<std::array<std::int32_t, 2>> ends(chart.Points.size(), { -1, -1 });
+  for (const auto& e : outline.Edges)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      auto& slots = ends[e[side]];
+      if (slots[1] >= 0)
+      {
+        return false; // pinched
+      }
+      slots[slots[0] < 0 ? 0 : 1] = e[1 - side];
+    }
+  }
+  const std::int32_t start = outline.Edges.front()[0];
+  std::int32_t previous = start, current = outline.Edges.front()[1];
+  std::size_t steps = 1;
+  while (current != start && steps <= outline.Edges.size())
+  {
+    const auto& slots = ends[current];
+    if (slots[1] < 0)
+    {
+      return false;
+    }
+    const std::int32_t next = slots[0] == previous ? slots[1] : slots[0];
+    previous = current;
+    current = next;
+    ++steps;
+  }
+  return current == start && steps == outline.Edges.size();
+}
+
+// Where to cut `pieces` about equal pieces from a length along which the triangles' centroids
+// lie at `centroids`: near each k * length / pieces, in the gap between centroids closest to
+// it among the widest ones within a quarter piece (on a grid, between columns rather than
+// through them, where centroids on the cut would go either way and pinch the pieces).
+std::vector<double> CutPlaces(std::vector<double> centroids, double length, int pieces)
+{
+  std::sort(centroids.begin(), centroids.end());
+  const double step = length / pieces;
+  std::vector<double> places;
+  for (int k = 1; k < pieces; ++k)
+  {
+    const double target = k * step;
+    const auto first = std::lower_bound(centroids.begin(), centroids.end(), target - 0.25 * step);
+    const auto last = std::upper_bound(centroids.begin(), centroids.end(), target + 0.25 * step);
+    double widest = 0.0;
+    for (auto i = first; i < last && i + 1 != centroids.end(); ++i)
+    {
+      widest = std::max(widest, *(i + 1) - *i);
+    }
+    double place = target, nearest = std::numeric_limits<double>::infinity();
+    for (auto i = first; i < last && i + 1 != centroids.end(); ++i)
+    {
+      const double middle = 0.5 * (*i + *(i + 1));
+      if (*(i + 1) - *i >= 0.75 * widest && std::abs(middle - target) < nearest)
+      {
+        nearest = std::abs(middle - target);
+        place = middle;
+      }
+    }
+    places.push_back(place);
+  }
+  return places;
+}
+
+// The chart's parts: triangles with the same piece number joined across shared edges, in the
+// order of their first triangle, each with its own points (a point on a cut is in two parts)
+// and the chart's uv.
+std::vector<FlatChart> PartsOf(const FlatChart& chart, const std::vector<int>& pieceOf)
+{
+  const std::size_t n = chart.Triangles.size();
+  std::vector<std::size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), std::size_t{ 0 });
+  auto find = [&parent](std::size_t t) {
+    while (parent[t] != t)
+    {
+      parent[t] = parent[parent[t]];
+      t = parent[t];
+    }
+    return t;
+  };
+  const std::vector<ChartEdge> edges = SortedEdges(chart);
+  for (std::size_t i = 0; i + 1 < edges.size(); ++i)
+  {
+    const ChartEdge& e = edges[i];
+    const ChartEdge& f = edges[i + 1];
+    if (e.Low == f.Low && e.High == f.High && pieceOf[e.Triangle] == pieceOf[f.Triangle])
+    {
+      parent[find(e.Triangle)] = find(f.Triangle);
+    }
+  }
+  std::vector<int> partOf(n), partOfRoot(n, -1);
+  int parts = 0;
+  for (std::size_t t = 0; t < n; ++t)
+  {
+    int& part = partOfRoot[find(t)];
+    if (part < 0)
+    {
+      part = parts++;
+    }
+    partOf[t] = part;
+  }
+  std::vector<FlatChart> out(static_cast<std::size_t>(parts));
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{ 0 });
+  std::stable_sort(order.begin(), order.end(),
+    [&partOf](std::size_t a, std::size_t b) { return partOf[a] < partOf[b]; });
+  std::vector<int> stamp(chart.Points.size(), -1);
+  std::vector<std::int32_t> local(chart.Points.size());
+  for (const std::size_t t : order)
+  {
+    const int part = partOf[t];
+    FlatChart& piece = out[static_cast<std::size_t>(part)];
+    std::array<std::int32_t, 3> tri{};
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::int32_t v = chart.Triangles[t][k];
+      if (stamp[v] != part)
+      {
+        stamp[v] = part;
+        local[v] = static_cast<std::int32_t>(piece.Points.size());
+        piece.Points.push_back(chart.Points[v]);
+        piece.UV.push_back(chart.UV[2 * v]);
+        piece.UV.push_back(chart.UV[2 * v + 1]);
+      }
+      tri[k] = local[v];
+    }
+    piece.Triangles.push_back(tri);
+    piece.InputTriangles.push_back(chart.InputTriangles[t]);
+  }
+  return out;
+}
+
+// The chart cut across the long side of its smallest rectangle into `pieces` about equal
+// pieces (each triangle to the piece holding its centroid; a piece's parts charts of their
+// own); empty when that leaves one part, or a part that is not a disk (a fan whose triangles'
+// centroids straddle a cut back and forth pinches a piece at its point).
+std::vector<FlatChart> CutAcross(const FlatChart& chart, int pieces)
+{
+  FlatChart aligned;
+  aligned.UV = chart.UV;
+  const Point2 extent = AlignChart(aligned, true);
+  const int axis = extent.X >= extent.Y ? 0 : 1;
+  const std::size_t n = chart.Triangles.size();
+  std::vector<double> centroids(n);
+  for (std::size_t t = 0; t < n; ++t)
+  {
+    const auto& tri = chart.Triangles[t];
+    const double* uv = aligned.UV.data() + axis;
+    centroids[t] = (uv[2 * tri[0]] + uv[2 * tri[1]] + uv[2 * tri[2]]) / 3.0;
+  }
+  const std::vector<double> places = CutPlaces(centroids, std::max(extent.X, extent.Y), pieces);
+  std::vector<int> pieceOf(n);
+  for (std::size_t t = 0; t < n; ++t)
+  {
+    const auto after = std::upper_bound(places.begin(), places.end(), centroids[t]);
+    pieceOf[t] = static_cast<int>(after - places.begin());
+  }
+  std::vector<FlatChart> parts = PartsOf(chart, pieceOf);
+  if (parts.size() < 2 || !std::all_of(parts.begin(), parts.end(), IsDisk))
+  {
+    return {};
+  }
+  return parts;
+}
+
+// A chart whose rectangle's long side makes a packing scale of at most LongChartScale times a
+// perfect packing's is cut (whole, a strip 1000 times longer than wide covers 0.1% of the atlas).
+constexpr double LongChartScale = 0.9;
+// A set of pieces cut from long charts must pack this much denser (its scale over the uncut
+// set's) to be kept: the cuts add seams and gutters.
+constexpr double LongChartCutGain = 1.01;
+// A piece of a long chart filling less of its rectangle than this (a piece of an arc) is cut in
+// two again, up to MaxPieceCuts times.
+constexpr double MinPieceFill = 0.6;
+constexpr int MaxPieceCuts = 4;
+
+// The charts with every chart longer than LongChartScale allows cut across its length into
+// about equal pieces short enough (CutAcross), and pieces filling little of their rectangles in
+// two again; *cutCharts: how many charts were cut. Empty when none is (or none can be: a
+// single triangle, pieces that would not be disks).
+std::vector<FlatChart> CutLongCharts(const std::vector<FlatChart>& charts, int resolution,
+  double gutterTexels, std::size_t* cutCharts)
+{
+  double area = 0.0;
+  for (const FlatChart& chart : charts)
+  {
+    area += UVArea(chart);
+  }
+  if (!(area > 0.0) || !(resolution > gutterTexels))
+  {
+    return {};
+  }
+  const double perfectScale = resolution / std::sqrt(area);
+  const double maxLength = (resolution - gutterTexels) / (LongChartScale * perfectScale);
+  std::vector<FlatChart> out;
+  std::size_t cut = 0;
+  for (const FlatChart& chart : charts)
+  {
+    const std::array<double, 2> sides = RectangleExtents(chart);
+    const double length = std::max(sides[0], sides[1]);
+    std::vector<FlatChart> parts;
+    if (length > maxLength && chart.Triangles.size() >= 2)
+    {
+      parts = CutAcross(chart, static_cast<int>(std::min(std::ceil(length / maxLength),
+                                 static_cast<double>(chart.Triangles.size()))));
+    }
+    if (parts.empty())
+    {
+      out.push_back(chart);
+      continue;
+    }
+    ++cut;
+    // A curved chart's pieces are curved too: those filling little of their rectangles are cut
+    // in two again, a few times at most.
+    std::vector<std::pair<FlatChart, int>> pending;
+    for (FlatChart& part : parts)
+    {
+      pending.emplace_back(std::move(part), 0);
+    }
+    while (!pending.empty())
+    {
+      auto [part, depth] = std::move(pending.back());
+      pending.pop_back();
+      std::vector<FlatChart> halves;
+      if (depth < MaxPieceCuts && part.Triangles.size() >= 2 && RectangleFill(part) < MinPieceFill)
+      {
+        halves = CutAcross(part, 2);
+      }
+      if (halves.empty())
+      {
+        out.push_back(std::move(part));
+        continue;
+      }
+      for (FlatChart& half : halves)
+      {
+        pending.emplace_back(std::move(half), depth + 1);
+      }
+    }
+  }
+  if (cutCharts)
+  {
+    *cutCharts = cut;
+  }
+  return cut > 0 ? out : std::vector<FlatChart>{};
+}
+
+} // namespace
+
+double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
+  bool rotate, std::string* error, int maxGrid, int finestGrid, std::size_t maxCharts,
+  std::size_t* cutCharts)
+{
+  if (cutCharts)
+  {
+    *cutCharts = 0;
+  }
+  std::size_t cuts = 0;
+  std::vector<FlatChart> pieces = CutLongCharts(charts, resolution, gutterTexels, &cuts);
+  if (pieces.empty() || (maxCharts > 0 && pieces.size() > maxCharts))
+  {
+    return PackChartSet(charts, resolution, gutterTexels, rotate, error, maxGrid, finestGrid);
+  }
+  // Both sets, each on a copy (a failed packing leaves its charts as they were).
+  std::vector<FlatChart> whole = charts;
+  std::string piecesError;
+  const double piecesScale =
+    PackChartSet(pieces, resolution, gutterTexels, rotate, &piecesError, maxGrid, finestGrid);
+  const double wholeScale =
+    PackChartSet(whole, resolution, gutterTexels, rotate, error, maxGrid, finestGrid);
+  if (piecesScale > LongChartCutGain * wholeScale)
+  {
+    charts = std::move(pieces);
+    if (cutCharts)
+    {
+      *cutCharts = cuts;
+    }
+    return piecesScale;
+  }
+  if (wholeScale > 0.0)
+  {
+    charts = std::move(whole);
+  }
+  return wholeScale;
 }
 
 } // namespace atlas

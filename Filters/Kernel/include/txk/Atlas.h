@@ -113,6 +113,14 @@
 //     charts depend much on their order, so several orders (rectangle area, longest side, half
 //     perimeter, and rectangle areas jittered with a fixed seed: up to 64 orders, more the
 //     fewer the charts) are ranked on the coarsest grid and the best ones refined.
+//     Long charts: where a chart's rectangle is so long that, with its gutter, spanning the
+//     atlas keeps the scale under 0.9 of a perfect packing's, the charts are packed a second
+//     time with every such chart cut across its length into about equal pieces short enough
+//     (each triangle to the piece holding its centroid, each cut in the widest gap between
+//     centroids near its place, every piece a disk or the chart stays whole), and pieces that
+//     fill under 60% of their rectangles (arcs of a curved chart) cut in two again, up to 4
+//     times; that set is kept when it packs 1% denser and has at most MaxCharts charts
+//     (LongChartCuts counts the charts cut).
 //     The gutter: any two charts are at least GutterTexels texels apart at level 0, and half that
 //     from the border. A level-k texel of a mip pyramid is a 2^k x 2^k block of level-0 texels,
 //     so charts g texels apart never share a texel at level k while g >= 2^k. With GutterTexels
@@ -313,6 +321,7 @@ struct AtlasResult
   SeamIndex PlanarFallbacks = 0;      // charts projected after their LSCM had flips or overlaps
   SeamIndex FillSplits = 0;           // charts split because they filled under 42% of their rectangle
   SeamIndex StretchSplits = 0;        // charts split because their L2 stretch passed MaxChartStretch
+  SeamIndex LongChartCuts = 0;        // charts cut across their length to pack denser (step 6)
   double NormalDeviationDegrees = 0.0; // the deviation the kept charts grew with
   SeamIndex FlatMerges = 0;           // flattened charts merged into a neighbour (0 when the
                                       // unmerged charts packed denser: on the coarse grid, or
