@@ -1464,21 +1464,38 @@ std::vector<FlatChart> CutLongCharts(const std::vector<FlatChart>& charts, int r
   }
   const double perfectScale = resolution / std::sqrt(area);
   const double maxLength = (resolution - gutterTexels) / (LongChartScale * perfectScale);
-  std::vector<FlatChart> out;
+  // The pieces of each chart cut (none for a chart kept whole): the charts are copied only
+  // when one is cut.
+  std::vector<std::vector<FlatChart>> piecesOf(charts.size());
   std::size_t cut = 0;
-  for (const FlatChart& chart : charts)
+  for (std::size_t c = 0; c < charts.size(); ++c)
   {
+    const FlatChart& chart = charts[c];
+    // No side of the smallest rectangle is longer than the diagonal of the axis-aligned box: a
+    // cheap pass leaves out most charts.
+    double minU = std::numeric_limits<double>::infinity(), maxU = -minU, minV = minU, maxV = -minU;
+    for (std::size_t i = 0; i + 1 < chart.UV.size(); i += 2)
+    {
+      minU = std::min(minU, chart.UV[i]);
+      maxU = std::max(maxU, chart.UV[i]);
+      minV = std::min(minV, chart.UV[i + 1]);
+      maxV = std::max(maxV, chart.UV[i + 1]);
+    }
+    if (chart.Triangles.size() < 2 || !(std::hypot(maxU - minU, maxV - minV) > maxLength))
+    {
+      continue;
+    }
     const std::array<double, 2> sides = RectangleExtents(chart);
     const double length = std::max(sides[0], sides[1]);
-    std::vector<FlatChart> parts;
-    if (length > maxLength && chart.Triangles.size() >= 2)
+    if (!(length > maxLength))
     {
-      parts = CutAcross(chart, static_cast<int>(std::min(std::ceil(length / maxLength),
-                                 static_cast<double>(chart.Triangles.size()))));
+      continue;
     }
+    const double pieces =
+      std::min(std::ceil(length / maxLength), static_cast<double>(chart.Triangles.size()));
+    std::vector<FlatChart> parts = CutAcross(chart, static_cast<int>(pieces));
     if (parts.empty())
     {
-      out.push_back(chart);
       continue;
     }
     ++cut;
@@ -1500,7 +1517,7 @@ std::vector<FlatChart> CutLongCharts(const std::vector<FlatChart>& charts, int r
       }
       if (halves.empty())
       {
-        out.push_back(std::move(part));
+        piecesOf[c].push_back(std::move(part));
         continue;
       }
       for (FlatChart& half : halves)
@@ -1513,7 +1530,23 @@ std::vector<FlatChart> CutLongCharts(const std::vector<FlatChart>& charts, int r
   {
     *cutCharts = cut;
   }
-  return cut > 0 ? out : std::vector<FlatChart>{};
+  if (cut == 0)
+  {
+    return {};
+  }
+  std::vector<FlatChart> out;
+  for (std::size_t c = 0; c < charts.size(); ++c)
+  {
+    if (piecesOf[c].empty())
+    {
+      out.push_back(charts[c]);
+    }
+    else
+    {
+      std::move(piecesOf[c].begin(), piecesOf[c].end(), std::back_inserter(out));
+    }
+  }
+  return out;
 }
 
 } // namespace
