@@ -39,8 +39,8 @@
           is not enough (wide charts are split again where they are not disks, flip or stretch
           past MaxChartStretch), the smallest charts merge into neighbours while each union is a
           disk that flattens without flips within MaxChartStretch; a warning says when the count
-          is still not reached (a chart per connected piece at least). Long charts are not cut
-          into more charts than it allows.</Documentation>
+          is still not reached (a chart per connected piece at least). Long charts are cut into
+          fewer, longer pieces to stay within it.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MaxChartArea" command="SetMaxChartArea" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>

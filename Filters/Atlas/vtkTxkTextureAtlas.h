@@ -21,7 +21,8 @@
  *  - the gutter: charts are at least 2^MipLevels texels apart at level 0 (GutterTexels >= 0
  *    sets it directly), so no texel of levels 0..MipLevels mixes two charts;
  *  - a chart so long that it alone bounds the packing scale (a road, a wall) is cut across its
- *    length into pieces where that packs denser and MaxCharts allows the charts.
+ *    length into pieces where that packs denser (with MaxCharts, into fewer, longer pieces
+ *    within it).
  *
  * Charts are flattened on vtkSMPTools' threads (e.g. VTK_SMP_BACKEND_IN_USE=STDThread), and two
  * chart sets compared by packing are packed at the same time; the atlas is the same, bit for
@@ -104,7 +105,7 @@ public:
   /// MaxChartStretch (see txk/Atlas.h). A warning says when the count is still not reached
   /// (each connected piece needs a chart, a closed one two). Each wider limit is flattened in
   /// full: from 55 degrees up to four flattenings in all, more from a smaller
-  /// MaxNormalDeviation. Long charts are not cut into more charts than it allows.
+  /// MaxNormalDeviation. Long charts are cut into fewer, longer pieces to stay within it.
   vtkSetClampMacro(MaxCharts, int, 0, VTK_INT_MAX);
   vtkGetMacro(MaxCharts, int);
   ///@}

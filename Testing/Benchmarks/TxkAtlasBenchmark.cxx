@@ -15,8 +15,8 @@
 // the inputs whose name contains TEXT, e.g. for a profile), --images DIR (writes each packed
 // atlas there as a PPM, one colour per chart), --rigid N (as-rigid-as-possible iterations after
 // each conformal map, default 0), --max-packing-grid CELLS (the packer's finest working grid,
-// default 1024), --threads N (default 1: charts are flattened on
-// N vtkSMPTools STDThread threads; the atlases are the same for any N).
+// default 1024), --threads N (default 1: charts are flattened, and two chart sets compared by
+// packing are packed, on N vtkSMPTools STDThread threads; the atlases are the same for any N).
 //
 // Inputs: PLY/Wuson.ply, OBJ/spider.obj, STL/sphereWithHole.stl and STL/3DSMaxExport.STL, read
 // with VTK's readers, exact duplicate points merged (vtkCleanPolyData, tolerance 0: the

@@ -1365,12 +1365,23 @@ TEST(Atlas, LongChartsAreCutToPackDenser)
     EXPECT_GT(result.Evaluation.Utilization, 0.65);
     EXPECT_LT(result.Evaluation.L2, 1.0 + 1e-6);
     EXPECT_GE(ClosestChartDistance(result, options.Resolution, 4.0), 4.0 - 1e-6);
-    // With MaxCharts, no more charts than it allows.
+    // With MaxCharts, no more charts than it allows: fewer, longer pieces, or the chart whole.
     options.MaxCharts = 1;
     const txk::AtlasResult one = txk::ComputeAtlas(strip.View(), options);
     ExpectValidAtlas(strip, one);
     EXPECT_EQ(one.NumberOfCharts, 1);
     EXPECT_EQ(one.LongChartCuts, 0);
+    if (result.NumberOfCharts > 3)
+    {
+      options.MaxCharts = 3;
+      const txk::AtlasResult three = txk::ComputeAtlas(strip.View(), options);
+      ExpectValidAtlas(strip, three);
+      EXPECT_LE(three.NumberOfCharts, 3);
+      EXPECT_EQ(three.LongChartCuts, 1);
+      // Measured: 20, 100 and 1000 times longer than wide: 42.6%, 8.7%, 0.87% (whole: 4.9%, 1%,
+      // 0.1%).
+      EXPECT_GT(three.Evaluation.Utilization, 2.0 * one.Evaluation.Utilization);
+    }
   }
   // A flat half ring 10 units across and 1 wide: its pieces are arcs, cut again while they
   // fill little of their rectangles.

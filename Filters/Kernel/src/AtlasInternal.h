@@ -196,8 +196,8 @@ constexpr int FinestWorkingGrid = 1024;
 // Long charts: where a chart is so long that it, with its gutter spanning the atlas, keeps the
 // scale under 0.9 of a perfect packing's (every texel covered), the charts are also packed
 // with the long ones cut across their length (see txk/Atlas.h, step 6), and that set is kept
-// when it packs 1% denser (*cutCharts: how many were cut), unless it has more than maxCharts
-// (> 0) charts.
+// when it packs 1% denser (*cutCharts: how many were cut). With maxCharts > 0, the pieces are
+// made longer, and so fewer, until the charts are at most that many (or none is cut).
 double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
   bool rotate, std::string* error, int maxGrid = 0, int finestGrid = FinestWorkingGrid,
   std::size_t maxCharts = 0, std::size_t* cutCharts = nullptr);

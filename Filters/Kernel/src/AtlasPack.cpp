@@ -1446,12 +1446,12 @@ constexpr double LongChartCutGain = 1.01;
 constexpr double MinPieceFill = 0.6;
 constexpr int MaxPieceCuts = 4;
 
-// The charts with every chart longer than LongChartScale allows cut across its length into
-// about equal pieces short enough (CutAcross), and pieces filling little of their rectangles in
-// two again; *cutCharts: how many charts were cut. Empty when none is (or none can be: a
-// single triangle, pieces that would not be disks).
+// The charts with every chart longer than LongChartScale allows (times `longer`) cut across its
+// length into about equal pieces short enough (CutAcross), and pieces filling little of their
+// rectangles in two again; *cutCharts: how many charts were cut. Empty when none is (or none
+// can be: a single triangle, pieces that would not be disks).
 std::vector<FlatChart> CutLongCharts(const std::vector<FlatChart>& charts, int resolution,
-  double gutterTexels, std::size_t* cutCharts)
+  double gutterTexels, double longer, std::size_t* cutCharts)
 {
   double area = 0.0;
   for (const FlatChart& chart : charts)
@@ -1463,7 +1463,7 @@ std::vector<FlatChart> CutLongCharts(const std::vector<FlatChart>& charts, int r
     return {};
   }
   const double perfectScale = resolution / std::sqrt(area);
-  const double maxLength = (resolution - gutterTexels) / (LongChartScale * perfectScale);
+  const double maxLength = longer * (resolution - gutterTexels) / (LongChartScale * perfectScale);
   // The pieces of each chart cut (none for a chart kept whole): the charts are copied only
   // when one is cut.
   std::vector<std::vector<FlatChart>> piecesOf(charts.size());
@@ -1560,8 +1560,13 @@ double PackCharts(std::vector<FlatChart>& charts, int resolution, double gutterT
     *cutCharts = 0;
   }
   std::size_t cuts = 0;
-  std::vector<FlatChart> pieces = CutLongCharts(charts, resolution, gutterTexels, &cuts);
-  if (pieces.empty() || (maxCharts > 0 && pieces.size() > maxCharts))
+  std::vector<FlatChart> pieces = CutLongCharts(charts, resolution, gutterTexels, 1.0, &cuts);
+  // Over MaxCharts: fewer, longer pieces, until the charts are few enough or none is cut.
+  for (double longer = 1.5; maxCharts > 0 && pieces.size() > maxCharts; longer *= 1.5)
+  {
+    pieces = CutLongCharts(charts, resolution, gutterTexels, longer, &cuts);
+  }
+  if (pieces.empty())
   {
     return PackChartSet(charts, resolution, gutterTexels, rotate, error, maxGrid, finestGrid);
   }

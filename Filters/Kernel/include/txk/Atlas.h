@@ -119,8 +119,9 @@
 //     (each triangle to the piece holding its centroid, each cut in the widest gap between
 //     centroids near its place, every piece a disk or the chart stays whole), and pieces that
 //     fill under 60% of their rectangles (arcs of a curved chart) cut in two again, up to 4
-//     times; that set is kept when it packs 1% denser and has at most MaxCharts charts
-//     (LongChartCuts counts the charts cut).
+//     times; that set is kept when it packs 1% denser (LongChartCuts counts the charts cut).
+//     With MaxCharts, the pieces are made 1.5 times longer, and so fewer, until the charts are
+//     at most MaxCharts (or none is cut).
 //     The gutter: any two charts are at least GutterTexels texels apart at level 0, and half that
 //     from the border. A level-k texel of a mip pyramid is a 2^k x 2^k block of level-0 texels,
 //     so charts g texels apart never share a texel at level k while g >= 2^k. With GutterTexels
