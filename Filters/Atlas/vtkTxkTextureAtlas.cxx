@@ -508,14 +508,14 @@ int vtkTxkTextureAtlas::RequestData(
     result.GutterTexels / (static_cast<double>(this->Resolution) * this->Resolution);
   // Or whatever the reason, a texture a tenth covered deserves a word. With gutters that take
   // little, the reason is a chart that spans the texture: one much longer than wide, which the
-  // packing cuts across its length unless MaxCharts forbids more charts.
+  // packing cuts across its length as far as MaxCharts allows (a single triangle it cannot).
   if (reportWhole && gutterShare < 0.05 && e.Utilization < 0.1)
   {
     vtkWarningMacro("The charts cover " << 0.1 * std::round(1000.0 * e.Utilization) << "% of the "
                                         << this->Resolution << " x " << this->Resolution
                                         << " texture: a chart much longer than wide spans it. "
                                         << (this->MaxCharts > 0
-                                               ? "MaxCharts keeps long charts from being cut: "
+                                               ? "MaxCharts limits how far long charts are cut: "
                                                  "raise it."
                                                : "Cut the surface into shorter pieces."));
   }
