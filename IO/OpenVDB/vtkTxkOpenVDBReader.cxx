@@ -145,14 +145,14 @@ vtkSmartPointer<vtkDoubleArray> BackgroundArray(const GridT& grid)
   return background.GetPointer();
 }
 
-// Loads every leaf node's values that delayed loading left in the file, each in its own try, and
-// returns false with *error when one cannot be read (a corrupt file). OpenVDB 10's LeafBuffer::doLoad
-// has then already put the new value array where the file record was, while the buffer still says
-// out of core: destroying that leaf would delete the array as the record (heap corruption, found by
-// corrupted files). Such a buffer is swapped for a fresh one and deliberately never destroyed (a
-// leak of one leaf per failure), so the grid can go.
+// Loads every leaf node's values that delayed loading left in the file, each in its own try; when
+// one cannot be read (a corrupt file), throws the lowest failed leaf's error once the grid is safe
+// to destroy. OpenVDB 10's LeafBuffer::doLoad has then already put the new value array where the
+// file record was, while the buffer still says out of core: destroying that leaf would delete the
+// array as the record (heap corruption, found by corrupted files). Such a buffer is swapped for a
+// fresh one and deliberately never destroyed (a leak of one leaf per failure), so the grid can go.
 template <typename GridT>
-bool LoadLeafValues(GridT& grid, std::string* error)
+void LoadLeafValues(GridT& grid)
 {
   using LeafT = typename GridT::TreeType::LeafNodeType;
   using BufferT = typename LeafT::Buffer;
@@ -191,9 +191,8 @@ bool LoadLeafValues(GridT& grid, std::string* error)
   }
   if (!failures.empty())
   {
-    *error = failures.begin()->second; // of the lowest leaf that failed
+    throw std::runtime_error(failures.begin()->second);
   }
-  return failures.empty();
 }
 
 // The voxels of `extent` (inclusive, in the grid's index space) into a new point array, background
@@ -722,13 +721,9 @@ int vtkTxkOpenVDBReader::RequestData(
   vtkSmartPointer<vtkDoubleArray> tiles;
   try
   {
-    std::string leafError;
     const auto read = [&](auto& typed) {
       leafNodes = static_cast<vtkIdType>(typed.tree().leafCount());
-      if (!LoadLeafValues(typed, &leafError))
-      {
-        return;
-      }
+      LoadLeafValues(typed);
       background = BackgroundArray(typed);
       if (image)
       {
@@ -772,10 +767,6 @@ int vtkTxkOpenVDBReader::RequestData(
                              << "vec3s (Vec3f) grids.");
       this->SetErrorCode(vtkErrorCode::FileFormatError);
       return 1;
-    }
-    if (!leafError.empty())
-    {
-      throw std::runtime_error(leafError);
     }
   }
   catch (const std::exception& e)
