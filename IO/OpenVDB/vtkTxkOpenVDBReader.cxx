@@ -1,6 +1,7 @@
 #include "vtkTxkOpenVDBReader.h"
 
 #include "vtkTxkOpenVDBCommon.h"
+#include "vtkTxkOpenVDBLayout.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -495,6 +496,14 @@ int vtkTxkOpenVDBReader::RequestInformation(
   {
     vtkErrorMacro("Cannot read '" << this->FileName << "': it is not an OpenVDB file.");
     this->SetErrorCode(vtkErrorCode::UnrecognizedFileTypeError);
+    return 1;
+  }
+
+  std::string layoutError;
+  if (!txkvdb::CheckFileLayout(this->FileName, size, &layoutError))
+  {
+    vtkErrorMacro("Cannot read '" << this->FileName << "': " << layoutError << ".");
+    this->SetErrorCode(vtkErrorCode::PrematureEndOfFileError);
     return 1;
   }
 

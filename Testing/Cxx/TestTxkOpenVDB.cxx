@@ -773,6 +773,11 @@ TEST_F(OpenVDBTest, BadFilesGiveOneErrorAndAnEmptyOutput)
                                                return all;
                                              }();
       EXPECT_NE(failed.Errors[0].find(c.first), std::string::npos) << failed.Errors[0];
+      if (c.first.rfind("truncated", 0) == 0)
+      {
+        // Found from the file's layout, before OpenVDB reads past the end.
+        EXPECT_NE(failed.Errors[0].find("the file is truncated"), std::string::npos) << failed.Errors[0];
+      }
       if (leaf && mode == 1)
       {
         EXPECT_NE(failed.Errors[0].find("Cannot read the voxels"), std::string::npos) << failed.Errors[0];
