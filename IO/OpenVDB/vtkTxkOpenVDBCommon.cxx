@@ -1,5 +1,7 @@
 #include "vtkTxkOpenVDBCommon.h"
 
+#include <openvdb/io/DelayedLoadMetadata.h>
+
 #include <cmath>
 #include <mutex>
 
@@ -9,7 +11,14 @@ namespace txkvdb
 void EnsureInitialized()
 {
   static std::once_flag once;
-  std::call_once(once, []() { openvdb::initialize(); });
+  std::call_once(once, []() {
+    openvdb::initialize();
+    // A file's delayed-load table (each leaf's flags and compressed size, to skip leaves without
+    // reading them) is not trusted: OpenVDB 10 asserts, aborting the process, when a corrupt table
+    // is shorter than the tree's leaves. Unregistered, the table is skipped and every leaf's flags
+    // and size come from the stream, where bad values throw. Files written keep their table.
+    openvdb::io::DelayedLoadMetadata::unregisterType();
+  });
 }
 
 bool GeometryFromTransform(

@@ -31,7 +31,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -700,6 +702,80 @@ TEST_F(OpenVDBTest, RequestedExtentReadsOnlyThatExtent)
   EXPECT_EQ(mismatch, 0.0);
 }
 
+// A file whose delayed-load table (each leaf's flags and compressed size, kept in the grid's
+// metadata) is shorter than its tree, as in corrupt files: OpenVDB 10 aborted the process reading
+// it (an assert). The table is rewritten for the first leaf only, in its own first bytes; the rest
+// is then skipped as unknown trailing bytes, so the grid itself is intact. The reader must not
+// trust the table: it reads the grid, whole and in part, as written.
+TEST_F(OpenVDBTest, ADelayedLoadTableShorterThanTheTreeIsNotTrusted)
+{
+  const int extent[6] = { 0, 15, 0, 15, 0, 7 }; // 4 leaf nodes: a table small enough to stay raw
+  auto image = MakeImage(extent);
+  const std::string good = TempPath("full-table.vdb");
+  ASSERT_TRUE(Write(image, good));
+  std::vector<char> bytes;
+  {
+    std::ifstream in(good, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  // After "__delayedload" and the value's byte count: the leaf count, the mask's compressed
+  // bytes (0: raw), a mask byte per leaf, the sizes' compressed bytes (0: raw), a size per leaf.
+  const std::string type = "__delayedload";
+  const auto at = std::search(bytes.begin(), bytes.end(), type.begin(), type.end());
+  ASSERT_NE(at, bytes.end());
+  const std::size_t table = static_cast<std::size_t>(at - bytes.begin()) + type.size() + 4;
+  std::uint32_t count = 0, maskBytes = 0, sizeBytes = 0;
+  ASSERT_LT(table + 8, bytes.size());
+  std::memcpy(&count, &bytes[table], 4);
+  std::memcpy(&maskBytes, &bytes[table + 4], 4);
+  ASSERT_EQ(count, 4u) << "one entry per leaf node";
+  ASSERT_EQ(maskBytes, 0u) << "a compressed table would need compressing again";
+  const std::size_t sizes = table + 8 + count;
+  ASSERT_LT(sizes + 4 + 8 * count, bytes.size());
+  std::memcpy(&sizeBytes, &bytes[sizes], 4);
+  ASSERT_EQ(sizeBytes, 0u);
+  std::vector<char> first(bytes.begin() + static_cast<std::ptrdiff_t>(sizes + 4),
+    bytes.begin() + static_cast<std::ptrdiff_t>(sizes + 12));
+  const std::uint32_t one = 1, zero = 0;
+  std::memcpy(&bytes[table], &one, 4);                // one leaf
+  std::memcpy(&bytes[table + 9], &zero, 4);           // after its mask byte: raw sizes
+  std::memcpy(&bytes[table + 13], first.data(), 8);   // its size
+  const std::string cut = TempPath("short-table.vdb");
+  {
+    std::ofstream out(cut, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  }
+
+  TxkMessageCatcher catcher;
+  vtkNew<vtkTxkOpenVDBReader> reader;
+  reader->SetFileName(cut.c_str());
+  reader->Update();
+  vtkImageData* whole = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+  ASSERT_NE(whole, nullptr);
+  EXPECT_EQ(Count(whole, "TxkLeafNodesRead"), 4);
+  ExpectSameVoxels(image, whole, 0.0);
+
+  // Part of it: the leaves outside are skipped in the stream, where the table would have been used.
+  const int octant[6] = { 8, 15, 0, 7, 0, 7 };
+  vtkNew<vtkTxkOpenVDBReader> partReader;
+  partReader->SetFileName(cut.c_str());
+  partReader->UpdateInformation();
+  partReader->UpdateExtent(octant);
+  vtkImageData* part = vtkImageData::SafeDownCast(partReader->GetOutputDataObject(0));
+  ASSERT_NE(part, nullptr);
+  EXPECT_EQ(Count(part, "TxkLeafNodesRead"), 1);
+  vtkIdType id = 0;
+  double mismatch = 0.0;
+  for (int k = octant[4]; k <= octant[5]; ++k)
+    for (int j = octant[2]; j <= octant[3]; ++j)
+      for (int i = octant[0]; i <= octant[1]; ++i, ++id)
+        mismatch = std::max(mismatch,
+          std::abs(part->GetPointData()->GetScalars()->GetComponent(id, 0) -
+            static_cast<float>(Pattern(i, j, k))));
+  EXPECT_EQ(mismatch, 0.0);
+  EXPECT_TRUE(catcher.Errors().empty()) << catcher.AllErrors();
+}
+
 TEST_F(OpenVDBTest, NonAffineTransformIsRefused)
 {
   auto grid = openvdb::FloatGrid::create(0.0f);
@@ -746,11 +822,15 @@ TEST_F(OpenVDBTest, BadFilesGiveOneErrorAndAnEmptyOutput)
     corrupt[b] = static_cast<char>(corrupt[b] ^ 0x5a);
   }
   cases.push_back({ "corrupt.vdb", corrupt });
-  // Bytes inserted among the last leaf nodes' values: the topology reads, and a leaf's values fail
-  // only when loaded (delayed loading). OpenVDB 10 then left that leaf to corrupt the heap when
-  // the grid went (found by corrupted files); reads of it below repeat to make that show.
+  // Bytes changed in a leaf node's compressed values, its size intact: the grid reads, and the
+  // leaf's values fail only when loaded (delayed loading). OpenVDB 10 then left that leaf to
+  // corrupt the heap when the grid went (found by corrupted files); reads of it below repeat to
+  // make that show.
   std::vector<char> corruptLeaf = bytes;
-  corruptLeaf.insert(corruptLeaf.end() - 200, 8, static_cast<char>(0xff));
+  for (auto b = corruptLeaf.end() - 2000; b != corruptLeaf.end() - 1992; ++b)
+  {
+    *b = static_cast<char>(*b ^ 0x5a);
+  }
   cases.push_back({ "corrupt-leaf.vdb", corruptLeaf });
   for (const auto& c : cases)
   {
