@@ -3,7 +3,9 @@
 #include <openvdb/io/DelayedLoadMetadata.h>
 
 #include <cmath>
+#include <exception>
 #include <mutex>
+#include <string>
 
 namespace txkvdb
 {
@@ -32,7 +34,16 @@ bool GeometryFromTransform(
   }
   // OpenVDB applies matrices to row vectors: world = [i j k 1] * M, so row a of M is the world step
   // of one index along axis a and row 3 is the world position of index (0,0,0).
-  const openvdb::math::Mat4d m = transform.baseMap()->getAffineMap()->getMat4();
+  openvdb::math::Mat4d m;
+  try
+  {
+    m = transform.baseMap()->getAffineMap()->getMat4();
+  }
+  catch (const std::exception& e) // a nearly singular map (a corrupt file's voxel size, say)
+  {
+    *why = std::string("its transform has no usable affine form (") + e.what() + ")";
+    return false;
+  }
   double axes[3][3];
   for (int a = 0; a < 3; ++a)
   {
@@ -111,16 +122,27 @@ bool TransformFromGeometry(
     *why = "its direction matrix is singular or not finite";
     return false;
   }
-  if (identity)
+  // OpenVDB refuses maps whose voxel volume is under about 3e-15 (an isotropic spacing under
+  // 1.4e-5: a 10 micron voxel in metres), as nearly singular.
+  try
   {
-    const openvdb::math::Vec3d scale(geometry.Spacing[0], geometry.Spacing[1], geometry.Spacing[2]);
-    const openvdb::math::Vec3d origin(geometry.Origin[0], geometry.Origin[1], geometry.Origin[2]);
-    openvdb::math::MapBase::Ptr map(new openvdb::math::ScaleTranslateMap(scale, origin));
-    *transform = openvdb::math::Transform::Ptr(new openvdb::math::Transform(map));
+    if (identity)
+    {
+      const openvdb::math::Vec3d scale(geometry.Spacing[0], geometry.Spacing[1], geometry.Spacing[2]);
+      const openvdb::math::Vec3d origin(geometry.Origin[0], geometry.Origin[1], geometry.Origin[2]);
+      openvdb::math::MapBase::Ptr map(new openvdb::math::ScaleTranslateMap(scale, origin));
+      *transform = openvdb::math::Transform::Ptr(new openvdb::math::Transform(map));
+    }
+    else
+    {
+      *transform = openvdb::math::Transform::createLinearTransform(m);
+    }
   }
-  else
+  catch (const std::exception& e)
   {
-    *transform = openvdb::math::Transform::createLinearTransform(m);
+    *why = std::string("OpenVDB cannot make a transform of its spacing and direction (") + e.what() +
+      "); voxels this small need larger units, e.g. millimetres for metres";
+    return false;
   }
   return true;
 }

@@ -832,6 +832,16 @@ TEST_F(OpenVDBTest, BadFilesGiveOneErrorAndAnEmptyOutput)
     *b = static_cast<char>(*b ^ 0x5a);
   }
   cases.push_back({ "corrupt-leaf.vdb", corruptLeaf });
+  // The sphere's voxel size (the map's scale, right after its type name) zeroed: OpenVDB reads
+  // the map, then throws when asked for its affine form (found by damaged files: it escaped the
+  // reader and ended the process).
+  std::vector<char> singular = bytes;
+  const std::string map = "UniformScaleMap";
+  const auto mapAt = std::search(singular.begin(), singular.end(), map.begin(), map.end());
+  ASSERT_NE(mapAt, singular.end());
+  std::fill(mapAt + static_cast<std::ptrdiff_t>(map.size()),
+    mapAt + static_cast<std::ptrdiff_t>(map.size() + 3 * sizeof(double)), '\0');
+  cases.push_back({ "singular-transform.vdb", singular });
   for (const auto& c : cases)
   {
     save(TempPath(c.first), c.second);
@@ -899,6 +909,17 @@ TEST_F(OpenVDBTest, WriterRefusesWhatAGridCannotHold)
   mixed->SetBlock(0, first);
   mixed->SetBlock(1, second);
   expectOneError(mixed, "not of one grid");
+  // Voxels too small for an OpenVDB transform (it refuses a voxel volume under about 3e-15),
+  // 10 microns in metres, axis-aligned and rotated: OpenVDB's exception ended the process.
+  auto tiny = MakeImage(extent);
+  tiny->SetSpacing(1e-5, 1e-5, 1e-5);
+  expectOneError(tiny, "larger units");
+  auto tinyRotated = MakeImage(extent);
+  tinyRotated->SetSpacing(1e-5, 1e-5, 1e-5);
+  double direction[9];
+  RotatedDirection(direction);
+  tinyRotated->SetDirectionMatrix(direction);
+  expectOneError(tinyRotated, "larger units");
 
   // A folder that does not exist: one error, from the writer.
   TxkMessageCatcher catcher;
