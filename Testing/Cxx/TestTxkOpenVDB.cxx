@@ -137,6 +137,21 @@ void ExpectSameVoxels(vtkImageData* expected, vtkImageData* actual, double toler
   }
 }
 
+// The largest difference between the image's first component over `extent` (its own, x fastest)
+// and the Pattern written as floats.
+double PatternMismatch(vtkImageData* image, const int extent[6])
+{
+  vtkDataArray* values = image->GetPointData()->GetScalars();
+  vtkIdType id = 0;
+  double mismatch = 0.0;
+  for (int k = extent[4]; k <= extent[5]; ++k)
+    for (int j = extent[2]; j <= extent[3]; ++j)
+      for (int i = extent[0]; i <= extent[1]; ++i, ++id)
+        mismatch = std::max(
+          mismatch, std::abs(values->GetComponent(id, 0) - static_cast<float>(Pattern(i, j, k))));
+  return mismatch;
+}
+
 // The reader, with the error it printed (exactly one expected) and its output.
 struct FailedRead
 {
@@ -691,15 +706,7 @@ TEST_F(OpenVDBTest, RequestedExtentReadsOnlyThatExtent)
   }
   EXPECT_EQ(Count(part, "TxkVoxelsCopied"), 32 * 32 * 32);
   EXPECT_EQ(Count(part, "TxkLeafNodesRead"), 64); // 4^3 of the 8^3 leaf nodes
-  vtkIdType id = 0;
-  double mismatch = 0.0;
-  for (int k = octant[4]; k <= octant[5]; ++k)
-    for (int j = octant[2]; j <= octant[3]; ++j)
-      for (int i = octant[0]; i <= octant[1]; ++i, ++id)
-        mismatch = std::max(mismatch,
-          std::abs(part->GetPointData()->GetScalars()->GetComponent(id, 0) -
-            static_cast<float>(Pattern(i, j, k))));
-  EXPECT_EQ(mismatch, 0.0);
+  EXPECT_EQ(PatternMismatch(part, octant), 0.0);
 }
 
 // A file whose delayed-load table (each leaf's flags and compressed size, kept in the grid's
@@ -764,15 +771,7 @@ TEST_F(OpenVDBTest, ADelayedLoadTableShorterThanTheTreeIsNotTrusted)
   vtkImageData* part = vtkImageData::SafeDownCast(partReader->GetOutputDataObject(0));
   ASSERT_NE(part, nullptr);
   EXPECT_EQ(Count(part, "TxkLeafNodesRead"), 1);
-  vtkIdType id = 0;
-  double mismatch = 0.0;
-  for (int k = octant[4]; k <= octant[5]; ++k)
-    for (int j = octant[2]; j <= octant[3]; ++j)
-      for (int i = octant[0]; i <= octant[1]; ++i, ++id)
-        mismatch = std::max(mismatch,
-          std::abs(part->GetPointData()->GetScalars()->GetComponent(id, 0) -
-            static_cast<float>(Pattern(i, j, k))));
-  EXPECT_EQ(mismatch, 0.0);
+  EXPECT_EQ(PatternMismatch(part, octant), 0.0);
   EXPECT_TRUE(catcher.Errors().empty()) << catcher.AllErrors();
 }
 
