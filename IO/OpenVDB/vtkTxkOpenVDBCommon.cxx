@@ -128,7 +128,8 @@ bool TransformFromGeometry(
   {
     if (identity)
     {
-      const openvdb::math::Vec3d scale(geometry.Spacing[0], geometry.Spacing[1], geometry.Spacing[2]);
+      const openvdb::math::Vec3d scale(
+        geometry.Spacing[0], geometry.Spacing[1], geometry.Spacing[2]);
       const openvdb::math::Vec3d origin(geometry.Origin[0], geometry.Origin[1], geometry.Origin[2]);
       openvdb::math::MapBase::Ptr map(new openvdb::math::ScaleTranslateMap(scale, origin));
       *transform = openvdb::math::Transform::Ptr(new openvdb::math::Transform(map));
@@ -140,8 +141,8 @@ bool TransformFromGeometry(
   }
   catch (const std::exception& e)
   {
-    *why = std::string("OpenVDB cannot make a transform of its spacing and direction (") + e.what() +
-      "); voxels this small need larger units, e.g. millimetres for metres";
+    *why = std::string("OpenVDB cannot make a transform of its spacing and direction (") +
+      e.what() + "); voxels this small need larger units, e.g. millimetres for metres";
     return false;
   }
   return true;

@@ -10,8 +10,8 @@
 namespace txkvdb
 {
 
-// openvdb::initialize() once per process (it registers the grid and map types the file reader needs),
-// and reads that ignore files' delayed-load tables (see the definition).
+// openvdb::initialize() once per process (it registers the grid and map types the file reader
+// needs), and reads that ignore files' delayed-load tables (see the definition).
 void EnsureInitialized();
 
 // vtkImageData's geometry: world = Origin + Direction * (Spacing .* ijk), Direction row-major.

@@ -1,7 +1,8 @@
 // A check of an OpenVDB file's layout before OpenVDB reads it: every length and position its
-// header, grid descriptors and metadata give must fit in the file. OpenVDB 10 does not check them, and reading
-// past the end of a truncated or corrupt file gives it values it never read (minutes of work and
-// gigabytes for one string, found by damaged files); the check makes those files a prompt error.
+// header, grid descriptors and metadata give must fit in the file. OpenVDB 10 does not check
+// them, and reading past the end of a truncated or corrupt file gives it values it never read
+// (minutes of work and gigabytes for one string, found by damaged files); the check makes those
+// files a prompt error.
 #ifndef vtkTxkOpenVDBLayout_h
 #define vtkTxkOpenVDBLayout_h
 

@@ -865,7 +865,8 @@ TEST_F(OpenVDBTest, BadFilesGiveOneErrorAndAnEmptyOutput)
       if (c.first.rfind("truncated", 0) == 0)
       {
         // Found from the file's layout, before OpenVDB reads past the end.
-        EXPECT_NE(failed.Errors[0].find("the file is truncated"), std::string::npos) << failed.Errors[0];
+        EXPECT_NE(failed.Errors[0].find("the file is truncated"), std::string::npos)
+          << failed.Errors[0];
       }
       if (leaf && mode == 1)
       {
