@@ -10,6 +10,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
@@ -17,6 +18,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <exception>
 #include <memory>
 #include <vector>
 #include <cctype>
@@ -174,8 +176,15 @@ int vtkTxkImageReader::CanReadFile(const char* fileName)
   {
     return 0;
   }
-  auto in = OpenImage(fileName);
-  const bool ok = in != nullptr;
+  bool ok = false;
+  try
+  {
+    ok = OpenImage(fileName) != nullptr;
+  }
+  catch (const std::exception&)
+  {
+    ok = false;
+  }
   OIIO::geterror(); // a failed open leaves a message behind; CanReadFile must stay silent
   return ok ? 1 : 0;
 }
@@ -208,20 +217,31 @@ int vtkTxkImageReader::RequestInformation(
     this->SetErrorCode(vtkErrorCode::FileNotFoundError);
     return 1;
   }
-  auto in = OpenImage(this->FileName);
-  if (!in)
+  std::unique_ptr<OIIO::ImageInput> in;
+  bool levelFound = false;
+  try
   {
-    vtkErrorMacro("Cannot read '" << this->FileName
-                                  << "' as an image: " << OIIO::geterror());
-    this->SetErrorCode(vtkErrorCode::UnrecognizedFileTypeError);
+    in = OpenImage(this->FileName);
+    if (!in)
+    {
+      vtkErrorMacro("Cannot read '" << this->FileName << "' as an image: " << OIIO::geterror());
+      this->SetErrorCode(vtkErrorCode::UnrecognizedFileTypeError);
+      return 1;
+    }
+    while (in->seek_subimage(0, this->NumberOfMipLevels))
+    {
+      ++this->NumberOfMipLevels;
+    }
+    in->geterror(); // seeking past the last level leaves a message behind
+    levelFound = this->MipLevel < this->NumberOfMipLevels && in->seek_subimage(0, this->MipLevel);
+  }
+  catch (const std::exception& e) // OpenImageIO's allocations, sized by a corrupt header
+  {
+    vtkErrorMacro("Cannot read '" << this->FileName << "' as an image: " << e.what());
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
     return 1;
   }
-  while (in->seek_subimage(0, this->NumberOfMipLevels))
-  {
-    ++this->NumberOfMipLevels;
-  }
-  in->geterror(); // seeking past the last level leaves a message behind
-  if (this->MipLevel >= this->NumberOfMipLevels || !in->seek_subimage(0, this->MipLevel))
+  if (!levelFound)
   {
     vtkErrorMacro("'" << this->FileName << "' has " << this->NumberOfMipLevels << " mip level"
                       << (this->NumberOfMipLevels == 1 ? "" : "s") << "; level " << this->MipLevel
@@ -293,25 +313,57 @@ int vtkTxkImageReader::RequestData(
   {
     return 1; // an empty request (e.g. a piece of a streamed image that has no pixels)
   }
-  output->SetExtent(extent);
-  output->AllocateScalars(this->ScalarType, this->NumberOfComponents);
-  vtkDataArray* scalars = output->GetPointData()->GetScalars();
-  scalars->SetName("ImageScalars");
-
-  auto in = OpenImage(this->FileName);
-  bool ok = in != nullptr;
-  std::string why = ok ? std::string() : OIIO::geterror();
-  if (ok)
+  // The pixels' memory is asked for here, not by AllocateScalars: VTK aborts the process when an
+  // allocation fails, and a corrupt header can claim any size.
+  vtkSmartPointer<vtkDataArray> scalars =
+    vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(this->ScalarType));
+  scalars->SetNumberOfComponents(this->NumberOfComponents);
+  const vtkIdType tuples = static_cast<vtkIdType>(extent[1] - extent[0] + 1) *
+    (extent[3] - extent[2] + 1) * (extent[5] - extent[4] + 1);
+  const double bytes =
+    static_cast<double>(tuples) * this->NumberOfComponents * scalars->GetDataTypeSize();
+  void* memory = bytes < 0x1p62 ? std::malloc(static_cast<std::size_t>(bytes)) : nullptr;
+  if (!memory)
   {
-    // Rows bottom-up: the file's first row is the top of the picture, VTK's row 0 the bottom.
-    ok = in->seek_subimage(0, this->MipLevel) &&
-      ReadPixels(*in, this->MipLevel, extent, this->NumberOfComponents, FileTypeFor(this->ScalarType),
-        scalars->GetDataTypeSize(), static_cast<char*>(scalars->GetVoidPointer(0)));
-    if (!ok || in->has_error())
+    const int width = extent[1] - extent[0] + 1, height = extent[3] - extent[2] + 1;
+    vtkErrorMacro("The pixels of '" << this->FileName << "' (" << width << " x " << height << " x "
+                                    << extent[5] - extent[4] + 1 << ", " << bytes / 1e9
+                                    << " GB) cannot be allocated (the header may be corrupt; a "
+                                    << "part of the image can be read as an update extent).");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
+  }
+  scalars->SetVoidArray(memory, tuples * this->NumberOfComponents, 0,
+    vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  scalars->SetName("ImageScalars");
+  output->SetExtent(extent);
+  output->GetPointData()->SetScalars(scalars);
+
+  bool ok = false;
+  std::string why;
+  try
+  {
+    auto in = OpenImage(this->FileName);
+    ok = in != nullptr;
+    why = ok ? std::string() : OIIO::geterror();
+    if (ok)
     {
-      ok = false;
-      why = in->geterror();
+      // Rows bottom-up: the file's first row is the top of the picture, VTK's row 0 the bottom.
+      ok = in->seek_subimage(0, this->MipLevel) &&
+        ReadPixels(*in, this->MipLevel, extent, this->NumberOfComponents,
+          FileTypeFor(this->ScalarType), scalars->GetDataTypeSize(),
+          static_cast<char*>(scalars->GetVoidPointer(0)));
+      if (!ok || in->has_error())
+      {
+        ok = false;
+        why = in->geterror();
+      }
     }
+  }
+  catch (const std::exception& e) // OpenImageIO's allocations, sized by a corrupt header
+  {
+    ok = false;
+    why = e.what();
   }
   if (!ok)
   {

@@ -8,15 +8,19 @@
 #include "vtkErrorCode.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -263,6 +267,61 @@ TEST(ReaderBadInput, ZeroSizePNG)
   }
   WriteBytes(TempPath("zero-size.png"), bytes);
   ExpectOneErrorAndEmptyImage(TempPath("zero-size.png"), "image");
+}
+
+// PNG's CRC-32 of `bytes` (the chunk's type and data).
+std::uint32_t Crc32(const std::string& bytes)
+{
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (const char c : bytes)
+  {
+    crc ^= static_cast<unsigned char>(c);
+    for (int k = 0; k < 8; ++k)
+    {
+      crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    }
+  }
+  return ~crc;
+}
+
+// A PNG header claiming 1,000,000 x 1,000,000 pixels (libpng's limit), its checksum right: 3 TB
+// of pixels. VTK aborts the process when it cannot allocate an array, and damaged files found
+// that; a smaller claim (an OpenEXR 15 million pixels wide) made OpenImageIO's own allocation
+// throw out of the reader. The header opens; the pixels are one clear error and an empty image.
+TEST(ReaderBadInput, HeaderClaimingAHugeImage)
+{
+  const std::string good = TempPath("small.png");
+  WriteTestImage(good, 3, OIIO::TypeDesc::UINT8);
+  std::string bytes = ReadBytes(good);
+  // The IHDR chunk: its length at byte 8, "IHDR" at 12, width and height (big-endian) at 16 and
+  // 20, 5 more bytes of data, then the CRC of type and data at 29.
+  ASSERT_EQ(bytes.substr(12, 4), "IHDR");
+  const char million[4] = { 0x00, 0x0F, 0x42, 0x40 };
+  bytes.replace(16, 4, million, 4);
+  bytes.replace(20, 4, million, 4);
+  const std::uint32_t crc = Crc32(bytes.substr(12, 17));
+  for (int k = 0; k < 4; ++k)
+  {
+    bytes[29 + k] = static_cast<char>((crc >> (24 - 8 * k)) & 0xFF);
+  }
+  const std::string huge = TempPath("huge.png");
+  WriteBytes(huge, bytes);
+
+  TxkMessageCatcher catcher;
+  vtkNew<vtkTxkImageReader> reader;
+  reader->SetFileName(huge.c_str());
+  reader->UpdateInformation();
+  int whole[6];
+  reader->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  EXPECT_EQ(whole[1], 999999) << "the header opens and claims the width";
+  EXPECT_EQ(whole[3], 999999);
+  reader->Update();
+  ASSERT_EQ(catcher.Errors().size(), 1u) << catcher.AllErrors();
+  EXPECT_NE(catcher.Errors()[0].find("cannot be allocated"), std::string::npos)
+    << catcher.Errors()[0];
+  EXPECT_NE(reader->GetErrorCode(), vtkErrorCode::NoError);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(reader->GetOutput()->GetPointData()->GetScalars(), nullptr);
 }
 
 TEST(ReaderBadInput, RecoversOnTheNextGoodFile)
