@@ -288,6 +288,8 @@ std::uint32_t Crc32(const std::string& bytes)
 // of pixels. VTK aborts the process when it cannot allocate an array, and damaged files found
 // that; a smaller claim (an OpenEXR 15 million pixels wide) made OpenImageIO's own allocation
 // throw out of the reader. The header opens; the pixels are one clear error and an empty image.
+// (This relies on Linux's default overcommit, which refuses a 3 TB allocation outright; with
+// overcommit forced on, the allocation would succeed and the message checked here would differ.)
 TEST(ReaderBadInput, HeaderClaimingAHugeImage)
 {
   const std::string good = TempPath("small.png");
