@@ -40,11 +40,17 @@ public:
     return true;
   }
 
+  // Skips `bytes` bytes; false when they pass the limit.
+  bool Skip(long long bytes, const std::string& what)
+  {
+    return this->SeekTo(this->At + bytes, what);
+  }
+
   // Skips an OpenVDB string or metadata value: a 32-bit length, then that many bytes.
   bool SkipSized(const std::string& what)
   {
     std::uint32_t length = 0;
-    return this->Read(&length, sizeof(length), what) && this->SeekTo(this->At + length, what);
+    return this->Read(&length, sizeof(length), what) && this->Skip(length, what);
   }
 
   bool ReadString(std::string* text, const std::string& what)
@@ -124,12 +130,12 @@ bool CheckFileLayout(const std::string& path, long long size, std::string* why)
       std::to_string(size) + " bytes) or into the part that follows";
     return false;
   };
-  // The header (OpenVDB's io::Archive::readHeader): magic, format and library versions, whether
-  // grids have offsets, a compression flag in formats 220 and 221, and the UUID.
-  std::int64_t magic = 0;
-  std::uint32_t format = 0, library[2] = { 0, 0 };
+  // The header (OpenVDB's io::Archive::readHeader): the magic number (8 bytes), the format and
+  // library versions, whether grids have offsets, a compression flag in formats 220 and 221,
+  // and the UUID.
+  std::uint32_t format = 0;
   char hasOffsets = 0;
-  if (!in.Read(&magic, sizeof(magic), "header") || !in.Read(&format, sizeof(format), "header"))
+  if (!in.Skip(8, "header") || !in.Read(&format, sizeof(format), "header"))
   {
     return corrupt();
   }
@@ -137,7 +143,7 @@ bool CheckFileLayout(const std::string& path, long long size, std::string* why)
   {
     return true; // an old layout: OpenVDB refuses or reads it, unchecked here
   }
-  if (!in.Read(library, sizeof(library), "header") || !in.Read(&hasOffsets, 1, "header"))
+  if (!in.Skip(8, "header") || !in.Read(&hasOffsets, 1, "header"))
   {
     return corrupt();
   }
@@ -145,16 +151,10 @@ bool CheckFileLayout(const std::string& path, long long size, std::string* why)
   {
     return true; // grids stored one after the other, with no positions to check
   }
-  char compressed = 0;
-  if (format >= openvdb::OPENVDB_FILE_VERSION_SELECTIVE_COMPRESSION &&
-    format < openvdb::OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION &&
-    !in.Read(&compressed, 1, "header"))
-  {
-    return corrupt();
-  }
-  char uuid[36];
+  const bool compressionFlag = format >= openvdb::OPENVDB_FILE_VERSION_SELECTIVE_COMPRESSION &&
+    format < openvdb::OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION;
   const long long uuidBytes = format >= openvdb::OPENVDB_FILE_VERSION_BOOST_UUID ? 36 : 16;
-  if (!in.Read(uuid, uuidBytes, "header"))
+  if (!in.Skip((compressionFlag ? 1 : 0) + uuidBytes, "header"))
   {
     return corrupt();
   }
@@ -208,12 +208,11 @@ bool CheckFileLayout(const std::string& path, long long size, std::string* why)
     }
     // The grid's compression flags (format 222 on) and metadata, before its transform and
     // topology, all before its blocks.
-    std::uint32_t compression = 0;
     in.SeekTo(positions[0], "grid descriptor"); // not before the reader: checked above
     in.SetLimit(instance ? positions[2] : positions[1]);
     const std::string gridMetadata = "grid '" + shown + "' metadata";
     if ((format >= openvdb::OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION &&
-          !in.Read(&compression, sizeof(compression), gridMetadata)) ||
+          !in.Skip(4, gridMetadata)) ||
       !SkipMetadata(in, gridMetadata))
     {
       return corrupt();
