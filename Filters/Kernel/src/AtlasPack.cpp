@@ -61,6 +61,23 @@ std::vector<Point2> ConvexHull(std::vector<Point2> points)
   return hull;
 }
 
+// The axis-aligned box around the points added to it.
+struct PlaneBox
+{
+  double MinU = std::numeric_limits<double>::infinity(), MaxU = -MinU;
+  double MinV = MinU, MaxV = -MinU;
+
+  void Add(double u, double v)
+  {
+    this->MinU = std::min(this->MinU, u);
+    this->MaxU = std::max(this->MaxU, u);
+    this->MinV = std::min(this->MinV, v);
+    this->MaxV = std::max(this->MaxV, v);
+  }
+  double Width() const { return this->MaxU - this->MinU; }
+  double Height() const { return this->MaxV - this->MinV; }
+};
+
 // Rotates the chart to the minimum-area rectangle around its hull (one side along a hull edge)
 // and moves its lower-left corner to the origin. Returns the extents.
 Point2 AlignChart(FlatChart& chart, bool rotate)
@@ -89,16 +106,12 @@ Point2 AlignChart(FlatChart& chart, bool rotate)
         continue;
       }
       const double c = (b.X - a.X) / length, s = (b.Y - a.Y) / length;
-      double minU = std::numeric_limits<double>::infinity(), maxU = -minU, minV = minU, maxV = -minU;
+      PlaneBox box;
       for (const Point2& p : hull)
       {
-        const double u = c * p.X + s * p.Y, v = -s * p.X + c * p.Y;
-        minU = std::min(minU, u);
-        maxU = std::max(maxU, u);
-        minV = std::min(minV, v);
-        maxV = std::max(maxV, v);
+        box.Add(c * p.X + s * p.Y, -s * p.X + c * p.Y);
       }
-      const double area = (maxU - minU) * (maxV - minV);
+      const double area = box.Width() * box.Height();
       if (area < bestArea)
       {
         bestArea = area;
@@ -107,24 +120,21 @@ Point2 AlignChart(FlatChart& chart, bool rotate)
       }
     }
   }
-  double minU = std::numeric_limits<double>::infinity(), maxU = -minU, minV = minU, maxV = -minU;
+  PlaneBox box;
   for (std::size_t i = 0; i < n; ++i)
   {
     const double x = chart.UV[2 * i], y = chart.UV[2 * i + 1];
     const double u = cosA * x + sinA * y, v = -sinA * x + cosA * y;
     chart.UV[2 * i] = u;
     chart.UV[2 * i + 1] = v;
-    minU = std::min(minU, u);
-    maxU = std::max(maxU, u);
-    minV = std::min(minV, v);
-    maxV = std::max(maxV, v);
+    box.Add(u, v);
   }
   for (std::size_t i = 0; i < n; ++i)
   {
-    chart.UV[2 * i] -= minU;
-    chart.UV[2 * i + 1] -= minV;
+    chart.UV[2 * i] -= box.MinU;
+    chart.UV[2 * i + 1] -= box.MinV;
   }
-  return { maxU - minU, maxV - minV };
+  return { box.Width(), box.Height() };
 }
 
 // A chart's conservative cover on the working grid at one scale and quarter turn: one bit per
@@ -1473,15 +1483,12 @@ std::vector<FlatChart> CutLongCharts(const std::vector<FlatChart>& charts, int r
     const FlatChart& chart = charts[c];
     // No side of the smallest rectangle is longer than the diagonal of the axis-aligned box: a
     // cheap pass leaves out most charts.
-    double minU = std::numeric_limits<double>::infinity(), maxU = -minU, minV = minU, maxV = -minU;
+    PlaneBox box;
     for (std::size_t i = 0; i + 1 < chart.UV.size(); i += 2)
     {
-      minU = std::min(minU, chart.UV[i]);
-      maxU = std::max(maxU, chart.UV[i]);
-      minV = std::min(minV, chart.UV[i + 1]);
-      maxV = std::max(maxV, chart.UV[i + 1]);
+      box.Add(chart.UV[i], chart.UV[i + 1]);
     }
-    if (chart.Triangles.size() < 2 || !(std::hypot(maxU - minU, maxV - minV) > maxLength))
+    if (chart.Triangles.size() < 2 || !(std::hypot(box.Width(), box.Height()) > maxLength))
     {
       continue;
     }
