@@ -18,20 +18,12 @@ namespace atlas
 namespace
 {
 
-struct Box
+PlaneBox TriangleBox(const double* uv, const SeamIndex* tri)
 {
-  double MinX, MinY, MaxX, MaxY;
-};
-
-Box TriangleBox(const double* uv, const SeamIndex* tri)
-{
-  Box box{ uv[2 * tri[0]], uv[2 * tri[0] + 1], uv[2 * tri[0]], uv[2 * tri[0] + 1] };
-  for (int k = 1; k < 3; ++k)
+  PlaneBox box;
+  for (int k = 0; k < 3; ++k)
   {
-    box.MinX = std::min(box.MinX, uv[2 * tri[k]]);
-    box.MaxX = std::max(box.MaxX, uv[2 * tri[k]]);
-    box.MinY = std::min(box.MinY, uv[2 * tri[k] + 1]);
-    box.MaxY = std::max(box.MaxY, uv[2 * tri[k] + 1]);
+    box.Add(uv[2 * tri[k]], uv[2 * tri[k] + 1]);
   }
   return box;
 }
@@ -130,45 +122,41 @@ SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const Seam
   {
     return 0;
   }
-  std::vector<Box> boxes(static_cast<std::size_t>(numberOfTriangles));
-  Box all{ std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-    -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
+  std::vector<PlaneBox> boxes(static_cast<std::size_t>(numberOfTriangles));
+  PlaneBox all;
   double boxArea = 0.0;
   for (SeamIndex t = 0; t < numberOfTriangles; ++t)
   {
-    const Box b = TriangleBox(uv, triangles + 3 * t);
+    const PlaneBox b = TriangleBox(uv, triangles + 3 * t);
     boxes[t] = b;
-    all.MinX = std::min(all.MinX, b.MinX);
-    all.MinY = std::min(all.MinY, b.MinY);
-    all.MaxX = std::max(all.MaxX, b.MaxX);
-    all.MaxY = std::max(all.MaxY, b.MaxY);
-    boxArea += (b.MaxX - b.MinX) * (b.MaxY - b.MinY);
+    all.Add(b);
+    boxArea += b.Width() * b.Height();
   }
-  if (!(std::isfinite(all.MinX) && std::isfinite(all.MaxX) && std::isfinite(all.MinY) &&
-        std::isfinite(all.MaxY)))
+  if (!(std::isfinite(all.MinU) && std::isfinite(all.MaxU) && std::isfinite(all.MinV) &&
+        std::isfinite(all.MaxV)))
   {
     return 0;
   }
   // Cells about the size of a mean triangle box; at most ~4 cells per triangle overall.
-  const double width = std::max(all.MaxX - all.MinX, 1e-300);
-  const double height = std::max(all.MaxY - all.MinY, 1e-300);
+  const double width = std::max(all.Width(), 1e-300);
+  const double height = std::max(all.Height(), 1e-300);
   double cell = std::sqrt(std::max(boxArea / numberOfTriangles, 1e-300));
   const double maxCells = 4.0 * static_cast<double>(numberOfTriangles) + 16.0;
   cell = std::max(cell, std::sqrt(width * height / maxCells));
   const auto nx = static_cast<SeamIndex>(std::clamp(std::ceil(width / cell), 1.0, maxCells));
   const auto ny = static_cast<SeamIndex>(std::clamp(std::ceil(height / cell), 1.0, maxCells));
   auto cellX = [&](double x) {
-    return std::clamp(static_cast<SeamIndex>((x - all.MinX) / cell), SeamIndex{ 0 }, nx - 1);
+    return std::clamp(static_cast<SeamIndex>((x - all.MinU) / cell), SeamIndex{ 0 }, nx - 1);
   };
   auto cellY = [&](double y) {
-    return std::clamp(static_cast<SeamIndex>((y - all.MinY) / cell), SeamIndex{ 0 }, ny - 1);
+    return std::clamp(static_cast<SeamIndex>((y - all.MinV) / cell), SeamIndex{ 0 }, ny - 1);
   };
   std::vector<SeamIndex> start(static_cast<std::size_t>(nx * ny + 1), 0);
   for (SeamIndex t = 0; t < numberOfTriangles; ++t)
   {
-    for (SeamIndex y = cellY(boxes[t].MinY); y <= cellY(boxes[t].MaxY); ++y)
+    for (SeamIndex y = cellY(boxes[t].MinV); y <= cellY(boxes[t].MaxV); ++y)
     {
-      for (SeamIndex x = cellX(boxes[t].MinX); x <= cellX(boxes[t].MaxX); ++x)
+      for (SeamIndex x = cellX(boxes[t].MinU); x <= cellX(boxes[t].MaxU); ++x)
       {
         ++start[y * nx + x + 1];
       }
@@ -182,9 +170,9 @@ SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const Seam
   std::vector<SeamIndex> members(static_cast<std::size_t>(start.back()));
   for (SeamIndex t = 0; t < numberOfTriangles; ++t)
   {
-    for (SeamIndex y = cellY(boxes[t].MinY); y <= cellY(boxes[t].MaxY); ++y)
+    for (SeamIndex y = cellY(boxes[t].MinV); y <= cellY(boxes[t].MaxV); ++y)
     {
-      for (SeamIndex x = cellX(boxes[t].MinX); x <= cellX(boxes[t].MaxX); ++x)
+      for (SeamIndex x = cellX(boxes[t].MinU); x <= cellX(boxes[t].MaxU); ++x)
       {
         members[fill[y * nx + x]++] = t;
       }
@@ -202,15 +190,15 @@ SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const Seam
         for (SeamIndex j = i + 1; j < end; ++j)
         {
           const SeamIndex b = members[j];
-          const Box& ba = boxes[a];
-          const Box& bb = boxes[b];
-          if (ba.MaxX <= bb.MinX || bb.MaxX <= ba.MinX || ba.MaxY <= bb.MinY || bb.MaxY <= ba.MinY)
+          const PlaneBox& ba = boxes[a];
+          const PlaneBox& bb = boxes[b];
+          if (ba.MaxU <= bb.MinU || bb.MaxU <= ba.MinU || ba.MaxV <= bb.MinV || bb.MaxV <= ba.MinV)
           {
             continue;
           }
           // Test each pair once: in the first cell their boxes share.
-          const SeamIndex firstX = cellX(std::max(ba.MinX, bb.MinX));
-          const SeamIndex firstY = cellY(std::max(ba.MinY, bb.MinY));
+          const SeamIndex firstX = cellX(std::max(ba.MinU, bb.MinU));
+          const SeamIndex firstY = cellY(std::max(ba.MinV, bb.MinV));
           if (firstX != x || firstY != y)
           {
             continue;

@@ -25,6 +25,28 @@ namespace atlas
 
 using Vec3 = glm::dvec3;
 
+// The axis-aligned box around the points added to it.
+struct PlaneBox
+{
+  double MinU = std::numeric_limits<double>::infinity(), MaxU = -MinU;
+  double MinV = MinU, MaxV = -MinU;
+
+  void Add(double u, double v)
+  {
+    this->MinU = std::min(this->MinU, u);
+    this->MaxU = std::max(this->MaxU, u);
+    this->MinV = std::min(this->MinV, v);
+    this->MaxV = std::max(this->MaxV, v);
+  }
+  void Add(const PlaneBox& other)
+  {
+    this->Add(other.MinU, other.MinV);
+    this->Add(other.MaxU, other.MaxV);
+  }
+  double Width() const { return this->MaxU - this->MinU; }
+  double Height() const { return this->MaxV - this->MinV; }
+};
+
 // The kept triangles with their geometry and neighbours across their edges.
 struct CleanMesh
 {

@@ -61,23 +61,6 @@ std::vector<Point2> ConvexHull(std::vector<Point2> points)
   return hull;
 }
 
-// The axis-aligned box around the points added to it.
-struct PlaneBox
-{
-  double MinU = std::numeric_limits<double>::infinity(), MaxU = -MinU;
-  double MinV = MinU, MaxV = -MinU;
-
-  void Add(double u, double v)
-  {
-    this->MinU = std::min(this->MinU, u);
-    this->MaxU = std::max(this->MaxU, u);
-    this->MinV = std::min(this->MinV, v);
-    this->MaxV = std::max(this->MaxV, v);
-  }
-  double Width() const { return this->MaxU - this->MinU; }
-  double Height() const { return this->MaxV - this->MinV; }
-};
-
 // Rotates the chart to the minimum-area rectangle around its hull (one side along a hull edge)
 // and moves its lower-left corner to the origin. Returns the extents.
 Point2 AlignChart(FlatChart& chart, bool rotate)
