@@ -1194,6 +1194,40 @@ TEST(AtlasEvaluation, CountsFlipsOverlapsAndClipsUtilization)
   EXPECT_NEAR(clipped.Utilization, 0.5 - 0.125, 1e-12);
 }
 
+// EvaluateAtlas takes any parameterization: a triangle with an index out of range or a
+// non-finite corner (3D or uv) is not evaluated. It counts as flipped (it has no usable uv
+// area), gets infinite distortion, and is left out of every sum and of the overlap search,
+// which must not read past the arrays (the sanitizer build checks that).
+TEST(AtlasEvaluation, TrianglesWithBadIndicesOrNonFiniteCornersAreLeftOut)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  // Vertices 0-5 as in CountsFlipsOverlapsAndClipsUtilization; 6 has a NaN u, 7 an infinite u,
+  // 8 a NaN 3D point.
+  const double points[27] = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1, 0, 0, 0, 0, 0,
+    0, nan, 0, 0 };
+  const double uv[18] = { 0, 0, 0.5, 0, 0, 0.5, 0.1, 0.1, 0.6, 0.1, 0.1, 0.6, nan, 0.2, inf, 0.3,
+    0.05, 0.05 };
+  // Triangles 0 and 1 overlap. Then: an index past the vertices, a negative one, the NaN u, the
+  // infinite u, the NaN point; where their corners are usable, each overlaps triangle 0.
+  const txk::SeamIndex triangles[21] = { 0, 1, 2, 3, 4, 5, 0, 1, 99, -1, 1, 2, 6, 1, 2, 0, 7, 2,
+    8, 1, 2 };
+  const std::int32_t charts[7] = { 0, 1, 2, 3, 4, 5, 6 };
+  const txk::AtlasEvaluation eval = txk::EvaluateAtlas(9, points, uv, 7, triangles, charts);
+  EXPECT_EQ(eval.Flipped, 5);
+  EXPECT_EQ(eval.OverlappingPairs, 1);
+  EXPECT_EQ(eval.OverlappingCharts, 1);
+  for (int t = 2; t < 7; ++t)
+  {
+    EXPECT_TRUE(std::isinf(eval.Triangles[t].L2)) << t;
+  }
+  // Only triangles 0 and 1 count: each covers 0.125 of the square.
+  EXPECT_NEAR(eval.UVArea, 0.25, 1e-12);
+  EXPECT_NEAR(eval.Utilization, 0.25, 1e-12);
+  EXPECT_NEAR(eval.SurfaceArea, 1.0, 1e-12);
+  EXPECT_TRUE(std::isfinite(eval.L2) && std::isfinite(eval.Linf) && std::isfinite(eval.Area));
+}
+
 namespace
 {
 // An open prism of `sides` flat sides (a low-poly leg) along z, `rings` rows of quads long.

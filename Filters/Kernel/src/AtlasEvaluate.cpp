@@ -229,13 +229,21 @@ AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPo
   eval.Triangles.resize(n);
   std::vector<double> surface(n), flat(n), gammaMax(n), gammaMin(n);
   std::int32_t numCharts = 0;
+  // A triangle with an index out of range or a non-finite corner is not evaluated: no uv area
+  // (so it counts as flipped), infinite distortion, and no part in the sums or the overlaps.
+  std::vector<SeamIndex> usable; // the evaluated triangles' corners, for the overlap search
+  std::vector<SeamIndex> usableTriangle;
+  usable.reserve(3 * n);
+  usableTriangle.reserve(n);
   for (std::size_t t = 0; t < n; ++t)
   {
     const SeamIndex* tri = triangles + 3 * t;
     bool valid = true;
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < 3 && valid; ++k)
     {
-      valid = valid && tri[k] >= 0 && tri[k] < numberOfVertices;
+      valid = tri[k] >= 0 && tri[k] < numberOfVertices && std::isfinite(uv[2 * tri[k]]) &&
+        std::isfinite(uv[2 * tri[k] + 1]) && std::isfinite(vertexPoints[3 * tri[k]]) &&
+        std::isfinite(vertexPoints[3 * tri[k] + 1]) && std::isfinite(vertexPoints[3 * tri[k] + 2]);
     }
     if (chartOfTriangle)
     {
@@ -260,7 +268,14 @@ AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPo
     cross[1] = e1[2] * e2[0] - e1[0] * e2[2];
     cross[2] = e1[0] * e2[1] - e1[1] * e2[0];
     surface[t] = 0.5 * std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
+    if (!(std::isfinite(signedArea) && std::isfinite(surface[t])))
+    {
+      flat[t] = surface[t] = 0.0; // finite corners too far apart for their areas
+      continue;
+    }
     flat[t] = signedArea;
+    usable.insert(usable.end(), tri, tri + 3);
+    usableTriangle.push_back(static_cast<SeamIndex>(t));
     if (!(signedArea > 0.0))
     {
       continue;
@@ -357,11 +372,10 @@ AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPo
       chart.Area /= chart.SurfaceArea;
     }
   }
-  for (std::size_t t = 0; t < n; ++t)
+  for (const SeamIndex t : usableTriangle)
   {
     const SeamIndex* tri = triangles + 3 * t;
-    if (flat[t] == 0.0 || tri[0] < 0 || tri[1] < 0 || tri[2] < 0 || tri[0] >= numberOfVertices ||
-      tri[1] >= numberOfVertices || tri[2] >= numberOfVertices)
+    if (flat[t] == 0.0)
     {
       continue;
     }
@@ -374,7 +388,12 @@ AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPo
     eval.Utilization += inside ? std::abs(flat[t]) : atlas::ClippedArea(uv, tri);
   }
   std::vector<std::array<SeamIndex, 2>> pairs;
-  eval.OverlappingPairs = atlas::FindOverlaps(uv, numberOfTriangles, triangles, &pairs);
+  eval.OverlappingPairs = atlas::FindOverlaps(
+    uv, static_cast<SeamIndex>(usableTriangle.size()), usable.data(), &pairs);
+  for (auto& p : pairs)
+  {
+    p = { usableTriangle[p[0]], usableTriangle[p[1]] };
+  }
   if (chartOfTriangle)
   {
     std::vector<std::pair<std::int32_t, std::int32_t>> chartPairs;

@@ -283,7 +283,7 @@ struct AtlasEvaluation
   // Fraction of [0,1]^2 covered by uv triangles: their area clipped to the square (exact when
   // they do not overlap).
   double Utilization = 0.0;
-  SeamIndex Flipped = 0;            // uv triangles with signed area <= 0
+  SeamIndex Flipped = 0;            // uv triangles with signed area <= 0 (or not evaluated)
   SeamIndex OverlappingPairs = 0;   // pairs of uv triangles whose interiors intersect
   SeamIndex OverlappingCharts = 0;  // distinct chart pairs among them (a chart with itself counts)
 };
@@ -293,6 +293,8 @@ struct AtlasEvaluation
 // uniform grid over the uv bounding box (about one triangle per cell), then exact separating-axis
 // tests of the triangle pairs sharing a cell; triangles that only touch along an edge or at a
 // point do not overlap. Linear in the triangle count for meshes with a bounded triangle size.
+// A triangle with an index out of range or a non-finite 3D or uv corner is not evaluated: it
+// counts as flipped, gets +inf in its distortions and has no part in the sums and overlaps.
 AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPoints,
   const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,
   const std::int32_t* chartOfTriangle);
