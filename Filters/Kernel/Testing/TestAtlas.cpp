@@ -1228,6 +1228,24 @@ TEST(AtlasEvaluation, TrianglesWithBadIndicesOrNonFiniteCornersAreLeftOut)
   EXPECT_TRUE(std::isfinite(eval.L2) && std::isfinite(eval.Linf) && std::isfinite(eval.Area));
 }
 
+// Chart ids index AtlasEvaluation::Charts: an id past the triangle count (here the largest
+// int32) or negative counts as no chart, rather than sizing the array by it or writing past it.
+TEST(AtlasEvaluation, ChartIdsOutsideTheTriangleCountAreNoChart)
+{
+  const double points[18] = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1 };
+  const double uv[12] = { 0, 0, 0.5, 0, 0, 0.5, 0.6, 0.6, 0.9, 0.6, 0.6, 0.9 };
+  const txk::SeamIndex triangles[9] = { 0, 1, 2, 3, 4, 5, 0, 1, 2 };
+  const std::int32_t charts[3] = { 1, std::numeric_limits<std::int32_t>::max(), -5 };
+  const txk::AtlasEvaluation eval = txk::EvaluateAtlas(6, points, uv, 3, triangles, charts);
+  ASSERT_EQ(eval.Charts.size(), 2U);
+  EXPECT_EQ(eval.Charts[0].NumberOfTriangles, 0);
+  EXPECT_EQ(eval.Charts[1].NumberOfTriangles, 1);
+  EXPECT_NEAR(eval.Charts[1].UVArea, 0.125, 1e-12);
+  // Triangles 0 and 2 coincide: their ids still name the pair.
+  EXPECT_EQ(eval.OverlappingPairs, 1);
+  EXPECT_EQ(eval.OverlappingCharts, 1);
+}
+
 namespace
 {
 // An open prism of `sides` flat sides (a low-poly leg) along z, `rings` rows of quads long.

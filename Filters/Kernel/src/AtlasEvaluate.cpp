@@ -228,6 +228,12 @@ AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPo
   const auto n = static_cast<std::size_t>(std::max<SeamIndex>(0, numberOfTriangles));
   eval.Triangles.resize(n);
   std::vector<double> surface(n), flat(n), gammaMax(n), gammaMin(n);
+  // Chart ids index eval.Charts: one outside [0, numberOfTriangles) (more charts than triangles
+  // cannot be) counts as no chart, which bounds the memory by the input.
+  auto chartOf = [&](std::size_t t) -> std::int32_t {
+    const std::int32_t id = chartOfTriangle ? chartOfTriangle[t] : -1;
+    return id >= 0 && static_cast<std::size_t>(id) < n ? id : -1;
+  };
   std::int32_t numCharts = 0;
   // A triangle with an index out of range or a non-finite corner is not evaluated: no uv area
   // (so it counts as flipped), infinite distortion, and no part in the sums or the overlaps.
@@ -245,10 +251,7 @@ AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPo
         std::isfinite(uv[2 * tri[k] + 1]) && std::isfinite(vertexPoints[3 * tri[k]]) &&
         std::isfinite(vertexPoints[3 * tri[k] + 1]) && std::isfinite(vertexPoints[3 * tri[k] + 2]);
     }
-    if (chartOfTriangle)
-    {
-      numCharts = std::max(numCharts, chartOfTriangle[t] + 1);
-    }
+    numCharts = std::max(numCharts, chartOf(t) + 1);
     if (!valid)
     {
       flat[t] = 0.0;
@@ -319,8 +322,8 @@ AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPo
   for (std::size_t t = 0; t < n; ++t)
   {
     TriangleDistortion& d = eval.Triangles[t];
-    AtlasEvaluation::Chart* chart =
-      chartOfTriangle && chartOfTriangle[t] >= 0 ? &eval.Charts[chartOfTriangle[t]] : nullptr;
+    const std::int32_t id = chartOf(t);
+    AtlasEvaluation::Chart* chart = id >= 0 ? &eval.Charts[id] : nullptr;
     if (chart)
     {
       ++chart->NumberOfTriangles;
