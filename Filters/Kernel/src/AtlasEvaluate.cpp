@@ -273,7 +273,7 @@ AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPo
     surface[t] = 0.5 * std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
     if (!(std::isfinite(signedArea) && std::isfinite(surface[t])))
     {
-      flat[t] = surface[t] = 0.0; // finite corners too far apart for their areas
+      flat[t] = surface[t] = 0.0; // finite corners, but an area that overflows
       continue;
     }
     flat[t] = signedArea;

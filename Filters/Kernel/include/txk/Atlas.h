@@ -295,8 +295,8 @@ struct AtlasEvaluation
 // point do not overlap. Linear in the triangle count for meshes with a bounded triangle size.
 // A triangle with an index out of range or a non-finite 3D or uv corner is not evaluated: it
 // counts as flipped, gets +inf in its distortions and has no part in the sums and overlaps.
-// Charts has one entry per chart id up to the largest; an id outside [0, numberOfTriangles)
-// counts as no chart.
+// Charts has an entry for every id from 0 to the largest in [0, numberOfTriangles); an id
+// outside that range counts as no chart.
 AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPoints,
   const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,
   const std::int32_t* chartOfTriangle);
