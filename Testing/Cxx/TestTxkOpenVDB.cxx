@@ -137,6 +137,19 @@ void ExpectSameVoxels(vtkImageData* expected, vtkImageData* actual, double toler
   }
 }
 
+// A file's bytes, and a file written with them (damaged copies of good files).
+std::vector<char> ReadFileBytes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void WriteFileBytes(const std::string& path, const std::vector<char>& bytes)
+{
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
 // The largest difference between the image's first component over `extent` (its own, x fastest)
 // and the Pattern written as floats.
 double PatternMismatch(vtkImageData* image, const int extent[6])
@@ -720,11 +733,7 @@ TEST_F(OpenVDBTest, ADelayedLoadTableShorterThanTheTreeIsNotTrusted)
   auto image = MakeImage(extent);
   const std::string good = TempPath("full-table.vdb");
   ASSERT_TRUE(Write(image, good));
-  std::vector<char> bytes;
-  {
-    std::ifstream in(good, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  std::vector<char> bytes = ReadFileBytes(good);
   // After "__delayedload" and the value's byte count: the leaf count, the mask's compressed
   // bytes (0: raw), a mask byte per leaf, the sizes' compressed bytes (0: raw), a size per leaf.
   const std::string type = "__delayedload";
@@ -748,10 +757,7 @@ TEST_F(OpenVDBTest, ADelayedLoadTableShorterThanTheTreeIsNotTrusted)
   std::memcpy(&bytes[table + 9], &zero, 4);           // after its mask byte: raw sizes
   std::memcpy(&bytes[table + 13], first.data(), 8);   // its size
   const std::string cut = TempPath("short-table.vdb");
-  {
-    std::ofstream out(cut, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  }
+  WriteFileBytes(cut, bytes);
 
   TxkMessageCatcher catcher;
   vtkNew<vtkTxkOpenVDBReader> reader;
@@ -798,16 +804,8 @@ TEST_F(OpenVDBTest, BadFilesGiveOneErrorAndAnEmptyOutput)
   sphere->setName("sphere");
   const std::string good = TempPath("good.vdb");
   openvdb::io::File(good).write({ sphere });
-  std::vector<char> bytes;
-  {
-    std::ifstream in(good, std::ios::binary);
-    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  const std::vector<char> bytes = ReadFileBytes(good);
   ASSERT_GT(bytes.size(), 10000u);
-  const auto save = [](const std::string& path, const std::vector<char>& data) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(data.data(), static_cast<std::streamsize>(data.size()));
-  };
   std::vector<std::pair<std::string, std::vector<char>>> cases;
   cases.push_back({ "empty.vdb", {} });
   cases.push_back({ "garbage.vdb", std::vector<char>(4096, 'x') });
@@ -843,7 +841,7 @@ TEST_F(OpenVDBTest, BadFilesGiveOneErrorAndAnEmptyOutput)
   cases.push_back({ "singular-transform.vdb", singular });
   for (const auto& c : cases)
   {
-    save(TempPath(c.first), c.second);
+    WriteFileBytes(TempPath(c.first), c.second);
   }
   cases.push_back({ "missing.vdb", {} });
   std::remove(TempPath("missing.vdb").c_str());
