@@ -1997,6 +1997,112 @@ TEST(Atlas, SmallChartsAreAttachedToALargeNeighbour)
   EXPECT_GE(attached.TexelsPerUnit, apart.TexelsPerUnit);
 }
 
+// A 60-degree spherical cap (one chart) with a skirt hanging one row deep from 24 of the 80
+// edges of its rim (a chart of its own: it faces 90 degrees away from the cap's middle).
+Mesh CapWithSkirt()
+{
+  const Mesh sphere = UVSphere(40, 80);
+  Mesh mesh;
+  mesh.Points = sphere.Points;
+  for (std::size_t i = 0; i < sphere.Triangles.size(); i += 3)
+  {
+    bool inside = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      inside = inside && sphere.Points[3 * sphere.Triangles[i + k] + 2] >= 0.5;
+    }
+    if (inside)
+    {
+      mesh.AddTriangle(sphere.Triangles[i], sphere.Triangles[i + 1], sphere.Triangles[i + 2]);
+    }
+  }
+  // The rim: the points of the lowest ring kept, by angle.
+  double rimZ = 2.0;
+  for (std::size_t p = 0; p < mesh.Points.size() / 3; ++p)
+  {
+    if (mesh.Points[3 * p + 2] >= 0.5)
+    {
+      rimZ = std::min(rimZ, mesh.Points[3 * p + 2]);
+    }
+  }
+  std::vector<std::pair<double, txk::SeamIndex>> rim;
+  for (std::size_t p = 0; p < mesh.Points.size() / 3; ++p)
+  {
+    if (mesh.Points[3 * p + 2] == rimZ)
+    {
+      rim.emplace_back(std::atan2(mesh.Points[3 * p + 1], mesh.Points[3 * p]), static_cast<txk::SeamIndex>(p));
+    }
+  }
+  std::sort(rim.begin(), rim.end());
+  const int edges = 24;
+  std::vector<txk::SeamIndex> below;
+  for (int i = 0; i <= edges; ++i)
+  {
+    const double* p = &mesh.Points[3 * rim[i].second];
+    below.push_back(mesh.AddPoint(p[0], p[1], rimZ - 0.01));
+  }
+  for (int i = 0; i < edges; ++i)
+  {
+    mesh.AddTriangle(rim[i + 1].second, rim[i].second, below[i]);
+    mesh.AddTriangle(rim[i + 1].second, below[i], below[i + 1]);
+  }
+  return mesh;
+}
+
+// The uv area of triangles [first, last) over their surface area, relative to the whole atlas's:
+// 1 where they get the atlas's texel density.
+double RelativeDensity(const Mesh& mesh, const txk::AtlasResult& result, std::size_t first, std::size_t last)
+{
+  double uv[2] = { 0.0, 0.0 }, area[2] = { 0.0, 0.0 };
+  for (std::size_t t = 0; t < mesh.Triangles.size() / 3; ++t)
+  {
+    const int part = t >= first && t < last ? 1 : 0;
+    const double* a = &result.UV[2 * result.Triangles[3 * t]];
+    const double* b = &result.UV[2 * result.Triangles[3 * t + 1]];
+    const double* c = &result.UV[2 * result.Triangles[3 * t + 2]];
+    uv[part] += 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
+    const double* p = &mesh.Points[3 * mesh.Triangles[3 * t]];
+    const double* q = &mesh.Points[3 * mesh.Triangles[3 * t + 1]];
+    const double* r = &mesh.Points[3 * mesh.Triangles[3 * t + 2]];
+    const double e[3] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
+    const double f[3] = { r[0] - p[0], r[1] - p[1], r[2] - p[2] };
+    const double n[3] = { e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0] };
+    area[part] += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
+  return (uv[1] / area[1]) / ((uv[0] + uv[1]) / (area[0] + area[1]));
+}
+
+// An attached chart keeps the atlas's texel density within the merge limit. The cap's conformal
+// map widens its rim, and the skirt, mapped with the rim points held, would grow with it: L2
+// stretch 0.876 (stretch measures shrinking, and passes any limit) but grown 1.142 times along
+// (measured), 1.30 times in area. Within MergeMaxStretch 1.04 it stays a chart of its own, at
+// the atlas's density (without the growth bound it was attached, at 1.30 times the density);
+// with 1.15 the growth is allowed and it is attached.
+TEST(Atlas, AttachedChartsDoNotGrow)
+{
+  const Mesh mesh = CapWithSkirt();
+  const std::size_t numTriangles = mesh.Triangles.size() / 3, firstSkirt = numTriangles - 48;
+  txk::AtlasOptions options;
+  options.MaxNormalDeviationDegrees = 80.0;
+  options.Resolution = 256;
+  options.MipLevels = 4; // gutters worth saving
+  const txk::AtlasResult apart = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, apart);
+  EXPECT_EQ(apart.NumberOfCharts, 2);
+  EXPECT_EQ(apart.Attached, 0);
+  EXPECT_NEAR(RelativeDensity(mesh, apart, firstSkirt, numTriangles), 1.0, 0.01);
+  options.MergeMaxStretch = 1.15;
+  const txk::AtlasResult attached = txk::ComputeAtlas(mesh.View(), options);
+  ExpectValidAtlas(mesh, attached);
+  EXPECT_EQ(attached.NumberOfCharts, 1);
+  EXPECT_EQ(attached.Attached, 1);
+  const double grown = RelativeDensity(mesh, attached, firstSkirt, numTriangles);
+  EXPECT_GT(grown, 1.25);
+  EXPECT_LT(grown, 1.15 * 1.15);
+  std::printf("skirt: apart at density %.4f; attached (MergeMaxStretch 1.15) at %.4f\n",
+    RelativeDensity(mesh, apart, firstSkirt, numTriangles), grown);
+}
+
 // Where wider normal limits do not reach MaxCharts, charts merge, the smallest first, whatever
 // the gutters cost, while each union is a disk that flattens without flips and within
 // MaxChartStretch. Six flat rings of 4 charts each (the widest limits change nothing: measured,

@@ -29,8 +29,15 @@ constexpr int AttachRounds = 3;
 // edges and no other point (two disks joined along one boundary arc make a disk), and the
 // attached triangles are neither flipped nor overlapping (each other or the neighbour's: a
 // hashed grid per neighbour finds the triangles near them), with an L2 stretch of at most
-// MergeMaxStretch (and MaxChartStretch) and an Linf of at most MergeMaxLinf among them; the
-// union stays within MaxChartTriangles and MaxChartArea (ChartLimits).
+// MergeMaxStretch (and MaxChartStretch) and an Linf of at most MergeMaxLinf among them, and
+// grown by no more than that L2 (TriangleStretch::GrowthSquared); the union stays within
+// MaxChartTriangles and MaxChartArea (ChartLimits). The growth bound is needed because the
+// small chart takes the neighbour's scale along the held arc: where the neighbour's map widens
+// that arc, the small chart grows, which the stretch does not see (it falls below 1) but which
+// spends texels and, once the atlas's common scale is set, raises every chart's stretch.
+// Measured without it: pieces passing the stretch check grown up to 2.4 times in area on the
+// benchmark's meshes, and a bumpy sphere (MergeMaxStretch 100, MaxChartStretch 1.2) whose
+// charts measured L2 up to 1.64.
 class ChartAttacher
 {
 public:
@@ -487,7 +494,7 @@ private:
   bool Check(const std::vector<SeamIndex>& small, const FlatChart& large, std::size_t b)
   {
     const std::vector<double>& uv = large.UV;
-    double weightedL2 = 0.0, area = 0.0;
+    double weightedL2 = 0.0, weightedGrowth = 0.0, area = 0.0;
     const double maxLinfSquared = this->Options.MergeMaxLinf * this->Options.MergeMaxLinf;
     for (std::size_t i = 0; i < small.size(); ++i)
     {
@@ -506,10 +513,11 @@ private:
         return false;
       }
       weightedL2 += element.Area * stretch.L2Squared;
+      weightedGrowth += element.Area * stretch.GrowthSquared;
       area += element.Area;
     }
     const double maxL2 = MergeStretchLimit(this->Options);
-    if (!(weightedL2 <= area * maxL2 * maxL2))
+    if (!(weightedL2 <= area * maxL2 * maxL2 && weightedGrowth <= area * maxL2 * maxL2))
     {
       return false;
     }

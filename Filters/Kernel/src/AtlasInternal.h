@@ -153,10 +153,12 @@ inline void ConformalElementMatrix(const Element& element, double q[6][6])
 // Sander et al.'s stretch of a triangle's flattening, from the Jacobian J of surface to uv
 // (element gradients times the corners' uv) with singular values s1 >= s2 (those of uv to
 // surface are their inverses): L2^2 = (s1^2 + s2^2) / (2 det^2) and Linf^2 = 1 / s2^2. Both are
-// infinite for a flipped or empty triangle.
+// infinite for a flipped or empty triangle. They measure shrinking only (a triangle grown k
+// times has L2 1 / k); GrowthSquared = (s1^2 + s2^2) / 2, the same measure of J itself, is
+// the growth (k^2 there, infinite too for a flipped or empty triangle).
 struct TriangleStretch
 {
-  double L2Squared, LinfSquared;
+  double L2Squared, LinfSquared, GrowthSquared;
 };
 inline TriangleStretch StretchOfTriangle(const Element& element, const double u[3], const double v[3])
 {
@@ -173,12 +175,12 @@ inline TriangleStretch StretchOfTriangle(const Element& element, const double u[
   if (!(det > 0.0))
   {
     const double inf = std::numeric_limits<double>::infinity();
-    return { inf, inf };
+    return { inf, inf, inf };
   }
   // s2^2 = det^2 / s1^2, with s1^2 the larger root of s^4 - F s^2 + det^2 (no cancellation).
   const double larger =
     0.5 * (frobenius + std::sqrt(std::max(0.0, frobenius * frobenius - 4.0 * det * det)));
-  return { frobenius / (2.0 * det * det), larger / (det * det) };
+  return { frobenius / (2.0 * det * det), larger / (det * det), 0.5 * frobenius };
 }
 
 // One flattened chart: its local vertices (the input points they copy), local triangles and uv

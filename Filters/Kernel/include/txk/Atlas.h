@@ -54,7 +54,9 @@
 //     they share held, costing as much as the small chart (not the union). An attachment is
 //     kept when the two share one run of edges and no other point (the union is a disk), the
 //     attached triangles are neither flipped nor overlapping (each other or the neighbour's),
-//     their L2 stretch is at most MergeMaxStretch and each Linf at most MergeMaxLinf, and (for a
+//     their L2 stretch is at most MergeMaxStretch and each Linf at most MergeMaxLinf, the same
+//     L2 of the map itself bounds how much they grow (growing is not stretch, but an attached
+//     chart grown where the neighbour's map widens the shared arc spends texels), and (for a
 //     union of at most 500 triangles) the union's rectangle costs less than the two apart
 //     (AtlasResult::Attached counts them). On the ch2 MRI isosurface this left 8,007 charts
 //     of 17,305 and doubled the texture used (14.0% -> 28.0% at 1024^2).
