@@ -2,6 +2,7 @@
 add_library(txkKernel
   src/Atlas.cpp
   src/AtlasAttach.cpp
+  src/AtlasConformal.cpp
   src/AtlasEvaluate.cpp
   src/AtlasPack.cpp
   src/BoxMapping.cpp

@@ -1047,14 +1047,16 @@ TEST(Atlas, ChartsStretchedPastTheLimitAreSplit)
 }
 
 // Merges with limits far above MaxChartStretch (MergeMaxStretch 100) stay within it, as every
-// merged chart is a flattened chart: on a bumpy sphere the largest merged chart's L2 is 1.38
-// without MaxChartStretch and within 1.2 with it (1.38 again without the cap on the merges).
+// merged or attached chart is held to it: on a bumpy sphere the largest chart's L2 is 1.71 to
+// 2.37 without MaxChartStretch and 1.08 to 1.13 with 1.2 (measured). The merges on this
+// symmetric sphere choose between charts of equal cost, so the rounding picks which: the bumps
+// are large enough for the loose merges to pass 1.2 whichever are picked.
 TEST(Atlas, MergesStayWithinTheChartStretchLimit)
 {
-  const Mesh mesh = UVSphere(24, 48, 0.1);
+  const Mesh mesh = UVSphere(24, 48, 0.15);
   txk::AtlasOptions options;
   options.Resolution = 128;
-  options.MaxNormalDeviationDegrees = 25.0;
+  options.MaxNormalDeviationDegrees = 30.0;
   options.MergeMaxStretch = 100.0;
   options.MergeMaxLinf = 1000.0;
   options.MaxChartStretch = 0.0;
@@ -1749,10 +1751,10 @@ TEST(Atlas, ProgressCanStopTheAtlas)
   ExpectSameAtlas(quiet, txk::ComputeAtlas(mesh.View(), options));
 }
 
-TEST(Atlas, RigidRefinementTradesAnglesForAreas)
+// The triangles of a unit UV sphere (40 rings, 80 segments) at z >= 0.5: a cap of 60 degrees
+// (its points are the whole sphere's; those outside are unreferenced).
+Mesh SphericalCap()
 {
-  // A spherical cap of 60 degrees, one chart: no flattening keeps both angles and areas; the
-  // conformal map keeps angles, the rigid refinement moves toward keeping lengths.
   const Mesh sphere = UVSphere(40, 80);
   Mesh cap;
   cap.Points = sphere.Points;
@@ -1768,6 +1770,14 @@ TEST(Atlas, RigidRefinementTradesAnglesForAreas)
       cap.AddTriangle(sphere.Triangles[i], sphere.Triangles[i + 1], sphere.Triangles[i + 2]);
     }
   }
+  return cap;
+}
+
+TEST(Atlas, RigidRefinementTradesAnglesForAreas)
+{
+  // A spherical cap of 60 degrees, one chart: no flattening keeps both angles and areas; the
+  // conformal map keeps angles, the rigid refinement moves toward keeping lengths.
+  const Mesh cap = SphericalCap();
   txk::AtlasOptions options;
   options.MaxNormalDeviationDegrees = 80.0;
   const txk::AtlasResult conformal = txk::ComputeAtlas(cap.View(), options);
@@ -2001,21 +2011,7 @@ TEST(Atlas, SmallChartsAreAttachedToALargeNeighbour)
 // edges of its rim (a chart of its own: it faces 90 degrees away from the cap's middle).
 Mesh CapWithSkirt()
 {
-  const Mesh sphere = UVSphere(40, 80);
-  Mesh mesh;
-  mesh.Points = sphere.Points;
-  for (std::size_t i = 0; i < sphere.Triangles.size(); i += 3)
-  {
-    bool inside = true;
-    for (int k = 0; k < 3; ++k)
-    {
-      inside = inside && sphere.Points[3 * sphere.Triangles[i + k] + 2] >= 0.5;
-    }
-    if (inside)
-    {
-      mesh.AddTriangle(sphere.Triangles[i], sphere.Triangles[i + 1], sphere.Triangles[i + 2]);
-    }
-  }
+  Mesh mesh = SphericalCap();
   // The rim: the points of the lowest ring kept, by angle.
   double rimZ = 2.0;
   for (std::size_t p = 0; p < mesh.Points.size() / 3; ++p)

@@ -13,6 +13,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <cstdint>
 #include <iterator>
 #include <limits>
@@ -30,7 +31,7 @@ namespace
 {
 
 using atlas::CleanMesh;
-using atlas::ConformalElementMatrix;
+using atlas::ConformalSystem;
 using atlas::CountSharedEdges;
 using atlas::Element;
 using atlas::FlatElementOf;
@@ -708,7 +709,7 @@ public:
   }
 
   // Least-squares conformal map with two far-apart boundary points pinned. False when the
-  // factorization fails.
+  // factorization fails or gives a value that is not finite.
   bool Conformal(const std::vector<SeamIndex>& chart, std::vector<double>& uv)
   {
     const auto numLocal = static_cast<std::int32_t>(this->Points.size());
@@ -738,69 +739,39 @@ public:
     }
     const double span =
       glm::length(this->Clean.Point(this->Points[pinB]) - this->Clean.Point(this->Points[pinA]));
-    // Unknowns u_i = 2i, v_i = 2i + 1; the pinned ones are moved to the right-hand side.
-    std::vector<std::int32_t> column(2 * static_cast<std::size_t>(numLocal));
+    // One complex unknown u + i v per point but the pinned ones, which the system moves to
+    // the right-hand side.
+    std::vector<std::int32_t> unknownOf(static_cast<std::size_t>(numLocal));
     std::int32_t numFree = 0;
     for (std::int32_t i = 0; i < numLocal; ++i)
     {
-      const bool pinned = i == pinA || i == pinB;
-      column[2 * i] = pinned ? -1 : numFree++;
-      column[2 * i + 1] = pinned ? -1 : numFree++;
+      unknownOf[i] = i == pinA || i == pinB ? -1 : numFree++;
     }
-    std::vector<double> pinnedValue(2 * static_cast<std::size_t>(numLocal), 0.0);
-    pinnedValue[2 * pinB] = span;
-    std::vector<Eigen::Triplet<double>> triplets;
-    triplets.reserve(chart.size() * 36);
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(numFree);
+    auto pinnedValue = [&](std::int32_t i) { return i == pinB ? span : 0.0; };
+    this->Lscm.Reset(numFree);
     for (std::size_t i = 0; i < chart.size(); ++i)
     {
-      double q[6][6];
-      ConformalElementMatrix(this->FlatElement(chart, i), q);
-      std::int32_t unknown[6];
+      std::int32_t unknown[3];
+      std::complex<double> held[3];
       for (int j = 0; j < 3; ++j)
       {
-        unknown[2 * j] = 2 * this->Triangles[i][j];
-        unknown[2 * j + 1] = 2 * this->Triangles[i][j] + 1;
+        const std::int32_t point = this->Triangles[i][j];
+        unknown[j] = unknownOf[point];
+        held[j] = pinnedValue(point);
       }
-      for (int r = 0; r < 6; ++r)
-      {
-        const std::int32_t cr = column[unknown[r]];
-        if (cr < 0)
-        {
-          continue;
-        }
-        for (int c = 0; c < 6; ++c)
-        {
-          const std::int32_t cc = column[unknown[c]];
-          if (cc >= 0)
-          {
-            triplets.emplace_back(cr, cc, q[r][c]);
-          }
-          else
-          {
-            rhs[cr] -= q[r][c] * pinnedValue[unknown[c]];
-          }
-        }
-      }
+      this->Lscm.Add(this->FlatElement(chart, i), unknown, held);
     }
-    Eigen::SparseMatrix<double> matrix(numFree, numFree);
-    matrix.setFromTriplets(triplets.begin(), triplets.end());
-    triplets = {};
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
-    solver.compute(matrix);
-    if (solver.info() != Eigen::Success)
-    {
-      return false;
-    }
-    const Eigen::VectorXd solution = solver.solve(rhs);
-    if (solver.info() != Eigen::Success)
+    if (!this->Lscm.Solve(this->LscmSolution))
     {
       return false;
     }
     uv.resize(2 * static_cast<std::size_t>(numLocal));
-    for (std::size_t k = 0; k < uv.size(); ++k)
+    for (std::int32_t i = 0; i < numLocal; ++i)
     {
-      uv[k] = column[k] >= 0 ? solution[column[k]] : pinnedValue[k];
+      const std::complex<double> f =
+        unknownOf[i] >= 0 ? this->LscmSolution[unknownOf[i]] : pinnedValue(i);
+      uv[2 * i] = f.real();
+      uv[2 * i + 1] = f.imag();
     }
     return true;
   }
@@ -1023,6 +994,8 @@ public:
   std::vector<SeamIndex> Points;                       // local -> input point
   std::vector<std::array<std::int32_t, 3>> Triangles; // local triangles, chart order
   std::vector<std::int32_t> BoundaryPoints;            // local, one per boundary half-edge
+  ConformalSystem Lscm;                                // Conformal's system and solution,
+  std::vector<std::complex<double>> LscmSolution;      // whose memory charts reuse
 };
 
 // The texel density (texels per surface unit) of an atlas of that resolution filled to 70%.

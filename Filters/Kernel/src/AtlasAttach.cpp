@@ -1,10 +1,6 @@
 // Small charts attached to a neighbour by extending its map (AttachSmallCharts, AtlasInternal.h).
 #include "AtlasInternal.h"
 
-#include <Eigen/Cholesky>
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
-
 #include <numeric>
 #include <unordered_map>
 
@@ -410,81 +406,35 @@ private:
   }
 
   // The conformal map of the small chart's triangles for the free points (local indices from
-  // firstNew on in uv), the held ones fixed: a small sparse least-squares system.
+  // firstNew on in uv), the held ones fixed: a small least-squares system.
   bool Solve(const std::vector<SeamIndex>& small, std::vector<double>& uv, std::int32_t firstNew)
   {
-    const auto numFree = static_cast<Eigen::Index>(2 * this->Free.size());
+    const auto numFree = static_cast<std::int32_t>(this->Free.size());
     if (numFree == 0)
     {
       return true;
     }
-    this->Triplets.clear();
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(numFree);
+    this->Lscm.Reset(numFree);
     for (std::size_t i = 0; i < small.size(); ++i)
     {
-      double q[6][6];
-      ConformalElementMatrix(this->Elements[i], q);
-      Eigen::Index column[6];
+      std::int32_t unknown[3];
+      std::complex<double> held[3];
       for (int j = 0; j < 3; ++j)
       {
         const std::int32_t local = this->Corners[i][j];
-        column[2 * j] = local >= firstNew ? 2 * (local - firstNew) : -1;
-        column[2 * j + 1] = local >= firstNew ? 2 * (local - firstNew) + 1 : -1;
+        unknown[j] = local >= firstNew ? local - firstNew : -1;
+        held[j] = { uv[2 * local], uv[2 * local + 1] };
       }
-      for (int r = 0; r < 6; ++r)
-      {
-        if (column[r] < 0)
-        {
-          continue;
-        }
-        for (int c = 0; c < 6; ++c)
-        {
-          if (column[c] >= 0)
-          {
-            this->Triplets.emplace_back(column[r], column[c], q[r][c]);
-          }
-          else
-          {
-            rhs[column[r]] -= q[r][c] * uv[2 * this->Corners[i][c / 2] + c % 2];
-          }
-        }
-      }
+      this->Lscm.Add(this->Elements[i], unknown, held);
     }
-    // Most small charts have a handful of free points: a dense factorization is cheaper there
-    // than the sparse one's ordering and analysis.
-    Eigen::VectorXd solution;
-    if (numFree <= 64)
+    if (!this->Lscm.Solve(this->LscmSolution))
     {
-      Eigen::MatrixXd matrix = Eigen::MatrixXd::Zero(numFree, numFree);
-      for (const auto& entry : this->Triplets)
-      {
-        matrix(entry.row(), entry.col()) += entry.value();
-      }
-      const Eigen::LLT<Eigen::MatrixXd> solver(matrix);
-      if (solver.info() != Eigen::Success)
-      {
-        return false;
-      }
-      solution = solver.solve(rhs);
+      return false;
     }
-    else
+    for (std::int32_t k = 0; k < numFree; ++k)
     {
-      Eigen::SparseMatrix<double> matrix(numFree, numFree);
-      matrix.setFromTriplets(this->Triplets.begin(), this->Triplets.end());
-      const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(matrix);
-      if (solver.info() != Eigen::Success)
-      {
-        return false;
-      }
-      solution = solver.solve(rhs);
-    }
-    for (Eigen::Index k = 0; k < numFree; ++k)
-    {
-      if (!std::isfinite(solution[k]))
-      {
-        return false;
-      }
-      uv[2 * static_cast<std::size_t>(firstNew) + k] = solution[k];
+      uv[2 * static_cast<std::size_t>(firstNew + k)] = this->LscmSolution[k].real();
+      uv[2 * static_cast<std::size_t>(firstNew + k) + 1] = this->LscmSolution[k].imag();
     }
     return true;
   }
@@ -607,7 +557,8 @@ private:
   std::vector<Element> Elements;                        // and in their own planes
   std::vector<int> Degree;
   std::vector<char> Walked;
-  std::vector<Eigen::Triplet<double>> Triplets;
+  ConformalSystem Lscm; // Solve's system and solution, whose memory attaches reuse
+  std::vector<std::complex<double>> LscmSolution;
   std::vector<std::array<double, 4>> Boxes; // the small chart's triangles' uv boxes
   std::vector<std::int32_t> Everyone;       // 0 .. the neighbour's triangle count
 };
