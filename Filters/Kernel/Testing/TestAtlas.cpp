@@ -2068,13 +2068,13 @@ double RelativeDensity(const Mesh& mesh, const txk::AtlasResult& result, std::si
   return (uv[1] / area[1]) / ((uv[0] + uv[1]) / (area[0] + area[1]));
 }
 
-// An attached chart keeps the atlas's texel density within the merge limit. The cap's conformal
-// map widens its rim, and the skirt, mapped with the rim points held, would grow with it: L2
-// stretch 0.876 (stretch measures shrinking, and passes any limit) but grown 1.142 times along
-// (measured), 1.30 times in area. Within MergeMaxStretch 1.04 it stays a chart of its own, at
-// the atlas's density (without the growth bound it was attached, at 1.30 times the density);
-// with 1.15 the growth is allowed and it is attached.
-TEST(Atlas, AttachedChartsDoNotGrow)
+// An attached chart grows by no more than MaxChartStretch. The cap's conformal map widens its
+// rim, and the skirt, mapped with the rim points held, grows with it: L2 stretch 0.876 (stretch
+// measures shrinking, and passes the merges' 1.04) but grown 1.142 times along (the same L2 of
+// the surface-to-uv map; measured), 1.30 times in area. With MaxChartStretch 1.1 it stays a
+// chart of its own, at the atlas's texel density; with 1.15 it is attached (before the growth
+// bound it was attached under any MaxChartStretch).
+TEST(Atlas, AttachedChartsGrowWithinMaxChartStretch)
 {
   const Mesh mesh = CapWithSkirt();
   const std::size_t numTriangles = mesh.Triangles.size() / 3, firstSkirt = numTriangles - 48;
@@ -2082,12 +2082,13 @@ TEST(Atlas, AttachedChartsDoNotGrow)
   options.MaxNormalDeviationDegrees = 80.0;
   options.Resolution = 256;
   options.MipLevels = 4; // gutters worth saving
+  options.MaxChartStretch = 1.1;
   const txk::AtlasResult apart = txk::ComputeAtlas(mesh.View(), options);
   ExpectValidAtlas(mesh, apart);
   EXPECT_EQ(apart.NumberOfCharts, 2);
   EXPECT_EQ(apart.Attached, 0);
   EXPECT_NEAR(RelativeDensity(mesh, apart, firstSkirt, numTriangles), 1.0, 0.01);
-  options.MergeMaxStretch = 1.15;
+  options.MaxChartStretch = 1.15;
   const txk::AtlasResult attached = txk::ComputeAtlas(mesh.View(), options);
   ExpectValidAtlas(mesh, attached);
   EXPECT_EQ(attached.NumberOfCharts, 1);
@@ -2095,7 +2096,7 @@ TEST(Atlas, AttachedChartsDoNotGrow)
   const double grown = RelativeDensity(mesh, attached, firstSkirt, numTriangles);
   EXPECT_GT(grown, 1.25);
   EXPECT_LT(grown, 1.15 * 1.15);
-  std::printf("skirt: apart at density %.4f; attached (MergeMaxStretch 1.15) at %.4f\n",
+  std::printf("skirt: apart at density %.4f (MaxChartStretch 1.1); attached at %.4f (1.15)\n",
     RelativeDensity(mesh, apart, firstSkirt, numTriangles), grown);
 }
 

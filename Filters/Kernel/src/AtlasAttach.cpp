@@ -26,14 +26,17 @@ constexpr int AttachRounds = 3;
 // attached triangles are neither flipped nor overlapping (each other or the neighbour's: a
 // hashed grid per neighbour finds the triangles near them), with an L2 stretch of at most
 // MergeMaxStretch (and MaxChartStretch) and an Linf of at most MergeMaxLinf among them, and
-// grown by no more than that L2 (TriangleStretch::GrowthSquared); the union stays within
-// MaxChartTriangles and MaxChartArea (ChartLimits). The growth bound is needed because the
-// small chart takes the neighbour's scale along the held arc: where the neighbour's map widens
-// that arc, the small chart grows, which the stretch does not see (it falls below 1) but which
-// spends texels and, once the atlas's common scale is set, raises every chart's stretch.
-// Measured without it: pieces passing the stretch check grown up to 2.4 times in area on the
-// benchmark's meshes, and a bumpy sphere (MergeMaxStretch 100, MaxChartStretch 1.2) whose
-// charts measured L2 up to 1.64.
+// grown by no more than MaxChartStretch (TriangleStretch::GrowthSquared); the union stays within
+// MaxChartTriangles and MaxChartArea (ChartLimits). The small chart takes the neighbour's scale
+// along the held arc, so where the neighbour's map widens that arc the small chart grows, which
+// the stretch does not see (it falls below 1). Growing loses no detail, and the union's packing
+// cost already counts the texels it spends, but past a limit it breaks the common texel density
+// and, once the atlas's common scale is set, raises every other chart's stretch: without it a
+// bumpy sphere (MergeMaxStretch 100, MaxChartStretch 1.2) had charts at L2 up to 1.64. The limit
+// is MaxChartStretch rather than the merges' 1.04 because small pieces saved from gutters pay
+// for some growth: measured with the growth held to 1.04, 1.2, 1.5 (MaxChartStretch's default)
+// and unbounded, the ch2 isosurface kept 9,648, 8,295, 8,058 and 8,006 charts at 0.782, 0.821,
+// 0.825 and 0.826 texels per unit, and the spider's texel density stayed within 0.6%.
 class ChartAttacher
 {
 public:
@@ -467,7 +470,10 @@ private:
       area += element.Area;
     }
     const double maxL2 = MergeStretchLimit(this->Options);
-    if (!(weightedL2 <= area * maxL2 * maxL2 && weightedGrowth <= area * maxL2 * maxL2))
+    const double maxGrowth = this->Options.MaxChartStretch > 0.0
+      ? this->Options.MaxChartStretch
+      : std::numeric_limits<double>::infinity();
+    if (!(weightedL2 <= area * maxL2 * maxL2 && weightedGrowth <= area * maxGrowth * maxGrowth))
     {
       return false;
     }

@@ -55,8 +55,8 @@
 //     kept when the two share one run of edges and no other point (the union is a disk), the
 //     attached triangles are neither flipped nor overlapping (each other or the neighbour's),
 //     their L2 stretch is at most MergeMaxStretch and each Linf at most MergeMaxLinf, the same
-//     L2 of the map itself bounds how much they grow (growing is not stretch, but an attached
-//     chart grown where the neighbour's map widens the shared arc spends texels), and (for a
+//     L2 of the map itself (how much they grow where the neighbour's map widens the shared arc)
+//     is at most MaxChartStretch, and (for a
 //     union of at most 500 triangles) the union's rectangle costs less than the two apart
 //     (AtlasResult::Attached counts them). On the ch2 MRI isosurface this left 8,007 charts
 //     of 17,305 and doubled the texture used (14.0% -> 28.0% at 1024^2).
@@ -224,7 +224,8 @@ struct AtlasOptions
   int RigidIterations = 0;
   // > 0 (at least 1): a flattened chart whose L2 stretch is larger (its conformal map shrank
   // parts of it, as it does on charts far from flat) is split in two like a chart that is not a
-  // disk, and its pieces flattened again; 0: no limit.
+  // disk, and its pieces flattened again; merged charts keep within it, and small charts
+  // attached to a neighbour grow by no more (the same L2 of the surface-to-uv map); 0: no limit.
   double MaxChartStretch = 1.5;
   // How to spread the flattening of charts over threads (step 5; e.g. vtkSMPTools::For, one
   // chart per task), and the packings of two chart sets compared (step 6: tighter and looser
