@@ -63,7 +63,7 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Largest L2 stretch of a flattened chart (0: no limit, else at least 1): a
           chart stretched further, as charts far from flat are, is split in two and its pieces
-          flattened again.</Documentation>
+          flattened again; a small chart attached to a neighbour grows by no more.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MergeCharts" command="SetMergeCharts" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

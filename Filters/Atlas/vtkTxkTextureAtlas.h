@@ -13,7 +13,7 @@
  *  - every chart is a topological disk (charts that are not are split);
  *  - few small charts where their gutters cost much: flattened neighbours are merged, and
  *    charts of up to 128 triangles are attached to a larger neighbour by extending its map over
- *    them, within the same stretch limits (a noisy MRI isosurface: 17,305 -> 8,007 charts;
+ *    them, within the same stretch limits (a noisy MRI isosurface: 17,311 -> 8,058 charts;
  *    see txk/Atlas.h, step 5);
  *  - no flipped triangle: a chart whose conformal map flips or overlaps itself is projected to
  *    its plane when that is clean, and split otherwise; RigidIterations > 0 refines the
@@ -138,7 +138,8 @@ public:
   /// Largest L2 stretch of a flattened chart (1.5; 0: no limit, else at least 1): a chart
   /// stretched further (a conformal map shrinks parts of a chart far from flat, as charts grown
   /// with a wide normal limit or for MaxCharts are) is split in two and its pieces flattened
-  /// again.
+  /// again; a small chart attached to a neighbour grows by no more (where the neighbour's map
+  /// widens their shared edges).
   vtkSetMacro(MaxChartStretch, double);
   vtkGetMacro(MaxChartStretch, double);
   ///@}

@@ -14,7 +14,8 @@ namespace
 // Rounds of attachments, and AttachMaxTriangles (AtlasInternal.h): measured on the ch2
 // isosurface (17,305 charts without attaching), one round of 64 or 256 triangles left 9,102 or
 // 7,974 charts; three rounds of 128 or 256 left 8,007 (28.0% of the texture used, area
-// distortion 1.069) or 7,497 (30.2%, 1.098, and a quarter longer).
+// distortion 1.069) or 7,497 (30.2%, 1.098, and a quarter longer); before the growth bound
+// below, which leaves 8,058.
 constexpr int AttachRounds = 3;
 
 // Attaches small flattened charts to a neighbour by extending the neighbour's map over them

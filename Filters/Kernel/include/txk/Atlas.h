@@ -58,8 +58,8 @@
 //     L2 of the map itself (how much they grow where the neighbour's map widens the shared arc)
 //     is at most MaxChartStretch, and (for a
 //     union of at most 500 triangles) the union's rectangle costs less than the two apart
-//     (AtlasResult::Attached counts them). On the ch2 MRI isosurface this left 8,007 charts
-//     of 17,305 and doubled the texture used (14.0% -> 28.0% at 1024^2).
+//     (AtlasResult::Attached counts them). On the ch2 MRI isosurface this left 8,058 charts
+//     of 17,311 and doubled the texture used (14.1% -> 27.9% at 1024^2).
 //     Both chart sets, merged and not, get a quick packing estimate on
 //     the coarsest working grid (on finer ones while neither set packs there: so many charts
 //     that each one's smallest mask, a whole coarse cell, fills the grid), and the merged one
@@ -189,9 +189,9 @@ struct AtlasOptions
   // 200,000 (FlatMerges counts these merges too). Each connected piece keeps a chart at least,
   // a closed one two. The Wuson with 100: 100 charts, L2 1.038; with 30: 69 (it has 51 pieces),
   // L2 1.25. Each try flattens and merges the mesh again: the ch2 isosurface with 2000 took
-  // 45-57 s instead of 12 (3,464 charts instead of 8,007, utilization 41.2% instead of 28.0%, L2
-  // 1.137): the merges' budget runs out first (3 times the budget gave 3,243 charts and 49.6%
-  // in 68 s).
+  // 43-57 s instead of 10-14 (3,476 charts instead of 8,058, utilization 41.3% instead of 27.9%,
+  // L2 1.137): the merges' budget runs out first (3 times the budget gave 3,243 charts and 49.6%
+  // in 68 s, measured before the growth bound on attached charts).
   SeamIndex MaxCharts = 0;
   double CompactnessWeight = 1.0; // weight of the compactness term in the growth cost
   double BoundaryWeight = 0.25;   // reward per edge a candidate shares with the chart
