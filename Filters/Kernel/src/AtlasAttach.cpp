@@ -298,20 +298,20 @@ private:
     std::unordered_map<std::uint64_t, std::vector<std::int32_t>> Cells;
     std::vector<std::int32_t> Large;
 
-    bool Spans(const double box[4]) const
+    bool Spans(const PlaneBox& box) const
     {
-      return (std::floor(box[2] / this->Cell) - std::floor(box[0] / this->Cell) + 1.0) *
-        (std::floor(box[3] / this->Cell) - std::floor(box[1] / this->Cell) + 1.0) >
+      return (std::floor(box.MaxU / this->Cell) - std::floor(box.MinU / this->Cell) + 1.0) *
+        (std::floor(box.MaxV / this->Cell) - std::floor(box.MinV / this->Cell) + 1.0) >
         MaxCells;
     }
 
     template <typename Visit>
-    bool ForCells(const double box[4], Visit&& visit) const
+    bool ForCells(const PlaneBox& box, Visit&& visit) const
     {
-      const auto x0 = static_cast<std::int64_t>(std::floor(box[0] / this->Cell));
-      const auto y0 = static_cast<std::int64_t>(std::floor(box[1] / this->Cell));
-      const auto x1 = static_cast<std::int64_t>(std::floor(box[2] / this->Cell));
-      const auto y1 = static_cast<std::int64_t>(std::floor(box[3] / this->Cell));
+      const auto x0 = static_cast<std::int64_t>(std::floor(box.MinU / this->Cell));
+      const auto y0 = static_cast<std::int64_t>(std::floor(box.MinV / this->Cell));
+      const auto x1 = static_cast<std::int64_t>(std::floor(box.MaxU / this->Cell));
+      const auto y1 = static_cast<std::int64_t>(std::floor(box.MaxV / this->Cell));
       for (std::int64_t x = x0; x <= x1; ++x)
       {
         for (std::int64_t y = y0; y <= y1; ++y)
@@ -327,18 +327,9 @@ private:
       return true;
     }
 
-    static void Box(const std::vector<double>& uv, const std::array<std::int32_t, 3>& tri, double box[4])
-    {
-      box[0] = std::min({ uv[2 * tri[0]], uv[2 * tri[1]], uv[2 * tri[2]] });
-      box[1] = std::min({ uv[2 * tri[0] + 1], uv[2 * tri[1] + 1], uv[2 * tri[2] + 1] });
-      box[2] = std::max({ uv[2 * tri[0]], uv[2 * tri[1]], uv[2 * tri[2]] });
-      box[3] = std::max({ uv[2 * tri[0] + 1], uv[2 * tri[1] + 1], uv[2 * tri[2] + 1] });
-    }
-
     void Add(const std::vector<double>& uv, const std::array<std::int32_t, 3>& tri, std::int32_t index)
     {
-      double box[4];
-      Box(uv, tri, box);
+      const PlaneBox box = TriangleBox(uv.data(), tri.data());
       if (this->Spans(box))
       {
         this->Large.push_back(index);
@@ -495,18 +486,14 @@ private:
     // Boxes first: most pairs are far apart.
     SeamIndex first[3], second[3];
     this->Boxes.resize(small.size());
-    auto apart = [](const std::array<double, 4>& x, const std::array<double, 4>& y) {
-      return x[2] <= y[0] || y[2] <= x[0] || x[3] <= y[1] || y[3] <= x[1];
-    };
     for (std::size_t i = 0; i < small.size(); ++i)
     {
-      std::array<double, 4>& box = this->Boxes[i];
-      Grid::Box(uv, this->Corners[i], box.data());
+      const PlaneBox& box = this->Boxes[i] = TriangleBox(uv.data(), this->Corners[i].data());
       std::copy(this->Corners[i].begin(), this->Corners[i].end(), first);
       for (std::size_t j = 0; j < i; ++j)
       {
         std::copy(this->Corners[j].begin(), this->Corners[j].end(), second);
-        if (!apart(box, this->Boxes[j]) && InteriorsIntersect(uv.data(), first, second))
+        if (!box.Apart(this->Boxes[j]) && InteriorsIntersect(uv.data(), first, second))
         {
           return false;
         }
@@ -514,10 +501,9 @@ private:
       auto clearOf = [&](const std::vector<std::int32_t>& others) {
         for (const std::int32_t other : others)
         {
-          std::array<double, 4> otherBox;
-          Grid::Box(uv, large.Triangles[other], otherBox.data());
+          const PlaneBox otherBox = TriangleBox(uv.data(), large.Triangles[other].data());
           std::copy(large.Triangles[other].begin(), large.Triangles[other].end(), second);
-          if (!apart(box, otherBox) && InteriorsIntersect(uv.data(), first, second))
+          if (!box.Apart(otherBox) && InteriorsIntersect(uv.data(), first, second))
           {
             return false;
           }
@@ -525,7 +511,7 @@ private:
         return true;
       };
       bool clear = clearOf(grid.Large);
-      if (clear && grid.Spans(box.data()))
+      if (clear && grid.Spans(box))
       {
         this->Everyone.resize(large.Triangles.size());
         std::iota(this->Everyone.begin(), this->Everyone.end(), 0);
@@ -533,7 +519,7 @@ private:
       }
       else if (clear)
       {
-        clear = grid.ForCells(box.data(), [&](std::uint64_t key) {
+        clear = grid.ForCells(box, [&](std::uint64_t key) {
           const auto cell = grid.Cells.find(key);
           return cell == grid.Cells.end() || clearOf(cell->second);
         });
@@ -566,7 +552,7 @@ private:
   std::vector<char> Walked;
   ConformalSystem Lscm; // Solve's system and solution, whose memory attaches reuse
   std::vector<std::complex<double>> LscmSolution;
-  std::vector<std::array<double, 4>> Boxes; // the small chart's triangles' uv boxes
+  std::vector<PlaneBox> Boxes; // the small chart's triangles' uv boxes
   std::vector<std::int32_t> Everyone;       // 0 .. the neighbour's triangle count
 };
 

@@ -18,16 +18,6 @@ namespace atlas
 namespace
 {
 
-PlaneBox TriangleBox(const double* uv, const SeamIndex* tri)
-{
-  PlaneBox box;
-  for (int k = 0; k < 3; ++k)
-  {
-    box.Add(uv[2 * tri[k]], uv[2 * tri[k] + 1]);
-  }
-  return box;
-}
-
 // Area of a triangle clipped to the unit square (Sutherland-Hodgman on 4 sides).
 double ClippedArea(const double* uv, const SeamIndex* tri)
 {
@@ -192,7 +182,7 @@ SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const Seam
           const SeamIndex b = members[j];
           const PlaneBox& ba = boxes[a];
           const PlaneBox& bb = boxes[b];
-          if (ba.MaxU <= bb.MinU || bb.MaxU <= ba.MinU || ba.MaxV <= bb.MinV || bb.MaxV <= ba.MinV)
+          if (ba.Apart(bb))
           {
             continue;
           }

@@ -46,7 +46,25 @@ struct PlaneBox
   }
   double Width() const { return this->MaxU - this->MinU; }
   double Height() const { return this->MaxV - this->MinV; }
+  // No interior point in common (boxes that only touch are apart).
+  bool Apart(const PlaneBox& other) const
+  {
+    return this->MaxU <= other.MinU || other.MaxU <= this->MinU || this->MaxV <= other.MinV ||
+      other.MaxV <= this->MinV;
+  }
 };
+
+// The box around a triangle's uv corners (uv: 2 per vertex; tri: 3 vertex indices).
+template <typename Index>
+PlaneBox TriangleBox(const double* uv, const Index* tri)
+{
+  PlaneBox box;
+  for (int k = 0; k < 3; ++k)
+  {
+    box.Add(uv[2 * tri[k]], uv[2 * tri[k] + 1]);
+  }
+  return box;
+}
 
 // The kept triangles with their geometry and neighbours across their edges.
 struct CleanMesh
