@@ -2045,27 +2045,23 @@ Mesh CapWithSkirt()
   return mesh;
 }
 
-// The uv area of triangles [first, last) over their surface area, relative to the whole atlas's:
-// 1 where they get the atlas's texel density.
-double RelativeDensity(const Mesh& mesh, const txk::AtlasResult& result, std::size_t first, std::size_t last)
+// The uv area of the triangles from `first` on over their surface area, relative to the whole
+// atlas's: 1 where they get the atlas's texel density. EvaluateAtlas sums the areas, with those
+// triangles as chart 1 and the others as chart 0.
+double RelativeDensity(const Mesh& mesh, const txk::AtlasResult& result, std::size_t first)
 {
-  double uv[2] = { 0.0, 0.0 }, area[2] = { 0.0, 0.0 };
-  for (std::size_t t = 0; t < mesh.Triangles.size() / 3; ++t)
+  std::vector<double> points;
+  for (const txk::SeamIndex source : result.VertexSource)
   {
-    const int part = t >= first && t < last ? 1 : 0;
-    const double* a = &result.UV[2 * result.Triangles[3 * t]];
-    const double* b = &result.UV[2 * result.Triangles[3 * t + 1]];
-    const double* c = &result.UV[2 * result.Triangles[3 * t + 2]];
-    uv[part] += 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
-    const double* p = &mesh.Points[3 * mesh.Triangles[3 * t]];
-    const double* q = &mesh.Points[3 * mesh.Triangles[3 * t + 1]];
-    const double* r = &mesh.Points[3 * mesh.Triangles[3 * t + 2]];
-    const double e[3] = { q[0] - p[0], q[1] - p[1], q[2] - p[2] };
-    const double f[3] = { r[0] - p[0], r[1] - p[1], r[2] - p[2] };
-    const double n[3] = { e[1] * f[2] - e[2] * f[1], e[2] * f[0] - e[0] * f[2], e[0] * f[1] - e[1] * f[0] };
-    area[part] += 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    points.insert(points.end(), &mesh.Points[3 * source], &mesh.Points[3 * source] + 3);
   }
-  return (uv[1] / area[1]) / ((uv[0] + uv[1]) / (area[0] + area[1]));
+  const std::size_t numTriangles = mesh.Triangles.size() / 3;
+  std::vector<std::int32_t> part(numTriangles, 0);
+  std::fill(part.begin() + static_cast<std::ptrdiff_t>(first), part.end(), 1);
+  const txk::AtlasEvaluation e = txk::EvaluateAtlas(static_cast<txk::SeamIndex>(result.VertexSource.size()),
+    points.data(), result.UV.data(), static_cast<txk::SeamIndex>(numTriangles), result.Triangles.data(),
+    part.data());
+  return (e.Charts[1].UVArea / e.Charts[1].SurfaceArea) / (e.UVArea / e.SurfaceArea);
 }
 
 // An attached chart grows by no more than MaxChartStretch. The cap's conformal map widens its
@@ -2087,17 +2083,18 @@ TEST(Atlas, AttachedChartsGrowWithinMaxChartStretch)
   ExpectValidAtlas(mesh, apart);
   EXPECT_EQ(apart.NumberOfCharts, 2);
   EXPECT_EQ(apart.Attached, 0);
-  EXPECT_NEAR(RelativeDensity(mesh, apart, firstSkirt, numTriangles), 1.0, 0.01);
+  const double apartDensity = RelativeDensity(mesh, apart, firstSkirt);
+  EXPECT_NEAR(apartDensity, 1.0, 0.01);
   options.MaxChartStretch = 1.15;
   const txk::AtlasResult attached = txk::ComputeAtlas(mesh.View(), options);
   ExpectValidAtlas(mesh, attached);
   EXPECT_EQ(attached.NumberOfCharts, 1);
   EXPECT_EQ(attached.Attached, 1);
-  const double grown = RelativeDensity(mesh, attached, firstSkirt, numTriangles);
+  const double grown = RelativeDensity(mesh, attached, firstSkirt);
   EXPECT_GT(grown, 1.25);
   EXPECT_LT(grown, 1.15 * 1.15);
   std::printf("skirt: apart at density %.4f (MaxChartStretch 1.1); attached at %.4f (1.15)\n",
-    RelativeDensity(mesh, apart, firstSkirt, numTriangles), grown);
+    apartDensity, grown);
 }
 
 // Where wider normal limits do not reach MaxCharts, charts merge, the smallest first, whatever
