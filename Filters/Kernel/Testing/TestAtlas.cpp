@@ -2078,19 +2078,20 @@ TEST(Atlas, AttachedChartsGrowWithinMaxChartStretch)
   options.MaxNormalDeviationDegrees = 80.0;
   options.Resolution = 256;
   options.MipLevels = 4; // gutters worth saving
-  options.MaxChartStretch = 1.1;
-  const txk::AtlasResult apart = txk::ComputeAtlas(mesh.View(), options);
-  ExpectValidAtlas(mesh, apart);
-  EXPECT_EQ(apart.NumberOfCharts, 2);
-  EXPECT_EQ(apart.Attached, 0);
-  const double apartDensity = RelativeDensity(mesh, apart, firstSkirt);
+  // The atlas under one MaxChartStretch, checked for its chart and attachment counts; returns
+  // the skirt's relative density.
+  auto skirtDensity = [&](double maxChartStretch, int charts, int attachments) {
+    SCOPED_TRACE(testing::Message() << "MaxChartStretch " << maxChartStretch);
+    options.MaxChartStretch = maxChartStretch;
+    const txk::AtlasResult result = txk::ComputeAtlas(mesh.View(), options);
+    ExpectValidAtlas(mesh, result);
+    EXPECT_EQ(result.NumberOfCharts, charts);
+    EXPECT_EQ(result.Attached, attachments);
+    return RelativeDensity(mesh, result, firstSkirt);
+  };
+  const double apartDensity = skirtDensity(1.1, 2, 0);
   EXPECT_NEAR(apartDensity, 1.0, 0.01);
-  options.MaxChartStretch = 1.15;
-  const txk::AtlasResult attached = txk::ComputeAtlas(mesh.View(), options);
-  ExpectValidAtlas(mesh, attached);
-  EXPECT_EQ(attached.NumberOfCharts, 1);
-  EXPECT_EQ(attached.Attached, 1);
-  const double grown = RelativeDensity(mesh, attached, firstSkirt);
+  const double grown = skirtDensity(1.15, 1, 1);
   EXPECT_GT(grown, 1.25);
   EXPECT_LT(grown, 1.15 * 1.15);
   std::printf("skirt: apart at density %.4f (MaxChartStretch 1.1); attached at %.4f (1.15)\n",
