@@ -1230,6 +1230,80 @@ TEST(AtlasEvaluation, TrianglesWithBadIndicesOrNonFiniteCornersAreLeftOut)
   EXPECT_TRUE(std::isfinite(eval.L2) && std::isfinite(eval.Linf) && std::isfinite(eval.Area));
 }
 
+// The distortions depend on the triangle's shape, not on where it is: far from the origin, in
+// 3D or in uv, they equal those of the same triangle moved to the origin. (The copy is exact:
+// the differences of nearby doubles are. Computed from the corners instead of the edges, the
+// conformal distortion at 1e12 was 0.4% off.)
+TEST(AtlasEvaluation, FarFromTheOriginMeasuresAsAtTheOrigin)
+{
+  const double shape[9] = { 0.1234567, 0.2345678, 0.3456789, 0.1434567, 0.2355678, 0.3476789,
+    0.1244567, 0.2545678, 0.3406789 };
+  const double shapeUV[6] = { 0.1113, 0.2117, 0.1339, 0.2151, 0.1171, 0.2397 };
+  const txk::SeamIndex tri[3] = { 0, 1, 2 };
+  for (const double offset : { 1e4, 1e8, 1e12 })
+  {
+    for (const double uvOffset : { 0.0, 1e7 })
+    {
+      double points[9], uv[6], movedPoints[9], movedUV[6];
+      for (int i = 0; i < 9; ++i)
+      {
+        points[i] = shape[i] + offset * (1.0 + 0.1 * (i % 3));
+      }
+      for (int i = 0; i < 6; ++i)
+      {
+        uv[i] = shapeUV[i] + uvOffset;
+      }
+      for (int i = 0; i < 9; ++i)
+      {
+        movedPoints[i] = points[i] - points[i % 3];
+      }
+      for (int i = 0; i < 6; ++i)
+      {
+        movedUV[i] = uv[i] - uv[i % 2];
+      }
+      SCOPED_TRACE("3D offset " + std::to_string(offset) + ", uv offset " + std::to_string(uvOffset));
+      const txk::AtlasEvaluation far = txk::EvaluateAtlas(3, points, uv, 1, tri, nullptr);
+      const txk::AtlasEvaluation moved =
+        txk::EvaluateAtlas(3, movedPoints, movedUV, 1, tri, nullptr);
+      ASSERT_EQ(far.Flipped, 0);
+      ASSERT_GT(moved.Conformal, 1.01); // a distorted triangle: the comparison means something
+      EXPECT_NEAR(far.L2, moved.L2, 1e-12 * moved.L2);
+      EXPECT_NEAR(far.Linf, moved.Linf, 1e-12 * moved.Linf);
+      EXPECT_NEAR(far.Conformal, moved.Conformal, 1e-12 * moved.Conformal);
+      EXPECT_NEAR(far.Area, moved.Area, 1e-12);
+    }
+  }
+}
+
+// Finite corners near both ends of the double range: the overlap search's grid spans a box wider
+// than the range (it crashed, asking for a grid of a NaN size), and a triangle whose own uv
+// extent overflows, though its area does not, is not evaluated, like one whose area overflows.
+TEST(AtlasEvaluation, CornersNearTheEndOfTheDoubleRange)
+{
+  const double far = 1.5e308, thin = 1e294; // thin: about 50 ulps at far
+  // Triangle 0 (vertices 0-2) and 1 (3-5) overlap near the origin; 2 (6-8) and 3 (9-11) are
+  // slivers near +far and -far; 4 (0, 12, 13) reaches from -far to +far with an area of 2e8.
+  const double uv[28] = { 0, 0, 0.5, 0, 0, 0.5, 0.1, 0.1, 0.6, 0.1, 0.1, 0.6, far, 0, far + thin, 0,
+    far, 1, -far - thin, 0, -far, 0, -far, 1, far, 1e-300, -far, 2e-300 };
+  const double points[42] = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1, 0, 0, 0, 1, 0, 0,
+    0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 1, 0, 1, 1 };
+  const txk::SeamIndex triangles[15] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 0, 12, 13 };
+  const std::int32_t charts[5] = { 0, 1, 2, 3, 4 };
+  const txk::AtlasEvaluation eval = txk::EvaluateAtlas(14, points, uv, 5, triangles, charts);
+  // Triangle 4 alone is left out; the slivers are evaluated, each with about thin / 2 of uv area
+  // (far + thin rounds to a multiple of 2^971).
+  EXPECT_EQ(eval.Flipped, 1);
+  EXPECT_TRUE(std::isinf(eval.Triangles[4].L2));
+  ASSERT_EQ(eval.Charts.size(), 5U);
+  EXPECT_NEAR(eval.Charts[2].UVArea, 0.5 * thin, 0.02 * thin);
+  EXPECT_NEAR(eval.Charts[3].UVArea, 0.5 * thin, 0.02 * thin);
+  EXPECT_EQ(eval.Charts[4].UVArea, 0.0);
+  EXPECT_EQ(eval.OverlappingPairs, 1);
+  EXPECT_EQ(eval.OverlappingCharts, 1);
+  // The slivers lie outside the square: only triangles 0 and 1 cover it, 0.125 each.
+  EXPECT_NEAR(eval.Utilization, 0.25, 1e-12);
+}
+
 // Chart ids index AtlasEvaluation::Charts: an id past the triangle count (here the largest
 // int32) or negative counts as no chart, rather than sizing the array by it or writing past it.
 TEST(AtlasEvaluation, ChartIdsOutsideTheTriangleCountAreNoChart)

@@ -64,12 +64,31 @@ double ClippedArea(const double* uv, const SeamIndex* tri)
 bool InteriorsIntersect(const double* uv, const SeamIndex* a, const SeamIndex* b)
 {
   double pa[3][2], pb[3][2];
+  double largest = 0.0;
   for (int k = 0; k < 3; ++k)
   {
     pa[k][0] = uv[2 * a[k]];
     pa[k][1] = uv[2 * a[k] + 1];
     pb[k][0] = uv[2 * b[k]];
     pb[k][1] = uv[2 * b[k] + 1];
+    largest = std::max({ largest, std::abs(pa[k][0]), std::abs(pa[k][1]), std::abs(pb[k][0]),
+      std::abs(pb[k][1]) });
+  }
+  // Corners near the end of the double range: the projections below (corner times edge) would
+  // overflow. Scaling by a power of two changes no comparison (it is exact, but for corners
+  // 2^-1000 times smaller than the largest, which round to 0 beside it anyway).
+  if (largest > 0x1p500)
+  {
+    int exponent = 0;
+    std::frexp(largest, &exponent);
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int axis = 0; axis < 2; ++axis)
+      {
+        pa[k][axis] = std::ldexp(pa[k][axis], -exponent);
+        pb[k][axis] = std::ldexp(pb[k][axis], -exponent);
+      }
+    }
   }
   const double(*tris[2])[2] = { pa, pb };
   for (int which = 0; which < 2; ++which)
@@ -127,20 +146,24 @@ SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const Seam
   {
     return 0;
   }
-  // Cells about the size of a mean triangle box; at most ~4 cells per triangle overall.
-  const double width = std::max(all.Width(), 1e-300);
-  const double height = std::max(all.Height(), 1e-300);
-  double cell = std::sqrt(std::max(boxArea / numberOfTriangles, 1e-300));
+  // Cells about the size of a mean triangle box; at most ~4 cells per triangle overall. In half
+  // uv units: finite uvs near both ends of the double range make a box wider than the range,
+  // but not half as wide. (Which grid it is changes no count: each pair is tested once.)
+  const double width = std::max(0.5 * all.MaxU - 0.5 * all.MinU, 1e-300);
+  const double height = std::max(0.5 * all.MaxV - 0.5 * all.MinV, 1e-300);
+  double cell = std::sqrt(std::max(0.25 * boxArea / numberOfTriangles, 1e-300));
   const double maxCells = 4.0 * static_cast<double>(numberOfTriangles) + 16.0;
   cell = std::max(cell, std::sqrt(width * height / maxCells));
   const auto nx = static_cast<SeamIndex>(std::clamp(std::ceil(width / cell), 1.0, maxCells));
   const auto ny = static_cast<SeamIndex>(std::clamp(std::ceil(height / cell), 1.0, maxCells));
-  auto cellX = [&](double x) {
-    return std::clamp(static_cast<SeamIndex>((x - all.MinU) / cell), SeamIndex{ 0 }, nx - 1);
+  // Clamped before the conversion: a cell index from an infinite cell size is 0, never a cast
+  // of a value out of range.
+  auto cellOf = [cell](double at, double from, SeamIndex cells) {
+    const double index = std::floor((0.5 * at - 0.5 * from) / cell);
+    return static_cast<SeamIndex>(std::clamp(index, 0.0, static_cast<double>(cells - 1)));
   };
-  auto cellY = [&](double y) {
-    return std::clamp(static_cast<SeamIndex>((y - all.MinV) / cell), SeamIndex{ 0 }, ny - 1);
-  };
+  auto cellX = [&](double x) { return cellOf(x, all.MinU, nx); };
+  auto cellY = [&](double y) { return cellOf(y, all.MinV, ny); };
   std::vector<SeamIndex> start(static_cast<std::size_t>(nx * ny + 1), 0);
   for (SeamIndex t = 0; t < numberOfTriangles; ++t)
   {
@@ -251,6 +274,11 @@ AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPo
     const double s[3] = { uv[2 * tri[0]], uv[2 * tri[1]], uv[2 * tri[2]] };
     const double r[3] = { uv[2 * tri[0] + 1], uv[2 * tri[1] + 1], uv[2 * tri[2] + 1] };
     const double signedArea = 0.5 * ((s[1] - s[0]) * (r[2] - r[0]) - (s[2] - s[0]) * (r[1] - r[0]));
+    // Finite corners whose uv extent overflows (near both ends of the double range): no
+    // difference of two corners could be trusted.
+    const bool extentFinite =
+      std::isfinite(std::max({ s[0], s[1], s[2] }) - std::min({ s[0], s[1], s[2] })) &&
+      std::isfinite(std::max({ r[0], r[1], r[2] }) - std::min({ r[0], r[1], r[2] }));
     double e1[3], e2[3], cross[3];
     for (int k = 0; k < 3; ++k)
     {
@@ -261,9 +289,9 @@ AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPo
     cross[1] = e1[2] * e2[0] - e1[0] * e2[2];
     cross[2] = e1[0] * e2[1] - e1[1] * e2[0];
     surface[t] = 0.5 * std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
-    if (!(std::isfinite(signedArea) && std::isfinite(surface[t])))
+    if (!(extentFinite && std::isfinite(signedArea) && std::isfinite(surface[t])))
     {
-      flat[t] = surface[t] = 0.0; // finite corners, but an area that overflows
+      flat[t] = surface[t] = 0.0; // finite corners, but an extent or an area that overflows
       continue;
     }
     flat[t] = signedArea;
@@ -273,14 +301,14 @@ AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPo
     {
       continue;
     }
-    // Partial derivatives of the surface point with respect to s and t (Sander et al.).
+    // Partial derivatives of the surface point with respect to s and t (Sander et al.), from
+    // the edge vectors: the corners themselves would cancel far from the origin (a triangle
+    // 1e10 away lost four digits of its conformal distortion).
     double ds[3], dt[3];
     for (int k = 0; k < 3; ++k)
     {
-      ds[k] = (q[0][k] * (r[1] - r[2]) + q[1][k] * (r[2] - r[0]) + q[2][k] * (r[0] - r[1])) /
-        (2.0 * signedArea);
-      dt[k] = (q[0][k] * (s[2] - s[1]) + q[1][k] * (s[0] - s[2]) + q[2][k] * (s[1] - s[0])) /
-        (2.0 * signedArea);
+      ds[k] = (e1[k] * (r[2] - r[0]) - e2[k] * (r[1] - r[0])) / (2.0 * signedArea);
+      dt[k] = (e2[k] * (s[1] - s[0]) - e1[k] * (s[2] - s[0])) / (2.0 * signedArea);
     }
     const double a = ds[0] * ds[0] + ds[1] * ds[1] + ds[2] * ds[2];
     const double b = ds[0] * dt[0] + ds[1] * dt[1] + ds[2] * dt[2];

@@ -296,8 +296,10 @@ struct AtlasEvaluation
 // uniform grid over the uv bounding box (about one triangle per cell), then exact separating-axis
 // tests of the triangle pairs sharing a cell; triangles that only touch along an edge or at a
 // point do not overlap. Linear in the triangle count for meshes with a bounded triangle size.
-// A triangle with an index out of range or a non-finite 3D or uv corner is not evaluated: it
-// counts as flipped, gets +inf in its distortions and has no part in the sums and overlaps.
+// A triangle with an index out of range, a non-finite 3D or uv corner, or a uv extent or an
+// area that overflows the double range is not evaluated: it counts as flipped, gets +inf in its
+// distortions and has no part in the sums and overlaps. The distortions come from the edge
+// vectors, so a triangle far from the origin measures as its copy at the origin does.
 // Charts has an entry for every id from 0 to the largest in [0, numberOfTriangles); an id
 // outside that range counts as no chart.
 AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPoints,
