@@ -294,6 +294,51 @@ TEST(Atlas, FarFromOriginSquareKeepsItsShape)
   EXPECT_NEAR(result.Evaluation.L2, 1.0, 1e-6);
 }
 
+// A mesh far from unit size is scaled by a power of two first (exact): at 2^400 or 2^-400 (about
+// 1e+-120, where squared cross products of edges overflow or vanish and the mesh had "no
+// triangle with an area") its atlas is, bit for bit, that of the mesh at the size it is scaled
+// to (extent in [1/2, 1)), with the texel density and surface areas back in its own units. A
+// mesh at 1e-150 (not a power of two) gets an atlas as good.
+TEST(Atlas, MeshesFarFromUnitSizeAreScaledExactly)
+{
+  const Mesh sphere = UVSphere(16, 32, 0.05); // extent 2.1: kept as it is
+  auto scaled = [&sphere](double factor) {
+    Mesh mesh = sphere;
+    for (double& x : mesh.Points)
+    {
+      x *= factor;
+    }
+    return mesh;
+  };
+  // The extent 2.1 x 2^-2 is in [1/2, 1): the size the others are scaled to.
+  const Mesh reference = scaled(0x1p-2);
+  const txk::AtlasResult expected = txk::ComputeAtlas(reference.View());
+  ExpectValidAtlas(reference, expected);
+  for (const int exponent : { 400, -400 })
+  {
+    SCOPED_TRACE("2^" + std::to_string(exponent));
+    const Mesh mesh = scaled(std::ldexp(1.0, exponent));
+    const txk::AtlasResult result = txk::ComputeAtlas(mesh.View());
+    ExpectValidAtlas(mesh, result);
+    EXPECT_EQ(result.UV, expected.UV);
+    EXPECT_EQ(result.ChartOfTriangle, expected.ChartOfTriangle);
+    EXPECT_EQ(result.Evaluation.L2, expected.Evaluation.L2);
+    // Lengths are 2^(exponent + 2) times the reference's, areas the square of that.
+    EXPECT_EQ(result.TexelsPerUnit, std::ldexp(expected.TexelsPerUnit, -(exponent + 2)));
+    EXPECT_EQ(result.Evaluation.SurfaceArea,
+      std::ldexp(expected.Evaluation.SurfaceArea, 2 * (exponent + 2)));
+    ASSERT_EQ(result.Evaluation.Charts.size(), expected.Evaluation.Charts.size());
+    EXPECT_EQ(result.Evaluation.Charts[0].SurfaceArea,
+      std::ldexp(expected.Evaluation.Charts[0].SurfaceArea, 2 * (exponent + 2)));
+  }
+  const Mesh tiny = scaled(1e-150);
+  const txk::AtlasResult result = txk::ComputeAtlas(tiny.View());
+  ExpectValidAtlas(tiny, result);
+  EXPECT_LT(result.Evaluation.L2, 1.1);
+  EXPECT_GT(result.Evaluation.Utilization, 0.6);
+  EXPECT_NEAR(result.Evaluation.SurfaceArea / (4.0 * Pi * 1e-300), 1.0, 0.05);
+}
+
 TEST(Atlas, CubeGivesSixUndistortedCharts)
 {
   const Mesh mesh = Cube(4);

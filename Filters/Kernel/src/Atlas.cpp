@@ -1784,11 +1784,99 @@ double AtlasGutterTexels(const AtlasOptions& options)
   return std::ldexp(1.0, std::clamp(options.MipLevels, 0, 10));
 }
 
+namespace
+{
+
+bool MeshArraysValid(const AtlasMesh& mesh)
+{
+  return mesh.NumberOfPoints >= 0 && mesh.NumberOfTriangles >= 0 &&
+    (mesh.NumberOfPoints == 0 || mesh.Points) && (mesh.NumberOfTriangles == 0 || mesh.Triangles);
+}
+
+// Meshes far from unit size: a squared cross product of two edges grows with the fourth power
+// of the size, so from about 1e+-77 on the areas and normals under- or overflow (the Wuson at
+// 1e-100 or 1e100 had "no triangle with an area"). Such a mesh is scaled by the power of two
+// that brings the extent of the points its triangles use into [1/2, 1): exact, so its atlas is
+// that of the mesh at that size. Returns that exponent, or 0 for extents in [2^-32, 2^32]
+// (every mesh of ordinary units keeps its points as they are).
+int NormalizingExponent(const AtlasMesh& mesh)
+{
+  double low[3], high[3];
+  std::fill(low, low + 3, std::numeric_limits<double>::infinity());
+  std::fill(high, high + 3, -std::numeric_limits<double>::infinity());
+  for (SeamIndex i = 0; i < 3 * mesh.NumberOfTriangles; ++i)
+  {
+    const SeamIndex p = mesh.Triangles[i];
+    if (p < 0 || p >= mesh.NumberOfPoints)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const double x = mesh.Points[3 * p + k];
+      if (std::isfinite(x))
+      {
+        low[k] = std::min(low[k], x);
+        high[k] = std::max(high[k], x);
+      }
+    }
+  }
+  // In halves: the extent of finite coordinates may pass the double range.
+  double halfExtent = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (low[k] <= high[k])
+    {
+      halfExtent = std::max(halfExtent, 0.5 * high[k] - 0.5 * low[k]);
+    }
+  }
+  if (!(halfExtent > 0.0) || (halfExtent >= 0x1p-33 && halfExtent <= 0x1p31))
+  {
+    return 0;
+  }
+  int exponent = 0;
+  std::frexp(halfExtent, &exponent); // halfExtent in [2^(exponent-1), 2^exponent)
+  return -(exponent + 1);
+}
+
+AtlasResult ComputeAtlasAtUnitScale(const AtlasMesh& mesh, const AtlasOptions& options);
+
+} // namespace
+
 AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
 {
+  const int exponent = MeshArraysValid(mesh) ? NormalizingExponent(mesh) : 0;
+  if (exponent == 0)
+  {
+    return ComputeAtlasAtUnitScale(mesh, options);
+  }
+  std::vector<double> points(mesh.Points, mesh.Points + 3 * mesh.NumberOfPoints);
+  for (double& x : points)
+  {
+    x = std::ldexp(x, exponent);
+  }
+  AtlasMesh scaled = mesh;
+  scaled.Points = points.data();
+  AtlasOptions scaledOptions = options;
+  scaledOptions.MaxChartArea = std::ldexp(options.MaxChartArea, 2 * exponent);
+  AtlasResult result = ComputeAtlasAtUnitScale(scaled, scaledOptions);
+  // Back to the mesh's units: lengths scale by 2^exponent, areas by its square.
+  result.TexelsPerUnit = std::ldexp(result.TexelsPerUnit, exponent);
+  result.Evaluation.SurfaceArea = std::ldexp(result.Evaluation.SurfaceArea, -2 * exponent);
+  for (AtlasEvaluation::Chart& chart : result.Evaluation.Charts)
+  {
+    chart.SurfaceArea = std::ldexp(chart.SurfaceArea, -2 * exponent);
+  }
+  return result;
+}
+
+namespace
+{
+
+AtlasResult ComputeAtlasAtUnitScale(const AtlasMesh& mesh, const AtlasOptions& options)
+{
   AtlasResult result;
-  if (mesh.NumberOfPoints < 0 || mesh.NumberOfTriangles < 0 ||
-    (mesh.NumberOfPoints > 0 && !mesh.Points) || (mesh.NumberOfTriangles > 0 && !mesh.Triangles))
+  if (!MeshArraysValid(mesh))
   {
     result.Error = "the mesh has negative sizes or missing arrays";
     return result;
@@ -2167,5 +2255,7 @@ AtlasResult ComputeAtlas(const AtlasMesh& mesh, const AtlasOptions& options)
   result.Success = true;
   return result;
 }
+
+} // namespace
 
 } // namespace txk

@@ -6,7 +6,11 @@
 //     merged into the first of them. Triangles with an index out of range, a repeated index, a
 //     non-finite point or no area (relative to their longest edge; merged corners have none)
 //     are dropped, as are repeats of a triangle already seen (same three points in any order).
-//     Points no kept triangle uses are ignored.
+//     Points no kept triangle uses are ignored. A mesh whose triangles' points span less than
+//     2^-32 or more than 2^32 is first scaled by the power of two that brings that extent into
+//     [1/2, 1) (exact; MaxChartArea with it, TexelsPerUnit and the surface areas back in the
+//     mesh's units): squared cross products of edges would under- or overflow from about
+//     1e+-77 on.
 //  2. Adjacency. Two kept triangles are neighbours across an edge when exactly two triangles use
 //     the edge and run along it in opposite directions. Every other edge (used once, by three or
 //     more triangles, or by two with opposite orientations) is a cut: charts never cross it.
@@ -299,7 +303,9 @@ struct AtlasEvaluation
 // A triangle with an index out of range, a non-finite 3D or uv corner, or a uv extent or an
 // area that overflows the double range is not evaluated: it counts as flipped, gets +inf in its
 // distortions and has no part in the sums and overlaps. The distortions come from the edge
-// vectors, so a triangle far from the origin measures as its copy at the origin does.
+// vectors, so a triangle far from the origin measures as its copy at the origin does. It
+// computes in the units given: 3D edges and uv triangles beyond about 1e+-75 in size under- or
+// overflow their squared cross products (ComputeAtlas scales such meshes first, see step 1).
 // Charts has an entry for every id from 0 to the largest in [0, numberOfTriangles); an id
 // outside that range counts as no chart.
 AtlasEvaluation EvaluateAtlas(SeamIndex numberOfVertices, const double* vertexPoints,
