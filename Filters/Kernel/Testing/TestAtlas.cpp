@@ -1320,6 +1320,36 @@ TEST(AtlasEvaluation, FarFromTheOriginMeasuresAsAtTheOrigin)
   }
 }
 
+// Overlaps are found as deep far from the origin as near it: the touching tolerance is relative
+// to the triangles' size, not to their distance from the origin (at uv 1e7 overlaps 1e-2 deep
+// were taken for touching). Triangles sharing an edge or touching along a line still do not
+// overlap there.
+TEST(AtlasEvaluation, OverlapsFarFromTheOriginAreFoundAsNearIt)
+{
+  // Triangle 0: (0,0), (1,0), (0,1). Triangle 1 overlaps its corner at the origin `depth` deep
+  // (u + v < depth); 2 shares its edge from (1,0) to (0,1); 3 touches its bottom edge from below.
+  const double points[36] = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1, 0, 0, 2, 1, 0, 2,
+    0, 1, 2, 0, 0, 3, 1, 0, 3, 0, 1, 3 };
+  const txk::SeamIndex triangles[12] = { 0, 1, 2, 3, 4, 5, 1, 6, 2, 9, 10, 11 };
+  for (const double offset : { 0.0, 1e3, 1e7 })
+  {
+    for (const double depth : { 1e-2, 1e-6 })
+    {
+      SCOPED_TRACE("offset " + std::to_string(offset) + ", depth " + std::to_string(depth));
+      const double corners[24] = { 0, 0, 1, 0, 0, 1, depth - 1, 0, depth, 0, depth - 1, 1, 1, 1,
+        0, 0, 0, 0, 0.2, 0, 0.5, -1, 0.8, 0 };
+      double uv[24];
+      for (int i = 0; i < 24; ++i)
+      {
+        uv[i] = corners[i] + offset;
+      }
+      const txk::AtlasEvaluation eval = txk::EvaluateAtlas(12, points, uv, 4, triangles, nullptr);
+      EXPECT_EQ(eval.Flipped, 0);
+      EXPECT_EQ(eval.OverlappingPairs, 1);
+    }
+  }
+}
+
 // Finite corners near both ends of the double range: the overlap search's grid spans a box wider
 // than the range (it crashed, asking for a grid of a NaN size), and a triangle whose own uv
 // extent overflows, though its area does not, is not evaluated, like one whose area overflows.

@@ -89,7 +89,20 @@ bool InteriorsIntersect(const double* uv, const SeamIndex* a, const SeamIndex* b
         pb[k][axis] = std::ldexp(pb[k][axis], -exponent);
       }
     }
+    largest = std::ldexp(largest, -exponent);
   }
+  // Relative to a corner, so that the tolerance below is relative to the pair's size and not
+  // to its distance from the origin (at uv 1e7 it hid overlaps 1e-2 deep): the corners'
+  // rounding, a few ulps of the largest coordinate, is all that distance adds.
+  const double originU = pa[0][0], originV = pa[0][1];
+  for (int k = 0; k < 3; ++k)
+  {
+    pa[k][0] -= originU;
+    pa[k][1] -= originV;
+    pb[k][0] -= originU;
+    pb[k][1] -= originV;
+  }
+  const double rounding = 8.0 * std::numeric_limits<double>::epsilon() * largest;
   const double(*tris[2])[2] = { pa, pb };
   for (int which = 0; which < 2; ++which)
   {
@@ -114,7 +127,8 @@ bool InteriorsIntersect(const double* uv, const SeamIndex* a, const SeamIndex* b
         maxB = std::max(maxB, db);
       }
       // Shared edges and points project onto the same values up to rounding.
-      const double tolerance = 1e-9 * std::max({ std::abs(minA), std::abs(maxA), 1e-3 * length });
+      const double tolerance =
+        1e-9 * std::max({ std::abs(minA), std::abs(maxA), 1e-3 * length }) + rounding;
       if (maxA <= minB + tolerance || maxB <= minA + tolerance)
       {
         return false;
