@@ -1194,6 +1194,17 @@ TEST(Atlas, BadInputIsAnError)
   result = txk::ComputeAtlas(PlanarSquare(1).View(), options);
   EXPECT_FALSE(result.Success);
   EXPECT_FALSE(result.Error.empty());
+  // Finite but astronomic gutters: the texels the charts would cover, in the message, are too
+  // many for an integer (converted, they read -9223372036854775808 and the conversion was
+  // undefined).
+  for (const double gutter : { 1e20, 1e300 })
+  {
+    options.GutterTexels = gutter;
+    result = txk::ComputeAtlas(PlanarSquare(4).View(), options);
+    EXPECT_FALSE(result.Success);
+    EXPECT_NE(result.Error.find("cover at least"), std::string::npos) << result.Error;
+    EXPECT_EQ(result.Error.find('-'), std::string::npos) << result.Error;
+  }
 }
 
 TEST(AtlasEvaluation, KnownStretchOfAnAffineMap)

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <iterator>
 #include <limits>
 #include <numeric>
@@ -950,6 +951,19 @@ double SmallestCover(std::size_t numCharts, int resolution, double gutterTexels,
 namespace
 {
 
+// A count of texels for a message: as an integer below 2^53, in scientific notation above (an
+// astronomic gutter makes it too large for an integer, or infinite).
+std::string CountText(double count)
+{
+  if (count < 0x1p53)
+  {
+    return std::to_string(static_cast<long long>(count));
+  }
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", count);
+  return text;
+}
+
 // PackCharts for one chart set, as it is.
 double PackChartSet(std::vector<FlatChart>& charts, int resolution, double gutterTexels,
   bool rotate, std::string* error, int maxGrid, int finestGrid)
@@ -984,7 +998,7 @@ double PackChartSet(std::vector<FlatChart>& charts, int resolution, double gutte
     {
       const double texelsPerCell = static_cast<double>(resolution) / fineGrid;
       *error = std::to_string(numCharts) + " charts cover at least " +
-        std::to_string(static_cast<long long>(smallestCover(fineGrid) * texelsPerCell * texelsPerCell)) +
+        CountText(smallestCover(fineGrid) * texelsPerCell * texelsPerCell) +
         " texels with their gutters, more than the " + std::to_string(resolution) + " x " +
         std::to_string(resolution) +
         " atlas has (raise the resolution, lower the gutter or the mip levels, or make fewer "
