@@ -11,6 +11,7 @@
 #include <mutex>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <random>
 #include <set>
 #include <string>
@@ -1357,6 +1358,139 @@ TEST(AtlasEvaluation, OverlapsFarFromTheOriginAreFoundAsNearIt)
       const txk::AtlasEvaluation eval = txk::EvaluateAtlas(12, points, uv, 4, triangles, nullptr);
       EXPECT_EQ(eval.Flipped, 0);
       EXPECT_EQ(eval.OverlappingPairs, 1);
+    }
+  }
+}
+
+// The overlap search against every pair tested alone, on triangle sets it treats specially: fans
+// around hubs (a vertex of 32 or more triangles: their pairs come from sorting their cones)
+// whose wedges overlap at random, cross the half turn, are flipped, repeated or without area;
+// triangles of two hubs; long slivers (entered in the cells they touch, not their boxes); and a
+// random soup. Each triangle is its own chart, so OverlappingCharts counts the distinct pairs.
+TEST(AtlasEvaluation, OverlapSearchFindsThePairsEveryPairTestFinds)
+{
+  std::mt19937_64 random(20261224);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  struct Soup
+  {
+    std::vector<double> UV;
+    std::vector<txk::SeamIndex> Triangles;
+    txk::SeamIndex Add(double u, double v)
+    {
+      this->UV.insert(this->UV.end(), { u, v });
+      return static_cast<txk::SeamIndex>(this->UV.size() / 2) - 1;
+    }
+  };
+  auto fan = [&](Soup& soup, txk::SeamIndex hub, int count, double spread, double turnShare) {
+    const double hu = soup.UV[2 * hub], hv = soup.UV[2 * hub + 1];
+    for (int k = 0; k < count; ++k)
+    {
+      // Mostly a clean fan (wedges side by side), some wedges anywhere and wide.
+      const double start = unit(random) < turnShare ? 2.0 * Pi * k / count - Pi
+                                                    : 2.0 * Pi * unit(random) - Pi;
+      const double width = unit(random) < turnShare ? 2.0 * Pi / count : spread * unit(random);
+      const double r1 = 0.1 + 0.3 * unit(random), r2 = 0.1 + 0.3 * unit(random);
+      const txk::SeamIndex p = soup.Add(hu + r1 * std::cos(start), hv + r1 * std::sin(start));
+      const txk::SeamIndex q =
+        soup.Add(hu + r2 * std::cos(start + width), hv + r2 * std::sin(start + width));
+      const double pick = unit(random);
+      if (pick < 0.1)
+      {
+        soup.Triangles.insert(soup.Triangles.end(), { hub, q, p }); // flipped
+      }
+      else if (pick < 0.13)
+      {
+        soup.Triangles.insert(soup.Triangles.end(), { hub, p, q });
+        soup.Triangles.insert(soup.Triangles.end(), { p, q, hub }); // the same, repeated
+      }
+      else if (pick < 0.15)
+      {
+        const txk::SeamIndex middle = soup.Add(0.5 * (hu + soup.UV[2 * p]), 0.5 * (hv + soup.UV[2 * p + 1]));
+        soup.Triangles.insert(soup.Triangles.end(), { hub, middle, p }); // no area
+      }
+      else
+      {
+        soup.Triangles.insert(soup.Triangles.end(), { hub, p, q });
+      }
+    }
+  };
+  std::vector<std::pair<std::string, Soup>> soups;
+  for (const double turnShare : { 1.0, 0.9, 0.5, 0.0 })
+  {
+    Soup soup;
+    fan(soup, soup.Add(0.5, 0.5), 120, 1.5, turnShare);
+    soups.emplace_back("one hub, clean share " + std::to_string(turnShare), soup);
+  }
+  {
+    Soup soup; // two hubs close enough for their fans to overlap, and triangles joining them
+    const txk::SeamIndex a = soup.Add(0.4, 0.5), b = soup.Add(0.7, 0.5);
+    fan(soup, a, 80, 1.0, 0.8);
+    fan(soup, b, 80, 1.0, 0.8);
+    for (int k = 0; k < 40; ++k)
+    {
+      const txk::SeamIndex c = soup.Add(0.55 + 0.1 * (unit(random) - 0.5), unit(random));
+      soup.Triangles.insert(soup.Triangles.end(), { a, b, c });
+    }
+    soups.emplace_back("two hubs", soup);
+  }
+  {
+    Soup soup; // slivers across the square, some crossing each other
+    for (int k = 0; k < 150; ++k)
+    {
+      const double u0 = unit(random), v0 = unit(random), u1 = unit(random), v1 = unit(random);
+      const double w = 1e-3 * unit(random);
+      const txk::SeamIndex p = soup.Add(u0, v0), q = soup.Add(u1, v1), r = soup.Add(u1 + w, v1 + w);
+      soup.Triangles.insert(soup.Triangles.end(), { p, q, r });
+    }
+    soups.emplace_back("slivers", soup);
+  }
+  {
+    Soup soup; // small triangles anywhere
+    for (int k = 0; k < 300; ++k)
+    {
+      const double u = unit(random), v = unit(random), size = 0.1 * unit(random);
+      const txk::SeamIndex p = soup.Add(u, v), q = soup.Add(u + size * unit(random), v);
+      const txk::SeamIndex r = soup.Add(u + size * (unit(random) - 0.5), v + size * unit(random));
+      soup.Triangles.insert(soup.Triangles.end(), { p, q, r });
+    }
+    soups.emplace_back("soup", soup);
+  }
+  for (const auto& [name, soup] : soups)
+  {
+    SCOPED_TRACE(name);
+    const auto numVertices = static_cast<txk::SeamIndex>(soup.UV.size() / 2);
+    const auto numTriangles = static_cast<txk::SeamIndex>(soup.Triangles.size() / 3);
+    std::vector<double> points(3 * static_cast<std::size_t>(numVertices), 0.0);
+    for (txk::SeamIndex v = 0; v < numVertices; ++v)
+    {
+      points[3 * v] = soup.UV[2 * v];
+      points[3 * v + 1] = soup.UV[2 * v + 1];
+    }
+    std::vector<std::int32_t> charts(static_cast<std::size_t>(numTriangles));
+    std::iota(charts.begin(), charts.end(), 0);
+    const txk::AtlasEvaluation eval = txk::EvaluateAtlas(numVertices, points.data(),
+      soup.UV.data(), numTriangles, soup.Triangles.data(), charts.data());
+    txk::SeamIndex expected = 0;
+    for (txk::SeamIndex a = 0; a < numTriangles; ++a)
+    {
+      for (txk::SeamIndex b = a + 1; b < numTriangles; ++b)
+      {
+        txk::SeamIndex pair[6];
+        std::copy_n(soup.Triangles.begin() + 3 * a, 3, pair);
+        std::copy_n(soup.Triangles.begin() + 3 * b, 3, pair + 3);
+        expected += txk::EvaluateAtlas(numVertices, points.data(), soup.UV.data(), 2, pair, nullptr)
+                      .OverlappingPairs;
+      }
+    }
+    EXPECT_EQ(eval.OverlappingPairs, expected);
+    EXPECT_EQ(eval.OverlappingCharts, expected);
+    if (name == "one hub, clean share 1.000000")
+    {
+      EXPECT_LT(expected, 60); // mostly a clean fan: the repeats and flips overlap
+    }
+    else
+    {
+      EXPECT_GT(expected, 0);
     }
   }
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -138,6 +139,73 @@ bool InteriorsIntersect(const double* uv, const SeamIndex* a, const SeamIndex* b
   return true;
 }
 
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+// A vertex used by at least this many of the triangles searched is a hub: see HubPairs.
+constexpr SeamIndex HubValence = 32;
+// Cones narrower than this (radians) are left to the pair tests.
+constexpr double MinHubConeAngle = 1e-6;
+// Cones overlapping by less than this (radians) touch: the pair tests' relative tolerance.
+constexpr double ConeTolerance = 1e-9;
+
+double SignedArea(const double* uv, const SeamIndex* tri)
+{
+  const double* a = uv + 2 * tri[0];
+  const double* b = uv + 2 * tri[1];
+  const double* c = uv + 2 * tri[2];
+  return 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
+}
+
+// A triangle's corner at a hub spans a cone: the angles of its two edges from there, from the
+// first to the second counter-clockwise (under half a turn).
+struct Cone
+{
+  double Start, End;
+  SeamIndex Triangle;
+};
+
+// Triangles sharing a corner overlap exactly when their cones there overlap: each lies in its
+// cone and covers the cone near the corner. So the pairs among a hub's triangles (a fan of a
+// thousand, a cylinder's cap) come from sorting their cones, not from testing every pair of
+// them, which every cell near the hub would otherwise do.
+void HubPairs(std::vector<Cone>& cones, std::vector<std::array<SeamIndex, 2>>& found)
+{
+  // A cone past +pi is also entered turned back by a full turn, so that intervals on a line
+  // cover the circle.
+  const std::size_t n = cones.size();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (cones[i].End > Pi)
+    {
+      const Cone turned{ cones[i].Start - 2.0 * Pi, cones[i].End - 2.0 * Pi, cones[i].Triangle };
+      cones.push_back(turned);
+    }
+  }
+  std::sort(cones.begin(), cones.end(), [](const Cone& a, const Cone& b) {
+    return a.Start != b.Start ? a.Start < b.Start : a.Triangle < b.Triangle;
+  });
+  std::vector<Cone> open;
+  for (const Cone& cone : cones)
+  {
+    open.erase(std::remove_if(open.begin(), open.end(),
+                 [&cone](const Cone& o) { return o.End <= cone.Start + ConeTolerance; }),
+      open.end());
+    for (const Cone& o : open)
+    {
+      if (o.Triangle != cone.Triangle)
+      {
+        found.push_back(
+          { std::min(o.Triangle, cone.Triangle), std::max(o.Triangle, cone.Triangle) });
+      }
+    }
+    open.push_back(cone);
+  }
+}
+
+} // namespace
+
 SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,
   std::vector<std::array<SeamIndex, 2>>* pairs)
 {
@@ -145,47 +213,190 @@ SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const Seam
   {
     return 0;
   }
-  std::vector<PlaneBox> boxes(static_cast<std::size_t>(numberOfTriangles));
+  const auto n = static_cast<std::size_t>(numberOfTriangles);
+  std::vector<PlaneBox> boxes(n);
   PlaneBox all;
-  double boxArea = 0.0;
-  for (SeamIndex t = 0; t < numberOfTriangles; ++t)
+  double area = 0.0;
+  SeamIndex numVertices = 0;
+  for (std::size_t t = 0; t < n; ++t)
   {
     const PlaneBox b = TriangleBox(uv, triangles + 3 * t);
     boxes[t] = b;
     all.Add(b);
-    boxArea += b.Width() * b.Height();
+    area += std::abs(SignedArea(uv, triangles + 3 * t));
+    numVertices = std::max({ numVertices, triangles[3 * t] + 1, triangles[3 * t + 1] + 1,
+      triangles[3 * t + 2] + 1 });
   }
   if (!(std::isfinite(all.MinU) && std::isfinite(all.MaxU) && std::isfinite(all.MinV) &&
         std::isfinite(all.MaxV)))
   {
     return 0;
   }
-  // Cells about the size of a mean triangle box; at most ~4 cells per triangle overall. In half
-  // uv units: finite uvs near both ends of the double range make a box wider than the range,
-  // but not half as wide. (Which grid it is changes no count: each pair is tested once.)
+
+  // Hubs: each triangle with an area joins the group of its corner used most, when that is a
+  // hub, and the pairs within a group are found from their cones (HubPairs). Every other pair
+  // is tested on the grid below.
+  std::vector<SeamIndex> valence(static_cast<std::size_t>(numVertices), 0);
+  for (std::size_t i = 0; i < 3 * n; ++i)
+  {
+    ++valence[triangles[i]];
+  }
+  std::vector<SeamIndex> group(n, -1);
+  std::vector<std::array<SeamIndex, 2>> found;
+  {
+    std::vector<std::vector<Cone>> conesOf;
+    std::vector<SeamIndex> hubIndex(static_cast<std::size_t>(numVertices), -1);
+    for (std::size_t t = 0; t < n; ++t)
+    {
+      const SeamIndex* tri = triangles + 3 * t;
+      int corner = 0;
+      for (int k = 1; k < 3; ++k)
+      {
+        const SeamIndex v = tri[k], best = tri[corner];
+        if (valence[v] > valence[best] || (valence[v] == valence[best] && v < best))
+        {
+          corner = k;
+        }
+      }
+      const double signedArea = SignedArea(uv, tri);
+      if (valence[tri[corner]] < HubValence || signedArea == 0.0)
+      {
+        continue;
+      }
+      const double* h = uv + 2 * tri[corner];
+      const double* p = uv + 2 * tri[(corner + 1) % 3];
+      const double* q = uv + 2 * tri[(corner + 2) % 3];
+      double first[2] = { p[0] - h[0], p[1] - h[1] }, second[2] = { q[0] - h[0], q[1] - h[1] };
+      if (signedArea < 0.0)
+      {
+        std::swap(first, second); // a flipped triangle's interior turns the other way
+      }
+      const double width = std::atan2(first[0] * second[1] - first[1] * second[0],
+        first[0] * second[0] + first[1] * second[1]);
+      if (!(width >= MinHubConeAngle && width < Pi))
+      {
+        continue;
+      }
+      SeamIndex& hub = hubIndex[tri[corner]];
+      if (hub < 0)
+      {
+        hub = static_cast<SeamIndex>(conesOf.size());
+        conesOf.emplace_back();
+      }
+      const double start = std::atan2(first[1], first[0]);
+      conesOf[hub].push_back({ start, start + width, static_cast<SeamIndex>(t) });
+      group[t] = hub;
+    }
+    for (std::vector<Cone>& cones : conesOf)
+    {
+      HubPairs(cones, found);
+    }
+    std::sort(found.begin(), found.end());
+    found.erase(std::unique(found.begin(), found.end()), found.end());
+  }
+
+  // The grid: cells about the size of a mean triangle, at most ~4 per triangle overall, in half
+  // uv units (finite uvs near both ends of the double range make a box wider than the range, but
+  // not half as wide). Each triangle is entered in the cells its area touches, row by row (a
+  // long sliver in a few cells per row, not in every cell of its box), and a pair is tested in
+  // the first cell, in row order, that both are in.
   const double width = std::max(0.5 * all.MaxU - 0.5 * all.MinU, 1e-300);
   const double height = std::max(0.5 * all.MaxV - 0.5 * all.MinV, 1e-300);
-  double cell = std::sqrt(std::max(0.25 * boxArea / numberOfTriangles, 1e-300));
   const double maxCells = 4.0 * static_cast<double>(numberOfTriangles) + 16.0;
+  double cell = std::sqrt(std::max(0.5 * area / numberOfTriangles, 1e-300));
   cell = std::max(cell, std::sqrt(width * height / maxCells));
   const auto nx = static_cast<SeamIndex>(std::clamp(std::ceil(width / cell), 1.0, maxCells));
   const auto ny = static_cast<SeamIndex>(std::clamp(std::ceil(height / cell), 1.0, maxCells));
-  // Clamped before the conversion: a cell index from an infinite cell size is 0, never a cast
-  // of a value out of range.
-  auto cellOf = [cell](double at, double from, SeamIndex cells) {
-    const double index = std::floor((0.5 * at - 0.5 * from) / cell);
-    return static_cast<SeamIndex>(std::clamp(index, 0.0, static_cast<double>(cells - 1)));
+  // Grid coordinates (cells); indices clamped before the conversion, so that an infinite cell
+  // size gives 0 and no value out of range is converted.
+  auto gridX = [&](double u) { return (0.5 * u - 0.5 * all.MinU) / cell; };
+  auto gridY = [&](double v) { return (0.5 * v - 0.5 * all.MinV) / cell; };
+  auto index = [](double g, SeamIndex cells) {
+    return static_cast<SeamIndex>(std::clamp(std::floor(g), 0.0, static_cast<double>(cells - 1)));
   };
-  auto cellX = [&](double x) { return cellOf(x, all.MinU, nx); };
-  auto cellY = [&](double y) { return cellOf(y, all.MinV, ny); };
-  std::vector<SeamIndex> start(static_cast<std::size_t>(nx * ny + 1), 0);
-  for (SeamIndex t = 0; t < numberOfTriangles; ++t)
+  // Per triangle, its first row and per row the first and last column it touches.
+  std::vector<SeamIndex> firstRow(n), rangeStart(n + 1, 0);
+  std::vector<std::array<SeamIndex, 2>> ranges;
+  ranges.reserve(2 * n);
+  for (std::size_t t = 0; t < n; ++t)
   {
-    for (SeamIndex y = cellY(boxes[t].MinV); y <= cellY(boxes[t].MaxV); ++y)
+    const SeamIndex* tri = triangles + 3 * t;
+    double gx[3], gy[3];
+    for (int k = 0; k < 3; ++k)
     {
-      for (SeamIndex x = cellX(boxes[t].MinU); x <= cellX(boxes[t].MaxU); ++x)
+      gx[k] = gridX(uv[2 * tri[k]]);
+      gy[k] = gridY(uv[2 * tri[k] + 1]);
+    }
+    const SeamIndex rowLow = index(std::min({ gy[0], gy[1], gy[2] }), ny);
+    const SeamIndex rowHigh = index(std::max({ gy[0], gy[1], gy[2] }), ny);
+    const SeamIndex columnLow = index(std::min({ gx[0], gx[1], gx[2] }), nx);
+    const SeamIndex columnHigh = index(std::max({ gx[0], gx[1], gx[2] }), nx);
+    firstRow[t] = rowLow;
+    if (rowHigh - rowLow <= 1 || columnHigh - columnLow <= 1)
+    {
+      // Two rows or columns at most: its box's cells are few, and the most a cut could spare.
+      for (SeamIndex row = rowLow; row <= rowHigh; ++row)
       {
-        ++start[y * nx + x + 1];
+        ranges.push_back({ columnLow, columnHigh });
+      }
+      rangeStart[t + 1] = static_cast<SeamIndex>(ranges.size());
+      continue;
+    }
+    for (SeamIndex row = rowLow; row <= rowHigh; ++row)
+    {
+      // The triangle within the row's strip (the first and last rows reach to the grid's edge):
+      // its u extent is reached at corners inside the strip or where edges cross its lines.
+      const double y0 = row == 0 ? -std::numeric_limits<double>::infinity() : static_cast<double>(row);
+      const double y1 = row == ny - 1 ? std::numeric_limits<double>::infinity() : row + 1.0;
+      double low = std::numeric_limits<double>::infinity(), high = -low;
+      for (int k = 0; k < 3; ++k)
+      {
+        const int next = (k + 1) % 3;
+        if (gy[k] >= y0 && gy[k] <= y1)
+        {
+          low = std::min(low, gx[k]);
+          high = std::max(high, gx[k]);
+        }
+        for (const double y : { y0, y1 })
+        {
+          if ((gy[k] - y) * (gy[next] - y) < 0.0)
+          {
+            const double x = gx[k] + (y - gy[k]) / (gy[next] - gy[k]) * (gx[next] - gx[k]);
+            low = std::min(low, x);
+            high = std::max(high, x);
+          }
+        }
+      }
+      if (!(low <= high))
+      {
+        low = std::min({ gx[0], gx[1], gx[2] }); // rounding missed the strip: its whole box
+        high = std::max({ gx[0], gx[1], gx[2] });
+      }
+      // Widened by far more than the rounding of the crossings: a point in the triangle is in
+      // one of its cells.
+      const double slack = 1e-7 * (1.0 + std::max(std::abs(low), std::abs(high)));
+      ranges.push_back({ index(low - slack, nx), index(high + slack, nx) });
+    }
+    rangeStart[t + 1] = static_cast<SeamIndex>(ranges.size());
+  }
+  // Cells' members, in the order of their groups (no group first), so that a cell's members of
+  // one group stand together and their pairs are skipped as a block.
+  std::vector<SeamIndex> order(n);
+  std::iota(order.begin(), order.end(), SeamIndex{ 0 });
+  if (std::any_of(group.begin(), group.end(), [](SeamIndex g) { return g >= 0; }))
+  {
+    std::stable_sort(order.begin(), order.end(),
+      [&group](SeamIndex a, SeamIndex b) { return group[a] < group[b]; });
+  }
+  std::vector<SeamIndex> start(static_cast<std::size_t>(nx * ny + 1), 0);
+  for (std::size_t t = 0; t < n; ++t)
+  {
+    for (SeamIndex r = rangeStart[t]; r < rangeStart[t + 1]; ++r)
+    {
+      const SeamIndex row = firstRow[t] + (r - rangeStart[t]);
+      for (SeamIndex x = ranges[r][0]; x <= ranges[r][1]; ++x)
+      {
+        ++start[row * nx + x + 1];
       }
     }
   }
@@ -195,48 +406,71 @@ SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const Seam
   }
   std::vector<SeamIndex> fill(start.begin(), start.end() - 1);
   std::vector<SeamIndex> members(static_cast<std::size_t>(start.back()));
-  for (SeamIndex t = 0; t < numberOfTriangles; ++t)
+  for (const SeamIndex t : order)
   {
-    for (SeamIndex y = cellY(boxes[t].MinV); y <= cellY(boxes[t].MaxV); ++y)
+    for (SeamIndex r = rangeStart[t]; r < rangeStart[t + 1]; ++r)
     {
-      for (SeamIndex x = cellX(boxes[t].MinU); x <= cellX(boxes[t].MaxU); ++x)
+      const SeamIndex row = firstRow[t] + (r - rangeStart[t]);
+      for (SeamIndex x = ranges[r][0]; x <= ranges[r][1]; ++x)
       {
-        members[fill[y * nx + x]++] = t;
+        members[fill[row * nx + x]++] = t;
       }
     }
   }
+  // Whether (x, y) is the first cell, in row order, that both triangles are in.
+  auto firstShared = [&](SeamIndex a, SeamIndex b, SeamIndex x, SeamIndex y) {
+    for (SeamIndex row = std::max(firstRow[a], firstRow[b]); row <= y; ++row)
+    {
+      const auto& ra = ranges[rangeStart[a] + (row - firstRow[a])];
+      const auto& rb = ranges[rangeStart[b] + (row - firstRow[b])];
+      const SeamIndex from = std::max(ra[0], rb[0]);
+      if (from <= std::min(ra[1], rb[1]))
+      {
+        return row == y && from == x;
+      }
+    }
+    return false;
+  };
   SeamIndex count = 0;
+  auto report = [&](SeamIndex a, SeamIndex b) {
+    ++count;
+    if (pairs)
+    {
+      pairs->push_back({ std::min(a, b), std::max(a, b) });
+    }
+  };
+  for (const auto& pair : found)
+  {
+    report(pair[0], pair[1]);
+  }
   for (SeamIndex y = 0; y < ny; ++y)
   {
     for (SeamIndex x = 0; x < nx; ++x)
     {
       const SeamIndex begin = start[y * nx + x], end = start[y * nx + x + 1];
+      SeamIndex blockEnd = begin; // end of the current member's group block
       for (SeamIndex i = begin; i < end; ++i)
       {
         const SeamIndex a = members[i];
-        for (SeamIndex j = i + 1; j < end; ++j)
+        if (i >= blockEnd)
+        {
+          blockEnd = i + 1;
+          while (group[a] >= 0 && blockEnd < end && group[members[blockEnd]] == group[a])
+          {
+            ++blockEnd;
+          }
+        }
+        // Pairs within a group came from their cones.
+        for (SeamIndex j = group[a] >= 0 ? blockEnd : i + 1; j < end; ++j)
         {
           const SeamIndex b = members[j];
-          const PlaneBox& ba = boxes[a];
-          const PlaneBox& bb = boxes[b];
-          if (ba.Apart(bb))
-          {
-            continue;
-          }
-          // Test each pair once: in the first cell their boxes share.
-          const SeamIndex firstX = cellX(std::max(ba.MinU, bb.MinU));
-          const SeamIndex firstY = cellY(std::max(ba.MinV, bb.MinV));
-          if (firstX != x || firstY != y)
+          if (boxes[a].Apart(boxes[b]) || !firstShared(a, b, x, y))
           {
             continue;
           }
           if (InteriorsIntersect(uv, triangles + 3 * a, triangles + 3 * b))
           {
-            ++count;
-            if (pairs)
-            {
-              pairs->push_back({ std::min(a, b), std::max(a, b) });
-            }
+            report(a, b);
           }
         }
       }

@@ -297,9 +297,13 @@ struct AtlasEvaluation
 
 // Evaluates a parameterization: triangles index vertices that have a 3D position (vertexPoints:
 // 3 per vertex) and uv (2 per vertex); chartOfTriangle may be null. Overlaps are found with a
-// uniform grid over the uv bounding box (about one triangle per cell), then exact separating-axis
-// tests of the triangle pairs sharing a cell; triangles that only touch along an edge or at a
-// point do not overlap. Linear in the triangle count for meshes with a bounded triangle size.
+// uniform grid over the uv bounding box (about one triangle per cell, each triangle in the cells
+// it touches), then exact separating-axis tests of the triangle pairs sharing a cell; triangles
+// that only touch along an edge or at a point do not overlap (within 1e-9 of their size).
+// Triangles around a vertex of 32 or more (a fan) are compared by their angles there instead:
+// two triangles sharing a corner overlap exactly when their angles there do. Linear in the
+// triangle count for meshes with a bounded triangle size; long slivers and fans cost little
+// more.
 // A triangle with an index out of range, a non-finite 3D or uv corner, or a uv extent or an
 // area that overflows the double range is not evaluated: it counts as flipped, gets +inf in its
 // distortions and has no part in the sums and overlaps. The distortions come from the edge
