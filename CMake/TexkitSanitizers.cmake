@@ -3,7 +3,8 @@
 # converted to an integer).
 # Any report aborts the process, so a test that triggers one fails.
 if (TEXKIT_ENABLE_SANITIZERS)
-  set(_texkit_san "-fsanitize=address,undefined,float-cast-overflow" "-fno-sanitize-recover=all" "-fno-omit-frame-pointer")
+  set(_texkit_san "-fsanitize=address,undefined,float-cast-overflow" "-fno-sanitize-recover=all"
+    "-fno-omit-frame-pointer")
   add_compile_options(${_texkit_san})
   add_link_options(${_texkit_san})
 endif ()

@@ -1318,7 +1318,8 @@ TEST(AtlasEvaluation, FarFromTheOriginMeasuresAsAtTheOrigin)
       {
         movedUV[i] = uv[i] - uv[i % 2];
       }
-      SCOPED_TRACE("3D offset " + std::to_string(offset) + ", uv offset " + std::to_string(uvOffset));
+      SCOPED_TRACE(
+        "3D offset " + std::to_string(offset) + ", uv offset " + std::to_string(uvOffset));
       const txk::AtlasEvaluation far = txk::EvaluateAtlas(3, points, uv, 1, tri, nullptr);
       const txk::AtlasEvaluation moved =
         txk::EvaluateAtlas(3, movedPoints, movedUV, 1, tri, nullptr);
@@ -1340,8 +1341,8 @@ TEST(AtlasEvaluation, OverlapsFarFromTheOriginAreFoundAsNearIt)
 {
   // Triangle 0: (0,0), (1,0), (0,1). Triangle 1 overlaps its corner at the origin `depth` deep
   // (u + v < depth); 2 shares its edge from (1,0) to (0,1); 3 touches its bottom edge from below.
-  const double points[36] = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1, 0, 0, 2, 1, 0, 2,
-    0, 1, 2, 0, 0, 3, 1, 0, 3, 0, 1, 3 };
+  const double points[36] = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1, 0, 0, 2, 1, 0,
+    2, 0, 1, 2, 0, 0, 3, 1, 0, 3, 0, 1, 3 };
   const txk::SeamIndex triangles[12] = { 0, 1, 2, 3, 4, 5, 1, 6, 2, 9, 10, 11 };
   for (const double offset : { 0.0, 1e3, 1e7 })
   {
@@ -1405,7 +1406,8 @@ TEST(AtlasEvaluation, OverlapSearchFindsThePairsEveryPairTestFinds)
       }
       else if (pick < 0.15)
       {
-        const txk::SeamIndex middle = soup.Add(0.5 * (hu + soup.UV[2 * p]), 0.5 * (hv + soup.UV[2 * p + 1]));
+        const txk::SeamIndex middle =
+          soup.Add(0.5 * (hu + soup.UV[2 * p]), 0.5 * (hv + soup.UV[2 * p + 1]));
         soup.Triangles.insert(soup.Triangles.end(), { hub, middle, p }); // no area
       }
       else
@@ -1505,8 +1507,8 @@ TEST(AtlasEvaluation, CornersNearTheEndOfTheDoubleRange)
   // slivers near +far and -far; 4 (0, 12, 13) reaches from -far to +far with an area of 2e8.
   const double uv[28] = { 0, 0, 0.5, 0, 0, 0.5, 0.1, 0.1, 0.6, 0.1, 0.1, 0.6, far, 0, far + thin, 0,
     far, 1, -far - thin, 0, -far, 0, -far, 1, far, 1e-300, -far, 2e-300 };
-  const double points[42] = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1, 0, 0, 0, 1, 0, 0,
-    0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 1, 0, 1, 1 };
+  const double points[42] = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1, 0, 0, 0, 1, 0,
+    0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 0, 1, 0, 1, 1 };
   const txk::SeamIndex triangles[15] = { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 0, 12, 13 };
   const std::int32_t charts[5] = { 0, 1, 2, 3, 4 };
   const txk::AtlasEvaluation eval = txk::EvaluateAtlas(14, points, uv, 5, triangles, charts);

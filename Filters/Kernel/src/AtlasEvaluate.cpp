@@ -346,8 +346,9 @@ SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const Seam
     {
       // The triangle within the row's strip (the first and last rows reach to the grid's edge):
       // its u extent is reached at corners inside the strip or where edges cross its lines.
-      const double y0 = row == 0 ? -std::numeric_limits<double>::infinity() : static_cast<double>(row);
-      const double y1 = row == ny - 1 ? std::numeric_limits<double>::infinity() : row + 1.0;
+      const double inf = std::numeric_limits<double>::infinity();
+      const double y0 = row == 0 ? -inf : static_cast<double>(row);
+      const double y1 = row == ny - 1 ? inf : row + 1.0;
       double low = std::numeric_limits<double>::infinity(), high = -low;
       for (int k = 0; k < 3; ++k)
       {
