@@ -7,9 +7,13 @@
 #include "vtkDataSet.h"
 #include "vtkImageData.h"
 #include "vtkInformationVector.h"
+#include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkRectilinearGrid.h"
+
+#include <sstream>
+#include <string>
 
 vtkTxkTextureMapFilter::vtkTxkTextureMapFilter()
 {
@@ -53,7 +57,46 @@ int vtkTxkTextureMapFilter::RequestData(
   const int result = this->MapTextureCoordinates(input, output);
   this->InputInformation = nullptr;
   this->OutputInformation = nullptr;
+  // The point arrays the filter added (the input's pass through as they are). From finite points
+  // they are finite, so a value that is not overflowed its storage: float by default, which a
+  // plane map of a mesh 1e39 across passes. One error and an empty output, not inf handed on.
+  const std::string overflow = this->DescribeOverflow(input, output);
+  const bool overflowed = !overflow.empty();
+  if (ranks.IsDistributed() ? ranks.Any(overflowed) : overflowed)
+  {
+    if (overflowed)
+    {
+      vtkErrorMacro(<< overflow);
+    }
+    output->Initialize();
+  }
   return result;
+}
+
+std::string vtkTxkTextureMapFilter::DescribeOverflow(vtkDataSet* input, vtkDataSet* output) const
+{
+  vtkPointData* inputArrays = input->GetPointData();
+  vtkPointData* outputArrays = output->GetPointData();
+  for (int a = 0; a < outputArrays->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = outputArrays->GetArray(a);
+    bool passed = false;
+    for (int b = 0; b < inputArrays->GetNumberOfArrays() && !passed; ++b)
+    {
+      passed = inputArrays->GetArray(b) == array;
+    }
+    const vtkIdType bad = array && !passed ? vtkTxk::FindFirstNonFiniteTuple(array) : -1;
+    if (bad >= 0)
+    {
+      std::ostringstream message;
+      message << "The " << (array->GetName() ? array->GetName() : "unnamed") << " of point " << bad
+              << " overflow their " << (array->GetDataType() == VTK_FLOAT ? "float" : "double")
+              << " storage: no texture coordinates are output (map to a smaller range, or set "
+                 "OutputPrecision to DOUBLE_PRECISION).";
+      return message.str();
+    }
+  }
+  return std::string();
 }
 
 int vtkTxkTextureMapFilter::RequestDataObject(

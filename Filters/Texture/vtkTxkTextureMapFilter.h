@@ -7,6 +7,8 @@
  * (OutputPrecision). RequestData does what they all share: it empties the output, refuses an
  * input without points or with a NaN or infinite point with one error message, and then calls
  * the subclass's MapTextureCoordinates, which leaves the output empty on any error of its own.
+ * An array it added whose values overflow their storage (texture coordinates beyond the float
+ * range, the default) gets one error and an empty output too.
  *
  * Distributed runs (pvbatch with MPI, the request one piece of several): automatic parameters are
  * reduced over all ranks, so every piece gets the mapping of the whole dataset. An empty piece is
@@ -18,6 +20,8 @@
 
 #include "vtkDataSetAlgorithm.h"
 #include "vtkTxkFiltersTextureModule.h"
+
+#include <string> // for DescribeOverflow
 
 class VTKTXKFILTERSTEXTURE_EXPORT vtkTxkTextureMapFilter : public vtkDataSetAlgorithm
 {
@@ -61,6 +65,10 @@ protected:
 
   /// TCoordsArrayName, or "TCoords" when it was set to nothing.
   const char* GetTCoordsArrayNameOrDefault() const;
+
+  /// "" when every point array the filter added to output is finite; else the message that
+  /// names the first overflowed one (RequestData then empties the output).
+  std::string DescribeOverflow(vtkDataSet* input, vtkDataSet* output) const;
 
   char* TCoordsArrayName = nullptr;
   int OutputPrecision = SINGLE_PRECISION;

@@ -558,6 +558,37 @@ TEST(TxkTextureMapToPlaneBadInput, RecoversOnceTheInputIsFixed)
   EXPECT_EQ(map->GetOutput()->GetNumberOfPoints(), mesh->GetNumberOfPoints());
 }
 
+// A mesh 1e150 across on the default plane (u = x, v = y): its coordinates pass the float range
+// of the default storage. One error naming the way out, and an empty output rather than inf;
+// in double storage the same mapping is exact.
+TEST(TxkTextureMapToPlaneBadInput, CoordinatesBeyondTheFloatStorage)
+{
+  auto mesh = Sphere();
+  vtkPoints* points = mesh->GetPoints();
+  for (vtkIdType id = 0; id < points->GetNumberOfPoints(); ++id)
+  {
+    double p[3];
+    points->GetPoint(id, p);
+    points->SetPoint(id, 1e150 * p[0], 1e150 * p[1], 1e150 * p[2]);
+  }
+  vtkNew<vtkTxkTextureMapToPlane> map;
+  map->SetInputData(mesh);
+  map->SetComputeObjectCoordinates(true);
+  ExpectOneErrorAndEmptyOutput(map, "overflow their float storage");
+  map->SetOutputPrecision(vtkTxkTextureMapFilter::DOUBLE_PRECISION);
+  TxkMessageCatcher catcher;
+  map->Update();
+  EXPECT_TRUE(catcher.Errors().empty()) << catcher.AllErrors();
+  vtkDataArray* tc = map->GetOutput()->GetPointData()->GetTCoords();
+  ASSERT_NE(tc, nullptr);
+  ASSERT_EQ(tc->GetNumberOfTuples(), points->GetNumberOfPoints());
+  for (vtkIdType id = 0; id < tc->GetNumberOfTuples(); ++id)
+  {
+    EXPECT_EQ(tc->GetComponent(id, 0), points->GetPoint(id)[0]);
+    EXPECT_EQ(tc->GetComponent(id, 1), points->GetPoint(id)[1]);
+  }
+}
+
 TEST(TxkTextureMapToPlaneBadInput, EmptySRange)
 {
   vtkNew<vtkTxkTextureMapToPlane> map;
