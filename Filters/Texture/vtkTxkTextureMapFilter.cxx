@@ -57,9 +57,10 @@ int vtkTxkTextureMapFilter::RequestData(
   const int result = this->MapTextureCoordinates(input, output);
   this->InputInformation = nullptr;
   this->OutputInformation = nullptr;
-  // The point arrays the filter added (the input's pass through as they are). From finite points
-  // they are finite, so a value that is not overflowed its storage: float by default, which a
-  // plane map of a mesh 1e39 across passes. One error and an empty output, not inf handed on.
+  // The point arrays the filter added (the input's pass through as they are, NaN included). From
+  // finite points they are finite, so a value that is not finite overflowed its storage: float by
+  // default, which a plane map of a mesh 1e39 across passes. One error and an empty output, not
+  // inf handed on.
   const std::string overflow = this->DescribeOverflow(input, output);
   const bool overflowed = !overflow.empty();
   if (ranks.IsDistributed() ? ranks.Any(overflowed) : overflowed)
@@ -80,12 +81,15 @@ std::string vtkTxkTextureMapFilter::DescribeOverflow(vtkDataSet* input, vtkDataS
   for (int a = 0; a < outputArrays->GetNumberOfArrays(); ++a)
   {
     vtkDataArray* array = outputArrays->GetArray(a);
-    bool passed = false;
-    for (int b = 0; b < inputArrays->GetNumberOfArrays() && !passed; ++b)
+    if (!array)
     {
-      passed = inputArrays->GetArray(b) == array;
+      continue;
     }
-    const vtkIdType bad = array && !passed ? vtkTxk::FindFirstNonFiniteTuple(array) : -1;
+    // An input array is passed on as it is, or copied point by point where seams duplicate
+    // points: by the same name. The texture coordinates are always the filter's own.
+    const bool fromInput = array != outputArrays->GetTCoords() &&
+      array->GetName() && inputArrays->HasArray(array->GetName());
+    const vtkIdType bad = fromInput ? -1 : vtkTxk::FindFirstNonFiniteTuple(array);
     if (bad >= 0)
     {
       std::ostringstream message;

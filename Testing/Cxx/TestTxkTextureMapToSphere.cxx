@@ -9,9 +9,11 @@
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkRectilinearGrid.h"
 #include "vtkSphereSource.h"
 
+#include <cmath>
 #include <limits>
 #include <map>
 #include <set>
@@ -529,6 +531,32 @@ TEST(TxkTextureMapToSphere, MapsImageDataWithoutSplitting)
       EXPECT_LE(PeriodicDistance(tc->GetComponent(id, 0), e.U, 1.0), 1e-6);
     }
   }
+}
+
+// Input point arrays are the user's and are passed on as they are, NaN included, also where the
+// seams and poles copy their points: only the arrays the map adds must be finite.
+TEST(TxkTextureMapToSphere, InputArraysWithNaNArePassedOn)
+{
+  auto mesh = UnitSphere();
+  vtkNew<vtkDoubleArray> field;
+  field->SetName("Field");
+  field->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  for (vtkIdType id = 0; id < mesh->GetNumberOfPoints(); ++id)
+  {
+    field->SetValue(id, id % 5 == 0 ? std::numeric_limits<double>::quiet_NaN() : 1.0 * id);
+  }
+  mesh->GetPointData()->AddArray(field);
+  vtkNew<vtkTxkTextureMapToSphere> map;
+  map->SetInputData(mesh);
+  TxkMessageCatcher catcher;
+  map->Update();
+  EXPECT_TRUE(catcher.Errors().empty()) << catcher.AllErrors();
+  vtkDataSet* output = map->GetOutput();
+  ASSERT_GT(output->GetNumberOfPoints(), mesh->GetNumberOfPoints()); // seams and poles copied
+  ASSERT_NE(output->GetPointData()->GetTCoords(), nullptr);
+  vtkDataArray* passed = output->GetPointData()->GetArray("Field");
+  ASSERT_NE(passed, nullptr);
+  EXPECT_TRUE(std::isnan(passed->GetComponent(0, 0)));
 }
 
 // ---- bad input: exactly one clear error and an empty output ----
