@@ -150,14 +150,6 @@ constexpr double MinHubConeAngle = 1e-6;
 // Cones overlapping by less than this (radians) touch: the pair tests' relative tolerance.
 constexpr double ConeTolerance = 1e-9;
 
-double SignedArea(const double* uv, const SeamIndex* tri)
-{
-  const double* a = uv + 2 * tri[0];
-  const double* b = uv + 2 * tri[1];
-  const double* c = uv + 2 * tri[2];
-  return 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
-}
-
 // A triangle's corner at a hub spans a cone: the angles of its two edges from there, from the
 // first to the second counter-clockwise (under half a turn).
 struct Cone
@@ -215,6 +207,7 @@ SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const Seam
   }
   const auto n = static_cast<std::size_t>(numberOfTriangles);
   std::vector<PlaneBox> boxes(n);
+  std::vector<double> signedAreas(n);
   PlaneBox all;
   double area = 0.0;
   SeamIndex numVertices = 0;
@@ -223,7 +216,8 @@ SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const Seam
     const PlaneBox b = TriangleBox(uv, triangles + 3 * t);
     boxes[t] = b;
     all.Add(b);
-    area += std::abs(SignedArea(uv, triangles + 3 * t));
+    signedAreas[t] = SignedUVArea(uv, triangles + 3 * t);
+    area += std::abs(signedAreas[t]);
     numVertices = std::max({ numVertices, triangles[3 * t] + 1, triangles[3 * t + 1] + 1,
       triangles[3 * t + 2] + 1 });
   }
@@ -258,7 +252,7 @@ SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const Seam
           corner = k;
         }
       }
-      const double signedArea = SignedArea(uv, tri);
+      const double signedArea = signedAreas[t];
       if (valence[tri[corner]] < HubValence || signedArea == 0.0)
       {
         continue;

@@ -66,6 +66,16 @@ PlaneBox TriangleBox(const double* uv, const Index* tri)
   return box;
 }
 
+// A triangle's signed uv area, positive counter-clockwise (uv and tri as for TriangleBox).
+template <typename Index>
+double SignedUVArea(const double* uv, const Index* tri)
+{
+  const double* a = uv + 2 * tri[0];
+  const double* b = uv + 2 * tri[1];
+  const double* c = uv + 2 * tri[2];
+  return 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
+}
+
 // The kept triangles with their geometry and neighbours across their edges.
 struct CleanMesh
 {
@@ -224,13 +234,10 @@ struct FlatChart
 // The chart's uv area: the sum of its uv triangles' unsigned areas.
 inline double UVArea(const FlatChart& chart)
 {
-  const double* uv = chart.UV.data();
   double area = 0.0;
   for (const auto& tri : chart.Triangles)
   {
-    area += 0.5 *
-      std::abs((uv[2 * tri[1]] - uv[2 * tri[0]]) * (uv[2 * tri[2] + 1] - uv[2 * tri[0] + 1]) -
-        (uv[2 * tri[1] + 1] - uv[2 * tri[0] + 1]) * (uv[2 * tri[2]] - uv[2 * tri[0]]));
+    area += std::abs(SignedUVArea(chart.UV.data(), tri.data()));
   }
   return area;
 }
