@@ -15,6 +15,42 @@
 #include <sstream>
 #include <string>
 
+namespace
+{
+
+// "" when every point array the filter added to output is finite; else the message that names
+// the first overflowed one.
+std::string DescribeOverflow(vtkDataSet* input, vtkDataSet* output)
+{
+  vtkPointData* inputArrays = input->GetPointData();
+  vtkPointData* outputArrays = output->GetPointData();
+  for (int a = 0; a < outputArrays->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = outputArrays->GetArray(a);
+    if (!array)
+    {
+      continue;
+    }
+    // An input array is passed on as it is, or copied point by point where seams duplicate
+    // points: by the same name. The texture coordinates are always the filter's own.
+    const bool fromInput = array != outputArrays->GetTCoords() &&
+      array->GetName() && inputArrays->HasArray(array->GetName());
+    const vtkIdType bad = fromInput ? -1 : vtkTxk::FindFirstNonFiniteTuple(array);
+    if (bad >= 0)
+    {
+      std::ostringstream message;
+      message << "The " << (array->GetName() ? array->GetName() : "unnamed") << " of point " << bad
+              << " overflow their " << (array->GetDataType() == VTK_FLOAT ? "float" : "double")
+              << " storage: no texture coordinates are output (map to a smaller range, or set "
+                 "OutputPrecision to DOUBLE_PRECISION).";
+      return message.str();
+    }
+  }
+  return std::string();
+}
+
+} // namespace
+
 vtkTxkTextureMapFilter::vtkTxkTextureMapFilter()
 {
   this->SetTCoordsArrayName("TCoords");
@@ -61,7 +97,7 @@ int vtkTxkTextureMapFilter::RequestData(
   // finite points they are finite, so a value that is not finite overflowed its storage: float by
   // default, which a plane map of a mesh 1e39 across passes. One error and an empty output, not
   // inf handed on.
-  const std::string overflow = this->DescribeOverflow(input, output);
+  const std::string overflow = DescribeOverflow(input, output);
   const bool overflowed = !overflow.empty();
   if (ranks.IsDistributed() ? ranks.Any(overflowed) : overflowed)
   {
@@ -72,35 +108,6 @@ int vtkTxkTextureMapFilter::RequestData(
     output->Initialize();
   }
   return result;
-}
-
-std::string vtkTxkTextureMapFilter::DescribeOverflow(vtkDataSet* input, vtkDataSet* output) const
-{
-  vtkPointData* inputArrays = input->GetPointData();
-  vtkPointData* outputArrays = output->GetPointData();
-  for (int a = 0; a < outputArrays->GetNumberOfArrays(); ++a)
-  {
-    vtkDataArray* array = outputArrays->GetArray(a);
-    if (!array)
-    {
-      continue;
-    }
-    // An input array is passed on as it is, or copied point by point where seams duplicate
-    // points: by the same name. The texture coordinates are always the filter's own.
-    const bool fromInput = array != outputArrays->GetTCoords() &&
-      array->GetName() && inputArrays->HasArray(array->GetName());
-    const vtkIdType bad = fromInput ? -1 : vtkTxk::FindFirstNonFiniteTuple(array);
-    if (bad >= 0)
-    {
-      std::ostringstream message;
-      message << "The " << (array->GetName() ? array->GetName() : "unnamed") << " of point " << bad
-              << " overflow their " << (array->GetDataType() == VTK_FLOAT ? "float" : "double")
-              << " storage: no texture coordinates are output (map to a smaller range, or set "
-                 "OutputPrecision to DOUBLE_PRECISION).";
-      return message.str();
-    }
-  }
-  return std::string();
 }
 
 int vtkTxkTextureMapFilter::RequestDataObject(

@@ -21,8 +21,6 @@
 #include "vtkDataSetAlgorithm.h"
 #include "vtkTxkFiltersTextureModule.h"
 
-#include <string> // for DescribeOverflow
-
 class VTKTXKFILTERSTEXTURE_EXPORT vtkTxkTextureMapFilter : public vtkDataSetAlgorithm
 {
 public:
@@ -65,10 +63,6 @@ protected:
 
   /// TCoordsArrayName, or "TCoords" when it was set to nothing.
   const char* GetTCoordsArrayNameOrDefault() const;
-
-  /// "" when every point array the filter added to output is finite; else the message that
-  /// names the first overflowed one (RequestData then empties the output).
-  std::string DescribeOverflow(vtkDataSet* input, vtkDataSet* output) const;
 
   char* TCoordsArrayName = nullptr;
   int OutputPrecision = SINGLE_PRECISION;
