@@ -4,6 +4,7 @@ add_library(txkKernel
   src/AtlasAttach.cpp
   src/AtlasConformal.cpp
   src/AtlasEvaluate.cpp
+  src/AtlasInjective.cpp
   src/AtlasPack.cpp
   src/BoxMapping.cpp
   src/ColorSpline.cpp

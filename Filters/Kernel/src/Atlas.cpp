@@ -522,6 +522,7 @@ public:
   void Begin(const std::vector<SeamIndex>& chart)
   {
     ++this->CurrentLabel;
+    this->BoundaryIsLoop = false;
     for (SeamIndex t : chart)
     {
       this->Label[t] = this->CurrentLabel;
@@ -563,6 +564,8 @@ public:
     SeamIndex boundaryHalfEdges = 0;
     bool pinched = false;
     this->BoundaryPoints.clear();
+    this->BoundaryEnds.clear();
+    this->BoundaryIsLoop = false;
     for (std::size_t i = 0; i < chart.size(); ++i)
     {
       for (int k = 0; k < 3; ++k)
@@ -579,6 +582,7 @@ public:
         }
         next[a] = b;
         this->BoundaryPoints.push_back(a);
+        this->BoundaryEnds.push_back(b);
       }
     }
     if (pinched || boundaryHalfEdges == 0)
@@ -599,7 +603,8 @@ public:
       p = next[p];
       ++steps;
     } while (p >= 0 && p != this->BoundaryPoints.front() && steps <= boundaryHalfEdges);
-    return p == this->BoundaryPoints.front() && steps == boundaryHalfEdges;
+    this->BoundaryIsLoop = p == this->BoundaryPoints.front() && steps == boundaryHalfEdges;
+    return this->BoundaryIsLoop;
   }
 
   // Splits the chart at the median of its centroids along their principal axis; appends the
@@ -975,6 +980,14 @@ public:
     {
       return true;
     }
+    // Most charts are proved free of overlaps from their boundary, at a fraction of the pair
+    // search's cost (which answers the rest).
+    if (this->BoundaryIsLoop &&
+      atlas::ProvedInjective(uv.data(), this->Triangles.data(), this->Triangles.size(),
+        this->BoundaryPoints, this->BoundaryEnds))
+    {
+      return true;
+    }
     std::vector<SeamIndex> local(3 * chart.size());
     for (std::size_t i = 0; i < chart.size(); ++i)
     {
@@ -994,6 +1007,8 @@ public:
   std::vector<SeamIndex> Points;                       // local -> input point
   std::vector<std::array<std::int32_t, 3>> Triangles; // local triangles, chart order
   std::vector<std::int32_t> BoundaryPoints;            // local, one per boundary half-edge
+  std::vector<std::int32_t> BoundaryEnds;              // local, where that half-edge ends
+  bool BoundaryIsLoop = false;                         // IsDisk passed on the current chart
   ConformalSystem Lscm;                                // Conformal's system and solution,
   std::vector<std::complex<double>> LscmSolution;      // whose memory charts reuse
 };

@@ -277,6 +277,17 @@ std::array<double, 2> RectangleExtents(const FlatChart& chart);
 // separating-axis test on their six edge normals, where touching counts as apart.
 bool InteriorsIntersect(const double* uv, const SeamIndex* a, const SeamIndex* b);
 
+// True when the chart's flattening is proved one-to-one: every uv triangle is counter-clockwise
+// and the chart's one boundary loop (its half-edge k runs from boundaryStarts[k] to
+// boundaryEnds[k]; IsDisk's loop, through each point at most once) is a simple polygon, both
+// beyond rounding. Then no two triangles overlap: over a point off the edges lie as many
+// triangles, all positive, as the boundary winds around it, which is 0 or 1 for a simple
+// loop. False when not proved, for the pair search (FindOverlaps) to answer. Linear in the
+// triangles, about m log m in the m boundary edges.
+bool ProvedInjective(const double* uv, const std::array<std::int32_t, 3>* triangles,
+  std::size_t numberOfTriangles, const std::vector<std::int32_t>& boundaryStarts,
+  const std::vector<std::int32_t>& boundaryEnds);
+
 // Pairs of triangles whose uv interiors intersect (see EvaluateAtlas). When pairs is not null
 // the overlapping pairs are appended to it.
 SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,

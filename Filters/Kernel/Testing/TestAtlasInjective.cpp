@@ -1,0 +1,257 @@
+// ProvedInjective, the flattening check's quick path (an internal piece of ComputeAtlas).
+#include "AtlasInternal.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <random>
+#include <utility>
+#include <vector>
+
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+
+// A flattened chart: uv per point, counter-clockwise triangles, and its boundary half-edges
+// (those whose reverse no triangle has), as ScaleAndCheck gets them from IsDisk.
+struct Chart
+{
+  std::vector<double> UV;
+  std::vector<std::array<std::int32_t, 3>> Triangles;
+  std::vector<std::int32_t> Starts, Ends;
+
+  std::int32_t Add(double u, double v)
+  {
+    this->UV.push_back(u);
+    this->UV.push_back(v);
+    return static_cast<std::int32_t>(this->UV.size() / 2) - 1;
+  }
+
+  void FindBoundary()
+  {
+    std::map<std::pair<std::int32_t, std::int32_t>, int> directed;
+    for (const auto& t : this->Triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        ++directed[{ t[k], t[(k + 1) % 3] }];
+      }
+    }
+    this->Starts.clear();
+    this->Ends.clear();
+    for (const auto& entry : directed)
+    {
+      if (!directed.count({ entry.first.second, entry.first.first }))
+      {
+        this->Starts.push_back(entry.first.first);
+        this->Ends.push_back(entry.first.second);
+      }
+    }
+  }
+
+  bool Proved() const
+  {
+    return txk::atlas::ProvedInjective(
+      this->UV.data(), this->Triangles.data(), this->Triangles.size(), this->Starts, this->Ends);
+  }
+
+  txk::SeamIndex Overlaps() const
+  {
+    std::vector<txk::SeamIndex> flat;
+    for (const auto& t : this->Triangles)
+    {
+      flat.push_back(t[0]);
+      flat.push_back(t[1]);
+      flat.push_back(t[2]);
+    }
+    return txk::atlas::FindOverlaps(this->UV.data(),
+      static_cast<txk::SeamIndex>(this->Triangles.size()), flat.data(), nullptr);
+  }
+};
+
+// An n x n grid of unit squares, two triangles each, at an offset.
+Chart Grid(int n, double offsetU = 0.0, double offsetV = 0.0)
+{
+  Chart chart;
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      chart.Add(offsetU + i, offsetV + j);
+    }
+  }
+  auto id = [n](int i, int j) { return static_cast<std::int32_t>(j * (n + 1) + i); };
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      chart.Triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      chart.Triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  }
+  chart.FindBoundary();
+  return chart;
+}
+
+// A fan of positive wedges around a hub whose rim turns `turns` times outwards (a spiral).
+Chart Spiral(double turns, int wedges)
+{
+  Chart chart;
+  const std::int32_t hub = chart.Add(0.0, 0.0);
+  for (int k = 0; k <= wedges; ++k)
+  {
+    const double angle = 2.0 * Pi * turns * k / wedges;
+    const double radius = 1.0 + static_cast<double>(k) / wedges;
+    chart.Add(radius * std::cos(angle), radius * std::sin(angle));
+  }
+  for (int k = 0; k < wedges; ++k)
+  {
+    chart.Triangles.push_back({ hub, hub + 1 + k, hub + 2 + k });
+  }
+  chart.FindBoundary();
+  return chart;
+}
+
+TEST(AtlasInjective, GridsAreProvedAtEveryOffset)
+{
+  // Straight sides: consecutive boundary edges along one line go on along it.
+  for (const double offset : { 0.0, -3.5, 1e7, 1e12, -1e15 })
+  {
+    const Chart grid = Grid(6, offset, 0.5 * offset);
+    EXPECT_TRUE(grid.Proved()) << offset;
+  }
+  // Tiny and huge charts: the rounding bounds are relative.
+  for (const double scale : { 1e-100, 1e-30, 1e30, 1e100 })
+  {
+    Chart grid = Grid(4);
+    for (double& x : grid.UV)
+    {
+      x *= scale;
+    }
+    EXPECT_TRUE(grid.Proved()) << scale;
+  }
+  Chart single;
+  single.Add(0, 0);
+  single.Add(1, 0);
+  single.Add(0, 1);
+  single.Triangles.push_back({ 0, 1, 2 });
+  single.FindBoundary();
+  EXPECT_TRUE(single.Proved());
+}
+
+TEST(AtlasInjective, OverlapsAreNeverProved)
+{
+  // Every wedge positive, yet past one turn the rim crosses the fan's last side: no proof,
+  // and the pair search finds the overlaps.
+  const Chart spiral = Spiral(1.5, 48);
+  EXPECT_FALSE(spiral.Proved());
+  EXPECT_GT(spiral.Overlaps(), 0);
+  // Under one turn the same fan is proved.
+  const Chart open = Spiral(0.9, 48);
+  EXPECT_TRUE(open.Proved());
+  EXPECT_EQ(open.Overlaps(), 0);
+  // A flipped triangle, and a triangle squashed to a line: no proof.
+  Chart flipped = Grid(3);
+  std::swap(flipped.Triangles[4][1], flipped.Triangles[4][2]);
+  EXPECT_FALSE(flipped.Proved());
+  Chart flat = Grid(3);
+  flat.UV[2 * 5] = 0.5; // point (1, 1) onto the side from (0, 0) to (1, 0)
+  flat.UV[2 * 5 + 1] = 0.0;
+  EXPECT_FALSE(flat.Proved());
+}
+
+TEST(AtlasInjective, TouchingBoundariesAreNotProved)
+{
+  // A fan of one full turn whose last rim point is its first: the chart touches itself along
+  // the fan's first side. Touching is not overlapping, but it is no simple loop, so the pair
+  // search decides.
+  Chart pinched;
+  const std::int32_t hub = pinched.Add(0.0, 0.0);
+  const int wedges = 12;
+  for (int k = 0; k <= wedges; ++k)
+  {
+    const double angle = 2.0 * Pi * k / wedges;
+    pinched.Add(std::cos(angle), std::sin(angle));
+  }
+  for (int k = 0; k < wedges; ++k)
+  {
+    pinched.Triangles.push_back({ hub, hub + 1 + k, hub + 2 + k });
+  }
+  pinched.FindBoundary();
+  // cos and sin of 2 pi leave the last rim point 2.4e-16 below the first: a gap that narrow is
+  // still a gap, and the tests decide it exactly.
+  EXPECT_TRUE(pinched.Proved());
+  EXPECT_EQ(pinched.Overlaps(), 0);
+  pinched.UV[2 * (hub + 1 + wedges)] = pinched.UV[2 * (hub + 1)];
+  pinched.UV[2 * (hub + 1 + wedges) + 1] = pinched.UV[2 * (hub + 1) + 1];
+  EXPECT_FALSE(pinched.Proved());
+  EXPECT_EQ(pinched.Overlaps(), 0);
+}
+
+// The proof holds wherever it is given. Annuli sectors turned through up to one and a half
+// turns, their radius growing with the angle by up to twice their width: past one turn some
+// overlap themselves without a single flipped triangle, others wind outwards clear of
+// themselves. Every proved one is free of overlaps by the pair search, and the test sees both
+// kinds past one turn.
+TEST(AtlasInjective, ProvedChartsHaveNoOverlaps)
+{
+  std::mt19937_64 random(20261225);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int overlappingUnflipped = 0, provedPastOneTurn = 0, provedUnderOneTurn = 0, underOneTurn = 0;
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    const double span = 2.0 * Pi * (0.3 + 1.2 * unit(random));
+    const double width = 0.2 + 0.8 * unit(random);
+    const double growth = 2.0 * width * unit(random) / (2.0 * Pi);
+    const int across = 2 + static_cast<int>(4 * unit(random));
+    const int around = 24 + static_cast<int>(72 * unit(random));
+    Chart chart; // a grid of across x around cells, bent round the origin
+    for (int j = 0; j <= around; ++j)
+    {
+      const double angle = span * j / around;
+      for (int i = 0; i <= across; ++i)
+      {
+        const double radius = 1.0 + width * i / across + growth * angle;
+        chart.Add(radius * std::cos(angle), radius * std::sin(angle));
+      }
+    }
+    auto id = [across](int i, int j) { return static_cast<std::int32_t>(j * (across + 1) + i); };
+    for (int j = 0; j < around; ++j)
+    {
+      for (int i = 0; i < across; ++i)
+      {
+        chart.Triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+        chart.Triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+      }
+    }
+    chart.FindBoundary();
+    bool flipped = false;
+    for (const auto& t : chart.Triangles)
+    {
+      const double* a = &chart.UV[2 * t[0]];
+      const double* b = &chart.UV[2 * t[1]];
+      const double* c = &chart.UV[2 * t[2]];
+      flipped |= !((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) > 0.0);
+    }
+    ASSERT_FALSE(flipped) << trial; // the bend keeps every triangle counter-clockwise
+    const bool proved = chart.Proved();
+    const txk::SeamIndex overlaps = chart.Overlaps();
+    if (proved)
+    {
+      EXPECT_EQ(overlaps, 0) << trial;
+    }
+    overlappingUnflipped += overlaps > 0 ? 1 : 0;
+    provedPastOneTurn += proved && span > 2.0 * Pi ? 1 : 0;
+    underOneTurn += span < 1.9 * Pi ? 1 : 0;
+    provedUnderOneTurn += proved && span < 1.9 * Pi ? 1 : 0;
+  }
+  EXPECT_GT(overlappingUnflipped, 20);
+  EXPECT_GT(provedPastOneTurn, 20);
+  EXPECT_EQ(provedUnderOneTurn, underOneTurn); // short of a turn, every sector is simple
+}
+
+} // namespace
