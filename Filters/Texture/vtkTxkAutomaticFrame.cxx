@@ -7,6 +7,7 @@
 #include "vtkDataArrayRange.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
@@ -20,6 +21,7 @@
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPThreadLocalObject.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStructuredGrid.h"
 #include "vtkTypeInt32Array.h"
@@ -467,7 +469,98 @@ txk::MomentAccumulator ReduceMoments(const txk::MomentAccumulator& local, const 
   }
   return merged;
 }
+
+// Every value of the array times 2^exponent, as doubles.
+vtkSmartPointer<vtkDoubleArray> ScaledArray(vtkDataArray* values, int exponent)
+{
+  auto scaled = vtkSmartPointer<vtkDoubleArray>::New();
+  scaled->SetNumberOfComponents(values->GetNumberOfComponents());
+  scaled->SetNumberOfTuples(values->GetNumberOfTuples());
+  const auto from = vtk::DataArrayValueRange(values);
+  auto to = vtk::DataArrayValueRange(scaled.Get());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(from.size()), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      to[i] = std::ldexp(static_cast<double>(from[i]), exponent);
+    }
+  });
+  return scaled;
+}
 } // namespace
+
+int NormalizingExponent(const double bounds[6])
+{
+  double half = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    half = std::max(half, 0.5 * bounds[2 * k + 1] - 0.5 * bounds[2 * k]); // halves: no overflow
+  }
+  if (!(half > 0.0) || (half >= 0x1p-128 && half <= 0x1p128))
+  {
+    return 0;
+  }
+  return -std::ilogb(half);
+}
+
+vtkSmartPointer<vtkPoints> ScaledPoints(vtkPoints* points, int exponent)
+{
+  auto scaled = vtkSmartPointer<vtkPoints>::New();
+  scaled->SetData(ScaledArray(points->GetData(), exponent));
+  return scaled;
+}
+
+namespace
+{
+// The input with its points scaled by 2^exponent, sharing everything else (cells, arrays,
+// ghosts, global ids); null when the input is null or of a kind this cannot scale.
+vtkSmartPointer<vtkDataSet> ScaledCopy(vtkDataSet* input, int exponent)
+{
+  if (!input)
+  {
+    return nullptr;
+  }
+  auto copy = vtkSmartPointer<vtkDataSet>::Take(input->NewInstance());
+  copy->ShallowCopy(input);
+  if (auto* pointSet = vtkPointSet::SafeDownCast(copy))
+  {
+    if (pointSet->GetPoints())
+    {
+      pointSet->SetPoints(ScaledPoints(pointSet->GetPoints(), exponent));
+    }
+    return copy;
+  }
+  if (auto* image = vtkImageData::SafeDownCast(copy))
+  {
+    double origin[3], spacing[3];
+    image->GetOrigin(origin);
+    image->GetSpacing(spacing);
+    for (int k = 0; k < 3; ++k)
+    {
+      origin[k] = std::ldexp(origin[k], exponent);
+      spacing[k] = std::ldexp(spacing[k], exponent);
+    }
+    image->SetOrigin(origin);
+    image->SetSpacing(spacing);
+    return copy;
+  }
+  if (auto* grid = vtkRectilinearGrid::SafeDownCast(copy))
+  {
+    grid->SetXCoordinates(ScaledArray(grid->GetXCoordinates(), exponent));
+    grid->SetYCoordinates(ScaledArray(grid->GetYCoordinates(), exponent));
+    grid->SetZCoordinates(ScaledArray(grid->GetZCoordinates(), exponent));
+    return copy;
+  }
+  return nullptr;
+}
+
+AutomaticFrame ComputeFrame(
+  vtkDataSet* input, CenterRule rule, const FrameScope& scope, bool mayScale);
+} // namespace
+
+AutomaticFrame ComputeAutomaticFrame(vtkDataSet* input, CenterRule rule, const FrameScope& scope)
+{
+  return ComputeFrame(input, rule, scope, true);
+}
 
 FrameScope FrameScope::ForRequest(vtkInformation* inputInfo, vtkInformation* outputInfo)
 {
@@ -482,7 +575,9 @@ FrameScope FrameScope::ForRequest(vtkInformation* inputInfo, vtkInformation* out
   return scope;
 }
 
-AutomaticFrame ComputeAutomaticFrame(vtkDataSet* input, CenterRule rule, const FrameScope& scope)
+namespace
+{
+AutomaticFrame ComputeFrame(vtkDataSet* input, CenterRule rule, const FrameScope& scope, bool mayScale)
 {
   AutomaticFrame frame;
   const RankReduction& ranks = scope.Ranks;
@@ -514,6 +609,28 @@ AutomaticFrame ComputeAutomaticFrame(vtkDataSet* input, CenterRule rule, const F
   for (int k = 0; k < 3; ++k)
   {
     frame.BoundsCenter[k] = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
+  }
+  // Sizes far from 1 are measured on a copy scaled by a power of two (see ScaleExponent). Every
+  // rank has the same bounds, so all take this branch, unless one cannot scale its piece.
+  const int exponent = mayScale ? NormalizingExponent(bounds) : 0;
+  if (exponent != 0)
+  {
+    const vtkSmartPointer<vtkDataSet> scaled = ScaledCopy(input, exponent);
+    if (!ranks.Any(input && !scaled))
+    {
+      AutomaticFrame measured = ComputeFrame(scaled, rule, scope, false);
+      for (int k = 0; k < 3; ++k)
+      {
+        measured.Center[k] = std::ldexp(measured.Center[k], -exponent);
+        measured.AxisRange[k][0] = std::ldexp(measured.AxisRange[k][0], -exponent);
+        measured.AxisRange[k][1] = std::ldexp(measured.AxisRange[k][1], -exponent);
+        measured.Extent[k] = std::ldexp(measured.Extent[k], -exponent);
+      }
+      std::copy(frame.Bounds, frame.Bounds + 6, measured.Bounds);
+      std::copy(frame.BoundsCenter, frame.BoundsCenter + 3, measured.BoundsCenter);
+      measured.ScaleExponent = exponent;
+      return measured;
+    }
   }
 
   // Lazily built structures (polydata cell links, image geometry) must exist before threads read them.
@@ -624,5 +741,6 @@ AutomaticFrame ComputeAutomaticFrame(vtkDataSet* input, CenterRule rule, const F
   }
   return frame;
 }
+} // namespace
 
 } // namespace vtkTxk

@@ -5,8 +5,11 @@
 
 #include "vtkTxkRankReduction.h"
 
+#include "vtkSmartPointer.h"
+
 class vtkDataSet;
 class vtkInformation;
+class vtkPoints;
 
 namespace vtkTxk
 {
@@ -43,8 +46,15 @@ struct AutomaticFrame
 
   // The range behind Extent: AxisRange[k] = { min, max } of dot(p - Center, Axes[k]).
   double AxisRange[3][2] = { { 0.0, 0.0 }, { 0.0, 0.0 }, { 0.0, 0.0 } };
-  // Weighted variance along each axis (area- or point-weighted, as the moments were).
+  // Weighted variance along each axis (area- or point-weighted, as the moments were), in the
+  // input's squared units times 4^ScaleExponent.
   double Variance[3] = { 0.0, 0.0, 0.0 };
+  // An input whose size lies outside 2^-128 to 2^128 is measured scaled by 2^ScaleExponent
+  // (exact: a power of two), as its moments, which grow with the size's fourth power, would
+  // overflow or vanish. Center, AxisRange, Extent and the bounds are in the input's units
+  // again; Variance stays scaled (in the input's units it could overflow; what it is used for,
+  // comparing the axes, does not depend on the scale). 0 for every other input.
+  int ScaleExponent = 0;
   // How many axes the data determine (0 to 3).
   int Rank = 0;
   // True when the moments were area-weighted over 2D cells, false when point-weighted.
@@ -74,6 +84,15 @@ enum class CenterRule
 // is then collective, and ranks with an empty piece must make it too.
 AutomaticFrame ComputeAutomaticFrame(
   vtkDataSet* input, CenterRule rule, const FrameScope& scope = FrameScope());
+
+// The power of two that brings the largest half side of the bounds (xmin, xmax, ..., zmax) into
+// [1, 2), or 0 when it lies within 2^-128 to 2^128 already, or the bounds are a point: past
+// that, products of two or four coordinates (areas, moments, unnormalized normals) overflow or
+// vanish.
+int NormalizingExponent(const double bounds[6]);
+
+// The points times 2^exponent (exact), as doubles.
+vtkSmartPointer<vtkPoints> ScaledPoints(vtkPoints* points, int exponent);
 
 } // namespace vtkTxk
 

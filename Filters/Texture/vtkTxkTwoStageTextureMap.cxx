@@ -165,6 +165,18 @@ std::optional<txk::IntermediateSurface> BuildSurface(
 
 // Largest distance of the input's points from the line (or, with no axis, the point) through
 // center; in parallel.
+// |d|, also where its square would overflow or vanish (the input's size beyond 1e154 or below
+// 1e-154): the same bits as glm::length elsewhere.
+double LengthWithoutOverflow(const glm::dvec3& d)
+{
+  const double largest = std::max({ std::abs(d.x), std::abs(d.y), std::abs(d.z) });
+  if (!(largest > 0x1p-450 && largest < 0x1p450))
+  {
+    return largest > 0.0 && std::isfinite(largest) ? largest * glm::length(d / largest) : largest;
+  }
+  return glm::length(d);
+}
+
 double FarthestDistance(vtkDataSet* input, const glm::dvec3& center, const glm::dvec3* axis,
   const vtkTxk::RankReduction& ranks)
 {
@@ -176,7 +188,7 @@ double FarthestDistance(vtkDataSet* input, const glm::dvec3& center, const glm::
       d -= glm::dot(d, *axis) * *axis;
     }
     double& farthest = local.Local();
-    farthest = std::max(farthest, glm::length(d));
+    farthest = std::max(farthest, LengthWithoutOverflow(d));
   });
   double result = 0.0;
   for (double d : local)
@@ -429,7 +441,14 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
     // The points with the polygons and strips of three or more points: VTK 9.2's
     // vtkPolyDataNormals crashes (in its orientation traversal) on polygons of one or two.
     vtkNew<vtkPolyData> copy;
-    copy->SetPoints(polyData->GetPoints());
+    // vtkPolyDataNormals squares cross products of edges, which overflow or vanish for meshes
+    // beyond about 1e77 or below 1e-77 (every normal then comes out zero): normals do not depend
+    // on the size, so such meshes have theirs computed on points scaled by a power of two.
+    double bounds[6];
+    polyData->GetPoints()->GetBounds(bounds);
+    const int exponent = vtkTxk::NormalizingExponent(bounds);
+    copy->SetPoints(exponent != 0 ? vtkTxk::ScaledPoints(polyData->GetPoints(), exponent).Get()
+                                  : polyData->GetPoints());
     auto surfaceCells = [](vtkCellArray* cells) {
       vtkNew<vtkCellArray> kept;
       vtkSmartPointer<vtkCellArrayIterator> cell = vtk::TakeSmartPointer(cells->NewIterator());

@@ -25,6 +25,8 @@ texkit_add_vtk_gtest(TestTxkSeamSplitter
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkTwoStageTextureMap
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)
+texkit_add_vtk_gtest(TestTxkAutomaticFrameScales
+  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkApplyTexture
   Texkit::FiltersTexture Texkit::Kernel VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkMappingFastPaths

@@ -10,7 +10,9 @@ The input is ParaView's own failure case: a contour of the Wavelet source, which
 into one piece per rank. Every Texkit automatic map (plane fit, cylinder frame, sphere centre
 from the area-weighted centroid and from the bounding box, a two-stage map with an automatic
 cylinder reached by centroid rays) and vtkTxkApplyTexture on the sphere map must give the same
-texture coordinates and colours in both runs, and the rendered images must match. ParaView's own
+texture coordinates and colours in both runs, and the rendered images must match. The plane,
+cylinder and two-stage maps also run on the contour scaled by 2^300, and must agree serially, in
+parallel and with the unscaled contour. ParaView's own
 TextureMapTo{Plane,Cylinder,Sphere} are measured the same way: the test asserts that they do
 differ in parallel, i.e. that the comparison would catch the bug it is there to prevent.
 
@@ -35,7 +37,13 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from txk_mpi_driver import run_serial_and_parallel  # noqa: E402
 
-TEXKIT_MAPS = ["txk_plane", "txk_cylinder", "txk_sphere_centroid", "txk_sphere_box", "txk_two_stage"]
+TEXKIT_MAPS = ["txk_plane", "txk_cylinder", "txk_sphere_centroid", "txk_sphere_box", "txk_two_stage",
+               "txk_plane_huge", "txk_cylinder_huge", "txk_two_stage_huge"]
+# The same automatic maps on the contour scaled by 2^300 (about 2e90), whose moments the frame
+# measures on a copy scaled back by a power of two (the same branch on every rank): serial and
+# parallel must agree, and both with the unscaled contour's texture coordinates.
+HUGE_SCALE_EXPONENT = 300
+HUGE_TOLERANCE = 1e-12
 # Results that depend on each point's cells: (name, array) compared to NEIGHBOURHOOD_TOLERANCE, and
 # the same without ghost cells, which must differ by more than NEIGHBOURHOOD_VISIBLE.
 NEIGHBOURHOOD_RESULTS = [("txk_apply_ring", "TextureColor"), ("txk_two_stage_normal", "TCoords"),
@@ -80,6 +88,21 @@ def run_worker(plugin, prefix, data_dir):
         "pv_cylinder": pv.TextureMaptoCylinder(Input=contour),
         "pv_sphere": pv.TextureMaptoSphere(Input=contour),
     }
+    huge = pv.ProgrammableFilter(Input=contour)
+    huge.Script = (
+        "from vtkmodules.vtkCommonCore import vtkPoints\n"
+        "from vtkmodules.util.numpy_support import vtk_to_numpy, numpy_to_vtk\n"
+        "source = self.GetInput()\n"
+        "output = self.GetOutput()\n"
+        "output.ShallowCopy(source)\n"
+        "scaled = vtkPoints()\n"
+        "scaled.SetData(numpy_to_vtk(vtk_to_numpy(source.GetPoints().GetData()).astype('float64')"
+        " * 2.0 ** %d, deep=1))\n"
+        "output.SetPoints(scaled)\n" % HUGE_SCALE_EXPONENT)
+    maps["txk_plane_huge"] = TxkTextureMapToPlane(Input=huge, PlaneMode="Least Squares")  # noqa: F821
+    maps["txk_cylinder_huge"] = TxkTextureMapToCylinder(Input=huge, AutomaticFrame=1)  # noqa: F821
+    maps["txk_two_stage_huge"] = TxkTwoStageTextureMap(  # noqa: F821
+        Input=huge, IntermediateSurface="Cylinder", Projection="Centroid Ray", AutomaticPlacement=1)
     for name, proxy in maps.items():
         if name.startswith("txk_"):
             proxy.OutputPrecision = "Double"
@@ -370,6 +393,18 @@ def run_driver(args):
         r = report[name]
         check(r["unmatched"] == 0 and r["max_difference"] <= TCOORD_TOLERANCE,
               "%s: the same texture coordinates serially and on %d ranks" % (name, args.np))
+    for name in ("txk_plane", "txk_cylinder", "txk_two_stage"):
+        for run, data in (("serially", s), ("on %d ranks" % args.np, p)):
+            # Keys are positions over their largest magnitude: the same for both sizes.
+            small, large = corner_table(data, name, "TCoords"), corner_table(data, name + "_huge", "TCoords")
+            unmatched = len(set(small) ^ set(large))
+            worst = max((float(np.abs(small[k] - large[k]).max()) for k in set(small) & set(large)),
+                        default=float("nan"))
+            print("%-20s x 2^%d %s: unmatched %d max difference %.3g"
+                  % (name, HUGE_SCALE_EXPONENT, run, unmatched, worst), flush=True)
+            check(unmatched == 0 and worst <= HUGE_TOLERANCE,
+                  "%s: the contour scaled by 2^%d gets the same texture coordinates %s"
+                  % (name, HUGE_SCALE_EXPONENT, run))
     r = report["txk_apply"]
     check(r["unmatched"] == 0 and r["max_difference"] <= COLOR_TOLERANCE,
           "txk_apply: the same sampled colours serially and on %d ranks" % args.np)

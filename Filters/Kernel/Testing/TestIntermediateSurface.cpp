@@ -200,6 +200,44 @@ TEST(IntermediateCylinder, ClosestPointIsRadialAtTheSameHeight)
   ExpectNear(c.ClosestPoint({ 0, 0, 5 }).Point, { 2, 0, 5 }, 0.0);
 }
 
+// Cylinders and spheres of radius 2^-900 to 2^1000 (about 1e-271 to 1e301), and the rays
+// scaled with them: the hits are those of radius 1 scaled by the same power of two. The ray
+// quadratics square the coordinates, which overflowed beyond about 1e154 (no hit) and lost
+// every digit below about 1e-154.
+TEST(IntermediateSurfaces, CylinderAndSphereHitsScaleWithTheirRadius)
+{
+  auto scaled = [](const glm::dvec3& v, int e) {
+    return glm::dvec3(std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e));
+  };
+  const glm::dvec3 centre{ 0.25, -0.5, 0.75 };
+  // From outside towards the axis, and from inside.
+  const glm::dvec3 from[] = { centre + glm::dvec3{ 3, 0.5, 0.25 }, centre + glm::dvec3{ 0.25, -0.25, 0.125 } };
+  const glm::dvec3 direction{ -1, -0.125, 0.0625 };
+  for (const bool sphere : { false, true })
+  {
+    const auto unit = sphere ? UnitSphere(centre, 1.5) : ZCylinder(centre, 1.5, 2.0);
+    for (const int e : { -900, -600, -300, 300, 600, 1000 })
+    {
+      const auto big = sphere ? UnitSphere(scaled(centre, e), std::ldexp(1.5, e))
+                              : ZCylinder(scaled(centre, e), std::ldexp(1.5, e), std::ldexp(2.0, e));
+      for (const glm::dvec3& origin : from)
+      {
+        const auto expected = unit.Intersect(origin, direction);
+        const auto hit = big.Intersect(scaled(origin, e), direction);
+        ASSERT_TRUE(expected);
+        ASSERT_TRUE(hit) << (sphere ? "sphere" : "cylinder") << " at 2^" << e;
+        ExpectNear(scaled(hit->Point, -e), expected->Point, 1e-14);
+        EXPECT_NEAR(std::ldexp(hit->T, -e), expected->T, 1e-14);
+        const glm::dvec2 uv = big.Map(*hit), uvExpected = unit.Map(*expected);
+        EXPECT_NEAR(uv.x, uvExpected.x, 1e-14);
+        EXPECT_NEAR(uv.y, uvExpected.y, 1e-14);
+        const glm::dvec3 p = scaled(origin, e);
+        ExpectNear(scaled(big.ClosestPoint(p).Point, -e), unit.ClosestPoint(origin).Point, 1e-14);
+      }
+    }
+  }
+}
+
 // ---- plane ----
 
 TEST(IntermediatePlane, HitsFromEitherSideAndMissesWhenParallelOrBehind)

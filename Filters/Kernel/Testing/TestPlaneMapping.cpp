@@ -102,6 +102,50 @@ TEST(PlaneMapping, TinyAndHugeAxesAreNotColinear)
   EXPECT_NEAR(m.Map({ 3e-9, 2e-9, 0 }).x, 3.0, 1e-12);
 }
 
+// Axes of 1e-301 to 1e301, and of two different sizes: |i|², |i x j|² and their products
+// overflow or vanish there, so each axis is scaled by a power of two first (exact). Before,
+// 1e-90 axes were refused as colinear and 1e120 ones mapped every point to infinity.
+TEST(PlaneMapping, AxesOfAnyLengthInvertTheFormula)
+{
+  const glm::dvec3 i{ 1.0, 0.25, -0.5 }, j{ 0.5, 1.0, 0.75 }, o{ 0.125, -3.0, 2.0 };
+  const glm::dvec3 n = glm::normalize(glm::cross(i, j));
+  auto scaled = [](const glm::dvec3& v, int e) {
+    return glm::dvec3(std::ldexp(v.x, e), std::ldexp(v.y, e), std::ldexp(v.z, e));
+  };
+  for (const int ei : { -1000, -700, -300, 0, 300, 700, 1000 })
+  {
+    for (const int ej : { -1000, -300, 0, 300, 1000 })
+    {
+      const glm::dvec3 bigI = std::ldexp(1.0, ei) * i, bigJ = std::ldexp(1.0, ej) * j;
+      const auto m = MakeMapping(o, bigI, bigJ);
+      // The dual basis, whatever the two lengths: ds/dp . i = 1, ds/dp . j = 0, and so on.
+      const glm::dvec3 gs = m.GradientS(), gt = m.GradientT();
+      EXPECT_NEAR(glm::dot(gs, bigI), 1.0, 1e-14) << ei << " " << ej;
+      EXPECT_NEAR(glm::dot(gt, bigJ), 1.0, 1e-14) << ei << " " << ej;
+      // ds/dp has the size of 1/|i|: the products with j taken at unit size.
+      EXPECT_NEAR(glm::dot(scaled(gs, ei), j), 0.0, 1e-14) << ei << " " << ej;
+      EXPECT_NEAR(glm::dot(scaled(gt, ej), i), 0.0, 1e-14) << ei << " " << ej;
+      EXPECT_NEAR(glm::length(m.Normal() - n), 0.0, 1e-15) << ei << " " << ej;
+      if (ei == ej)
+      {
+        // Axes of one size, the origin and points with them: the lecture's formula inverted.
+        const glm::dvec3 origin = std::ldexp(1.0, ei) * o;
+        const auto same = MakeMapping(origin, bigI, bigJ);
+        const glm::dvec2 st = same.Map(origin + 0.375 * bigI - 1.25 * bigJ);
+        EXPECT_NEAR(st.x, 0.375, 1e-14) << ei;
+        EXPECT_NEAR(st.y, -1.25, 1e-14) << ei;
+      }
+    }
+  }
+  // Between, the same bits as without the scaling: powers of two commute with rounding.
+  const auto unit = MakeMapping(o, i, j);
+  const double k = std::ldexp(1.0, 200);
+  const auto big = MakeMapping(k * o, k * i, k * j);
+  const glm::dvec3 p{ 0.3, 0.7, -0.2 };
+  EXPECT_EQ(big.Map(k * p).x, unit.Map(p).x);
+  EXPECT_EQ(big.Map(k * p).y, unit.Map(p).y);
+}
+
 TEST(PlaneMapping, RefusesColinearAxes)
 {
   txk::PlaneFrameError error = txk::PlaneFrameError::None;

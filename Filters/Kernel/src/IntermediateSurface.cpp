@@ -33,6 +33,19 @@ std::optional<glm::dvec3> UnitOf(const glm::dvec3& v)
   return s / glm::length(s);
 }
 
+// The power of two that brings a radius near 1 where its square (or the squares of coordinates
+// of its size) would overflow or vanish, else 0. Scaling by it is exact, so results in between
+// keep their bits.
+int RadiusExponent(double radius)
+{
+  return radius >= 0x1p-400 && radius <= 0x1p400 ? 0 : -std::ilogb(radius);
+}
+
+glm::dvec3 Scaled(const glm::dvec3& v, int exponent)
+{
+  return { std::ldexp(v.x, exponent), std::ldexp(v.y, exponent), std::ldexp(v.z, exponent) };
+}
+
 // Unit directions whose component across a plane's normal (or across a cylinder's axis) is below
 // this are parallel to it: such a component is rounding noise of the direction, and a hit computed
 // from it would land arbitrarily far away.
@@ -183,15 +196,17 @@ std::optional<SurfaceHit> IntermediateSurface::Intersect(
     {
       const CylinderMapping& c = *this->CylinderMap;
       const AxesOf axes = FrameAxes(c, c.UnitAxis());
-      const glm::dvec3 q = c.Local(origin);
+      // In units of about the radius (see RadiusExponent): the quadratic squares coordinates.
+      const int exponent = RadiusExponent(this->R);
+      const double r = std::ldexp(this->R, exponent);
+      const glm::dvec3 q = Scaled(c.Local(origin), exponent);
       const glm::dvec3 e = axes.ToLocalDirection(d);
       const double a = e.x * e.x + e.y * e.y;
       if (!(std::sqrt(a) > ParallelTolerance))
       {
         return std::nullopt; // parallel to the axis
       }
-      const auto t = NearestNonNegativeRoot(
-        a, q.x * e.x + q.y * e.y, (q.x - this->R) * (q.x + this->R) + q.y * q.y);
+      const auto t = NearestNonNegativeRoot(a, q.x * e.x + q.y * e.y, (q.x - r) * (q.x + r) + q.y * q.y);
       if (!t)
       {
         return std::nullopt;
@@ -201,21 +216,23 @@ std::optional<SurfaceHit> IntermediateSurface::Intersect(
       const double rho = std::hypot(local.x, local.y);
       if (rho > 0.0)
       {
-        local.x *= this->R / rho;
-        local.y *= this->R / rho;
+        local.x *= r / rho;
+        local.y *= r / rho;
       }
       SurfaceHit hit;
-      hit.T = *t;
-      hit.Point = axes.ToWorld(c.Base(), local);
+      hit.T = std::ldexp(*t, -exponent);
+      hit.Point = axes.ToWorld(c.Base(), Scaled(local, -exponent));
       return hit;
     }
     case IntermediateShape::Sphere:
     {
       const SphereMapping& s = *this->SphereMap;
       const AxesOf axes = FrameAxes(s, s.UnitPolarAxis());
-      const glm::dvec3 q = s.Local(origin);
+      const int exponent = RadiusExponent(this->R); // as for the cylinder
+      const double r = std::ldexp(this->R, exponent);
+      const glm::dvec3 q = Scaled(s.Local(origin), exponent);
       const glm::dvec3 e = axes.ToLocalDirection(d);
-      const auto t = NearestNonNegativeRoot(glm::dot(e, e), glm::dot(q, e), glm::dot(q, q) - this->R * this->R);
+      const auto t = NearestNonNegativeRoot(glm::dot(e, e), glm::dot(q, e), glm::dot(q, q) - r * r);
       if (!t)
       {
         return std::nullopt;
@@ -224,11 +241,11 @@ std::optional<SurfaceHit> IntermediateSurface::Intersect(
       const double length = glm::length(local);
       if (length > 0.0)
       {
-        local *= this->R / length;
+        local *= r / length;
       }
       SurfaceHit hit;
-      hit.T = *t;
-      hit.Point = axes.ToWorld(s.Center(), local);
+      hit.T = std::ldexp(*t, -exponent);
+      hit.Point = axes.ToWorld(s.Center(), Scaled(local, -exponent));
       return hit;
     }
     case IntermediateShape::Box:
@@ -330,7 +347,8 @@ SurfaceHit IntermediateSurface::ClosestPoint(const glm::dvec3& p) const
       const SphereMapping& s = *this->SphereMap;
       const AxesOf axes = FrameAxes(s, s.UnitPolarAxis());
       glm::dvec3 q = s.Local(p);
-      const double r = glm::length(q);
+      const int exponent = RadiusExponent(this->R); // |q| squares its coordinates
+      const double r = std::ldexp(glm::length(Scaled(q, exponent)), -exponent);
       // The centre up to the rounding of p - Center.
       const double scale = std::max({ std::abs(p.x), std::abs(p.y), std::abs(p.z) }) +
         std::max({ std::abs(s.Center().x), std::abs(s.Center().y), std::abs(s.Center().z) });

@@ -2,6 +2,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace txk
@@ -12,6 +13,18 @@ namespace
 bool IsFinite(const glm::dvec3& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// The power of two that brings v's largest component into [1, 2) (0 for a zero vector).
+int UnitExponent(const glm::dvec3& v)
+{
+  const double largest = std::max({ std::abs(v.x), std::abs(v.y), std::abs(v.z) });
+  return largest > 0.0 ? -std::ilogb(largest) : 0;
+}
+
+glm::dvec3 Scaled(const glm::dvec3& v, int exponent)
+{
+  return { std::ldexp(v.x, exponent), std::ldexp(v.y, exponent), std::ldexp(v.z, exponent) };
 }
 } // namespace
 
@@ -45,13 +58,18 @@ std::optional<PlaneMapping> PlaneMapping::Create(const glm::dvec3& origin, const
   {
     return fail(PlaneFrameError::NotFinite);
   }
-  const double lengthI = glm::length(axisI);
-  const double lengthJ = glm::length(axisJ);
-  if (!(lengthI > 0.0) || !(lengthJ > 0.0) || !std::isfinite(lengthI * lengthJ))
+  // Each axis is scaled by a power of two to about unit length first (exact, and the same bits
+  // as without it wherever nothing overflows), so that the squares and the cross product's
+  // square below neither overflow nor vanish for axes of 1e-300 or 1e300.
+  const int exponentI = UnitExponent(axisI), exponentJ = UnitExponent(axisJ);
+  const glm::dvec3 i = Scaled(axisI, exponentI), j = Scaled(axisJ, exponentJ);
+  const double lengthI = glm::length(i);
+  const double lengthJ = glm::length(j);
+  if (!(lengthI > 0.0) || !(lengthJ > 0.0))
   {
     return fail(PlaneFrameError::ZeroAxis);
   }
-  const glm::dvec3 n = glm::cross(axisI, axisJ);
+  const glm::dvec3 n = glm::cross(i, j);
   const double nn = glm::dot(n, n);
   // Compare |i×j| = |i||j|sin(angle) with |i||j| so the test does not depend on axis length.
   if (!(std::sqrt(nn) > ColinearTolerance * lengthI * lengthJ))
@@ -62,19 +80,16 @@ std::optional<PlaneMapping> PlaneMapping::Create(const glm::dvec3& origin, const
   m.Origin = origin;
   m.AxisI = axisI;
   m.AxisJ = axisJ;
-  // Dual basis: (j×n)·i = (n×i)·j = |n|², and (j×n)·j = (n×i)·i = (j×n)·n = 0.
-  m.GradS = glm::cross(axisJ, n) / nn;
-  m.GradT = glm::cross(n, axisI) / nn;
+  // Dual basis: (j×n)·i = (n×i)·j = |n|², and (j×n)·j = (n×i)·i = (j×n)·n = 0. The dual of
+  // 2^e i is 2^-e times the dual of i.
+  m.GradS = Scaled(glm::cross(j, n) / nn, exponentI);
+  m.GradT = Scaled(glm::cross(n, i) / nn, exponentJ);
+  m.UnitNormal = glm::normalize(n);
   if (error)
   {
     *error = PlaneFrameError::None;
   }
   return m;
-}
-
-glm::dvec3 PlaneMapping::Normal() const
-{
-  return glm::normalize(glm::cross(this->AxisI, this->AxisJ));
 }
 
 } // namespace txk

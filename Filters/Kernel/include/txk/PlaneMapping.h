@@ -55,7 +55,7 @@ public:
   const glm::dvec3& GradientT() const { return this->GradT; }
 
   // Unit normal i×j/|i×j|.
-  glm::dvec3 Normal() const;
+  const glm::dvec3& Normal() const { return this->UnitNormal; }
 
 private:
   PlaneMapping() = default;
@@ -65,6 +65,7 @@ private:
   glm::dvec3 AxisJ{ 0.0, 1.0, 0.0 };
   glm::dvec3 GradS{ 1.0, 0.0, 0.0 };
   glm::dvec3 GradT{ 0.0, 1.0, 0.0 };
+  glm::dvec3 UnitNormal{ 0.0, 0.0, 1.0 };
 };
 
 } // namespace txk
