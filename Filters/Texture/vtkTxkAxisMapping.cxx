@@ -6,7 +6,10 @@
 #include "vtkPolyData.h"
 #include "vtkUnstructuredGrid.h"
 
+#include <algorithm>
 #include <cfloat>
+#include <cmath>
+#include <sstream>
 
 namespace vtkTxk
 {
@@ -52,6 +55,66 @@ double OnAxisToleranceFor(vtkDataSet* input)
   // A point on the axis that went through float storage (or a float transform) sits up to a few
   // float roundings of the coordinates' magnitude away from it.
   return floatPoints ? 16.0 * FLT_EPSILON : 16.0 * DBL_EPSILON;
+}
+
+namespace
+{
+template <typename Mapping>
+AxisMappingArrays MapAboutAxisWith(vtkDataSet* input, Mapping mapping,
+  const AxisMappingRequest& request, const RankReduction& ranks, std::string* warning)
+{
+  const double tolerance = OnAxisToleranceFor(input);
+  mapping.SetOnAxisTolerance(tolerance);
+  AxisMappingArrays arrays = MapAllPoints(input, mapping, request);
+  auto onAxis = [](const AxisMappingArrays& a) {
+    return static_cast<vtkIdType>(std::count(a.IsPole.begin(), a.IsPole.end(), 1));
+  };
+  const vtkIdType points = static_cast<vtkIdType>(arrays.IsPole.size());
+  const vtkIdType first = onAxis(arrays);
+  if (!ranks.Any(first > 8 && 10 * first > points))
+  {
+    return arrays;
+  }
+  mapping.SetOnAxisTolerance(txk::AxisFrame::DefaultOnAxisTolerance);
+  mapping.SetOnAxisRelativeToOffset(true);
+  AxisMappingArrays remapped = MapAllPoints(input, mapping, request);
+  const vtkIdType second = onAxis(remapped);
+  if (warning && second < first)
+  {
+    double bounds[6];
+    input->GetBounds(bounds);
+    double magnitude = 0.0;
+    for (const double b : bounds)
+    {
+      magnitude = std::max(magnitude, std::abs(b));
+    }
+    std::ostringstream text;
+    // The limit is the tolerance times |p| + |origin|: about twice the coordinates' magnitude.
+    text << first << " of " << points << " points lie within the rounding of their coordinates (about "
+         << 2.0 * tolerance * magnitude << " at coordinates of about " << magnitude
+         << ") of the axis: the mesh is too small for the precision of its "
+         << (tolerance > 1e-10 ? "float" : "double")
+         << " points this far from the origin. Only points on the axis up to the rounding of their "
+            "offset from the mapping's origin count as on it ("
+         << second
+         << "), so a point meant to lie on the axis may get an arbitrary u; store the points as "
+            "double, or move the mesh nearer to the origin.";
+    *warning = text.str();
+  }
+  return remapped;
+}
+} // namespace
+
+AxisMappingArrays MapAboutAxis(vtkDataSet* input, txk::CylinderMapping mapping,
+  const AxisMappingRequest& request, const RankReduction& ranks, std::string* warning)
+{
+  return MapAboutAxisWith(input, mapping, request, ranks, warning);
+}
+
+AxisMappingArrays MapAboutAxis(vtkDataSet* input, txk::SphereMapping mapping,
+  const AxisMappingRequest& request, const RankReduction& ranks, std::string* warning)
+{
+  return MapAboutAxisWith(input, mapping, request, ranks, warning);
 }
 
 bool CanSplitSeams(vtkDataSet* data)

@@ -4,6 +4,7 @@
 #define vtkTxkAxisMapping_h
 
 #include "vtkTxkLargeArray.h"
+#include "vtkTxkRankReduction.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkDataArrayRange.h"
@@ -199,6 +200,16 @@ AxisMappingArrays MapAllPoints(
 /// Relative tolerance for "on the axis" that suits how the input stores its points: a few
 /// roundings of float for float points, of double otherwise.
 double OnAxisToleranceFor(vtkDataSet* input);
+
+/// MapAllPoints with the axis test of OnAxisToleranceFor. Where that puts more than a tenth of
+/// the points (and more than 8) on the axis, on any rank, the mesh is too small for the precision
+/// of its coordinates; they are then mapped again with the test relative to each point's offset
+/// from the mapping's origin (AxisFrame::OnAxisRelativeToOffset), and *warning says so. Collective
+/// in a distributed scope.
+AxisMappingArrays MapAboutAxis(vtkDataSet* input, txk::CylinderMapping mapping,
+  const AxisMappingRequest& request, const RankReduction& ranks, std::string* warning);
+AxisMappingArrays MapAboutAxis(vtkDataSet* input, txk::SphereMapping mapping,
+  const AxisMappingRequest& request, const RankReduction& ranks, std::string* warning);
 
 /// Shallow-copies input into output, attaches the arrays, and when splitSeams is set and output is
 /// a vtkPolyData or vtkUnstructuredGrid, splits seams (and poles with splitPoles): the split builds

@@ -86,7 +86,6 @@ int vtkTxkTextureMapToCylinder::MapTextureCoordinates(vtkDataSet* input, vtkData
     vtkErrorMacro("Invalid cylinder: " << txk::Describe(frameError) << " (" << what.str() << ").");
     return 1;
   }
-  mapping->SetOnAxisTolerance(vtkTxk::OnAxisToleranceFor(input));
 
   vtkTxk::AxisMappingRequest request;
   request.DoublePrecision = this->OutputPrecision == DOUBLE_PRECISION;
@@ -94,7 +93,13 @@ int vtkTxkTextureMapToCylinder::MapTextureCoordinates(vtkDataSet* input, vtkData
   request.ObjectCoordinates = this->ComputeObjectCoordinates;
   const txk::CylinderMapping& m = *mapping;
   // One Evaluate per point: uv, gradients, local coordinates and the pole flag together.
-  const auto arrays = vtkTxk::MapAllPoints(input, m, request);
+  std::string warning;
+  const auto arrays = vtkTxk::MapAboutAxis(input, m, request,
+    vtkTxk::RankReduction::ForRequest(this->OutputInformation), &warning);
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< warning);
+  }
 
   std::string error;
   if (!vtkTxk::AttachAndSplit(input, output, arrays, this->GetTCoordsArrayNameOrDefault(), m.UPeriod(),

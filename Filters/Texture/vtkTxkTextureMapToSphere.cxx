@@ -55,7 +55,6 @@ int vtkTxkTextureMapToSphere::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
     vtkErrorMacro("Invalid sphere: " << txk::Describe(frameError) << " (" << what.str() << ").");
     return 1;
   }
-  mapping->SetOnAxisTolerance(vtkTxk::OnAxisToleranceFor(input));
 
   vtkTxk::AxisMappingRequest request;
   request.DoublePrecision = this->OutputPrecision == DOUBLE_PRECISION;
@@ -63,7 +62,13 @@ int vtkTxkTextureMapToSphere::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
   request.ObjectCoordinates = this->ComputeObjectCoordinates;
   const txk::SphereMapping& m = *mapping;
   // One Evaluate per point: uv, gradients, local coordinates and the pole flag together.
-  const auto arrays = vtkTxk::MapAllPoints(input, m, request);
+  std::string warning;
+  const auto arrays = vtkTxk::MapAboutAxis(input, m, request,
+    vtkTxk::RankReduction::ForRequest(this->OutputInformation), &warning);
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< warning);
+  }
 
   std::string error;
   if (!vtkTxk::AttachAndSplit(input, output, arrays, this->GetTCoordsArrayNameOrDefault(), m.UPeriod(),

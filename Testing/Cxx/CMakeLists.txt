@@ -27,6 +27,8 @@ texkit_add_vtk_gtest(TestTxkTwoStageTextureMap
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkAutomaticFrameScales
   Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
+texkit_add_vtk_gtest(TestTxkAxisMapsFarFromTheOrigin
+  Texkit::FiltersTexture VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkApplyTexture
   Texkit::FiltersTexture Texkit::Kernel VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkMappingFastPaths

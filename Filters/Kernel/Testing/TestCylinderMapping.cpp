@@ -169,6 +169,31 @@ TEST(CylinderMapping, PointsOnTheAxisGiveFiniteDocumentedValues)
   EXPECT_FALSE(m.IsOnAxis(t.Frame.Base + 1e-6 * t.E1));
 }
 
+// The on-axis test relative to the offset from the base (AxisFrame::OnAxisRelativeToOffset):
+// at 4e6 from the world origin, a point 2 from the axis is within 16 float roundings of the
+// coordinates (the default for float points puts it on the axis), but not within rounding of
+// its offset; points on the axis up to double rounding stay on it either way.
+TEST(CylinderMapping, OnAxisRelativeToTheOffsetIsAThinCone)
+{
+  txk::CylinderFrame frame;
+  frame.Base = { 5e5, 4e6, 100.0 };
+  frame.Axis = { 0, 0, 1 };
+  frame.Reference = { 1, 0, 0 };
+  auto m = MakeMapping(frame, txk::CylinderCover{});
+  m.SetOnAxisTolerance(16.0 * 1.1920928955078125e-07); // FLT_EPSILON
+  const glm::dvec3 near = frame.Base + glm::dvec3{ 2.0, 0.0, 7.0 };
+  const glm::dvec3 on = frame.Base + glm::dvec3{ 0.0, 0.0, 7.0 };
+  EXPECT_TRUE(m.IsOnAxis(near));
+  m.SetOnAxisTolerance(txk::AxisFrame::DefaultOnAxisTolerance);
+  m.SetOnAxisRelativeToOffset(true);
+  EXPECT_FALSE(m.IsOnAxis(near));
+  EXPECT_TRUE(m.IsOnAxis(on));
+  EXPECT_TRUE(m.IsOnAxis(frame.Base)); // the base itself: offset 0
+  EXPECT_FALSE(m.IsOnAxis(frame.Base + glm::dvec3{ 1e-3, 0.0, 7.0 }));
+  const glm::dvec2 uv = m.Map(near);
+  EXPECT_NEAR(uv.x, 0.0, 1e-12); // theta = 0: the reference side
+}
+
 // Meshes far from the origin and tiny or huge radii keep full relative precision,
 // because the base is subtracted before anything else.
 TEST(CylinderMapping, ExtremeOffsetsAndRadii)

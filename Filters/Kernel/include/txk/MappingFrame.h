@@ -59,14 +59,21 @@ struct AxisFrame
   // raise it (see SetOnAxisTolerance of the mappings).
   static constexpr double DefaultOnAxisTolerance = 16.0 * 2.220446049250313e-16;
   double OnAxisTolerance = DefaultOnAxisTolerance;
+  // With OnAxisRelativeToOffset the limit is OnAxisTolerance times |p - Origin| (max norm)
+  // instead: the rounding of the offset alone, a thin cone about the axis. For meshes too small
+  // for the precision of their coordinates (a float mesh a few metres across at UTM coordinates
+  // of 1e6), where the default puts nearly every point on the axis.
+  bool OnAxisRelativeToOffset = false;
   bool IsOnAxis(const glm::dvec3& p) const { return this->IsOnAxisLocal(p, this->Local(p)); }
   // The same test for local = Local(p), when the caller has it already.
   bool IsOnAxisLocal(const glm::dvec3& p, const glm::dvec3& local) const
   {
     // p - Origin carries an absolute rounding error proportional to |p| + |Origin|, so
     // "on the axis" can only be decided up to that size.
-    const double scale = std::max({ std::abs(p.x), std::abs(p.y), std::abs(p.z) }) +
-      std::max({ std::abs(this->Origin.x), std::abs(this->Origin.y), std::abs(this->Origin.z) });
+    const double scale = this->OnAxisRelativeToOffset
+      ? std::max({ std::abs(local.x), std::abs(local.y), std::abs(local.z) })
+      : std::max({ std::abs(p.x), std::abs(p.y), std::abs(p.z) }) +
+        std::max({ std::abs(this->Origin.x), std::abs(this->Origin.y), std::abs(this->Origin.z) });
     const double limit = this->OnAxisTolerance * scale;
     // hypot(x, y) >= max(|x|, |y|): nearly every point is decided by these two comparisons, and
     // the few left (and NaN) get the exact test, so the answer is the one hypot alone gives.

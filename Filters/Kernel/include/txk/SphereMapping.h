@@ -63,6 +63,8 @@ public:
   // AxisFrame::IsOnAxis. Raise it to about 16 * FLT_EPSILON for points stored as float.
   void SetOnAxisTolerance(double relative) { this->Frame.OnAxisTolerance = relative; }
   double GetOnAxisTolerance() const { return this->Frame.OnAxisTolerance; }
+  // The tolerance relative to the offset from the origin, see AxisFrame::OnAxisRelativeToOffset.
+  void SetOnAxisRelativeToOffset(bool relative) { this->Frame.OnAxisRelativeToOffset = relative; }
 
   // u advance over one full turn (= A).
   double UPeriod() const { return this->Cover.A; }
