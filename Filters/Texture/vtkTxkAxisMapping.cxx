@@ -71,7 +71,7 @@ AxisMappingArrays MapAboutAxisWith(vtkDataSet* input, Mapping mapping,
   };
   const vtkIdType points = static_cast<vtkIdType>(arrays.IsPole.size());
   const vtkIdType first = onAxis(arrays);
-  if (!ranks.Any(first > 8 && 10 * first > points))
+  if (!ranks.Any(TooManyOnAxis(first, points)))
   {
     return arrays;
   }
@@ -81,29 +81,40 @@ AxisMappingArrays MapAboutAxisWith(vtkDataSet* input, Mapping mapping,
   const vtkIdType second = onAxis(remapped);
   if (warning && second < first)
   {
-    double bounds[6];
-    input->GetBounds(bounds);
-    double magnitude = 0.0;
-    for (const double b : bounds)
-    {
-      magnitude = std::max(magnitude, std::abs(b));
-    }
-    std::ostringstream text;
-    // The limit is the tolerance times |p| + |origin|: about twice the coordinates' magnitude.
-    text << first << " of " << points << " points lie within the rounding of their coordinates (about "
-         << 2.0 * tolerance * magnitude << " at coordinates of about " << magnitude
-         << ") of the axis: the mesh is too small for the precision of its "
-         << (tolerance > 1e-10 ? "float" : "double")
-         << " points this far from the origin. Only points on the axis up to the rounding of their "
-            "offset from the mapping's origin count as on it ("
-         << second
-         << "), so a point meant to lie on the axis may get an arbitrary u; store the points as "
-            "double, or move the mesh nearer to the origin.";
-    *warning = text.str();
+    *warning = AxisPrecisionWarning(input, tolerance, first, points, second);
   }
   return remapped;
 }
 } // namespace
+
+bool TooManyOnAxis(vtkIdType onAxis, vtkIdType points)
+{
+  return onAxis > 8 && 10 * onAxis > points;
+}
+
+std::string AxisPrecisionWarning(
+  vtkDataSet* input, double tolerance, vtkIdType first, vtkIdType points, vtkIdType second)
+{
+  double bounds[6];
+  input->GetBounds(bounds);
+  double magnitude = 0.0;
+  for (const double b : bounds)
+  {
+    magnitude = std::max(magnitude, std::abs(b));
+  }
+  std::ostringstream text;
+  // The limit is the tolerance times |p| + |origin|: about twice the coordinates' magnitude.
+  text << first << " of " << points << " points lie within the rounding of their coordinates (about "
+       << 2.0 * tolerance * magnitude << " at coordinates of about " << magnitude
+       << ") of the axis: the mesh is too small for the precision of its "
+       << (tolerance > 1e-10 ? "float" : "double")
+       << " points this far from the origin. Only points on the axis up to the rounding of their "
+          "offset from the mapping's origin count as on it ("
+       << second
+       << "), so a point meant to lie on the axis may get an arbitrary u; store the points as "
+          "double, or move the mesh nearer to the origin.";
+  return text.str();
+}
 
 AxisMappingArrays MapAboutAxis(vtkDataSet* input, txk::CylinderMapping mapping,
   const AxisMappingRequest& request, const RankReduction& ranks, std::string* warning)

@@ -211,6 +211,15 @@ AxisMappingArrays MapAboutAxis(vtkDataSet* input, txk::CylinderMapping mapping,
 AxisMappingArrays MapAboutAxis(vtkDataSet* input, txk::SphereMapping mapping,
   const AxisMappingRequest& request, const RankReduction& ranks, std::string* warning);
 
+/// Whether onAxis of the points on the axis is more than a mapping of a real shape has (over a
+/// tenth, and over 8): the sign that the tolerance for the point storage is too coarse.
+bool TooManyOnAxis(vtkIdType onAxis, vtkIdType points);
+
+/// MapAboutAxis's warning: first of points were on the axis with the relative tolerance for the
+/// input's storage, second with the test relative to the offset.
+std::string AxisPrecisionWarning(
+  vtkDataSet* input, double tolerance, vtkIdType first, vtkIdType points, vtkIdType second);
+
 /// Shallow-copies input into output, attaches the arrays, and when splitSeams is set and output is
 /// a vtkPolyData or vtkUnstructuredGrid, splits seams (and poles with splitPoles): the split builds
 /// the output's points, point data and cells once, with the copies appended, and never writes

@@ -88,8 +88,8 @@ bool IsPositiveFinite(double value)
   return value > 0.0 && std::isfinite(value);
 }
 
-std::optional<txk::IntermediateSurface> BuildSurface(
-  int shape, const Placement& place, double onAxisTolerance, std::string* error)
+std::optional<txk::IntermediateSurface> BuildSurface(int shape, const Placement& place,
+  double onAxisTolerance, bool onAxisRelativeToOffset, std::string* error)
 {
   txk::FrameError frameError = txk::FrameError::None;
   const auto frame = txk::AxisFrame::Create(place.Center, place.Axis, place.Reference, &frameError);
@@ -136,6 +136,7 @@ std::optional<txk::IntermediateSurface> BuildSurface(
         return std::nullopt;
       }
       cylinder->SetOnAxisTolerance(onAxisTolerance);
+      cylinder->SetOnAxisRelativeToOffset(onAxisRelativeToOffset);
       return txk::IntermediateSurface::FromCylinder(*cylinder, place.Radius, error);
     }
     case vtkTxkTwoStageTextureMap::SPHERE:
@@ -148,6 +149,7 @@ std::optional<txk::IntermediateSurface> BuildSurface(
         return std::nullopt;
       }
       sphere->SetOnAxisTolerance(onAxisTolerance);
+      sphere->SetOnAxisRelativeToOffset(onAxisRelativeToOffset);
       return txk::IntermediateSurface::FromSphere(*sphere, place.Radius, error);
     }
     default:
@@ -163,8 +165,6 @@ std::optional<txk::IntermediateSurface> BuildSurface(
   }
 }
 
-// Largest distance of the input's points from the line (or, with no axis, the point) through
-// center; in parallel.
 // |d|, also where its square would overflow or vanish (the input's size beyond 1e154 or below
 // 1e-154): the same bits as glm::length elsewhere.
 double LengthWithoutOverflow(const glm::dvec3& d)
@@ -177,6 +177,8 @@ double LengthWithoutOverflow(const glm::dvec3& d)
   return glm::length(d);
 }
 
+// Largest distance of the input's points from the line (or, with no axis, the point) through
+// center; in parallel.
 double FarthestDistance(vtkDataSet* input, const glm::dvec3& center, const glm::dvec3* axis,
   const vtkTxk::RankReduction& ranks)
 {
@@ -498,16 +500,14 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
   }
 
   std::string error;
-  const auto surface =
-    BuildSurface(this->IntermediateSurface, place, vtkTxk::OnAxisToleranceFor(input), &error);
+  const double onAxisTolerance = vtkTxk::OnAxisToleranceFor(input);
+  auto surface = BuildSurface(this->IntermediateSurface, place, onAxisTolerance, false, &error);
   if (!surface)
   {
     vtkErrorMacro("Invalid intermediate " << ShapeName(this->IntermediateSurface) << ": " << error
                                           << " (" << place.Describe() << ").");
     return 1;
   }
-  const txk::TwoStageProjector projector(*surface,
-    static_cast<txk::TwoStageProjection>(this->Projection), centroid, vtkTxk::ToVec3(this->ViewPoint));
 
   // Both stages at every point.
   vtkSmartPointer<vtkDataArray> tcoords;
@@ -535,7 +535,12 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
   std::vector<std::uint8_t> faceOfPoint(splitBox ? static_cast<std::size_t>(numPoints) : 0);
   std::vector<glm::dvec3> surfacePoint(faceOfPoint.size());
   std::vector<unsigned char> planar(faceOfPoint.size());
+  // Where theta is undefined at the hit (the cylinder's axis, the sphere's poles).
+  std::vector<unsigned char> onAxis(static_cast<std::size_t>(numPoints), 0);
+  const bool closestPoints = this->Projection == INTERMEDIATE_NORMAL;
   auto fill = [&](auto* uv) {
+    const txk::TwoStageProjector projector(*surface,
+      static_cast<txk::TwoStageProjection>(this->Projection), centroid, vtkTxk::ToVec3(this->ViewPoint));
     vtkDataArray* n = needNormals ? normals.Get() : nullptr;
     vtkTxk::ForEachPoint(input, [&](vtkIdType id, const glm::dvec3& p) {
       double normal[3] = { 0.0, 0.0, 0.0 };
@@ -549,6 +554,15 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
       uv[2 * id + 1] = static_cast<ValueT>(r.UV.y);
       miss[id] = r.Missed ? 1 : 0;
       pole[id] = r.Pole ? 1 : 0;
+      // (The cylinder's closest point, also where a ray missed, turns p about the axis: p on it
+      // has no direction.)
+      const auto& cylinder = surface->Cylinder();
+      onAxis[id] = r.Pole ||
+          (cylinder &&
+            (cylinder->IsOnAxis(r.Hit.Point) ||
+              ((closestPoints || r.Missed) && cylinder->IsOnAxis(p))))
+        ? 1
+        : 0;
       if (splitBox)
       {
         faceOfPoint[id] = static_cast<std::uint8_t>(r.Hit.Face);
@@ -557,13 +571,32 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
       }
     });
   };
-  if (auto* d = vtkDoubleArray::SafeDownCast(tcoords))
+  auto fillAll = [&]() {
+    if (auto* d = vtkDoubleArray::SafeDownCast(tcoords))
+    {
+      fill(d->GetPointer(0));
+    }
+    else
+    {
+      fill(vtkFloatArray::SafeDownCast(tcoords)->GetPointer(0));
+    }
+    return static_cast<vtkIdType>(std::count(onAxis.begin(), onAxis.end(), 1));
+  };
+  // As in the cylinder and sphere maps (vtkTxk::MapAboutAxis): where the tolerance for the
+  // input's point storage puts over a tenth of the hits on the axis, the mesh is too small for
+  // the precision of its coordinates, and the hits are mapped again with the test relative to
+  // their offset from the surface's origin.
+  const vtkIdType first = fillAll();
+  const vtkTxk::RankReduction ranks = vtkTxk::RankReduction::ForRequest(this->OutputInformation);
+  if (ranks.Any(vtkTxk::TooManyOnAxis(first, numPoints)))
   {
-    fill(d->GetPointer(0));
-  }
-  else
-  {
-    fill(vtkFloatArray::SafeDownCast(tcoords)->GetPointer(0));
+    surface = BuildSurface(this->IntermediateSurface, place, txk::AxisFrame::DefaultOnAxisTolerance,
+      true, &error);
+    const vtkIdType second = fillAll();
+    if (second < first)
+    {
+      vtkWarningMacro(<< vtkTxk::AxisPrecisionWarning(input, onAxisTolerance, first, numPoints, second));
+    }
   }
   arrays.TCoords = tcoords;
 

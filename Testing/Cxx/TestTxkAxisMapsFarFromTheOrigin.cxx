@@ -2,12 +2,14 @@
 // x = 5e5, y = 4e6). Float spacing there is 0.25 to 0.5, and the on-axis tolerance for float points
 // (16 float roundings of the coordinates, about 15) put every point on the axis: u was 0
 // everywhere, without a word. Such meshes are mapped with the axis test relative to each point's
-// offset from the centre, and a warning says why.
+// offset from the centre (the two-stage map's intermediate cylinder and sphere test their hits so),
+// and a warning says why.
 #include "TxkMessageCatcher.h"
 #include "TxkPeriodicChecks.h"
 
 #include "vtkTxkTextureMapToCylinder.h"
 #include "vtkTxkTextureMapToSphere.h"
+#include "vtkTxkTwoStageTextureMap.h"
 
 #include "vtkCylinderSource.h"
 #include "vtkDataArray.h"
@@ -124,6 +126,35 @@ TEST(TxkAxisMapsFarFromTheOrigin, SmallFloatCylinderAtUtmCoordinatesWithItsAutom
     best = std::min(best, worst);
   }
   EXPECT_LE(best, 1e-5);
+}
+
+// The two-stage map's intermediate cylinder tests its hits the same way: placed by hand about
+// the site's vertical, the closest points (INTERMEDIATE_NORMAL) have the points' theta.
+TEST(TxkAxisMapsFarFromTheOrigin, TwoStageIntermediateCylinderAtUtmCoordinates)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(Site[0], Site[1], Site[2]);
+  sphere->SetRadius(10.0);
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(13);
+  sphere->SetOutputPointsPrecision(vtkAlgorithm::SINGLE_PRECISION);
+  vtkNew<vtkTxkTwoStageTextureMap> map;
+  map->SetInputConnection(sphere->GetOutputPort());
+  map->SetIntermediateSurface(vtkTxkTwoStageTextureMap::CYLINDER);
+  map->SetProjection(vtkTxkTwoStageTextureMap::INTERMEDIATE_NORMAL);
+  map->AutomaticPlacementOff();
+  map->SetCenter(Site[0], Site[1], Site[2]);
+  map->SetAxis(0, 0, 1);
+  map->SetReferenceDirection(1, 0, 0);
+  map->SetRadius(20.0);
+  map->SetHeight(40.0);
+  map->SetSeamMode(vtkTxkTwoStageTextureMap::NO_SPLIT);
+  TxkMessageCatcher catcher;
+  map->Update();
+  ExpectOneWarningAboutPrecision(catcher);
+  const double axis[3] = { 0, 0, 1 }, reference[3] = { 1, 0, 0 };
+  const int compared = ExpectUFollowsTheta(map->GetOutput(), ReferenceFrame(Site, axis, reference));
+  EXPECT_EQ(compared, 24 * 11);
 }
 
 // Meshes whose size suits their precision keep the float tolerance, and no warning: a float
