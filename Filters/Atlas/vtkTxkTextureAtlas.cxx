@@ -29,9 +29,12 @@
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -532,6 +535,33 @@ int vtkTxkTextureAtlas::RequestData(
                                      << "% of it. Fewer, larger charts pack denser (smooth or "
                                         "decimate the surface, drop its small pieces), or raise "
                                         "Resolution.");
+  }
+  // Triangles dropped as (nearly) without area, over a tenth of them: the output lacks much of
+  // the surface, which the field data alone would not make plain. Float points far from the
+  // origin are the usual cause (a mesh a metre across at UTM coordinates of 4e6, where float
+  // spacing is 0.25 to 0.5, collapses).
+  const txk::SeamIndex degenerate = result.DroppedDegenerate;
+  if (reportWhole && degenerate > 8 && 10 * degenerate > mesh.NumberOfTriangles)
+  {
+    double bounds[6];
+    input->GetPoints()->GetBounds(bounds);
+    double magnitude = 0.0;
+    for (const double b : bounds)
+    {
+      magnitude = std::max(magnitude, std::abs(b));
+    }
+    std::ostringstream cause;
+    if (input->GetPoints()->GetDataType() == VTK_FLOAT)
+    {
+      cause << " The points are stored as float and reach " << magnitude
+            << " from the origin, where float values are spaced up to about "
+            << magnitude * std::numeric_limits<float>::epsilon()
+            << " apart: store them as double, or move the mesh nearer to the origin.";
+    }
+    vtkWarningMacro(<< degenerate << " of " << mesh.NumberOfTriangles
+                    << " triangles have (nearly) no area and are left out of the atlas: their "
+                       "points coincide or lie on a line."
+                    << cause.str());
   }
   // A chart count asked for and not reached: say why, as the output alone does not.
   if (reportWhole && this->MaxCharts > 0 && result.NumberOfCharts > this->MaxCharts)

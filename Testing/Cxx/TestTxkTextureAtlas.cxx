@@ -288,6 +288,44 @@ TEST(TxkTextureAtlas, ManyChartsWarnThatGuttersCapTheUtilization)
   EXPECT_NE(low.Warnings()[0].find("the charts cover"), std::string::npos) << low.Warnings()[0];
 }
 
+// A float sphere a metre across 4e6 from the origin along each axis, where float values are
+// 0.25 to 0.5 apart: most of its triangles collapse, and the atlas says why instead of handing
+// on a fraction of the surface with a count in the field data. The same sphere in double
+// precision keeps every triangle, and no warning.
+TEST(TxkTextureAtlas, CollapsedFloatTrianglesFarFromTheOriginAreWarned)
+{
+  for (const bool floats : { true, false })
+  {
+    vtkNew<vtkSphereSource> sphere;
+    sphere->SetCenter(4000000.0, 4000000.0, 4000000.0);
+    sphere->SetRadius(0.5);
+    sphere->SetThetaResolution(24);
+    sphere->SetPhiResolution(12);
+    sphere->SetOutputPointsPrecision(
+      floats ? vtkAlgorithm::SINGLE_PRECISION : vtkAlgorithm::DOUBLE_PRECISION);
+    vtkNew<vtkTxkTextureAtlas> atlas;
+    atlas->SetInputConnection(sphere->GetOutputPort());
+    TxkMessageCatcher messages;
+    atlas->Update();
+    EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+    vtkPolyData* out = atlas->GetOutput();
+    const double dropped = Field(out, "AtlasDroppedDegenerateTriangles");
+    if (floats)
+    {
+      EXPECT_GT(dropped, 0.5 * 24 * 2 * (12 - 2));
+      ASSERT_EQ(messages.Warnings().size(), 1U);
+      const std::string& warning = messages.Warnings()[0];
+      EXPECT_NE(warning.find("triangles have (nearly) no area"), std::string::npos) << warning;
+      EXPECT_NE(warning.find("stored as float"), std::string::npos) << warning;
+    }
+    else
+    {
+      EXPECT_EQ(dropped, 0.0);
+      EXPECT_TRUE(messages.Warnings().empty());
+    }
+  }
+}
+
 TEST(TxkTextureAtlas, LongStripsAreCutUnlessMaxChartsForbids)
 {
   // A flat strip 100 times longer than wide: whole, it would cover 1% of the texture; cut across
