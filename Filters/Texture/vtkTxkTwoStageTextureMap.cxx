@@ -585,10 +585,10 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
   // As in the cylinder and sphere maps (vtkTxk::MapAboutAxis): where the tolerance for the
   // input's point storage puts over a tenth of the hits on the axis, the mesh is too small for
   // the precision of its coordinates, and the hits are mapped again with the test relative to
-  // their offset from the surface's origin.
+  // their offset from the surface's origin. Decided piece by piece, not collectively: empty
+  // pieces and pieces with bad normals have returned already.
   const vtkIdType first = fillAll();
-  const vtkTxk::RankReduction ranks = vtkTxk::RankReduction::ForRequest(this->OutputInformation);
-  if (ranks.Any(vtkTxk::TooManyOnAxis(first, numPoints)))
+  if (vtkTxk::TooManyOnAxis(first, numPoints))
   {
     surface = BuildSurface(this->IntermediateSurface, place, txk::AxisFrame::DefaultOnAxisTolerance,
       true, &error);

@@ -15,6 +15,7 @@
 #include "vtkDataArray.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
 
 #include <gtest/gtest.h>
@@ -64,14 +65,21 @@ void ExpectOneWarningAboutPrecision(const TxkMessageCatcher& catcher)
     << catcher.Warnings()[0];
 }
 
-TEST(TxkAxisMapsFarFromTheOrigin, SmallFloatSphereAtUtmCoordinates)
+// A float sphere of radius 10 about the site, 24 x 13 points (24 x 11 off the poles).
+vtkSmartPointer<vtkSphereSource> FloatSphereAtSite()
 {
-  vtkNew<vtkSphereSource> sphere;
+  auto sphere = vtkSmartPointer<vtkSphereSource>::New();
   sphere->SetCenter(Site[0], Site[1], Site[2]);
   sphere->SetRadius(10.0);
   sphere->SetThetaResolution(24);
   sphere->SetPhiResolution(13);
   sphere->SetOutputPointsPrecision(vtkAlgorithm::SINGLE_PRECISION);
+  return sphere;
+}
+
+TEST(TxkAxisMapsFarFromTheOrigin, SmallFloatSphereAtUtmCoordinates)
+{
+  const vtkSmartPointer<vtkSphereSource> sphere = FloatSphereAtSite();
   vtkNew<vtkTxkTextureMapToSphere> map;
   map->SetInputConnection(sphere->GetOutputPort());
   map->SetAutomaticCenter(vtkTxkTextureMapToSphere::OFF);
@@ -132,12 +140,7 @@ TEST(TxkAxisMapsFarFromTheOrigin, SmallFloatCylinderAtUtmCoordinatesWithItsAutom
 // the site's vertical, the closest points (INTERMEDIATE_NORMAL) have the points' theta.
 TEST(TxkAxisMapsFarFromTheOrigin, TwoStageIntermediateCylinderAtUtmCoordinates)
 {
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetCenter(Site[0], Site[1], Site[2]);
-  sphere->SetRadius(10.0);
-  sphere->SetThetaResolution(24);
-  sphere->SetPhiResolution(13);
-  sphere->SetOutputPointsPrecision(vtkAlgorithm::SINGLE_PRECISION);
+  const vtkSmartPointer<vtkSphereSource> sphere = FloatSphereAtSite();
   vtkNew<vtkTxkTwoStageTextureMap> map;
   map->SetInputConnection(sphere->GetOutputPort());
   map->SetIntermediateSurface(vtkTxkTwoStageTextureMap::CYLINDER);

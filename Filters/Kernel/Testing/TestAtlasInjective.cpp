@@ -73,21 +73,24 @@ struct Chart
   }
 };
 
-// An n x n grid of unit squares, two triangles each, at an offset.
-Chart Grid(int n, double offsetU = 0.0, double offsetV = 0.0)
+// A grid of across x around cells, two triangles each, counter-clockwise in (i, j), with point
+// (i, j) at place(i, j) (an array of u and v).
+template <typename Place>
+Chart GridOf(int across, int around, const Place& place)
 {
   Chart chart;
-  for (int j = 0; j <= n; ++j)
+  for (int j = 0; j <= around; ++j)
   {
-    for (int i = 0; i <= n; ++i)
+    for (int i = 0; i <= across; ++i)
     {
-      chart.Add(offsetU + i, offsetV + j);
+      const std::array<double, 2> uv = place(i, j);
+      chart.Add(uv[0], uv[1]);
     }
   }
-  auto id = [n](int i, int j) { return static_cast<std::int32_t>(j * (n + 1) + i); };
-  for (int j = 0; j < n; ++j)
+  auto id = [across](int i, int j) { return static_cast<std::int32_t>(j * (across + 1) + i); };
+  for (int j = 0; j < around; ++j)
   {
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < across; ++i)
     {
       chart.Triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
       chart.Triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
@@ -95,6 +98,12 @@ Chart Grid(int n, double offsetU = 0.0, double offsetV = 0.0)
   }
   chart.FindBoundary();
   return chart;
+}
+
+// An n x n grid of unit squares at an offset.
+Chart Grid(int n, double offsetU = 0.0, double offsetV = 0.0)
+{
+  return GridOf(n, n, [=](int i, int j) { return std::array<double, 2>{ offsetU + i, offsetV + j }; });
 }
 
 // A fan of positive wedges around a hub whose rim turns `turns` times outwards (a spiral).
@@ -209,26 +218,12 @@ TEST(AtlasInjective, ProvedChartsHaveNoOverlaps)
     const double growth = 2.0 * width * unit(random) / (2.0 * Pi);
     const int across = 2 + static_cast<int>(4 * unit(random));
     const int around = 24 + static_cast<int>(72 * unit(random));
-    Chart chart; // a grid of across x around cells, bent round the origin
-    for (int j = 0; j <= around; ++j)
-    {
+    // The grid bent round the origin: i across the band, j along the angle.
+    const Chart chart = GridOf(across, around, [&](int i, int j) {
       const double angle = span * j / around;
-      for (int i = 0; i <= across; ++i)
-      {
-        const double radius = 1.0 + width * i / across + growth * angle;
-        chart.Add(radius * std::cos(angle), radius * std::sin(angle));
-      }
-    }
-    auto id = [across](int i, int j) { return static_cast<std::int32_t>(j * (across + 1) + i); };
-    for (int j = 0; j < around; ++j)
-    {
-      for (int i = 0; i < across; ++i)
-      {
-        chart.Triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
-        chart.Triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
-      }
-    }
-    chart.FindBoundary();
+      const double radius = 1.0 + width * i / across + growth * angle;
+      return std::array<double, 2>{ radius * std::cos(angle), radius * std::sin(angle) };
+    });
     bool flipped = false;
     for (const auto& t : chart.Triangles)
     {

@@ -2,7 +2,10 @@
 #include "AtlasInternal.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace txk
