@@ -55,8 +55,8 @@ vtkSmartPointer<vtkPolyData> Ellipsoid(int exponent)
   return mesh;
 }
 
-// A 5 x 4 image on a skewed-free plane: the plane map measures it through the scaled copy's
-// origin and spacing.
+// A 5 x 4 x 1 image scaled by 2^exponent (origin and spacing): the automatic frame measures
+// images through a copy with scaled origin and spacing.
 vtkSmartPointer<vtkImageData> Image(int exponent)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
