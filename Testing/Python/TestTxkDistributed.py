@@ -12,7 +12,8 @@ from the area-weighted centroid and from the bounding box, a two-stage map with 
 cylinder reached by centroid rays) and vtkTxkApplyTexture on the sphere map must give the same
 texture coordinates and colours in both runs, and the rendered images must match. The plane,
 cylinder and two-stage maps also run on the contour scaled by 2^300, and must agree serially, in
-parallel and with the unscaled contour. ParaView's own
+parallel and with the unscaled contour. The sphere and cylinder maps also run on a small float
+sphere far from the origin that lies wholly on rank 0. ParaView's own
 TextureMapTo{Plane,Cylinder,Sphere} are measured the same way: the test asserts that they do
 differ in parallel, i.e. that the comparison would catch the bug it is there to prevent.
 
@@ -38,7 +39,12 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from txk_mpi_driver import run_serial_and_parallel  # noqa: E402
 
 TEXKIT_MAPS = ["txk_plane", "txk_cylinder", "txk_sphere_centroid", "txk_sphere_box", "txk_two_stage",
-               "txk_plane_huge", "txk_cylinder_huge", "txk_two_stage_huge"]
+               "txk_plane_huge", "txk_cylinder_huge", "txk_two_stage_huge",
+               "txk_sphere_lopsided", "txk_cylinder_lopsided"]
+# A float sphere 10 m across at UTM-like coordinates, all of it on rank 0 and nothing on the
+# others: the sphere and cylinder maps decide collectively to test the axis against each point's
+# offset (float spacing there makes the float tolerance put every point on the axis), and the
+# empty rank must take part in that decision, or the run would hang.
 # The same automatic maps on the contour scaled by 2^300 (about 2e90), whose moments the frame
 # measures on a copy scaled back by a power of two (the same branch on every rank): serial and
 # parallel must agree, and both with the unscaled contour's texture coordinates.
@@ -99,6 +105,23 @@ def run_worker(plugin, prefix, data_dir):
         "scaled.SetData(numpy_to_vtk(vtk_to_numpy(source.GetPoints().GetData()).astype('float64')"
         " * 2.0 ** %d, deep=1))\n"
         "output.SetPoints(scaled)\n" % HUGE_SCALE_EXPONENT)
+    lopsided = pv.ProgrammableSource()
+    lopsided.OutputDataSetType = "vtkPolyData"
+    lopsided.Script = (
+        "from vtkmodules.vtkFiltersSources import vtkSphereSource\n"
+        "from vtkmodules.vtkParallelCore import vtkMultiProcessController\n"
+        "controller = vtkMultiProcessController.GetGlobalController()\n"
+        "if controller is None or controller.GetLocalProcessId() == 0:\n"
+        "    sphere = vtkSphereSource()\n"
+        "    sphere.SetCenter(500000.0, 4000000.0, 100.0)\n"
+        "    sphere.SetRadius(10.0)\n"
+        "    sphere.SetThetaResolution(24)\n"
+        "    sphere.SetPhiResolution(13)\n"
+        "    sphere.Update()\n"
+        "    self.GetOutput().ShallowCopy(sphere.GetOutput())\n")
+    maps["txk_sphere_lopsided"] = TxkTextureMapToSphere(  # noqa: F821
+        Input=lopsided, AutomaticCenter="Area-Weighted Centroid")
+    maps["txk_cylinder_lopsided"] = TxkTextureMapToCylinder(Input=lopsided, AutomaticFrame=1)  # noqa: F821
     maps["txk_plane_huge"] = TxkTextureMapToPlane(Input=huge, PlaneMode="Least Squares")  # noqa: F821
     maps["txk_cylinder_huge"] = TxkTextureMapToCylinder(Input=huge, AutomaticFrame=1)  # noqa: F821
     maps["txk_two_stage_huge"] = TxkTwoStageTextureMap(  # noqa: F821
