@@ -173,6 +173,32 @@ TEST(AtlasInjective, OverlapsAreNeverProved)
   EXPECT_FALSE(flat.Proved());
 }
 
+// A regular polygon of up to 20,000 sides fanned from one corner: consecutive boundary edges
+// turn by as little as 3e-4 rad, the triangles are slivers around a hub of 20,000, and the
+// sweep sees the nearly vertical edges at the polygon's left and right ends together. All are
+// proved, within the sweep's budget.
+TEST(AtlasInjective, LargeRegularPolygonsAreProved)
+{
+  for (const int n : { 100, 1000, 20000 })
+  {
+    Chart chart;
+    for (int k = 0; k < n; ++k)
+    {
+      chart.Add(std::cos(2.0 * Pi * k / n), std::sin(2.0 * Pi * k / n));
+    }
+    for (int k = 1; k + 1 < n; ++k)
+    {
+      chart.Triangles.push_back({ 0, k, k + 1 });
+    }
+    chart.FindBoundary();
+    EXPECT_TRUE(chart.Proved()) << n;
+    if (n <= 1000)
+    {
+      EXPECT_EQ(chart.Overlaps(), 0) << n;
+    }
+  }
+}
+
 TEST(AtlasInjective, TouchingBoundariesAreNotProved)
 {
   // A fan of one full turn whose last rim point is its first: the chart touches itself along
