@@ -1,5 +1,7 @@
 #include "txk/IntermediateSurface.h"
 
+#include "PowerOfTwo.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -39,11 +41,6 @@ std::optional<glm::dvec3> UnitOf(const glm::dvec3& v)
 int RadiusExponent(double radius)
 {
   return radius >= 0x1p-400 && radius <= 0x1p400 ? 0 : -std::ilogb(radius);
-}
-
-glm::dvec3 Scaled(const glm::dvec3& v, int exponent)
-{
-  return { std::ldexp(v.x, exponent), std::ldexp(v.y, exponent), std::ldexp(v.z, exponent) };
 }
 
 // Unit directions whose component across a plane's normal (or across a cylinder's axis) is below
@@ -199,7 +196,7 @@ std::optional<SurfaceHit> IntermediateSurface::Intersect(
       // In units of about the radius (see RadiusExponent): the quadratic squares coordinates.
       const int exponent = RadiusExponent(this->R);
       const double r = std::ldexp(this->R, exponent);
-      const glm::dvec3 q = Scaled(c.Local(origin), exponent);
+      const glm::dvec3 q = detail::ScaledByPowerOfTwo(c.Local(origin), exponent);
       const glm::dvec3 e = axes.ToLocalDirection(d);
       const double a = e.x * e.x + e.y * e.y;
       if (!(std::sqrt(a) > ParallelTolerance))
@@ -221,7 +218,7 @@ std::optional<SurfaceHit> IntermediateSurface::Intersect(
       }
       SurfaceHit hit;
       hit.T = std::ldexp(*t, -exponent);
-      hit.Point = axes.ToWorld(c.Base(), Scaled(local, -exponent));
+      hit.Point = axes.ToWorld(c.Base(), detail::ScaledByPowerOfTwo(local, -exponent));
       return hit;
     }
     case IntermediateShape::Sphere:
@@ -230,7 +227,7 @@ std::optional<SurfaceHit> IntermediateSurface::Intersect(
       const AxesOf axes = FrameAxes(s, s.UnitPolarAxis());
       const int exponent = RadiusExponent(this->R); // as for the cylinder
       const double r = std::ldexp(this->R, exponent);
-      const glm::dvec3 q = Scaled(s.Local(origin), exponent);
+      const glm::dvec3 q = detail::ScaledByPowerOfTwo(s.Local(origin), exponent);
       const glm::dvec3 e = axes.ToLocalDirection(d);
       const auto t = NearestNonNegativeRoot(glm::dot(e, e), glm::dot(q, e), glm::dot(q, q) - r * r);
       if (!t)
@@ -245,7 +242,7 @@ std::optional<SurfaceHit> IntermediateSurface::Intersect(
       }
       SurfaceHit hit;
       hit.T = std::ldexp(*t, -exponent);
-      hit.Point = axes.ToWorld(s.Center(), Scaled(local, -exponent));
+      hit.Point = axes.ToWorld(s.Center(), detail::ScaledByPowerOfTwo(local, -exponent));
       return hit;
     }
     case IntermediateShape::Box:
@@ -348,7 +345,7 @@ SurfaceHit IntermediateSurface::ClosestPoint(const glm::dvec3& p) const
       const AxesOf axes = FrameAxes(s, s.UnitPolarAxis());
       glm::dvec3 q = s.Local(p);
       const int exponent = RadiusExponent(this->R); // |q| squares its coordinates
-      const double r = std::ldexp(glm::length(Scaled(q, exponent)), -exponent);
+      const double r = std::ldexp(glm::length(detail::ScaledByPowerOfTwo(q, exponent)), -exponent);
       // The centre up to the rounding of p - Center.
       const double scale = std::max({ std::abs(p.x), std::abs(p.y), std::abs(p.z) }) +
         std::max({ std::abs(s.Center().x), std::abs(s.Center().y), std::abs(s.Center().z) });

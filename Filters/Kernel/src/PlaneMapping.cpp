@@ -1,5 +1,7 @@
 #include "txk/PlaneMapping.h"
 
+#include "PowerOfTwo.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -20,11 +22,6 @@ int UnitExponent(const glm::dvec3& v)
 {
   const double largest = std::max({ std::abs(v.x), std::abs(v.y), std::abs(v.z) });
   return largest > 0.0 ? -std::ilogb(largest) : 0;
-}
-
-glm::dvec3 Scaled(const glm::dvec3& v, int exponent)
-{
-  return { std::ldexp(v.x, exponent), std::ldexp(v.y, exponent), std::ldexp(v.z, exponent) };
 }
 } // namespace
 
@@ -62,7 +59,7 @@ std::optional<PlaneMapping> PlaneMapping::Create(const glm::dvec3& origin, const
   // as without it wherever nothing overflows), so that the squares and the cross product's
   // square below neither overflow nor vanish for axes of 1e-300 or 1e300.
   const int exponentI = UnitExponent(axisI), exponentJ = UnitExponent(axisJ);
-  const glm::dvec3 i = Scaled(axisI, exponentI), j = Scaled(axisJ, exponentJ);
+  const glm::dvec3 i = detail::ScaledByPowerOfTwo(axisI, exponentI), j = detail::ScaledByPowerOfTwo(axisJ, exponentJ);
   const double lengthI = glm::length(i);
   const double lengthJ = glm::length(j);
   if (!(lengthI > 0.0) || !(lengthJ > 0.0))
@@ -82,8 +79,8 @@ std::optional<PlaneMapping> PlaneMapping::Create(const glm::dvec3& origin, const
   m.AxisJ = axisJ;
   // Dual basis: (j×n)·i = (n×i)·j = |n|², and (j×n)·j = (n×i)·i = (j×n)·n = 0. The dual of
   // 2^e i is 2^-e times the dual of i.
-  m.GradS = Scaled(glm::cross(j, n) / nn, exponentI);
-  m.GradT = Scaled(glm::cross(n, i) / nn, exponentJ);
+  m.GradS = detail::ScaledByPowerOfTwo(glm::cross(j, n) / nn, exponentI);
+  m.GradT = detail::ScaledByPowerOfTwo(glm::cross(n, i) / nn, exponentJ);
   m.UnitNormal = glm::normalize(n);
   if (error)
   {
