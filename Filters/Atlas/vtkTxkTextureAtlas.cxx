@@ -545,11 +545,7 @@ int vtkTxkTextureAtlas::RequestData(
   {
     double bounds[6];
     input->GetPoints()->GetBounds(bounds);
-    double magnitude = 0.0;
-    for (const double b : bounds)
-    {
-      magnitude = std::max(magnitude, std::abs(b));
-    }
+    const double magnitude = vtkTxk::LargestMagnitude(bounds);
     std::ostringstream cause;
     if (input->GetPoints()->GetDataType() == VTK_FLOAT)
     {

@@ -62,6 +62,16 @@ struct FirstNonFiniteWorker
 
 namespace vtkTxk
 {
+double LargestMagnitude(const double bounds[6])
+{
+  double magnitude = 0.0;
+  for (int k = 0; k < 6; ++k)
+  {
+    magnitude = std::max(magnitude, std::abs(bounds[k]));
+  }
+  return magnitude;
+}
+
 vtkIdType FindFirstNonFiniteTuple(vtkDataArray* array)
 {
   if (!array || array->GetNumberOfTuples() == 0)

@@ -16,6 +16,10 @@ namespace vtkTxk
 /// Index of the lowest tuple with a NaN or infinite component, or -1 when every value is finite.
 vtkIdType FindFirstNonFiniteTuple(vtkDataArray* array);
 
+/// The largest magnitude among bounds (xmin, xmax, ..., zmax): how far from the origin the
+/// coordinates reach, for messages about their precision there.
+double LargestMagnitude(const double bounds[6]);
+
 /// "" when every point array has one tuple per point and every cell array one per cell; else
 /// names the first that does not ("Point array 'Height' has 9 tuples for 10 points: ...", without
 /// a final period). The

@@ -1,5 +1,6 @@
 #include "vtkTxkAxisMapping.h"
 
+#include "vtkTxkArrayChecks.h"
 #include "vtkTxkSeamSplitter.h"
 
 #include "vtkPointData.h"
@@ -97,11 +98,7 @@ std::string AxisPrecisionWarning(
 {
   double bounds[6];
   input->GetBounds(bounds);
-  double magnitude = 0.0;
-  for (const double b : bounds)
-  {
-    magnitude = std::max(magnitude, std::abs(b));
-  }
+  const double magnitude = LargestMagnitude(bounds);
   std::ostringstream text;
   // The limit is the tolerance times |p| + |origin|: about twice the coordinates' magnitude.
   text << first << " of " << points << " points lie within the rounding of their coordinates (about "
