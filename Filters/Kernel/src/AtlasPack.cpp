@@ -388,6 +388,60 @@ ChartOutline FindOutline(const FlatChart& chart)
   return outline;
 }
 
+// Sets every cell that a segment (n = 2) or a triangle (n = 3), dilated by `dilation` texels
+// in x and y, touches.
+void SetDilatedCells(const Point2* p, int n, double dilation, double cell, Mask& mask)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  const double inverseCell = 1.0 / cell;
+  double yMin = inf, yMax = -inf;
+  for (int k = 0; k < n; ++k)
+  {
+    yMin = std::min(yMin, p[k].Y);
+    yMax = std::max(yMax, p[k].Y);
+  }
+  const int firstRow = std::max(0, static_cast<int>(std::floor((yMin - dilation) * inverseCell)));
+  const int lastRow =
+    std::min(mask.Height - 1, static_cast<int>(std::floor((yMax + dilation) * inverseCell)));
+  for (int row = firstRow; row <= lastRow; ++row)
+  {
+    // The shape clipped to the row's strip widened by the dilation: its x extent is reached at
+    // vertices inside the strip or where sides cross the strip's lines.
+    const double y0 = row * cell - dilation, y1 = (row + 1) * cell + dilation;
+    double xMin = inf, xMax = -inf;
+    for (int k = 0; k < n; ++k)
+    {
+      const Point2& a = p[k];
+      const Point2& b = p[(k + 1) % n];
+      if (a.Y >= y0 && a.Y <= y1)
+      {
+        xMin = std::min(xMin, a.X);
+        xMax = std::max(xMax, a.X);
+      }
+      for (const double y : { y0, y1 })
+      {
+        if ((a.Y - y) * (b.Y - y) < 0.0)
+        {
+          const double x = a.X + (y - a.Y) * (b.X - a.X) / (b.Y - a.Y);
+          xMin = std::min(xMin, x);
+          xMax = std::max(xMax, x);
+        }
+      }
+    }
+    if (xMin > xMax)
+    {
+      continue;
+    }
+    const int first = std::max(0, static_cast<int>(std::floor((xMin - dilation) * inverseCell)));
+    const int last =
+      std::min(mask.Width - 1, static_cast<int>(std::floor((xMax + dilation) * inverseCell)));
+    if (first <= last)
+    {
+      mask.Set(row, first, last);
+    }
+  }
+}
+
 // Rasterizes the chart (quarter 0) conservatively. A chart dilated by the margin is the chart
 // plus its boundary dilated by the margin; the boundary lies in the boundary triangles, which
 // are rasterized dilated, and every other cell the chart touches lies wholly inside it, so its
@@ -400,7 +454,6 @@ void RasterizeChart(const FlatChart& chart, const ChartOutline& outline, Point2 
   const double height = extent.Y * scale + 2.0 * margin;
   mask.Reset(static_cast<int>(std::floor(width / cell)) + 1,
     static_cast<int>(std::floor(height / cell)) + 1);
-  const double inf = std::numeric_limits<double>::infinity();
   const double inverseCell = 1.0 / cell;
   const bool fillInterior = outline.Manifold && !outline.Edges.empty();
   if (fillInterior)
@@ -443,62 +496,23 @@ void RasterizeChart(const FlatChart& chart, const ChartOutline& outline, Point2 
       }
     }
   }
+  auto point = [&](std::int32_t i) {
+    return Point2{ chart.UV[2 * i] * scale + margin, chart.UV[2 * i + 1] * scale + margin };
+  };
+  if (fillInterior)
+  {
+    for (const auto& edge : outline.Edges)
+    {
+      const Point2 p[2] = { point(edge[0]), point(edge[1]) };
+      SetDilatedCells(p, 2, margin, cell, mask);
+    }
+    return;
+  }
   for (std::size_t t = 0; t < chart.Triangles.size(); ++t)
   {
-    if (fillInterior && !outline.OnBoundary[t])
-    {
-      continue;
-    }
     const auto& tri = chart.Triangles[t];
-    const double dilation = outline.OnBoundary[t] ? margin : 0.0;
-    Point2 p[3];
-    double yMin = inf, yMax = -inf;
-    for (int k = 0; k < 3; ++k)
-    {
-      p[k] = { chart.UV[2 * tri[k]] * scale + margin, chart.UV[2 * tri[k] + 1] * scale + margin };
-      yMin = std::min(yMin, p[k].Y);
-      yMax = std::max(yMax, p[k].Y);
-    }
-    const int firstRow = std::max(0, static_cast<int>(std::floor((yMin - dilation) * inverseCell)));
-    const int lastRow =
-      std::min(mask.Height - 1, static_cast<int>(std::floor((yMax + dilation) * inverseCell)));
-    for (int row = firstRow; row <= lastRow; ++row)
-    {
-      // The triangle clipped to the row's strip widened by the dilation: its x extent is
-      // reached at vertices inside the strip or where edges cross the strip's lines.
-      const double y0 = row * cell - dilation, y1 = (row + 1) * cell + dilation;
-      double xMin = inf, xMax = -inf;
-      for (int k = 0; k < 3; ++k)
-      {
-        const Point2& a = p[k];
-        const Point2& b = p[(k + 1) % 3];
-        if (a.Y >= y0 && a.Y <= y1)
-        {
-          xMin = std::min(xMin, a.X);
-          xMax = std::max(xMax, a.X);
-        }
-        for (const double y : { y0, y1 })
-        {
-          if ((a.Y - y) * (b.Y - y) < 0.0)
-          {
-            const double x = a.X + (y - a.Y) * (b.X - a.X) / (b.Y - a.Y);
-            xMin = std::min(xMin, x);
-            xMax = std::max(xMax, x);
-          }
-        }
-      }
-      if (xMin > xMax)
-      {
-        continue;
-      }
-      const int first = std::max(0, static_cast<int>(std::floor((xMin - dilation) * inverseCell)));
-      const int last =
-        std::min(mask.Width - 1, static_cast<int>(std::floor((xMax + dilation) * inverseCell)));
-      if (first <= last)
-      {
-        mask.Set(row, first, last);
-      }
-    }
+    const Point2 p[3] = { point(tri[0]), point(tri[1]), point(tri[2]) };
+    SetDilatedCells(p, 3, outline.OnBoundary[t] ? margin : 0.0, cell, mask);
   }
 }
 
