@@ -20,6 +20,7 @@ add_library(txkKernel
   src/MappingFrame.cpp
   src/MipPyramid.cpp
   src/PlaneMapping.cpp
+  src/PolygonTriangulation.cpp
   src/SeamSplit.cpp
   src/SolidPatterns.cpp
   src/SphereMapping.cpp

@@ -11,6 +11,7 @@ add_executable(txkKernelTests
   TestIntermediateSurface.cpp
   TestMipPyramid.cpp
   TestPlaneMapping.cpp
+  TestPolygonTriangulation.cpp
   TestSeamSplit.cpp
   TestSolidPatterns.cpp
   TestSphereMapping.cpp
