@@ -4,6 +4,7 @@
 #include "vtkTxkPointDuplicator.h"
 #include "vtkTxkRankReduction.h"
 #include "vtkTxkSMPParallelFor.h"
+#include "vtkTxkSurfaceTriangles.h"
 
 #include "txk/Atlas.h"
 
@@ -25,7 +26,6 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
-#include "vtkTriangleFilter.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -312,13 +312,20 @@ int vtkTxkTextureAtlas::RequestData(
   }
 
   // Triangulate polygons and strips (cell data follow their triangles); verts and lines go.
-  vtkSmartPointer<vtkPolyData> surface = SurfaceCells(input);
-  vtkNew<vtkTriangleFilter> triangulate;
-  triangulate->SetInputData(surface);
-  triangulate->PassVertsOff();
-  triangulate->PassLinesOff();
-  triangulate->Update();
-  vtkPolyData* triangles = triangulate->GetOutput();
+  const vtkTxk::SurfaceTriangles surfaceTriangles = vtkTxk::TriangulateSurface(SurfaceCells(input));
+  vtkPolyData* triangles = surfaceTriangles.Triangles;
+  if (surfaceTriangles.IncompletePolygons > 0)
+  {
+    vtkWarningMacro(<< surfaceTriangles.IncompletePolygons
+                    << (surfaceTriangles.IncompletePolygons == 1 ? " polygon" : " polygons")
+                    << " could not be triangulated in full, and the atlas leaves out "
+                       "what is missing: the first, polygon "
+                    << surfaceTriangles.FirstIncompletePolygon << " of the input's polygons, has "
+                    << surfaceTriangles.FirstIncompletePoints << " points and got "
+                    << surfaceTriangles.FirstIncompleteTriangles << " of its "
+                    << surfaceTriangles.FirstIncompletePoints - 2
+                    << " triangles (does it cross itself?).");
+  }
 
   const vtkIdType numPoints = triangles->GetNumberOfPoints();
   std::vector<double> points(3 * static_cast<std::size_t>(numPoints));

@@ -18,6 +18,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkRegularPolygonSource.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
@@ -431,6 +432,160 @@ TEST(TxkTextureAtlas, QuadsAreTriangulatedIntoOneUndistortedChart)
   }
   const double du = bounds[2] - bounds[0], dv = bounds[3] - bounds[1];
   EXPECT_NEAR(std::max(du, dv) / std::min(du, dv), 5.0 / 3.0, 1e-3);
+}
+
+// Polygons of more than vtkTxk::LargePolygonPoints points are triangulated by the kernel: VTK's
+// ear cut takes quadratic time, and in VTK 9.2 gives a float 40,000-gon no triangle at all (the
+// atlas then said "the mesh has no triangle with an area"). Cell data follow every triangle.
+TEST(TxkTextureAtlas, PolygonsOfAnySizeAreTriangulatedInFull)
+{
+  for (const int sides : { 65, 40000 })
+  {
+    vtkNew<vtkRegularPolygonSource> disc; // float points
+    disc->SetNumberOfSides(sides);
+    disc->SetGeneratePolyline(false);
+    disc->Update();
+    vtkNew<vtkPolyData> mesh;
+    mesh->DeepCopy(disc->GetOutput());
+    // A quad and a strip of 5 points beside the disc, and an id per input cell.
+    vtkPoints* points = mesh->GetPoints();
+    const vtkIdType first = points->GetNumberOfPoints();
+    for (const double y : { 0.0, 0.5 })
+    {
+      points->InsertNextPoint(2.0, y, 0.0);
+      points->InsertNextPoint(2.5, y, 0.0);
+    }
+    for (int i = 0; i < 5; ++i)
+    {
+      points->InsertNextPoint(3.0 + 0.5 * (i / 2), 0.5 * (i % 2), 0.0);
+    }
+    const vtkIdType quad[4] = { first, first + 1, first + 3, first + 2 };
+    mesh->GetPolys()->InsertNextCell(4, quad);
+    vtkNew<vtkCellArray> strips;
+    const vtkIdType strip[5] = { first + 4, first + 5, first + 6, first + 7, first + 8 };
+    strips->InsertNextCell(5, strip);
+    mesh->SetStrips(strips);
+    vtkNew<vtkIntArray> id;
+    id->SetName("InputCell");
+    for (int c = 0; c < 3; ++c)
+    {
+      id->InsertNextValue(c);
+    }
+    mesh->GetCellData()->AddArray(id);
+
+    vtkNew<vtkTxkTextureAtlas> atlas;
+    atlas->SetInputData(mesh);
+    TxkMessageCatcher messages;
+    atlas->Update();
+    EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+    EXPECT_TRUE(messages.Warnings().empty()) << messages.Warnings().front();
+    vtkPolyData* out = atlas->GetOutput();
+    ASSERT_EQ(out->GetNumberOfPolys(), (sides - 2) + 2 + 3) << sides;
+    std::map<int, int> triangles;
+    auto* outId = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("InputCell"));
+    ASSERT_NE(outId, nullptr);
+    for (vtkIdType c = 0; c < outId->GetNumberOfValues(); ++c)
+    {
+      ++triangles[outId->GetValue(c)];
+    }
+    EXPECT_EQ(triangles[0], sides - 2);
+    EXPECT_EQ(triangles[1], 2);
+    EXPECT_EQ(triangles[2], 3);
+    EXPECT_EQ(Field(out, "AtlasOverlappingCharts"), 0.0);
+    EXPECT_EQ(Field(out, "AtlasFlippedTriangles"), 0.0);
+    EXPECT_NEAR(atlas->GetL2Stretch(), 1.0, 1e-6); // flat cells: no distortion
+  }
+}
+
+// A polygon that crosses itself has no tiling: the kernel refuses it, VTK's ear cut gives it only
+// part of its triangles, and the atlas says so (and maps what is left).
+TEST(TxkTextureAtlas, PolygonsLeftIncompleteAreWarned)
+{
+  const int lobe = 50; // VTK leaves out part of a figure eight of any size
+  vtkNew<vtkPoints> points;
+  for (int i = 0; i < 2 * lobe; ++i)
+  {
+    // A figure eight: the left lobe counter-clockwise, the right one clockwise.
+    const double t = 2.0 * M_PI * (i % lobe) / lobe;
+    const double side = i < lobe ? -1.0 : 1.0;
+    points->InsertNextPoint(side * (1.0 - std::cos(t)), (i < lobe ? 1.0 : -1.0) * std::sin(t), 0.0);
+  }
+  points->InsertNextPoint(5.0, 0.0, 0.0);
+  points->InsertNextPoint(6.0, 0.0, 0.0);
+  points->InsertNextPoint(5.0, 1.0, 0.0);
+  vtkNew<vtkCellArray> polys;
+  polys->InsertNextCell(2 * lobe);
+  for (int i = 0; i < 2 * lobe; ++i)
+  {
+    polys->InsertCellPoint(i);
+  }
+  const vtkIdType triangle[3] = { 2 * lobe, 2 * lobe + 1, 2 * lobe + 2 };
+  polys->InsertNextCell(3, triangle);
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  vtkNew<vtkTxkTextureAtlas> atlas;
+  atlas->SetInputData(mesh);
+  TxkMessageCatcher messages;
+  atlas->Update();
+  EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+  ASSERT_EQ(messages.Warnings().size(), 1U);
+  const std::string& warning = messages.Warnings()[0];
+  EXPECT_NE(warning.find("1 polygon could not be triangulated in full"), std::string::npos)
+    << warning;
+  EXPECT_NE(warning.find("polygon 0 of the input's polygons, has 100 points"), std::string::npos)
+    << warning;
+  EXPECT_GE(atlas->GetOutput()->GetNumberOfPolys(), 1);
+}
+
+// A polygon naming a point that is not there crashed the filter (VTK's ear cut read the point):
+// now it is dropped and counted like a triangle with such an index, or, alone, an error.
+TEST(TxkTextureAtlas, PolygonsWithPointsOutOfRangeAreDropped)
+{
+  for (const int sides : { 4, 100 })
+  {
+    for (const bool alone : { false, true })
+    {
+      vtkNew<vtkRegularPolygonSource> disc;
+      disc->SetNumberOfSides(sides);
+      disc->SetGeneratePolyline(false);
+      disc->Update();
+      vtkNew<vtkPolyData> mesh;
+      mesh->DeepCopy(disc->GetOutput());
+      vtkNew<vtkCellArray> polys;
+      vtkIdType npts = 0;
+      const vtkIdType* pts = nullptr;
+      mesh->GetPolys()->GetCellAtId(0, npts, pts);
+      std::vector<vtkIdType> ids(pts, pts + npts);
+      ids[1] = sides + 1000;
+      polys->InsertNextCell(npts, ids.data());
+      if (!alone)
+      {
+        const vtkIdType triangle[3] = { 0, 2, 3 };
+        polys->InsertNextCell(3, triangle);
+      }
+      mesh->SetPolys(polys);
+      vtkNew<vtkTxkTextureAtlas> atlas;
+      atlas->SetInputData(mesh);
+      TxkMessageCatcher messages;
+      atlas->Update();
+      vtkPolyData* out = atlas->GetOutput();
+      if (alone)
+      {
+        ASSERT_EQ(messages.Errors().size(), 1U) << sides;
+        EXPECT_NE(messages.Errors()[0].find("all 1 of its triangles name a point index out of range"),
+          std::string::npos)
+          << messages.Errors()[0];
+        EXPECT_EQ(out->GetNumberOfCells(), 0);
+      }
+      else
+      {
+        EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+        EXPECT_EQ(out->GetNumberOfPolys(), 1) << sides;
+        EXPECT_EQ(Field(out, "AtlasDroppedDegenerateTriangles"), 1.0);
+      }
+    }
+  }
 }
 
 TEST(TxkTextureAtlas, RepairsAndReportsBadTopology)

@@ -1937,7 +1937,16 @@ AtlasResult ComputeAtlasAtUnitScale(const AtlasMesh& mesh, const AtlasOptions& o
   Repair(mesh, options, clean, result);
   if (clean.Size() == 0)
   {
+    // Which repair dropped them, when any did: an index out of range reads as a bug upstream.
     result.Error = "the mesh has no triangle with an area";
+    if (result.DroppedBadIndex > 0)
+    {
+      const std::string count = result.DroppedBadIndex == mesh.NumberOfTriangles
+        ? "all " + std::to_string(mesh.NumberOfTriangles) + " of its triangles"
+        : std::to_string(result.DroppedBadIndex) + " of its " +
+          std::to_string(mesh.NumberOfTriangles) + " triangles";
+      result.Error += " (" + count + " name a point index out of range, or one point twice)";
+    }
     return result;
   }
   FindNeighbours(mesh, options, clean, result);

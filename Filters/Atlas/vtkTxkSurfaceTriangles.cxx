@@ -1,0 +1,181 @@
+#include "vtkTxkSurfaceTriangles.h"
+
+#include "txk/PolygonTriangulation.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTriangleFilter.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace vtkTxk
+{
+namespace
+{
+
+// The polygon (among the surface's polygons) each cell of the prepared surface comes from, or
+// -1 for strips; removed before the triangles are returned.
+constexpr const char* SourcePolygonArrayName = "vtkTxkSourcePolygon";
+
+vtkSmartPointer<vtkPolyData> VTKTriangles(vtkPolyData* surface)
+{
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(surface);
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  triangulate->Update();
+  return triangulate->GetOutput();
+}
+
+// The points of a polygon less consecutive repeats (the last against the first too).
+vtkIdType DistinctPoints(vtkPoints* points, vtkIdType npts, const vtkIdType* pts)
+{
+  if (npts < 3)
+  {
+    return npts;
+  }
+  vtkIdType distinct = 0;
+  double previous[3], current[3];
+  points->GetPoint(pts[npts - 1], previous);
+  for (vtkIdType i = 0; i < npts; ++i)
+  {
+    points->GetPoint(pts[i], current);
+    if (current[0] != previous[0] || current[1] != previous[1] || current[2] != previous[2])
+    {
+      ++distinct;
+    }
+    previous[0] = current[0];
+    previous[1] = current[1];
+    previous[2] = current[2];
+  }
+  return std::max<vtkIdType>(distinct, 1);
+}
+
+} // namespace
+
+SurfaceTriangles TriangulateSurface(vtkPolyData* surface)
+{
+  SurfaceTriangles result;
+  vtkCellArray* polys = surface->GetPolys();
+  const vtkIdType numPolys = surface->GetNumberOfPolys();
+  vtkIdType largest = 0;
+  for (vtkIdType c = 0; c < numPolys; ++c)
+  {
+    largest = std::max(largest, polys->GetCellSize(c));
+  }
+  if (largest <= 3)
+  {
+    result.Triangles = VTKTriangles(surface); // triangles pass; strips are VTK's
+    return result;
+  }
+
+  // The prepared surface: large polygons as their triangles, every other cell as it is, each
+  // cell tagged with its polygon.
+  auto prepared = vtkSmartPointer<vtkPolyData>::New();
+  prepared->SetPoints(surface->GetPoints());
+  prepared->GetPointData()->PassData(surface->GetPointData());
+  vtkCellData* inCells = surface->GetCellData();
+  vtkCellData* outCells = prepared->GetCellData();
+  outCells->CopyAllocate(inCells, numPolys + surface->GetNumberOfStrips());
+  vtkNew<vtkCellArray> newPolys;
+  vtkNew<vtkIdTypeArray> source;
+  source->SetName(SourcePolygonArrayName);
+  std::vector<double> coordinates;
+  std::vector<long long> triangles;
+  vtkPoints* points = surface->GetPoints();
+  auto add = [&](vtkIdType n, const vtkIdType* ids, vtkIdType from, vtkIdType polygon) {
+    const vtkIdType id = newPolys->InsertNextCell(n, ids);
+    outCells->CopyData(inCells, from, id);
+    source->InsertNextValue(polygon);
+  };
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  const vtkIdType numPoints = points->GetNumberOfPoints();
+  for (vtkIdType c = 0; c < numPolys; ++c)
+  {
+    polys->GetCellAtId(c, npts, pts);
+    const vtkIdType* outside = std::find_if(
+      pts, pts + npts, [numPoints](vtkIdType id) { return id < 0 || id >= numPoints; });
+    if (npts > 3 && outside != pts + npts)
+    {
+      // A polygon naming a point that is not there: both triangulations would read it. One
+      // triangle of that index stands for it, which the kernel drops and counts as bad.
+      const vtkIdType bad[3] = { *outside, *outside, *outside };
+      add(3, bad, c, c);
+      continue;
+    }
+    if (npts > LargePolygonPoints)
+    {
+      coordinates.resize(3 * static_cast<std::size_t>(npts));
+      for (vtkIdType i = 0; i < npts; ++i)
+      {
+        points->GetPoint(pts[i], coordinates.data() + 3 * i);
+      }
+      triangles.clear();
+      if (txk::TriangulatePolygon(coordinates.data(), static_cast<std::size_t>(npts), triangles))
+      {
+        for (std::size_t t = 0; t < triangles.size(); t += 3)
+        {
+          const vtkIdType ids[3] = { pts[triangles[t]], pts[triangles[t + 1]], pts[triangles[t + 2]] };
+          add(3, ids, c, c);
+        }
+        continue;
+      }
+    }
+    add(npts, pts, c, c);
+  }
+  prepared->SetPolys(newPolys);
+  const vtkIdType numStrips = surface->GetNumberOfStrips();
+  if (numStrips > 0)
+  {
+    prepared->SetStrips(surface->GetStrips());
+    const vtkIdType firstStrip = newPolys->GetNumberOfCells();
+    for (vtkIdType s = 0; s < numStrips; ++s)
+    {
+      outCells->CopyData(inCells, numPolys + s, firstStrip + s);
+      source->InsertNextValue(-1);
+    }
+  }
+  outCells->AddArray(source);
+
+  result.Triangles = VTKTriangles(prepared);
+  vtkCellData* triangleCells = result.Triangles->GetCellData();
+  auto* fromPolygon = vtkIdTypeArray::SafeDownCast(triangleCells->GetArray(SourcePolygonArrayName));
+  std::vector<vtkIdType> count(static_cast<std::size_t>(numPolys), 0);
+  for (vtkIdType t = 0; fromPolygon && t < fromPolygon->GetNumberOfValues(); ++t)
+  {
+    const vtkIdType c = fromPolygon->GetValue(t);
+    if (c >= 0) // not a strip's
+    {
+      ++count[c];
+    }
+  }
+  triangleCells->RemoveArray(SourcePolygonArrayName);
+  for (vtkIdType c = 0; c < numPolys; ++c)
+  {
+    polys->GetCellAtId(c, npts, pts);
+    if (std::any_of(pts, pts + npts, [numPoints](vtkIdType id) { return id < 0 || id >= numPoints; }))
+    {
+      continue; // dropped as a bad triangle
+    }
+    const vtkIdType needed = DistinctPoints(points, npts, pts) - 2;
+    if (count[c] < needed)
+    {
+      if (result.IncompletePolygons++ == 0)
+      {
+        result.FirstIncompletePolygon = c;
+        result.FirstIncompletePoints = needed + 2;
+        result.FirstIncompleteTriangles = count[c];
+      }
+    }
+  }
+  return result;
+}
+
+} // namespace vtkTxk
