@@ -1423,10 +1423,14 @@ std::vector<FlatChart> PartsOf(const FlatChart& chart, const std::vector<int>& p
   return out;
 }
 
+// A cut across a chart leaves a few parts per piece (a curved chart crosses a cut more than
+// once); more than this many is a shredded chart.
+constexpr std::size_t MaxPartsPerPiece = 4;
+
 // The chart cut across the long side of its smallest rectangle into `pieces` about equal
 // pieces (each triangle to the piece holding its centroid; a piece's parts charts of their
-// own); empty when that leaves one part, or a part that is not a disk (a fan whose triangles'
-// centroids straddle a cut back and forth pinches a piece at its point).
+// own); empty when that leaves one part, too many, or a part that is not a disk (a fan whose
+// triangles' centroids straddle a cut back and forth pinches a piece at its point).
 std::vector<FlatChart> CutAcross(const FlatChart& chart, int pieces)
 {
   FlatChart aligned;
@@ -1449,7 +1453,10 @@ std::vector<FlatChart> CutAcross(const FlatChart& chart, int pieces)
     pieceOf[t] = static_cast<int>(after - places.begin());
   }
   std::vector<FlatChart> parts = PartsOf(chart, pieceOf);
-  if (parts.size() < 2 || !std::all_of(parts.begin(), parts.end(), IsDisk))
+  // Triangles that span the cut and alternate across it (a strip of slivers along the long
+  // side) shred the chart into as many parts: such a cut is no use.
+  if (parts.size() < 2 || parts.size() > MaxPartsPerPiece * static_cast<std::size_t>(pieces) ||
+    !std::all_of(parts.begin(), parts.end(), IsDisk))
   {
     return {};
   }
