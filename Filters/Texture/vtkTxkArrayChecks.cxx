@@ -1,6 +1,7 @@
 #include "vtkTxkArrayChecks.h"
 
 #include "vtkArrayDispatch.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
@@ -14,11 +15,14 @@
 #include "vtkSmartPointer.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkIdTypeArray.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 namespace
 {
@@ -128,6 +132,105 @@ std::string DescribeArrayLengthMismatch(vtkDataSet* input)
               << check.Kind << "s: each " << check.Kind << " array needs one tuple per "
               << check.Kind;
       return message.str();
+    }
+  }
+  return std::string();
+}
+
+namespace
+{
+// The first entry of a cell array's connectivity outside [0, numPoints) as (cell, point), or
+// cell -1.
+std::pair<vtkIdType, vtkIdType> FirstPointOutOfRange(vtkCellArray* cells, vtkIdType numPoints)
+{
+  auto search = [numPoints](auto* connectivity, auto* offsets, vtkIdType numCells) {
+    const auto* ids = connectivity->GetPointer(0);
+    const auto* end = ids + connectivity->GetNumberOfValues();
+    const auto* bad = std::find_if(ids, end, [numPoints](vtkIdType id) { return id < 0 || id >= numPoints; });
+    if (bad == end)
+    {
+      return std::make_pair(vtkIdType{ -1 }, vtkIdType{ 0 });
+    }
+    // The cell whose range of the connectivity holds it: the last offset at or before it.
+    const auto* first = offsets->GetPointer(0);
+    const vtkIdType at = static_cast<vtkIdType>(bad - ids);
+    const auto* cell = std::upper_bound(first, first + numCells + 1, at) - 1;
+    return std::make_pair(static_cast<vtkIdType>(cell - first), static_cast<vtkIdType>(*bad));
+  };
+  if (!cells || cells->GetNumberOfCells() == 0)
+  {
+    return { -1, 0 };
+  }
+  return cells->IsStorage64Bit()
+    ? search(cells->GetConnectivityArray64(), cells->GetOffsetsArray64(), cells->GetNumberOfCells())
+    : search(cells->GetConnectivityArray32(), cells->GetOffsetsArray32(), cells->GetNumberOfCells());
+}
+
+std::string PointOutOfRangeMessage(vtkIdType cell, vtkIdType point, vtkIdType numPoints)
+{
+  std::ostringstream message;
+  message << "Cell " << cell << " refers to point " << point << ", but the input has "
+          << numPoints << " points";
+  return message.str();
+}
+} // namespace
+
+std::string DescribeCellPointOutOfRange(vtkDataSet* input)
+{
+  const vtkIdType numPoints = input ? input->GetNumberOfPoints() : 0;
+  if (auto* polyData = vtkPolyData::SafeDownCast(input))
+  {
+    // Cell ids run through the verts, the lines, the polygons and the strips.
+    vtkIdType firstCell = 0;
+    for (vtkCellArray* cells :
+      { polyData->GetVerts(), polyData->GetLines(), polyData->GetPolys(), polyData->GetStrips() })
+    {
+      const auto [cell, point] = FirstPointOutOfRange(cells, numPoints);
+      if (cell >= 0)
+      {
+        return PointOutOfRangeMessage(firstCell + cell, point, numPoints);
+      }
+      firstCell += cells ? cells->GetNumberOfCells() : 0;
+    }
+    return std::string();
+  }
+  auto* grid = vtkUnstructuredGrid::SafeDownCast(input);
+  if (!grid)
+  {
+    return std::string();
+  }
+  const auto [cell, point] = FirstPointOutOfRange(grid->GetCells(), numPoints);
+  if (cell >= 0)
+  {
+    return PointOutOfRangeMessage(cell, point, numPoints);
+  }
+  // Polyhedron faces: per cell with faces, its face count, then each face's size and points.
+  vtkIdTypeArray* faces = grid->GetFaces();
+  vtkIdTypeArray* locations = grid->GetFaceLocations();
+  if (!faces || !locations)
+  {
+    return std::string();
+  }
+  const vtkIdType size = faces->GetNumberOfValues();
+  for (vtkIdType c = 0; c < locations->GetNumberOfValues(); ++c)
+  {
+    vtkIdType at = locations->GetValue(c);
+    if (at < 0)
+    {
+      continue;
+    }
+    const vtkIdType numFaces = at < size ? faces->GetValue(at++) : 0;
+    for (vtkIdType f = 0; f < numFaces && at < size; ++f)
+    {
+      const vtkIdType n = faces->GetValue(at++);
+      for (vtkIdType k = 0; k < n && at < size; ++k, ++at)
+      {
+        const vtkIdType id = faces->GetValue(at);
+        if (id < 0 || id >= numPoints)
+        {
+          return PointOutOfRangeMessage(c, id, numPoints) + " (in a face)";
+        }
+      }
     }
   }
   return std::string();

@@ -26,6 +26,12 @@ double LargestMagnitude(const double bounds[6]);
 /// filters copy tuples by point and cell id, so a short array would be read past its end.
 std::string DescribeArrayLengthMismatch(vtkDataSet* input);
 
+/// "" when every cell of a polydata or unstructured grid (and every polyhedron face) names
+/// points in [0, number of points); else names the first cell that does not ("Cell 3 refers to
+/// point 100000, but the input has 6 points", without a final period). Filters that read the
+/// points of cells would read past the points' end. Other datasets have no explicit cells: "".
+std::string DescribeCellPointOutOfRange(vtkDataSet* input);
+
 /// "" when every point of the image is finite (its index-to-physical matrix and its corners
 /// are); else its origin and spacing, to quote in an error ("origin 0, 0, 0; spacing nan, 1, 1;
 /// or the direction matrix"). Image points are implicit: a NaN spacing makes every one NaN

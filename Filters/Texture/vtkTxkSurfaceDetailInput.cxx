@@ -81,6 +81,10 @@ bool ReadSurfaceDetailInput(vtkPolyData* input, vtkImageData* image, TexturePyra
     return false;
   }
   *error = vtkTxk::DescribeArrayLengthMismatch(input);
+  if (error->empty())
+  {
+    *error = vtkTxk::DescribeCellPointOutOfRange(input);
+  }
   if (!error->empty())
   {
     return false;

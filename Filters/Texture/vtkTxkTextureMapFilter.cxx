@@ -127,7 +127,11 @@ bool vtkTxkTextureMapFilter::ValidateInput(vtkDataSet* input)
     vtkErrorMacro("The input has no points: there is nothing to texture.");
     return false;
   }
-  const std::string mismatch = vtkTxk::DescribeArrayLengthMismatch(input);
+  std::string mismatch = vtkTxk::DescribeArrayLengthMismatch(input);
+  if (mismatch.empty())
+  {
+    mismatch = vtkTxk::DescribeCellPointOutOfRange(input);
+  }
   if (!mismatch.empty())
   {
     vtkErrorMacro(<< mismatch << ".");

@@ -1,5 +1,7 @@
 #include "vtkTxkTextureRenderer.h"
 
+#include "vtkTxkArrayChecks.h"
+
 #include "vtkTxkApplyTexture.h"
 #include "vtkTxkTextureImageConversion.h"
 #include "vtkTxkTextureSampling.h"
@@ -281,6 +283,17 @@ int vtkTxkTextureRenderer::RequestData(
     {
       vtkErrorMacro("The mesh has no usable texture coordinates (a point array of 2 or 3 "
                     "components, the active TCoords or TCoordsArrayName).");
+      return 1;
+    }
+    // The rasterizer reads each cell's points and their arrays by index.
+    std::string meshError = vtkTxk::DescribeArrayLengthMismatch(mesh);
+    if (meshError.empty())
+    {
+      meshError = vtkTxk::DescribeCellPointOutOfRange(mesh);
+    }
+    if (!meshError.empty())
+    {
+      vtkErrorMacro("Bad mesh: " << meshError << ".");
       return 1;
     }
   }

@@ -921,6 +921,41 @@ TEST(TxkTextureRenderer, BadInputGivesOneErrorAndAnEmptyPicture)
     EXPECT_EQ(messages.Errors().size(), 1u) << messages.AllErrors();
     EXPECT_EQ(renderer->GetOutput()->GetNumberOfPoints(), 0);
   }
+  // A mesh whose quad names a missing point, and one whose texture coordinates are short: the
+  // rasterizer read past the end of the points (and crashed) or of the array.
+  for (const bool missingPoint : { true, false })
+  {
+    vtkNew<vtkPolyData> quad;
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkFloatArray> uv;
+    uv->SetNumberOfComponents(2);
+    for (int i = 0; i < 4; ++i)
+    {
+      points->InsertNextPoint(i % 3 == 0 ? -1.0 : 1.0, 0.0, i < 2 ? -2.0 : -1.0);
+      uv->InsertNextTuple2(i % 3 == 0 ? 0.0 : 1.0, i < 2 ? 0.0 : 1.0);
+    }
+    if (!missingPoint)
+    {
+      uv->SetNumberOfTuples(3);
+    }
+    const vtkIdType ids[4] = { 0, 1, 2, missingPoint ? 7 : 3 };
+    vtkNew<vtkCellArray> polys;
+    polys->InsertNextCell(4, ids);
+    quad->SetPoints(points);
+    quad->SetPolys(polys);
+    quad->GetPointData()->SetTCoords(uv);
+    TxkMessageCatcher messages;
+    vtkNew<vtkTxkTextureRenderer> renderer;
+    renderer->SetTextureData(texture);
+    renderer->SetInputData(quad);
+    renderer->Update();
+    ASSERT_EQ(messages.Errors().size(), 1u) << messages.AllErrors();
+    EXPECT_NE(messages.Errors()[0].find(missingPoint ? "Cell 0 refers to point 7, but the input has 4 points"
+                                                     : "has 3 tuples for 4 points"),
+      std::string::npos)
+      << messages.Errors()[0];
+    EXPECT_EQ(renderer->GetOutput()->GetNumberOfPoints(), 0);
+  }
   {
     TxkMessageCatcher messages;
     vtkNew<vtkTxkTextureRenderer> renderer;

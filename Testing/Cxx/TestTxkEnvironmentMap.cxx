@@ -1,6 +1,7 @@
 // vtkTxkEnvironmentMap: reflections and normal lookups on a sphere against the analytic mirror
 // directions, the seam behind the camera, constant and sRGB maps, the pyramid cache, and bad input
 // (one error, empty output).
+#include "TxkBadInput.h"
 #include "TxkMessageCatcher.h"
 
 #include "vtkTxkEnvironmentMap.h"
@@ -277,6 +278,7 @@ TEST(TxkEnvironmentMap, BadInputGivesOneErrorAndAnEmptyOutput)
       [](vtkPolyData* p, Map*) { p->GetPointData()->GetNormals()->SetComponent(4, 0, kNaN); }, good },
     { "infinite point", [=](vtkPolyData* p, Map*) { p->GetPoints()->SetPoint(2, 0, inf, 0); }, good },
     { "no points", [](vtkPolyData* p, Map*) { p->Initialize(); }, good },
+    { "cell of a missing point", [](vtkPolyData* p, Map*) { txktest::ReferToMissingPoint(p); }, good },
     { "NaN camera", [](vtkPolyData*, Map* m) { m->SetCameraPosition(0, kNaN, 1); }, good },
     { "infinite camera", [=](vtkPolyData*, Map* m) { m->SetCameraPosition(inf, 0, 1); }, good },
     { "empty array name", [](vtkPolyData*, Map* m) { m->SetOutputArrayName(""); }, good },

@@ -505,6 +505,7 @@ TEST(TxkSurfaceDetail, BadInputGivesOneErrorAndAnEmptyOutput)
         txktest::AddArrayOfLength(p->GetPointData(), "Short", p->GetNumberOfPoints() - 1);
       },
       good },
+    { "cell of a missing point", [](vtkPolyData* p) { txktest::ReferToMissingPoint(p); }, good },
     { "1-channel normal map", nothing, gray, true },
     { "NaN scale", nothing, good, false, kNaN },
   };

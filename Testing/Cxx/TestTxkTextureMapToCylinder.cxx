@@ -477,6 +477,33 @@ TEST(TxkTextureMapToCylinderBadInput, ArrayOfTheWrongLength)
   ExpectOneErrorAndEmptyOutput(map, "Cell array 0 (unnamed) has");
 }
 
+// A polygon naming a missing point crashed the map (the automatic frame read it); also in an
+// unstructured grid, and past the end of the points by one.
+TEST(TxkTextureMapToCylinderBadInput, CellOfAMissingPoint)
+{
+  for (const vtkIdType beyond : { 0, 1000000 })
+  {
+    auto mesh = Cylinder(1.0, 1.0);
+    const vtkIdType missing = txktest::ReferToMissingPoint(mesh, beyond);
+    const std::string message = "refers to point " + std::to_string(missing) + ", but the input has " +
+      std::to_string(mesh->GetNumberOfPoints()) + " points";
+    vtkNew<vtkTxkTextureMapToCylinder> map;
+    map->SetInputData(mesh);
+    ExpectOneErrorAndEmptyOutput(map, message.c_str());
+    vtkNew<vtkUnstructuredGrid> grid; // the same cells
+    grid->SetPoints(mesh->GetPoints());
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      vtkIdType npts = 0;
+      const vtkIdType* pts = nullptr;
+      mesh->GetCellPoints(c, npts, pts);
+      grid->InsertNextCell(mesh->GetCellType(c), npts, pts);
+    }
+    map->SetInputData(grid);
+    ExpectOneErrorAndEmptyOutput(map, message.c_str());
+  }
+}
+
 TEST(TxkTextureMapToCylinderBadInput, NaNPoint)
 {
   auto mesh = Cylinder(1.0, 1.0);

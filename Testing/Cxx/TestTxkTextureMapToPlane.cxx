@@ -1,4 +1,5 @@
 // vtkTxkTextureMapToPlane: the lecture's plane parameterization on real VTK datasets, and bad input.
+#include "TxkBadInput.h"
 #include "TxkMessageCatcher.h"
 
 #include "vtkTxkTextureMapToPlane.h"
@@ -499,6 +500,17 @@ TEST(TxkTextureMapToPlaneBadInput, EmptyMesh)
   vtkNew<vtkTxkTextureMapToPlane> map;
   map->SetInputData(empty);
   ExpectOneErrorAndEmptyOutput(map, "no points");
+}
+
+// A polygon naming a missing point: the least-squares frame reads the points of cells.
+TEST(TxkTextureMapToPlaneBadInput, CellOfAMissingPoint)
+{
+  auto mesh = Sphere();
+  const vtkIdType missing = txktest::ReferToMissingPoint(mesh);
+  vtkNew<vtkTxkTextureMapToPlane> map;
+  map->SetInputData(mesh);
+  map->SetPlaneModeToLeastSquares();
+  ExpectOneErrorAndEmptyOutput(map, ("Cell 0 refers to point " + std::to_string(missing)).c_str());
 }
 
 TEST(TxkTextureMapToPlaneBadInput, NaNPoint)

@@ -1,5 +1,6 @@
 // vtkTxkTextureMapToSphere: the lecture's sphere parameterization on real meshes, seams and poles,
 // automatic centres, optional outputs, extremes and bad input.
+#include "TxkBadInput.h"
 #include "TxkPeriodicChecks.h"
 
 #include "vtkTxkTextureMapToSphere.h"
@@ -567,6 +568,15 @@ TEST(TxkTextureMapToSphereBadInput, EmptyMesh)
   vtkNew<vtkTxkTextureMapToSphere> map;
   map->SetInputData(empty);
   ExpectOneErrorAndEmptyOutput(map, "no points");
+}
+
+TEST(TxkTextureMapToSphereBadInput, CellOfAMissingPoint)
+{
+  auto mesh = UnitSphere();
+  const vtkIdType missing = txktest::ReferToMissingPoint(mesh);
+  vtkNew<vtkTxkTextureMapToSphere> map;
+  map->SetInputData(mesh);
+  ExpectOneErrorAndEmptyOutput(map, ("Cell 0 refers to point " + std::to_string(missing)).c_str());
 }
 
 TEST(TxkTextureMapToSphereBadInput, NaNPoint)

@@ -1,5 +1,6 @@
 // vtkTxkTwoStageTextureMap: the two-stage projections against the direct mappings and against
 // hand-computed reflections, automatic placement, seams, and bad input.
+#include "TxkBadInput.h"
 #include "TxkMessageCatcher.h"
 
 #include "vtkTxkTextureMapToCylinder.h"
@@ -443,6 +444,15 @@ TEST(TxkTwoStageTextureMapBadInput, NaNPoint)
   vtkNew<vtkTxkTwoStageTextureMap> map;
   map->SetInputData(mesh);
   ExpectOneErrorAndEmptyOutput(map, "point 5 is not finite");
+}
+
+TEST(TxkTwoStageTextureMapBadInput, CellOfAMissingPoint)
+{
+  auto mesh = SphereMesh();
+  const vtkIdType missing = txktest::ReferToMissingPoint(mesh);
+  vtkNew<vtkTxkTwoStageTextureMap> map;
+  map->SetInputData(mesh);
+  ExpectOneErrorAndEmptyOutput(map, ("Cell 0 refers to point " + std::to_string(missing)).c_str());
 }
 
 TEST(TxkTwoStageTextureMapBadInput, NaNNormal)

@@ -2,9 +2,13 @@
 #ifndef TxkBadInput_h
 #define TxkBadInput_h
 
+#include "vtkCellArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
+#include "vtkPolyData.h"
+
+#include <vector>
 
 namespace txktest
 {
@@ -17,6 +21,20 @@ inline void AddArrayOfLength(vtkDataSetAttributes* attributes, const char* name,
   array->SetNumberOfTuples(tuples);
   array->FillValue(1.0f);
   attributes->AddArray(array);
+}
+
+// Makes the first polygon's second point index one past the points plus `beyond` (a cell that
+// names a missing point: the filters that read cells read past the points' end, and crashed).
+// Returns the index, for the message.
+inline vtkIdType ReferToMissingPoint(vtkPolyData* mesh, vtkIdType beyond = 1000)
+{
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  mesh->GetPolys()->GetCellAtId(0, npts, pts);
+  std::vector<vtkIdType> ids(pts, pts + npts);
+  ids[1] = mesh->GetNumberOfPoints() + beyond;
+  mesh->GetPolys()->ReplaceCellAtId(0, npts, ids.data());
+  return ids[1];
 }
 } // namespace txktest
 
