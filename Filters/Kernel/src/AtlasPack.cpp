@@ -1,5 +1,6 @@
 // Chart rotation and packing for ComputeAtlas (txk/Atlas.h, step 6).
 #include "AtlasInternal.h"
+#include "PlanePoint.h"
 
 #include <algorithm>
 #include <array>
@@ -21,15 +22,8 @@ namespace atlas
 namespace
 {
 
-struct Point2
-{
-  double X, Y;
-};
-
-double Cross(const Point2& o, const Point2& a, const Point2& b)
-{
-  return (a.X - o.X) * (b.Y - o.Y) - (a.Y - o.Y) * (b.X - o.X);
-}
+using detail::Orient;
+using detail::Point2;
 
 // Andrew's monotone chain; counter-clockwise, no repeated end point.
 std::vector<Point2> ConvexHull(std::vector<Point2> points)
@@ -44,7 +38,7 @@ std::vector<Point2> ConvexHull(std::vector<Point2> points)
   std::size_t k = 0;
   for (const Point2& p : points)
   {
-    while (k >= 2 && Cross(hull[k - 2], hull[k - 1], p) <= 0.0)
+    while (k >= 2 && Orient(hull[k - 2], hull[k - 1], p) <= 0.0)
     {
       --k;
     }
@@ -52,7 +46,7 @@ std::vector<Point2> ConvexHull(std::vector<Point2> points)
   }
   for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;)
   {
-    while (k >= lower && Cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0)
+    while (k >= lower && Orient(hull[k - 2], hull[k - 1], points[i]) <= 0.0)
     {
       --k;
     }

@@ -1,6 +1,8 @@
 // Sweep-line polygon triangulation (txk/PolygonTriangulation.h): monotone pieces, then chains.
 #include "txk/PolygonTriangulation.h"
 
+#include "PlanePoint.h"
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -11,16 +13,8 @@ namespace txk
 namespace
 {
 
-struct Point2
-{
-  double X, Y;
-};
-
-// Twice the signed area of (a, b, c): positive when counter-clockwise.
-double Orient(const Point2& a, const Point2& b, const Point2& c)
-{
-  return (b.X - a.X) * (c.Y - a.Y) - (b.Y - a.Y) * (c.X - a.X);
-}
+using detail::Orient;
+using detail::Point2;
 
 // The polygon in its plane: no two consecutive points equal, counter-clockwise.
 struct PlanarPolygon
