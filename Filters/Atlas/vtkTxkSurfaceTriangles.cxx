@@ -97,11 +97,11 @@ SurfaceTriangles TriangulateSurface(vtkPolyData* surface)
   vtkIdType npts = 0;
   const vtkIdType* pts = nullptr;
   const vtkIdType numPoints = points->GetNumberOfPoints();
+  auto outOfRange = [numPoints](vtkIdType id) { return id < 0 || id >= numPoints; };
   for (vtkIdType c = 0; c < numPolys; ++c)
   {
     polys->GetCellAtId(c, npts, pts);
-    const vtkIdType* outside = std::find_if(
-      pts, pts + npts, [numPoints](vtkIdType id) { return id < 0 || id >= numPoints; });
+    const vtkIdType* outside = std::find_if(pts, pts + npts, outOfRange);
     if (npts > 3 && outside != pts + npts)
     {
       // A polygon naming a point that is not there: both triangulations would read it. One
@@ -122,7 +122,8 @@ SurfaceTriangles TriangulateSurface(vtkPolyData* surface)
       {
         for (std::size_t t = 0; t < triangles.size(); t += 3)
         {
-          const vtkIdType ids[3] = { pts[triangles[t]], pts[triangles[t + 1]], pts[triangles[t + 2]] };
+          const vtkIdType ids[3] = { pts[triangles[t]], pts[triangles[t + 1]],
+            pts[triangles[t + 2]] };
           add(3, ids, c, c);
         }
         continue;
@@ -160,7 +161,7 @@ SurfaceTriangles TriangulateSurface(vtkPolyData* surface)
   for (vtkIdType c = 0; c < numPolys; ++c)
   {
     polys->GetCellAtId(c, npts, pts);
-    if (std::any_of(pts, pts + npts, [numPoints](vtkIdType id) { return id < 0 || id >= numPoints; }))
+    if (std::any_of(pts, pts + npts, outOfRange))
     {
       continue; // dropped as a bad triangle
     }

@@ -6,6 +6,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDataSet.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -16,7 +17,6 @@
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkIdTypeArray.h"
 
 #include <algorithm>
 #include <cmath>
@@ -146,7 +146,8 @@ std::pair<vtkIdType, vtkIdType> FirstPointOutOfRange(vtkCellArray* cells, vtkIdT
   auto search = [numPoints](auto* connectivity, auto* offsets, vtkIdType numCells) {
     const auto* ids = connectivity->GetPointer(0);
     const auto* end = ids + connectivity->GetNumberOfValues();
-    const auto* bad = std::find_if(ids, end, [numPoints](vtkIdType id) { return id < 0 || id >= numPoints; });
+    const auto* bad =
+      std::find_if(ids, end, [numPoints](vtkIdType id) { return id < 0 || id >= numPoints; });
     if (bad == end)
     {
       return std::make_pair(vtkIdType{ -1 }, vtkIdType{ 0 });

@@ -365,7 +365,8 @@ TEST(PolygonTriangulation, ClockwiseTiltedFarAndAtExtremeScales)
   for (const double scale : { 1.0, 1e-200, 1e200 })
   {
     for (const std::array<double, 3>& offset :
-      { std::array<double, 3>{ 0.0, 0.0, 0.0 }, std::array<double, 3>{ 5e5 * scale, 4e6 * scale, 100.0 * scale } })
+      { std::array<double, 3>{ 0.0, 0.0, 0.0 },
+        std::array<double, 3>{ 5e5 * scale, 4e6 * scale, 100.0 * scale } })
     {
       for (const Points& shape : { clockwise, Spiral(100, 3), RegularPolygon(1000) })
       {
@@ -415,7 +416,8 @@ TEST(PolygonTriangulation, PolygonsWithoutATilingFailAndAppendNothing)
   EXPECT_TRUE(fails({ { 0, 0, 0 }, { 1, 0, 0 }, { NAN, 1, 0 }, { 0, 1, 0 } }));    // NaN
   EXPECT_TRUE(fails({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, INFINITY, 0 }, { 0, 1, 0 } })); // infinite
   // A figure eight with one lobe larger: its area is positive, but no triangles tile it.
-  EXPECT_TRUE(fails({ { 0, 0, 0 }, { 2, 2, 0 }, { 2, 0, 0 }, { 0, 2, 0 }, { -3, 3, 0 }, { -3, -1, 0 } }));
+  EXPECT_TRUE(
+    fails({ { 0, 0, 0 }, { 2, 2, 0 }, { 2, 0, 0 }, { 0, 2, 0 }, { -3, 3, 0 }, { -3, -1, 0 } }));
   // A pentagram: its points wind twice around its centre.
   Points star;
   for (int i = 0; i < 5; ++i)

@@ -1,10 +1,12 @@
-// Sweep-line polygon triangulation (txk/PolygonTriangulation.h): monotone pieces, then chains.
+// Polygon triangulation (txk/PolygonTriangulation.h): ear passes, else a sweep into monotone
+// pieces triangulated along their chains.
 #include "txk/PolygonTriangulation.h"
 
 #include "PlanePoint.h"
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <set>
 #include <utility>
 
