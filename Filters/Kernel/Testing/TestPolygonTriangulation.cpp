@@ -235,6 +235,68 @@ double PerimeterRatio(const Points& p, const std::vector<long long>& triangles)
   return sum / polygon;
 }
 
+// Whether a polygon in the z = 0 plane is simple, exactly (the points are on a 1/8 grid or
+// given): no two sides meet but neighbours at their shared point, and no side folds back onto
+// its neighbour. O(n^2), for the small random polygons.
+bool IsSimple(Points p)
+{
+  Points q;
+  for (const auto& x : p)
+  {
+    if (q.empty() || q.back() != x)
+    {
+      q.push_back(x);
+    }
+  }
+  while (q.size() > 1 && q.back() == q.front())
+  {
+    q.pop_back();
+  }
+  const std::size_t m = q.size();
+  if (m < 3)
+  {
+    return false;
+  }
+  auto orient = [](const std::array<double, 3>& a, const std::array<double, 3>& b,
+                  const std::array<double, 3>& c) {
+    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  };
+  auto within = [](const std::array<double, 3>& a, const std::array<double, 3>& b,
+                  const std::array<double, 3>& c) { // c in the box of a, b
+    return std::min(a[0], b[0]) <= c[0] && c[0] <= std::max(a[0], b[0]) &&
+      std::min(a[1], b[1]) <= c[1] && c[1] <= std::max(a[1], b[1]);
+  };
+  for (std::size_t i = 0; i < m; ++i)
+  {
+    const auto &a = q[i], &b = q[(i + 1) % m], &c = q[(i + 2) % m];
+    const double back = (a[0] - b[0]) * (c[0] - b[0]) + (a[1] - b[1]) * (c[1] - b[1]);
+    if (orient(a, b, c) == 0.0 && back > 0.0)
+    {
+      return false; // folds back along itself
+    }
+    for (std::size_t j = i + 2; j < m; ++j)
+    {
+      if (i == 0 && j == m - 1)
+      {
+        continue; // neighbours across the closing side
+      }
+      const auto &d = q[j], &e = q[(j + 1) % m];
+      const double o1 = orient(a, b, d), o2 = orient(a, b, e), o3 = orient(d, e, a),
+                   o4 = orient(d, e, b);
+      if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0)))
+      {
+        return false;
+      }
+      if ((o1 == 0 && within(a, b, d)) || (o2 == 0 && within(a, b, e)) ||
+        (o3 == 0 && within(d, e, a)) || (o4 == 0 && within(d, e, b)))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 } // namespace
 
 TEST(PolygonTriangulation, ConvexPolygonsOfAnySize)
@@ -426,4 +488,84 @@ TEST(PolygonTriangulation, PolygonsWithoutATilingFailAndAppendNothing)
     star.push_back({ std::cos(t), std::sin(t), 0.0 });
   }
   EXPECT_TRUE(fails(star));
+}
+
+// Random polygons: points anywhere (most cross themselves), points on a 4 x 4 grid (repeated
+// and colinear points too), and star-shaped ones snapped to a 1/8 grid (many colinear points,
+// some touching or crossing). Each call ends (the sanitizer build runs this too); a result has
+// n - 2 triangles (n without consecutive repeats) of valid indices, all turning like the
+// polygon; and every snapped star that is simple (checked exactly) gets one.
+TEST(PolygonTriangulation, RandomPolygonsEndWithTrianglesTurningRightOrFail)
+{
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int tiled = 0, failed = 0, simples = 0;
+  for (int trial = 0; trial < 600; ++trial)
+  {
+    const int n = 3 + static_cast<int>(unit(random) * 150);
+    const int kind = trial % 3;
+    Points p;
+    std::vector<double> angles(n);
+    for (double& a : angles)
+    {
+      a = 2.0 * M_PI * unit(random);
+    }
+    std::sort(angles.begin(), angles.end());
+    for (int i = 0; i < n; ++i)
+    {
+      const double x = unit(random), y = unit(random);
+      if (kind == 0)
+      {
+        p.push_back({ x, y, 0.1 * x * y });
+      }
+      else if (kind == 1)
+      {
+        p.push_back({ std::floor(4 * x), std::floor(4 * y), 0.0 });
+      }
+      else
+      {
+        const double r = 1.0 + 3.0 * x;
+        p.push_back({ std::round(8 * r * std::cos(angles[i])) / 8,
+          std::round(8 * r * std::sin(angles[i])) / 8, 0.0 });
+      }
+    }
+    if (p[0] == p.back() && p.size() > 3)
+    {
+      p.pop_back(); // the repeat of the first point is skipped too: keep the count below simple
+    }
+    std::vector<long long> triangles;
+    const bool simple = kind == 2 && IsSimple(p);
+    simples += simple ? 1 : 0;
+    if (!txk::TriangulatePolygon(p[0].data(), p.size(), triangles))
+    {
+      EXPECT_TRUE(triangles.empty());
+      EXPECT_FALSE(simple) << "trial " << trial << ": a simple polygon of " << p.size() << " points";
+      ++failed;
+      continue;
+    }
+    ++tiled;
+    std::size_t distinct = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+      distinct += p[i] != p[(i + 1) % p.size()] ? 1 : 0;
+    }
+    EXPECT_EQ(triangles.size(), 3 * (distinct - 2)) << "trial " << trial;
+    const auto normal = VectorArea(p);
+    for (std::size_t t = 0; t < triangles.size(); t += 3)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        ASSERT_GE(triangles[t + k], 0);
+        ASSERT_LT(triangles[t + k], static_cast<long long>(p.size()));
+      }
+      const auto& a = p[triangles[t]];
+      EXPECT_GT(Dot(Cross(Sub(p[triangles[t + 1]], a), Sub(p[triangles[t + 2]], a)), normal), 0.0)
+        << "trial " << trial;
+    }
+  }
+  EXPECT_GT(failed, 100);
+  EXPECT_GT(simples, 50); // the snapped stars that stay simple: each must tile
+  RecordProperty("tiled", tiled);
+  RecordProperty("simple", simples);
+  RecordProperty("failed", failed);
 }
