@@ -311,8 +311,9 @@ TEST(PolygonTriangulation, ConvexPolygonsOfAnySize)
 }
 
 // A disc's outline in float coordinates (as vtkRegularPolygonSource makes it): at 200,000
-// points the rounding bends consecutive sides by up to about 1e-3 rad, against 3e-5 rad of the
-// circle, so that about half the points turn the wrong way.
+// points the rounding (about 3e-8 there) bends consecutive sides by up to about 2e-3 rad,
+// against 3e-5 rad of the circle, so that 37 % of the points turn the wrong way (15 % at
+// 40,000).
 TEST(PolygonTriangulation, FloatRoundedDiscsGetLocalTriangles)
 {
   for (const std::size_t n : { 1000u, 40000u, 200000u })
