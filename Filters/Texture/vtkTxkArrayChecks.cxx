@@ -162,9 +162,10 @@ std::pair<vtkIdType, vtkIdType> FirstPointOutOfRange(vtkCellArray* cells, vtkIdT
   {
     return { -1, 0 };
   }
+  const vtkIdType numCells = cells->GetNumberOfCells();
   return cells->IsStorage64Bit()
-    ? search(cells->GetConnectivityArray64(), cells->GetOffsetsArray64(), cells->GetNumberOfCells())
-    : search(cells->GetConnectivityArray32(), cells->GetOffsetsArray32(), cells->GetNumberOfCells());
+    ? search(cells->GetConnectivityArray64(), cells->GetOffsetsArray64(), numCells)
+    : search(cells->GetConnectivityArray32(), cells->GetOffsetsArray32(), numCells);
 }
 
 std::string PointOutOfRangeMessage(vtkIdType cell, vtkIdType point, vtkIdType numPoints)

@@ -950,10 +950,9 @@ TEST(TxkTextureRenderer, BadInputGivesOneErrorAndAnEmptyPicture)
     renderer->SetInputData(quad);
     renderer->Update();
     ASSERT_EQ(messages.Errors().size(), 1u) << messages.AllErrors();
-    EXPECT_NE(messages.Errors()[0].find(missingPoint ? "Cell 0 refers to point 7, but the input has 4 points"
-                                                     : "has 3 tuples for 4 points"),
-      std::string::npos)
-      << messages.Errors()[0];
+    const char* expected = missingPoint ? "Cell 0 refers to point 7, but the input has 4 points"
+                                        : "has 3 tuples for 4 points";
+    EXPECT_NE(messages.Errors()[0].find(expected), std::string::npos) << messages.Errors()[0];
     EXPECT_EQ(renderer->GetOutput()->GetNumberOfPoints(), 0);
   }
   {

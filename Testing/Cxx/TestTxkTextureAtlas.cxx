@@ -573,9 +573,10 @@ TEST(TxkTextureAtlas, PolygonsWithPointsOutOfRangeAreDropped)
       if (alone)
       {
         ASSERT_EQ(messages.Errors().size(), 1U) << sides;
-        EXPECT_NE(messages.Errors()[0].find("all 1 of its triangles name a point index out of range"),
+        const std::string& error = messages.Errors()[0];
+        EXPECT_NE(error.find("all 1 of its triangles name a point index out of range"),
           std::string::npos)
-          << messages.Errors()[0];
+          << error;
         EXPECT_EQ(out->GetNumberOfCells(), 0);
       }
       else

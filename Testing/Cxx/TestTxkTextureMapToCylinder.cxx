@@ -485,8 +485,8 @@ TEST(TxkTextureMapToCylinderBadInput, CellOfAMissingPoint)
   {
     auto mesh = Cylinder(1.0, 1.0);
     const vtkIdType missing = txktest::ReferToMissingPoint(mesh, beyond);
-    const std::string message = "refers to point " + std::to_string(missing) + ", but the input has " +
-      std::to_string(mesh->GetNumberOfPoints()) + " points";
+    const std::string message = "refers to point " + std::to_string(missing) +
+      ", but the input has " + std::to_string(mesh->GetNumberOfPoints()) + " points";
     vtkNew<vtkTxkTextureMapToCylinder> map;
     map->SetInputData(mesh);
     ExpectOneErrorAndEmptyOutput(map, message.c_str());

@@ -23,9 +23,9 @@ inline void AddArrayOfLength(vtkDataSetAttributes* attributes, const char* name,
   attributes->AddArray(array);
 }
 
-// Makes the first polygon's second point index one past the points plus `beyond` (a cell that
-// names a missing point: the filters that read cells read past the points' end, and crashed).
-// Returns the index, for the message.
+// Makes the first polygon's second point index the number of points plus `beyond` (with 0, the
+// first index past the points): a cell that names a missing point, which the filters that read
+// cells read past the points' end for, and crashed on. Returns the index, for the message.
 inline vtkIdType ReferToMissingPoint(vtkPolyData* mesh, vtkIdType beyond = 1000)
 {
   vtkIdType npts = 0;

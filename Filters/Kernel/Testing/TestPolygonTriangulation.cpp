@@ -540,7 +540,8 @@ TEST(PolygonTriangulation, RandomPolygonsEndWithTrianglesTurningRightOrFail)
     if (!txk::TriangulatePolygon(p[0].data(), p.size(), triangles))
     {
       EXPECT_TRUE(triangles.empty());
-      EXPECT_FALSE(simple) << "trial " << trial << ": a simple polygon of " << p.size() << " points";
+      EXPECT_FALSE(simple) << "trial " << trial << ": a simple polygon of " << p.size()
+                           << " points";
       ++failed;
       continue;
     }

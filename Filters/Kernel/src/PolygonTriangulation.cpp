@@ -71,7 +71,8 @@ bool Project(const double* points, std::size_t n, PlanarPolygon& polygon)
     normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
     normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
   }
-  const double length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+  const double length =
+    std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
   if (!(length > 0.0) || !std::isfinite(length))
   {
     return false;
@@ -105,7 +106,8 @@ bool Project(const double* points, std::size_t n, PlanarPolygon& polygon)
   for (std::size_t i = 0; i < n; ++i)
   {
     const double* a = &offsets[3 * i];
-    const Point2 p{ a[0] * u[0] + a[1] * u[1] + a[2] * u[2], a[0] * v[0] + a[1] * v[1] + a[2] * v[2] };
+    const Point2 p{ a[0] * u[0] + a[1] * u[1] + a[2] * u[2],
+      a[0] * v[0] + a[1] * v[1] + a[2] * v[2] };
     if (!polygon.P.empty() && p.X == polygon.P.back().X && p.Y == polygon.P.back().Y)
     {
       continue; // a repeated point: no edge
@@ -366,7 +368,8 @@ bool Pieces(const PlanarPolygon& polygon,
     to[fill[d.second]++] = d.first;
   }
   auto direction = [&polygon](std::size_t from, std::size_t target) {
-    return Point2{ polygon.P[target].X - polygon.P[from].X, polygon.P[target].Y - polygon.P[from].Y };
+    return Point2{ polygon.P[target].X - polygon.P[from].X,
+      polygon.P[target].Y - polygon.P[from].Y };
   };
   for (std::size_t v = 0; v < n; ++v)
   {
@@ -515,7 +518,8 @@ bool Tiles(const PlanarPolygon& polygon, const std::vector<std::size_t>& local, 
   double sum = 0.0;
   for (std::size_t t = first; t < local.size(); t += 3)
   {
-    const double twice = Orient(polygon.P[local[t]], polygon.P[local[t + 1]], polygon.P[local[t + 2]]);
+    const double twice =
+      Orient(polygon.P[local[t]], polygon.P[local[t + 1]], polygon.P[local[t + 2]]);
     if (!(twice > 0.0))
     {
       return false;
