@@ -98,10 +98,15 @@ SurfaceTriangles TriangulateSurface(vtkPolyData* surface)
   const vtkIdType* pts = nullptr;
   const vtkIdType numPoints = points->GetNumberOfPoints();
   auto outOfRange = [numPoints](vtkIdType id) { return id < 0 || id >= numPoints; };
+  std::vector<unsigned char> dropped(static_cast<std::size_t>(numPolys), 0);
   for (vtkIdType c = 0; c < numPolys; ++c)
   {
     polys->GetCellAtId(c, npts, pts);
     const vtkIdType* outside = std::find_if(pts, pts + npts, outOfRange);
+    if (outside != pts + npts)
+    {
+      dropped[c] = 1; // counted by the kernel, not as incomplete
+    }
     if (npts > 3 && outside != pts + npts)
     {
       // A polygon naming a point that is not there: both triangulations would read it. One
@@ -161,9 +166,11 @@ SurfaceTriangles TriangulateSurface(vtkPolyData* surface)
   for (vtkIdType c = 0; c < numPolys; ++c)
   {
     polys->GetCellAtId(c, npts, pts);
-    if (std::any_of(pts, pts + npts, outOfRange))
+    // A polygon with its npts - 2 triangles is complete (repeated points only need fewer):
+    // only the others' points are read.
+    if (dropped[c] || count[c] >= npts - 2)
     {
-      continue; // dropped as a bad triangle
+      continue;
     }
     const vtkIdType needed = DistinctPoints(points, npts, pts) - 2;
     if (count[c] < needed)
