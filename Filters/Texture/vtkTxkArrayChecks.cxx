@@ -238,6 +238,12 @@ std::string DescribeCellPointOutOfRange(vtkDataSet* input)
   return std::string();
 }
 
+std::string DescribeIndexMismatch(vtkDataSet* input)
+{
+  const std::string mismatch = DescribeArrayLengthMismatch(input);
+  return mismatch.empty() ? DescribeCellPointOutOfRange(input) : mismatch;
+}
+
 std::string DescribeNonFiniteImageGeometry(vtkImageData* image)
 {
   if (!image)

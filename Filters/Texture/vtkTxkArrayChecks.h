@@ -32,6 +32,10 @@ std::string DescribeArrayLengthMismatch(vtkDataSet* input);
 /// points of cells would read past the points' end. Other datasets have no explicit cells: "".
 std::string DescribeCellPointOutOfRange(vtkDataSet* input);
 
+/// DescribeArrayLengthMismatch, or when that is "", DescribeCellPointOutOfRange: the checks a
+/// filter that reads cells' points and their arrays by index needs.
+std::string DescribeIndexMismatch(vtkDataSet* input);
+
 /// "" when every point of the image is finite (its index-to-physical matrix and its corners
 /// are); else its origin and spacing, to quote in an error ("origin 0, 0, 0; spacing nan, 1, 1;
 /// or the direction matrix"). Image points are implicit: a NaN spacing makes every one NaN

@@ -80,11 +80,7 @@ bool ReadSurfaceDetailInput(vtkPolyData* input, vtkImageData* image, TexturePyra
     *error = "The input has no points";
     return false;
   }
-  *error = vtkTxk::DescribeArrayLengthMismatch(input);
-  if (error->empty())
-  {
-    *error = vtkTxk::DescribeCellPointOutOfRange(input);
-  }
+  *error = vtkTxk::DescribeIndexMismatch(input);
   if (!error->empty())
   {
     return false;

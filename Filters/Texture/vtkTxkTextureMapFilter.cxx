@@ -127,11 +127,7 @@ bool vtkTxkTextureMapFilter::ValidateInput(vtkDataSet* input)
     vtkErrorMacro("The input has no points: there is nothing to texture.");
     return false;
   }
-  std::string mismatch = vtkTxk::DescribeArrayLengthMismatch(input);
-  if (mismatch.empty())
-  {
-    mismatch = vtkTxk::DescribeCellPointOutOfRange(input);
-  }
+  const std::string mismatch = vtkTxk::DescribeIndexMismatch(input);
   if (!mismatch.empty())
   {
     vtkErrorMacro(<< mismatch << ".");

@@ -286,11 +286,7 @@ int vtkTxkTextureRenderer::RequestData(
       return 1;
     }
     // The rasterizer reads each cell's points and their arrays by index.
-    std::string meshError = vtkTxk::DescribeArrayLengthMismatch(mesh);
-    if (meshError.empty())
-    {
-      meshError = vtkTxk::DescribeCellPointOutOfRange(mesh);
-    }
+    const std::string meshError = vtkTxk::DescribeIndexMismatch(mesh);
     if (!meshError.empty())
     {
       vtkErrorMacro("Bad mesh: " << meshError << ".");
