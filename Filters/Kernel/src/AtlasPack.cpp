@@ -437,10 +437,11 @@ void SetDilatedCells(const Point2* p, int n, double dilation, double cell, Mask&
 }
 
 // Rasterizes the chart (quarter 0) conservatively. A chart dilated by the margin is the chart
-// plus its boundary dilated by the margin; the boundary lies in the boundary triangles, which
-// are rasterized dilated, and every other cell the chart touches lies wholly inside it, so its
-// centre does: those are filled row by row between crossings of the boundary edges (even-odd;
-// the uv triangles do not overlap). So the cost grows with the boundary, not the triangles.
+// plus its boundary dilated by the margin: the boundary edges are rasterized dilated, and every
+// other cell the chart touches lies wholly inside it, so its centre does: those are filled row
+// by row between crossings of the boundary edges (even-odd; the uv triangles do not overlap).
+// So the cost grows with the boundary, not the triangles. A chart whose edges do not bound it
+// (non-manifold) has all its triangles rasterized, its boundary triangles dilated.
 void RasterizeChart(const FlatChart& chart, const ChartOutline& outline, Point2 extent,
   double scale, double margin, double cell, Mask& mask, std::vector<std::pair<int, double>>& crossings)
 {

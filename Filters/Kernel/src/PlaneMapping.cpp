@@ -59,7 +59,8 @@ std::optional<PlaneMapping> PlaneMapping::Create(const glm::dvec3& origin, const
   // as without it wherever nothing overflows), so that the squares and the cross product's
   // square below neither overflow nor vanish for axes of 1e-300 or 1e300.
   const int exponentI = UnitExponent(axisI), exponentJ = UnitExponent(axisJ);
-  const glm::dvec3 i = detail::ScaledByPowerOfTwo(axisI, exponentI), j = detail::ScaledByPowerOfTwo(axisJ, exponentJ);
+  const glm::dvec3 i = detail::ScaledByPowerOfTwo(axisI, exponentI);
+  const glm::dvec3 j = detail::ScaledByPowerOfTwo(axisJ, exponentJ);
   const double lengthI = glm::length(i);
   const double lengthJ = glm::length(j);
   if (!(lengthI > 0.0) || !(lengthJ > 0.0))
