@@ -1,7 +1,10 @@
-// ProvedInjective, the flattening check's quick path (an internal piece of ComputeAtlas).
+// ProvedInjective, the flattening check's quick path, and ProvedOverlapFree, the pair search's
+// (internal pieces of ComputeAtlas).
 #include "AtlasInternal.h"
 
 #include <gtest/gtest.h>
+
+#include <chrono>
 
 #include <array>
 #include <cmath>
@@ -68,7 +71,8 @@ struct Chart
       flat.push_back(t[1]);
       flat.push_back(t[2]);
     }
-    return txk::atlas::FindOverlaps(this->UV.data(),
+    // The pair search alone, not the proofs it starts with: the reference.
+    return txk::atlas::SearchOverlaps(this->UV.data(),
       static_cast<txk::SeamIndex>(this->Triangles.size()), flat.data(), nullptr);
   }
 };
@@ -176,7 +180,7 @@ TEST(AtlasInjective, OverlapsAreNeverProved)
 // A regular polygon of up to 20,000 sides fanned from one corner: consecutive boundary edges
 // turn by as little as 3e-4 rad, the triangles are slivers around a hub of 20,000, and the
 // sweep sees the nearly vertical edges at the polygon's left and right ends together. All are
-// proved, within the sweep's budget.
+// proved.
 TEST(AtlasInjective, LargeRegularPolygonsAreProved)
 {
   for (const int n : { 100, 1000, 20000 })
@@ -273,6 +277,208 @@ TEST(AtlasInjective, ProvedChartsHaveNoOverlaps)
   EXPECT_GT(overlappingUnflipped, 20);
   EXPECT_GT(provedPastOneTurn, 20);
   EXPECT_EQ(provedUnderOneTurn, underOneTurn); // short of a turn, every sector is simple
+}
+
+// Triangles of several charts in one index space (as EvaluateAtlas gets them), for
+// ProvedOverlapFree.
+struct Scene
+{
+  std::vector<double> UV;
+  std::vector<txk::SeamIndex> Triangles;
+
+  // Adds a chart's points and triangles, its uv moved through `place`.
+  template <typename Place>
+  void Add(const Chart& chart, const Place& place)
+  {
+    const auto base = static_cast<txk::SeamIndex>(this->UV.size() / 2);
+    for (std::size_t i = 0; i < chart.UV.size(); i += 2)
+    {
+      const std::array<double, 2> uv = place(chart.UV[i], chart.UV[i + 1]);
+      this->UV.push_back(uv[0]);
+      this->UV.push_back(uv[1]);
+    }
+    for (const auto& t : chart.Triangles)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        this->Triangles.push_back(base + t[k]);
+      }
+    }
+  }
+  void Add(const Chart& chart) { this->Add(chart, [](double u, double v) { return std::array<double, 2>{ u, v }; }); }
+
+  txk::SeamIndex Count() const { return static_cast<txk::SeamIndex>(this->Triangles.size() / 3); }
+  bool Proved() const
+  {
+    return txk::atlas::ProvedOverlapFree(this->UV.data(), this->Count(), this->Triangles.data());
+  }
+  // Every pair tested (the reference; small scenes only).
+  int PairsThatIntersect() const
+  {
+    int pairs = 0;
+    for (txk::SeamIndex a = 0; a < this->Count(); ++a)
+    {
+      for (txk::SeamIndex b = a + 1; b < this->Count(); ++b)
+      {
+        pairs += txk::atlas::InteriorsIntersect(
+                   this->UV.data(), &this->Triangles[3 * a], &this->Triangles[3 * b])
+          ? 1
+          : 0;
+      }
+    }
+    return pairs;
+  }
+};
+
+// A ring of `around` quads between radii inner and outer about (cu, cv), counter-clockwise:
+// one chart with two boundary loops, the hole's running clockwise.
+Chart Annulus(double inner, double outer, int around, double cu = 0.0, double cv = 0.0)
+{
+  return GridOf(around, 1, [=](int i, int j) {
+    const double angle = 2.0 * Pi * (i % around) / around;
+    const double radius = j == 0 ? outer : inner;
+    return std::array<double, 2>{ cu + radius * std::cos(angle), cv + radius * std::sin(angle) };
+  });
+}
+
+TEST(AtlasInjective, ChartsSideBySideAndNestedInHolesAreProved)
+{
+  // An annulus alone: its hole winds clockwise, so the hole has winding 0, not 2.
+  // GridOf's last column repeats the first one's place with its own points: weld them.
+  auto ring = [](double inner, double outer, double cu, double cv) {
+    const int around = 24;
+    Chart chart = Annulus(inner, outer, around, cu, cv);
+    for (auto& t : chart.Triangles)
+    {
+      for (auto& p : t)
+      {
+        const int i = p % (around + 1), j = p / (around + 1);
+        p = j * (around + 1) + (i == around ? 0 : i);
+      }
+    }
+    return chart;
+  };
+  Scene annulus;
+  annulus.Add(ring(1.0, 2.0, 0.0, 0.0));
+  EXPECT_TRUE(annulus.Proved());
+  EXPECT_EQ(annulus.PairsThatIntersect(), 0);
+  // A chart in the hole: the three loops nest with windings 1, 0, 1.
+  Scene nested = annulus;
+  nested.Add(Grid(2), [](double u, double v) { return std::array<double, 2>{ 0.3 * u - 0.3, 0.3 * v - 0.3 }; });
+  EXPECT_TRUE(nested.Proved());
+  EXPECT_EQ(nested.PairsThatIntersect(), 0);
+  // The same chart on the ring itself overlaps it: winding 2 inside it.
+  Scene onTheRing = annulus;
+  onTheRing.Add(Grid(2), [](double u, double v) { return std::array<double, 2>{ 0.1 * u + 1.4, 0.1 * v - 0.1 }; });
+  EXPECT_FALSE(onTheRing.Proved());
+  EXPECT_GT(onTheRing.PairsThatIntersect(), 0);
+  // Charts side by side, one inside the other's box but not the other.
+  Scene apart;
+  apart.Add(Grid(3));
+  apart.Add(Grid(3), [](double u, double v) { return std::array<double, 2>{ u + 3.5, v + 0.25 }; });
+  apart.Add(ring(0.2, 0.4, 5.0, 5.0));
+  EXPECT_TRUE(apart.Proved());
+  EXPECT_EQ(apart.PairsThatIntersect(), 0);
+  // Touching charts (a shared corner place, two points) are left to the pair search.
+  Scene touching;
+  touching.Add(Grid(2));
+  touching.Add(Grid(2), [](double u, double v) { return std::array<double, 2>{ u + 2.0, v + 2.0 }; });
+  EXPECT_FALSE(touching.Proved());
+  EXPECT_EQ(touching.PairsThatIntersect(), 0);
+  // A chart wholly inside another (boundaries apart): winding 2.
+  Scene inside;
+  inside.Add(Grid(4));
+  inside.Add(Grid(1), [](double u, double v) { return std::array<double, 2>{ 0.5 * u + 1.2, 0.5 * v + 1.3 }; });
+  EXPECT_FALSE(inside.Proved());
+  EXPECT_GT(inside.PairsThatIntersect(), 0);
+  // The same triangle twice: its edges are used twice in one direction.
+  Scene twice;
+  twice.Add(Grid(1));
+  twice.Triangles.insert(twice.Triangles.end(), twice.Triangles.begin(), twice.Triangles.begin() + 3);
+  EXPECT_FALSE(twice.Proved());
+}
+
+// The proof holds wherever it is given: random scenes of up to four small charts (grids and
+// rings, moved, scaled and turned at random, their inner points jittered so that some fold
+// over), many of them overlapping, touching or nested. Every scene proved has no pair that the
+// pair test finds, and most scenes without one are proved.
+TEST(AtlasInjective, ProvedScenesHaveNoIntersectingPair)
+{
+  std::mt19937_64 random(20261225);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int proved = 0, clear = 0, provedClear = 0;
+  for (int trial = 0; trial < 600; ++trial)
+  {
+    Scene scene;
+    const int charts = 1 + static_cast<int>(4 * unit(random));
+    for (int c = 0; c < charts; ++c)
+    {
+      Chart chart = unit(random) < 0.7 ? Grid(2 + static_cast<int>(3 * unit(random)))
+                                       : Annulus(1.0, 2.0, 8 + static_cast<int>(8 * unit(random)));
+      const double jitter = 0.45 * unit(random);
+      for (double& x : chart.UV)
+      {
+        x += jitter * (unit(random) - 0.5);
+      }
+      const double angle = 2.0 * Pi * unit(random), size = 0.2 + unit(random);
+      const double du = 6.0 * unit(random), dv = 6.0 * unit(random);
+      scene.Add(chart, [&](double u, double v) {
+        return std::array<double, 2>{ du + size * (std::cos(angle) * u - std::sin(angle) * v),
+          dv + size * (std::sin(angle) * u + std::cos(angle) * v) };
+      });
+    }
+    const bool isProved = scene.Proved();
+    const int pairs = scene.PairsThatIntersect();
+    if (isProved)
+    {
+      EXPECT_EQ(pairs, 0) << trial;
+    }
+    proved += isProved ? 1 : 0;
+    clear += pairs == 0 ? 1 : 0;
+    provedClear += isProved && pairs == 0 ? 1 : 0;
+  }
+  std::printf("600 scenes: %d without an intersecting pair, %d of them proved\n", clear, provedClear);
+  EXPECT_EQ(proved, provedClear);
+  EXPECT_GT(600 - clear, 100); // many scenes overlap
+  EXPECT_GT(provedClear, clear / 2);
+}
+
+// A disc of long slivers side by side (a strip zigzagging across a regular polygon), the pair
+// search's worst case: its cells each hold about the square root of n slivers. The proof takes
+// a time that grows with n log n (about 0.1 s for 200,000 triangles here; the pair search
+// would test about 10^10 pairs).
+TEST(AtlasInjective, SliverDiscsAreProvedQuickly)
+{
+  for (const int n : { 1000, 200000 })
+  {
+    Scene disc;
+    for (int k = 0; k < n; ++k)
+    {
+      disc.UV.push_back(std::cos(2.0 * Pi * k / n));
+      disc.UV.push_back(std::sin(2.0 * Pi * k / n));
+    }
+    // The strip's last side runs from lo to hi; each step moves one end on.
+    disc.Triangles.insert(disc.Triangles.end(), { 0, 1, n - 1 });
+    for (int lo = 1, hi = n - 1; hi - lo > 1;)
+    {
+      disc.Triangles.insert(disc.Triangles.end(), { lo, lo + 1, hi });
+      if (hi - ++lo > 1)
+      {
+        disc.Triangles.insert(disc.Triangles.end(), { lo, hi - 1, hi });
+        --hi;
+      }
+    }
+    ASSERT_EQ(disc.Count(), n - 2);
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_TRUE(disc.Proved()) << n;
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (n <= 1000)
+    {
+      EXPECT_EQ(disc.PairsThatIntersect(), 0);
+    }
+    std::printf("sliver disc of %d triangles proved in %.3f s\n", n, seconds);
+  }
 }
 
 } // namespace

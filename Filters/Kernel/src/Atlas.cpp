@@ -996,8 +996,10 @@ public:
         local[3 * i + k] = this->Triangles[i][k];
       }
     }
-    return atlas::FindOverlaps(uv.data(), static_cast<SeamIndex>(chart.size()), local.data(),
-             nullptr) == 0;
+    // FindOverlaps would try the same proof again (from the same boundary) before its search.
+    const auto count = static_cast<SeamIndex>(chart.size());
+    return (this->BoundaryIsLoop ? atlas::SearchOverlaps(uv.data(), count, local.data(), nullptr)
+                                 : atlas::FindOverlaps(uv.data(), count, local.data(), nullptr)) == 0;
   }
 
   const CleanMesh& Clean;

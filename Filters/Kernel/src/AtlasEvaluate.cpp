@@ -201,6 +201,17 @@ void HubPairs(std::vector<Cone>& cones, std::vector<std::array<SeamIndex, 2>>& f
 SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,
   std::vector<std::array<SeamIndex, 2>>* pairs)
 {
+  // Atlases without overlaps are mostly proved so, at a cost that the shapes do not change.
+  if (numberOfTriangles < 2 || ProvedOverlapFree(uv, numberOfTriangles, triangles))
+  {
+    return 0;
+  }
+  return SearchOverlaps(uv, numberOfTriangles, triangles, pairs);
+}
+
+SeamIndex SearchOverlaps(const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,
+  std::vector<std::array<SeamIndex, 2>>* pairs)
+{
   if (numberOfTriangles < 2)
   {
     return 0;

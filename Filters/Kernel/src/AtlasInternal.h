@@ -283,14 +283,29 @@ bool InteriorsIntersect(const double* uv, const SeamIndex* a, const SeamIndex* b
 // beyond rounding. Then no two triangles overlap: over a point off the edges lie as many
 // triangles, all positive, as the boundary winds around it, which is 0 or 1 for a simple
 // loop. False when not proved, for the pair search (FindOverlaps) to answer. Linear in the
-// triangles, about m log m in the m boundary edges.
+// triangles, O(m log m) in the m boundary edges (a sweep).
 bool ProvedInjective(const double* uv, const std::array<std::int32_t, 3>* triangles,
   std::size_t numberOfTriangles, const std::vector<std::int32_t>& boundaryStarts,
   const std::vector<std::int32_t>& boundaryEnds);
 
+// True when it is proved that no two of the triangles (3 indices each into uv, any number of
+// charts) have interiors that intersect: every triangle is counter-clockwise beyond rounding,
+// each edge is used once, or twice in opposite directions, and the boundary edges form loops
+// that neither cross nor touch, around which the boundary winds 0 or 1 times everywhere (an
+// annulus's hole runs clockwise inside its outer loop). Then the triangles over a point number
+// the boundary's winding around it, at most 1. False when not proved. FindOverlaps' quick path:
+// O(n + m log m) for n triangles and m boundary edges, whatever their shapes.
+bool ProvedOverlapFree(const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles);
+
 // Pairs of triangles whose uv interiors intersect (see EvaluateAtlas). When pairs is not null
-// the overlapping pairs are appended to it.
+// the overlapping pairs are appended to it. ProvedOverlapFree first, then SearchOverlaps.
 SeamIndex FindOverlaps(const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,
+  std::vector<std::array<SeamIndex, 2>>* pairs);
+
+// FindOverlaps' pair search alone: pairs of triangles near each other on a grid, tested with
+// InteriorsIntersect, and the pairs of a hub's triangles from their cones. Grows with the
+// square of n on long slivers side by side.
+SeamIndex SearchOverlaps(const double* uv, SeamIndex numberOfTriangles, const SeamIndex* triangles,
   std::vector<std::array<SeamIndex, 2>>* pairs);
 
 // The largest L2 stretch of a merged chart or of the triangles attached to a chart:
