@@ -1,6 +1,7 @@
 add_executable(txkKernelTests
   TestAtlas.cpp
   TestAtlasInjective.cpp
+  TestAtlasRectangle.cpp
   TestChartSplit.cpp
   TestCylinderMapping.cpp
   TestEnvironmentMap.cpp
@@ -24,7 +25,7 @@ add_executable(txkKernelTests
   TestVolumePyramid.cpp
   TestVolumeSampler.cpp)
 target_link_libraries(txkKernelTests PRIVATE Texkit::Kernel GTest::gtest GTest::gtest_main)
-# TestAtlasInjective tests an internal piece of the atlas (src/AtlasInternal.h).
+# TestAtlasInjective and TestAtlasRectangle test internal pieces of the atlas (src/AtlasInternal.h).
 target_include_directories(txkKernelTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../src")
 # The mip pyramid tests start std::threads.
 find_package(Threads REQUIRED)

@@ -70,26 +70,53 @@ Point2 AlignChart(FlatChart& chart, bool rotate)
       points[i] = { chart.UV[2 * i], chart.UV[2 * i + 1] };
     }
     const std::vector<Point2> hull = ConvexHull(std::move(points));
-    // Every hull edge is a candidate side; long hulls are sampled (the best side is rarely
-    // missed by much, and this stays O(h * 256)).
-    const std::size_t step = std::max<std::size_t>(1, hull.size() / 256);
+    // Every hull edge is a candidate side (the smallest rectangle has one along a hull edge).
+    // Rotating calipers: as the side turns counter-clockwise along the hull, the points
+    // farthest ahead, farthest from it and farthest behind turn with it, so each walks round
+    // the hull once: O(h) for h hull points.
+    const std::size_t h = hull.size();
+    auto next = [h](std::size_t i) { return i + 1 == h ? 0 : i + 1; };
+    std::size_t ahead = 0, across = 0, behind = 0;
+    bool started = false;
     double bestArea = std::numeric_limits<double>::infinity();
-    for (std::size_t e = 0; e < hull.size(); e += step)
+    for (std::size_t e = 0; e < h && h >= 2; ++e)
     {
       const Point2& a = hull[e];
-      const Point2& b = hull[(e + 1) % hull.size()];
+      const Point2& b = hull[next(e)];
       const double length = std::hypot(b.X - a.X, b.Y - a.Y);
       if (!(length > 0.0))
       {
         continue;
       }
       const double c = (b.X - a.X) / length, s = (b.Y - a.Y) / length;
-      PlaneBox box;
-      for (const Point2& p : hull)
+      auto along = [&](std::size_t i) { return c * hull[i].X + s * hull[i].Y; };
+      auto off = [&](std::size_t i) { return -s * hull[i].X + c * hull[i].Y; };
+      if (!started)
       {
-        box.Add(c * p.X + s * p.Y, -s * p.X + c * p.Y);
+        for (std::size_t i = 0; i < h; ++i)
+        {
+          ahead = along(i) > along(ahead) ? i : ahead;
+          across = off(i) > off(across) ? i : across;
+          behind = along(i) < along(behind) ? i : behind;
+        }
+        started = true;
       }
-      const double area = box.Width() * box.Height();
+      // Each walk stops where the next point is no better (a hull has no flat run: its
+      // collinear points are dropped); h steps at most, whatever the rounding.
+      for (std::size_t k = 0; k < h && along(next(ahead)) > along(ahead); ++k)
+      {
+        ahead = next(ahead);
+      }
+      for (std::size_t k = 0; k < h && off(next(across)) > off(across); ++k)
+      {
+        across = next(across);
+      }
+      for (std::size_t k = 0; k < h && along(next(behind)) < along(behind); ++k)
+      {
+        behind = next(behind);
+      }
+      const double bottom = std::min(off(e), off(next(e)));
+      const double area = (along(ahead) - along(behind)) * (off(across) - bottom);
       if (area < bestArea)
       {
         bestArea = area;
