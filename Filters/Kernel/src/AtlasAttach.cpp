@@ -18,6 +18,11 @@ namespace
 // below, which leaves 8,058.
 constexpr int AttachRounds = 3;
 
+// The budget of triangle comparisons of one attach's overlap check (see Check): per attached
+// triangle, and once.
+constexpr std::size_t AttachComparisonsPerTriangle = 256;
+constexpr std::size_t AttachComparisons = 4096;
+
 // Attaches small flattened charts to a neighbour by extending the neighbour's map over them
 // (see AttachSmallCharts): the conformal map of the small chart's triangles with the points
 // it shares with the neighbour held where the neighbour has them. This costs as much as the
@@ -483,7 +488,13 @@ private:
         grid.Add(uv, large.Triangles[i], static_cast<std::int32_t>(i));
       }
     }
-    // Boxes first: most pairs are far apart.
+    // Boxes first: most pairs are far apart. A neighbour of long slivers side by side (a
+    // strip zigzagging across a disc) puts about the square root of its triangle count near
+    // every point, and big boxes in its list of large ones: past a budget of comparisons the
+    // small chart is left as it is (it stays a chart of its own), so that an attach costs at most
+    // about as much as the small chart's own flattening. The meshes of the benchmark need at most
+    // 64 per small triangle.
+    std::size_t budget = AttachComparisonsPerTriangle * small.size() + AttachComparisons;
     SeamIndex first[3], second[3];
     this->Boxes.resize(small.size());
     for (std::size_t i = 0; i < small.size(); ++i)
@@ -501,6 +512,10 @@ private:
       auto clearOf = [&](const std::vector<std::int32_t>& others) {
         for (const std::int32_t other : others)
         {
+          if (budget-- == 0)
+          {
+            return false;
+          }
           const PlaneBox otherBox = TriangleBox(uv.data(), large.Triangles[other].data());
           std::copy(large.Triangles[other].begin(), large.Triangles[other].end(), second);
           if (!box.Apart(otherBox) && InteriorsIntersect(uv.data(), first, second))
