@@ -2533,6 +2533,42 @@ TEST(Atlas, ThinSliverPacks)
   }
 }
 
+// A disc given as a strip of long slivers side by side, zigzagging across a regular polygon (flat,
+// and with a wavy rim that splits it into charts that attach to their neighbours): slivers crowd
+// every point of the uv plane, which made the overlap search and the attach checks grow with
+// the square of the triangles (a 160,000-triangle disc took 32 s). Both discs get valid
+// atlases.
+TEST(Atlas, SliverDiscsGetValidAtlases)
+{
+  constexpr double Pi = 3.14159265358979323846;
+  for (const double wave : { 0.0, 0.15 })
+  {
+    SCOPED_TRACE(testing::Message() << "wave " << wave);
+    const int n = 20000;
+    Mesh disc;
+    for (int k = 0; k < n; ++k)
+    {
+      const double angle = 2.0 * Pi * k / n;
+      disc.AddPoint(0.5 * std::cos(angle), 0.5 * std::sin(angle), wave * std::sin(3.0 * angle));
+    }
+    // The strip's last side runs from lo to hi; each step moves one end on.
+    disc.AddTriangle(0, 1, n - 1);
+    for (int lo = 1, hi = n - 1; hi - lo > 1;)
+    {
+      disc.AddTriangle(lo, lo + 1, hi);
+      if (hi - ++lo > 1)
+      {
+        disc.AddTriangle(lo, hi - 1, hi);
+        --hi;
+      }
+    }
+    ASSERT_EQ(disc.Triangles.size(), 3u * (n - 2));
+    const txk::AtlasResult result = txk::ComputeAtlas(disc.View(), txk::AtlasOptions());
+    ExpectValidAtlas(disc, result);
+    EXPECT_GT(result.Evaluation.Utilization, 0.5);
+  }
+}
+
 namespace
 {
 // A random input for RandomInputsGiveValidAtlasesOrErrors: a triangle soup with indices out of
