@@ -25,7 +25,8 @@ add_executable(txkKernelTests
   TestVolumePyramid.cpp
   TestVolumeSampler.cpp)
 target_link_libraries(txkKernelTests PRIVATE Texkit::Kernel GTest::gtest GTest::gtest_main)
-# TestAtlasInjective and TestAtlasRectangle test internal pieces of the atlas (src/AtlasInternal.h).
+# TestAtlasInjective and TestAtlasRectangle test internal pieces of the atlas (src/AtlasInternal.h);
+# TestAtlas checks atlases with its pair search alone.
 target_include_directories(txkKernelTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../src")
 # The mip pyramid tests start std::threads.
 find_package(Threads REQUIRED)

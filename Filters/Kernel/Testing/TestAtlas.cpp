@@ -1,5 +1,7 @@
 #include "txk/Atlas.h"
 
+#include "AtlasInternal.h" // the pair search alone (ExpectValidAtlas)
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -196,11 +198,27 @@ Mesh Cylinder(int rings, int segments)
 }
 
 // Signed uv area of every output triangle is positive, uv in [0,1], and charts are disks.
-void ExpectValidAtlas(const Mesh& mesh, const txk::AtlasResult& result)
+// With searchPairs, the pair search alone confirms that no uv triangles overlap (the evaluation
+// proves it from the boundaries when it can: see ProvedOverlapFree), unless it would take long.
+void ExpectValidAtlas(const Mesh& mesh, const txk::AtlasResult& result, bool searchPairs = true)
 {
   ASSERT_TRUE(result.Success) << result.Error;
   EXPECT_EQ(result.Evaluation.Flipped, 0);
   EXPECT_EQ(result.Evaluation.OverlappingPairs, 0);
+  if (searchPairs)
+  {
+    std::vector<txk::SeamIndex> kept;
+    for (std::size_t t = 0; t < result.ChartOfTriangle.size(); ++t)
+    {
+      if (result.ChartOfTriangle[t] >= 0)
+      {
+        kept.insert(kept.end(), result.Triangles.begin() + 3 * t, result.Triangles.begin() + 3 * t + 3);
+      }
+    }
+    EXPECT_EQ(txk::atlas::SearchOverlaps(result.UV.data(),
+                static_cast<txk::SeamIndex>(kept.size() / 3), kept.data(), nullptr),
+      0);
+  }
   for (double value : result.UV)
   {
     EXPECT_GE(value, 0.0);
@@ -2564,7 +2582,7 @@ TEST(Atlas, SliverDiscsGetValidAtlases)
     }
     ASSERT_EQ(disc.Triangles.size(), 3u * (n - 2));
     const txk::AtlasResult result = txk::ComputeAtlas(disc.View(), txk::AtlasOptions());
-    ExpectValidAtlas(disc, result);
+    ExpectValidAtlas(disc, result, false); // the pair search grows with the square of n here
     EXPECT_GT(result.Evaluation.Utilization, 0.5);
   }
 }
