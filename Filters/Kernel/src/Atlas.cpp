@@ -2093,10 +2093,12 @@ AtlasResult ComputeAtlasAtUnitScale(const AtlasMesh& mesh, const AtlasOptions& o
       return stopped();
     }
     // Both sets are packed in full (the coarse grid's rounding misjudges a few large charts,
-    // and a few charts pack quickly). With MaxCharts, only when the tighter charts are no more
-    // (so a MaxCharts the charts already meet changes nothing).
-    const bool tightAllowed =
-      options.MaxCharts == 0 || static_cast<SeamIndex>(tight.Charts.size()) <= options.MaxCharts;
+    // and a few charts pack quickly), unless the tighter charts are many (CloseEstimateMaxCharts:
+    // a disc of slivers side by side, one chart, gave 6,048 tighter ones, whose packing took
+    // most of the atlas's time). With MaxCharts, only when the tighter charts are no more (so a
+    // MaxCharts the charts already meet changes nothing).
+    const bool tightAllowed = tight.Charts.size() <= CloseEstimateMaxCharts &&
+      (options.MaxCharts == 0 || static_cast<SeamIndex>(tight.Charts.size()) <= options.MaxCharts);
     const auto tryPackStart = Clock::now();
     const bool tighterWins = tightAllowed &&
       KeepDenserPacking(charts, tight.Charts, options, gutterTexels, packedScale, cutCharts);

@@ -491,9 +491,9 @@ private:
     // Boxes first: most pairs are far apart. A neighbour of long slivers side by side (a
     // strip zigzagging across a disc) puts about the square root of its triangle count near
     // every point, and big boxes in its list of large ones: past a budget of comparisons the
-    // small chart is left as it is (it stays a chart of its own), so that an attach costs at most
-    // about as much as the small chart's own flattening. The meshes of the benchmark need at most
-    // 64 per small triangle.
+    // small chart is left as it is (it stays a chart of its own), so that the check grows with
+    // the small chart, not with its neighbour. The benchmark's meshes need at most 64 per small
+    // triangle.
     std::size_t budget = AttachComparisonsPerTriangle * small.size() + AttachComparisons;
     SeamIndex first[3], second[3];
     this->Boxes.resize(small.size());

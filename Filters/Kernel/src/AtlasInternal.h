@@ -282,7 +282,7 @@ bool InteriorsIntersect(const double* uv, const SeamIndex* a, const SeamIndex* b
 // boundaryEnds[k]; IsDisk's loop, through each point at most once) is a simple polygon, both
 // beyond rounding. Then no two triangles overlap: over a point off the edges lie as many
 // triangles, all positive, as the boundary winds around it, which is 0 or 1 for a simple
-// loop. False when not proved, for the pair search (FindOverlaps) to answer. Linear in the
+// loop. False when not proved, for the pair search (SearchOverlaps) to answer. Linear in the
 // triangles, O(m log m) in the m boundary edges (a sweep).
 bool ProvedInjective(const double* uv, const std::array<std::int32_t, 3>* triangles,
   std::size_t numberOfTriangles, const std::vector<std::int32_t>& boundaryStarts,
