@@ -212,7 +212,8 @@ void ExpectValidAtlas(const Mesh& mesh, const txk::AtlasResult& result, bool sea
     {
       if (result.ChartOfTriangle[t] >= 0)
       {
-        kept.insert(kept.end(), result.Triangles.begin() + 3 * t, result.Triangles.begin() + 3 * t + 3);
+        const auto corners = result.Triangles.begin() + 3 * static_cast<std::ptrdiff_t>(t);
+        kept.insert(kept.end(), corners, corners + 3);
       }
     }
     EXPECT_EQ(txk::atlas::SearchOverlaps(result.UV.data(),

@@ -4,9 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
-
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -305,7 +304,10 @@ struct Scene
       }
     }
   }
-  void Add(const Chart& chart) { this->Add(chart, [](double u, double v) { return std::array<double, 2>{ u, v }; }); }
+  void Add(const Chart& chart)
+  {
+    this->Add(chart, [](double u, double v) { return std::array<double, 2>{ u, v }; });
+  }
 
   txk::SeamIndex Count() const { return static_cast<txk::SeamIndex>(this->Triangles.size() / 3); }
   bool Proved() const
@@ -364,15 +366,17 @@ TEST(AtlasInjective, ChartsSideBySideAndNestedInHolesAreProved)
   EXPECT_EQ(annulus.PairsThatIntersect(), 0);
   // A chart in the hole: the three loops nest with windings 1, 0, 1.
   Scene nested = annulus;
-  nested.Add(Grid(2), [](double u, double v) { return std::array<double, 2>{ 0.3 * u - 0.3, 0.3 * v - 0.3 }; });
+  nested.Add(Grid(2),
+    [](double u, double v) { return std::array<double, 2>{ 0.3 * u - 0.3, 0.3 * v - 0.3 }; });
   EXPECT_TRUE(nested.Proved());
   EXPECT_EQ(nested.PairsThatIntersect(), 0);
   // The same chart on the ring itself overlaps it: winding 2 inside it.
   Scene onTheRing = annulus;
-  onTheRing.Add(Grid(2), [](double u, double v) { return std::array<double, 2>{ 0.1 * u + 1.4, 0.1 * v - 0.1 }; });
+  onTheRing.Add(Grid(2),
+    [](double u, double v) { return std::array<double, 2>{ 0.1 * u + 1.4, 0.1 * v - 0.1 }; });
   EXPECT_FALSE(onTheRing.Proved());
   EXPECT_GT(onTheRing.PairsThatIntersect(), 0);
-  // Charts side by side, one inside the other's box but not the other.
+  // Charts side by side, and a ring apart from both.
   Scene apart;
   apart.Add(Grid(3));
   apart.Add(Grid(3), [](double u, double v) { return std::array<double, 2>{ u + 3.5, v + 0.25 }; });
@@ -382,19 +386,22 @@ TEST(AtlasInjective, ChartsSideBySideAndNestedInHolesAreProved)
   // Touching charts (a shared corner place, two points) are left to the pair search.
   Scene touching;
   touching.Add(Grid(2));
-  touching.Add(Grid(2), [](double u, double v) { return std::array<double, 2>{ u + 2.0, v + 2.0 }; });
+  touching.Add(
+    Grid(2), [](double u, double v) { return std::array<double, 2>{ u + 2.0, v + 2.0 }; });
   EXPECT_FALSE(touching.Proved());
   EXPECT_EQ(touching.PairsThatIntersect(), 0);
   // A chart wholly inside another (boundaries apart): winding 2.
   Scene inside;
   inside.Add(Grid(4));
-  inside.Add(Grid(1), [](double u, double v) { return std::array<double, 2>{ 0.5 * u + 1.2, 0.5 * v + 1.3 }; });
+  inside.Add(Grid(1),
+    [](double u, double v) { return std::array<double, 2>{ 0.5 * u + 1.2, 0.5 * v + 1.3 }; });
   EXPECT_FALSE(inside.Proved());
   EXPECT_GT(inside.PairsThatIntersect(), 0);
   // The same triangle twice: its edges are used twice in one direction.
   Scene twice;
   twice.Add(Grid(1));
-  twice.Triangles.insert(twice.Triangles.end(), twice.Triangles.begin(), twice.Triangles.begin() + 3);
+  twice.Triangles.insert(
+    twice.Triangles.end(), twice.Triangles.begin(), twice.Triangles.begin() + 3);
   EXPECT_FALSE(twice.Proved());
 }
 
@@ -437,7 +444,8 @@ TEST(AtlasInjective, ProvedScenesHaveNoIntersectingPair)
     clear += pairs == 0 ? 1 : 0;
     provedClear += isProved && pairs == 0 ? 1 : 0;
   }
-  std::printf("600 scenes: %d without an intersecting pair, %d of them proved\n", clear, provedClear);
+  std::printf(
+    "600 scenes: %d without an intersecting pair, %d of them proved\n", clear, provedClear);
   EXPECT_EQ(proved, provedClear);
   EXPECT_GT(600 - clear, 100); // many scenes overlap
   EXPECT_GT(provedClear, clear / 2);

@@ -998,8 +998,10 @@ public:
     }
     // FindOverlaps would try the same proof again (from the same boundary) before its search.
     const auto count = static_cast<SeamIndex>(chart.size());
-    return (this->BoundaryIsLoop ? atlas::SearchOverlaps(uv.data(), count, local.data(), nullptr)
-                                 : atlas::FindOverlaps(uv.data(), count, local.data(), nullptr)) == 0;
+    const SeamIndex overlaps = this->BoundaryIsLoop
+      ? atlas::SearchOverlaps(uv.data(), count, local.data(), nullptr)
+      : atlas::FindOverlaps(uv.data(), count, local.data(), nullptr);
+    return overlaps == 0;
   }
 
   const CleanMesh& Clean;
