@@ -2552,23 +2552,35 @@ TEST(Atlas, ThinSliverPacks)
   }
 }
 
-// A disc given as a strip of long slivers side by side, zigzagging across a regular polygon (flat,
-// and with a wavy rim that splits it into charts that attach to their neighbours): slivers crowd
-// every point of the uv plane, which made the overlap search and the attach checks grow with
-// the square of the triangles (a 160,000-triangle disc took 32 s). Both discs get valid
-// atlases.
+// A disc given as a strip of long slivers side by side, zigzagging across a regular polygon, flat
+// or with a wavy rim (which splits it into strips of slivers, attached to one another again):
+// slivers crowd every point of the uv plane, which made the overlap search and the attach checks
+// grow with the square of the triangles (a flat 160,000-triangle disc took 32 s). All get valid
+// atlases; the wavy ones keep their attachments (the boundary check past the budget of the
+// triangle comparisons takes the same decisions as comparing every triangle nearby: with a
+// budget that refused the attach instead, 20,000 slivers left 82 charts at 62% of the texture,
+// against 7 at 72%).
 TEST(Atlas, SliverDiscsGetValidAtlases)
 {
   constexpr double Pi = 3.14159265358979323846;
-  for (const double wave : { 0.0, 0.15 })
+  struct Disc
   {
-    SCOPED_TRACE(testing::Message() << "wave " << wave);
-    const int n = 20000;
+    int Slivers;
+    double Wave;
+    int Waves;
+    bool SearchPairs; // the pair search grows with the square of the slivers
+    txk::SeamIndex MinAttached, MaxCharts;
+  };
+  for (const Disc& c : { Disc{ 20000, 0.0, 0, false, 0, 1 }, Disc{ 20000, 0.3, 3, false, 5000, 10 },
+         Disc{ 6000, 0.6, 5, true, 2000, 15 } })
+  {
+    SCOPED_TRACE(testing::Message() << c.Slivers << " slivers, wave " << c.Wave << " x" << c.Waves);
+    const int n = c.Slivers + 2;
     Mesh disc;
     for (int k = 0; k < n; ++k)
     {
       const double angle = 2.0 * Pi * k / n;
-      disc.AddPoint(0.5 * std::cos(angle), 0.5 * std::sin(angle), wave * std::sin(3.0 * angle));
+      disc.AddPoint(0.5 * std::cos(angle), 0.5 * std::sin(angle), c.Wave * std::sin(c.Waves * angle));
     }
     // The strip's last side runs from lo to hi; each step moves one end on.
     disc.AddTriangle(0, 1, n - 1);
@@ -2581,10 +2593,12 @@ TEST(Atlas, SliverDiscsGetValidAtlases)
         --hi;
       }
     }
-    ASSERT_EQ(disc.Triangles.size(), 3u * (n - 2));
+    ASSERT_EQ(disc.Triangles.size(), 3u * static_cast<std::size_t>(c.Slivers));
     const txk::AtlasResult result = txk::ComputeAtlas(disc.View(), txk::AtlasOptions());
-    ExpectValidAtlas(disc, result, false); // the pair search grows with the square of n here
-    EXPECT_GT(result.Evaluation.Utilization, 0.5);
+    ExpectValidAtlas(disc, result, c.SearchPairs);
+    EXPECT_GE(result.Attached, c.MinAttached);
+    EXPECT_LE(result.NumberOfCharts, c.MaxCharts);
+    EXPECT_GT(result.Evaluation.Utilization, 0.6);
   }
 }
 

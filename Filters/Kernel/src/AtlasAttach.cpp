@@ -1,6 +1,9 @@
 // Small charts attached to a neighbour by extending its map (AttachSmallCharts, AtlasInternal.h).
 #include "AtlasInternal.h"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <numeric>
 #include <unordered_map>
 
@@ -18,8 +21,8 @@ namespace
 // below, which leaves 8,058.
 constexpr int AttachRounds = 3;
 
-// The budget of triangle comparisons of one attach's overlap check (see Check): per attached
-// triangle, and once.
+// The budget of triangle comparisons of one attach's overlap check against the neighbour's
+// triangles (see Check): per attached triangle, and once. Past it, the boundaries decide.
 constexpr std::size_t AttachComparisonsPerTriangle = 256;
 constexpr std::size_t AttachComparisons = 4096;
 
@@ -58,6 +61,7 @@ public:
     , PositionOf(static_cast<std::size_t>(clean.Size()), -1)
     , LocalOf(static_cast<std::size_t>(clean.NumberOfPoints), -1)
     , Grids(charts.size())
+    , Outlines(charts.size())
   {
     for (const auto& chartMembers : members)
     {
@@ -276,6 +280,31 @@ public:
       large.UV.resize(oldSize);
       return false;
     }
+    Outline& outline = this->Outlines[b];
+    if (outline.Made)
+    {
+      // The held arc leaves the boundary, the small chart's other boundary edges join it.
+      this->FindSmallBoundary();
+      for (const auto& edge : this->SmallBoundary)
+      {
+        if (outline.EdgeOf.count(Outline::Key(edge[1], edge[0])))
+        {
+          outline.Remove(edge[1], edge[0]);
+        }
+        else
+        {
+          outline.Add(large.UV, edge[0], edge[1]);
+        }
+      }
+      outline.TrianglesAt.resize(large.UV.size() / 2);
+      for (std::size_t i = 0; i < small.size(); ++i)
+      {
+        for (const std::int32_t p : this->Corners[i])
+        {
+          outline.TrianglesAt[p].push_back(static_cast<std::int32_t>(large.Triangles.size() + i));
+        }
+      }
+    }
     for (std::size_t i = 0; i < small.size(); ++i)
     {
       const SeamIndex t = small[i];
@@ -344,6 +373,151 @@ private:
         this->Cells[key].push_back(index);
         return true;
       });
+    }
+  };
+
+  // A neighbour's boundary edges in cells of a hashed grid (each in every cell it passes
+  // through), and the triangles around each of its points: BoundaryClear's, made when first
+  // needed and kept up to date as charts are attached.
+  struct Outline
+  {
+    bool Made = false;
+    double Cell = 0.0;
+    std::size_t MadeEdges = 0, LiveEdges = 0; // at Make, and now
+    std::vector<std::array<std::int32_t, 2>> Edges; // as the triangles run
+    std::vector<char> Alive;                        // 0 once an attached chart covers it
+    std::unordered_map<std::uint64_t, std::int32_t> EdgeOf; // the live ones, by their ends
+    std::unordered_map<std::uint64_t, std::vector<std::int32_t>> Cells;
+    std::vector<std::vector<std::int32_t>> TrianglesAt; // per local point
+
+    static std::uint64_t Key(std::int32_t x, std::int32_t y)
+    {
+      return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) |
+        static_cast<std::uint32_t>(y);
+    }
+
+    // The boundary of the chart's triangles (their sides that no other reverses) and the
+    // triangles around each point. False for a chart too degenerate for cells.
+    bool Make(const FlatChart& chart)
+    {
+      std::vector<std::array<std::int32_t, 2>> sides;
+      std::int32_t points = 0;
+      for (const auto& tri : chart.Triangles)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          sides.push_back({ tri[k], tri[(k + 1) % 3] });
+          points = std::max(points, tri[k] + 1);
+        }
+      }
+      std::sort(sides.begin(), sides.end());
+      std::vector<std::array<std::int32_t, 2>> boundary;
+      for (const auto& side : sides)
+      {
+        const std::array<std::int32_t, 2> reverse{ side[1], side[0] };
+        if (!std::binary_search(sides.begin(), sides.end(), reverse))
+        {
+          boundary.push_back(side);
+        }
+      }
+      // Cells of the area per boundary edge of the chart's box. Measured on discs of long
+      // slivers side by side (whose charts are long strips with tiny rim edges), against the
+      // boundary's length over the root of its edge count: 9.7 s instead of 16.6 s of
+      // flattening at 1,000,000 triangles, 0.74 s instead of 0.83 s at 160,000.
+      PlaneBox box;
+      for (std::size_t i = 0; i + 1 < chart.UV.size(); i += 2)
+      {
+        box.Add(chart.UV[i], chart.UV[i + 1]);
+      }
+      this->Cell = boundary.empty()
+        ? 0.0
+        : std::sqrt(box.Width() * box.Height() / static_cast<double>(boundary.size()));
+      if (!(this->Cell > 0.0) || !std::isfinite(this->Cell))
+      {
+        return false;
+      }
+      for (const auto& edge : boundary)
+      {
+        this->Add(chart.UV, edge[0], edge[1]);
+      }
+      this->MadeEdges = boundary.size();
+      this->TrianglesAt.resize(static_cast<std::size_t>(points));
+      for (std::size_t t = 0; t < chart.Triangles.size(); ++t)
+      {
+        for (const std::int32_t p : chart.Triangles[t])
+        {
+          this->TrianglesAt[p].push_back(static_cast<std::int32_t>(t));
+        }
+      }
+      this->Made = true;
+      return true;
+    }
+
+    void Add(const std::vector<double>& uv, std::int32_t from, std::int32_t to)
+    {
+      const auto e = static_cast<std::int32_t>(this->Edges.size());
+      this->Edges.push_back({ from, to });
+      this->Alive.push_back(1);
+      this->EdgeOf[Key(from, to)] = e;
+      ++this->LiveEdges;
+      this->ForCells(uv.data() + 2 * from, uv.data() + 2 * to, [&](std::uint64_t key) {
+        this->Cells[key].push_back(e);
+        return true;
+      });
+    }
+
+    void Remove(std::int32_t from, std::int32_t to)
+    {
+      const auto found = this->EdgeOf.find(Key(from, to));
+      if (found != this->EdgeOf.end())
+      {
+        this->Alive[found->second] = 0;
+        this->EdgeOf.erase(found);
+        --this->LiveEdges;
+      }
+    }
+
+    // Calls visit(key) for every cell the segment from a to b passes through, row by row, each
+    // range padded so that rounding loses none; false when visit stops.
+    template <typename Visit>
+    bool ForCells(const double* a, const double* b, Visit&& visit) const
+    {
+      const double c = this->Cell;
+      const double pad = 1e-6 * c +
+        1e-12 * (std::abs(a[0]) + std::abs(a[1]) + std::abs(b[0]) + std::abs(b[1]));
+      const double low = std::min(a[1], b[1]) - pad, high = std::max(a[1], b[1]) + pad;
+      const auto firstRow = static_cast<std::int64_t>(std::floor(low / c));
+      const auto lastRow = static_cast<std::int64_t>(std::floor(high / c));
+      const double dv = b[1] - a[1];
+      auto uAt = [&](double v) {
+        const double t = dv == 0.0 ? 0.0 : std::clamp((v - a[1]) / dv, 0.0, 1.0);
+        return a[0] + t * (b[0] - a[0]);
+      };
+      for (std::int64_t row = firstRow; row <= lastRow; ++row)
+      {
+        const double bandLow = std::max(low, static_cast<double>(row) * c - pad);
+        const double bandHigh = std::min(high, static_cast<double>(row + 1) * c + pad);
+        double uLow = std::min(uAt(bandLow), uAt(bandHigh)) - pad;
+        double uHigh = std::max(uAt(bandLow), uAt(bandHigh)) + pad;
+        if (std::abs(dv) <= pad) // along the row: all of it
+        {
+          uLow = std::min(a[0], b[0]) - pad;
+          uHigh = std::max(a[0], b[0]) + pad;
+        }
+        const auto firstColumn = static_cast<std::int64_t>(std::floor(uLow / c));
+        const auto lastColumn = static_cast<std::int64_t>(std::floor(uHigh / c));
+        for (std::int64_t column = firstColumn; column <= lastColumn; ++column)
+        {
+          const std::uint64_t key =
+            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(column)) << 32) |
+            static_cast<std::uint32_t>(row);
+          if (!visit(key))
+          {
+            return false;
+          }
+        }
+      }
+      return true;
     }
   };
 
@@ -488,13 +662,7 @@ private:
         grid.Add(uv, large.Triangles[i], static_cast<std::int32_t>(i));
       }
     }
-    // Boxes first: most pairs are far apart. A neighbour of long slivers side by side (a
-    // strip zigzagging across a disc) puts about the square root of its triangle count near
-    // every point, and big boxes in its list of large ones: past a budget of comparisons the
-    // small chart is left as it is (it stays a chart of its own), so that the check grows with
-    // the small chart, not with its neighbour. The benchmark's meshes need at most 64 per small
-    // triangle.
-    std::size_t budget = AttachComparisonsPerTriangle * small.size() + AttachComparisons;
+    // Boxes first: most pairs are far apart. The attached triangles among themselves first.
     SeamIndex first[3], second[3];
     this->Boxes.resize(small.size());
     for (std::size_t i = 0; i < small.size(); ++i)
@@ -509,11 +677,30 @@ private:
           return false;
         }
       }
+    }
+    // Then against the neighbour's triangles near them, within a budget of comparisons. A
+    // neighbour of long slivers side by side (a strip zigzagging across a disc) puts about the
+    // square root of its triangle count near every point, and big boxes in its list of large
+    // ones: past the budget its boundary near the attached triangles decides (BoundaryClear),
+    // at a cost that grows with the boundary edges near them, not with the neighbour, and does
+    // for every later attach to it. The benchmark's meshes need at most 64 comparisons per
+    // attached triangle.
+    if (this->Outlines[b].Made)
+    {
+      return this->BoundaryClear(large, b);
+    }
+    std::size_t budget = AttachComparisonsPerTriangle * small.size() + AttachComparisons;
+    bool spent = false;
+    for (std::size_t i = 0; i < small.size(); ++i)
+    {
+      const PlaneBox& box = this->Boxes[i];
+      std::copy(this->Corners[i].begin(), this->Corners[i].end(), first);
       auto clearOf = [&](const std::vector<std::int32_t>& others) {
         for (const std::int32_t other : others)
         {
           if (budget-- == 0)
           {
+            spent = true;
             return false;
           }
           const PlaneBox otherBox = TriangleBox(uv.data(), large.Triangles[other].data());
@@ -539,9 +726,125 @@ private:
           return cell == grid.Cells.end() || clearOf(cell->second);
         });
       }
+      if (spent)
+      {
+        return this->BoundaryClear(large, b);
+      }
       if (!clear)
       {
         return false;
+      }
+    }
+    return true;
+  }
+
+  // The small chart's boundary edges in the neighbour's local indices (Corners' sides that no
+  // other of its triangles has reversed), in SmallBoundary.
+  void FindSmallBoundary()
+  {
+    this->SmallSides.clear();
+    for (const auto& tri : this->Corners)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        this->SmallSides.push_back({ tri[k], tri[(k + 1) % 3] });
+      }
+    }
+    std::sort(this->SmallSides.begin(), this->SmallSides.end());
+    this->SmallBoundary.clear();
+    for (const auto& side : this->SmallSides)
+    {
+      const std::array<std::int32_t, 2> reverse{ side[1], side[0] };
+      if (!std::binary_search(this->SmallSides.begin(), this->SmallSides.end(), reverse))
+      {
+        this->SmallBoundary.push_back(side);
+      }
+    }
+  }
+
+  // Whether the small chart's triangles (Corners, counter-clockwise, clear of each other) are
+  // clear of the neighbour b's, decided from the boundaries. Both charts are disks, the
+  // neighbour's map is one-to-one, and the two share the held arc, on opposite sides of it
+  // (consistently oriented neighbours). Were their interiors to meet, the small chart's
+  // boundary would enter the neighbour's interior (a disk's interior is connected, and neither
+  // chart holds the other: each has the arc on its boundary), and, following it back to the
+  // arc, leave it somewhere: across or onto a boundary edge of the neighbour, which no edge of
+  // the small chart's boundary off the arc may meet (exactly: SegmentsStrictlyApart), or at a
+  // held point, where the triangles around it are compared.
+  bool BoundaryClear(const FlatChart& large, std::size_t b)
+  {
+    Outline& outline = this->Outlines[b];
+    // Made again once its boundary has grown four times over (charts of slivers gain an edge
+    // of their rim with each attach), so that the cells keep fitting it.
+    if (outline.Made && outline.LiveEdges > 4 * outline.MadeEdges)
+    {
+      outline = Outline();
+    }
+    if (!outline.Made && !outline.Make(large))
+    {
+      return false;
+    }
+    const std::vector<double>& uv = large.UV;
+    this->FindSmallBoundary();
+    for (const auto& edge : this->SmallBoundary)
+    {
+      const std::int32_t p = edge[0], q = edge[1];
+      if (outline.EdgeOf.count(Outline::Key(q, p)))
+      {
+        continue; // on the held arc
+      }
+      const double* a = uv.data() + 2 * p;
+      const double* c = uv.data() + 2 * q;
+      const bool clear = outline.ForCells(a, c, [&](std::uint64_t key) {
+        const auto cell = outline.Cells.find(key);
+        if (cell == outline.Cells.end())
+        {
+          return true;
+        }
+        // Edges gone since they were entered leave the cell here, once (attaches to a chart
+        // of slivers cover one long edge and add another, again and again).
+        std::vector<std::int32_t>& edges = cell->second;
+        edges.erase(std::remove_if(edges.begin(), edges.end(),
+                      [&outline](std::int32_t e) { return !outline.Alive[e]; }),
+          edges.end());
+        for (const std::int32_t e : edges)
+        {
+          const std::int32_t from = outline.Edges[e][0], to = outline.Edges[e][1];
+          if (from == p || from == q || to == p || to == q)
+          {
+            continue; // meeting at a held point: the triangles there decide
+          }
+          if (!SegmentsStrictlyApart(a, c, uv.data() + 2 * from, uv.data() + 2 * to))
+          {
+            return false;
+          }
+        }
+        return true;
+      });
+      if (!clear)
+      {
+        return false;
+      }
+    }
+    SeamIndex first[3], second[3];
+    for (const auto& held : this->Held)
+    {
+      const std::int32_t point = held.second;
+      for (const auto& tri : this->Corners)
+      {
+        if (tri[0] != point && tri[1] != point && tri[2] != point)
+        {
+          continue;
+        }
+        std::copy(tri.begin(), tri.end(), first);
+        for (const std::int32_t t : outline.TrianglesAt[point])
+        {
+          std::copy(large.Triangles[t].begin(), large.Triangles[t].end(), second);
+          if (InteriorsIntersect(uv.data(), first, second))
+          {
+            return false;
+          }
+        }
       }
     }
     return true;
@@ -557,6 +860,7 @@ private:
   std::vector<std::int32_t> LocalOf;    // per point, its local index in b during Attach (or -1)
   std::vector<SeamIndex> FanStart, Fans;
   std::vector<Grid> Grids; // per chart, made when a chart is first attached to
+  std::vector<Outline> Outlines; // per chart, made when BoundaryClear first needs it
   // Scratch of Attach.
   std::vector<std::pair<SeamIndex, std::int32_t>> Held; // shared point, its local index in b
   std::vector<std::array<SeamIndex, 2>> Path;           // shared edges
@@ -569,6 +873,7 @@ private:
   std::vector<std::complex<double>> LscmSolution;
   std::vector<PlaneBox> Boxes; // the small chart's triangles' uv boxes
   std::vector<std::int32_t> Everyone;       // 0 .. the neighbour's triangle count
+  std::vector<std::array<std::int32_t, 2>> SmallSides, SmallBoundary; // FindSmallBoundary's
 };
 
 } // namespace

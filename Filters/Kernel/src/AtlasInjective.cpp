@@ -64,14 +64,7 @@ bool EdgesApart(const double* uv, SeamIndex a0, SeamIndex a1, SeamIndex b0, Seam
   {
     return false; // a point with two outgoing or incoming boundary edges: no simple loop
   }
-  // Disjoint segments: one lies strictly on one side of the other's line.
-  const int b0Side = Side(at(a0), at(a1), at(b0)), b1Side = Side(at(a0), at(a1), at(b1));
-  if (b0Side != 0 && b0Side == b1Side)
-  {
-    return true;
-  }
-  const int a0Side = Side(at(b0), at(b1), at(a0)), a1Side = Side(at(b0), at(b1), at(a1));
-  return a0Side != 0 && a0Side == a1Side;
+  return SegmentsStrictlyApart(at(a0), at(a1), at(b0), at(b1));
 }
 
 bool LexicographicallyBefore(const double* a, const double* b)
@@ -282,6 +275,18 @@ bool ChainProvedSimple(const double* uv, const std::vector<std::array<SeamIndex,
 }
 
 } // namespace
+
+bool SegmentsStrictlyApart(const double* a0, const double* a1, const double* b0, const double* b1)
+{
+  // Disjoint segments: one lies strictly on one side of the other's line.
+  const int b0Side = Side(a0, a1, b0), b1Side = Side(a0, a1, b1);
+  if (b0Side != 0 && b0Side == b1Side)
+  {
+    return true;
+  }
+  const int a0Side = Side(b0, b1, a0), a1Side = Side(b0, b1, a1);
+  return a0Side != 0 && a0Side == a1Side;
+}
 
 bool ProvedInjective(const double* uv, const std::array<std::int32_t, 3>* triangles,
   std::size_t numberOfTriangles, const std::vector<std::int32_t>& boundaryStarts,

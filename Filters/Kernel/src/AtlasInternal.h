@@ -277,6 +277,10 @@ std::array<double, 2> RectangleExtents(const FlatChart& chart);
 // separating-axis test on their six edge normals, where touching counts as apart.
 bool InteriorsIntersect(const double* uv, const SeamIndex* a, const SeamIndex* b);
 
+// True when the segments a0-a1 and b0-b1 (uv points) are proved to have no point in common: one
+// lies strictly on one side of the other's line, beyond rounding.
+bool SegmentsStrictlyApart(const double* a0, const double* a1, const double* b0, const double* b1);
+
 // True when the chart's flattening is proved one-to-one: every uv triangle is counter-clockwise
 // and the chart's one boundary loop (its half-edge k runs from boundaryStarts[k] to
 // boundaryEnds[k]; IsDisk's loop, through each point at most once) is a simple polygon, both
