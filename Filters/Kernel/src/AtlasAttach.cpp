@@ -26,6 +26,31 @@ constexpr int AttachRounds = 3;
 constexpr std::size_t AttachComparisonsPerTriangle = 256;
 constexpr std::size_t AttachComparisons = 4096;
 
+// The boundary edges of counter-clockwise triangles: their sides that no other triangle has
+// reversed, in `boundary` (sides: scratch).
+void BoundarySides(const std::vector<std::array<std::int32_t, 3>>& triangles,
+  std::vector<std::array<std::int32_t, 2>>& sides, std::vector<std::array<std::int32_t, 2>>& boundary)
+{
+  sides.clear();
+  for (const auto& tri : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      sides.push_back({ tri[k], tri[(k + 1) % 3] });
+    }
+  }
+  std::sort(sides.begin(), sides.end());
+  boundary.clear();
+  for (const auto& side : sides)
+  {
+    const std::array<std::int32_t, 2> reverse{ side[1], side[0] };
+    if (!std::binary_search(sides.begin(), sides.end(), reverse))
+    {
+      boundary.push_back(side);
+    }
+  }
+}
+
 // Attaches small flattened charts to a neighbour by extending the neighbour's map over them
 // (see AttachSmallCharts): the conformal map of the small chart's triangles with the points
 // it shares with the neighbour held where the neighbour has them. This costs as much as the
@@ -400,25 +425,12 @@ private:
     // triangles around each point. False for a chart too degenerate for cells.
     bool Make(const FlatChart& chart)
     {
-      std::vector<std::array<std::int32_t, 2>> sides;
+      std::vector<std::array<std::int32_t, 2>> sides, boundary;
+      BoundarySides(chart.Triangles, sides, boundary);
       std::int32_t points = 0;
       for (const auto& tri : chart.Triangles)
       {
-        for (int k = 0; k < 3; ++k)
-        {
-          sides.push_back({ tri[k], tri[(k + 1) % 3] });
-          points = std::max(points, tri[k] + 1);
-        }
-      }
-      std::sort(sides.begin(), sides.end());
-      std::vector<std::array<std::int32_t, 2>> boundary;
-      for (const auto& side : sides)
-      {
-        const std::array<std::int32_t, 2> reverse{ side[1], side[0] };
-        if (!std::binary_search(sides.begin(), sides.end(), reverse))
-        {
-          boundary.push_back(side);
-        }
+        points = std::max({ points, tri[0] + 1, tri[1] + 1, tri[2] + 1 });
       }
       // Cells of the area per boundary edge of the chart's box. Measured on discs of long
       // slivers side by side (whose charts are long strips with tiny rim edges), against the
@@ -738,29 +750,8 @@ private:
     return true;
   }
 
-  // The small chart's boundary edges in the neighbour's local indices (Corners' sides that no
-  // other of its triangles has reversed), in SmallBoundary.
-  void FindSmallBoundary()
-  {
-    this->SmallSides.clear();
-    for (const auto& tri : this->Corners)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        this->SmallSides.push_back({ tri[k], tri[(k + 1) % 3] });
-      }
-    }
-    std::sort(this->SmallSides.begin(), this->SmallSides.end());
-    this->SmallBoundary.clear();
-    for (const auto& side : this->SmallSides)
-    {
-      const std::array<std::int32_t, 2> reverse{ side[1], side[0] };
-      if (!std::binary_search(this->SmallSides.begin(), this->SmallSides.end(), reverse))
-      {
-        this->SmallBoundary.push_back(side);
-      }
-    }
-  }
+  // The small chart's boundary edges in the neighbour's local indices, in SmallBoundary.
+  void FindSmallBoundary() { BoundarySides(this->Corners, this->SmallSides, this->SmallBoundary); }
 
   // Whether the small chart's triangles (Corners, counter-clockwise, clear of each other) are
   // clear of the neighbour b's, decided from the boundaries. Both charts are disks, the
