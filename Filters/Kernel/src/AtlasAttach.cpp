@@ -29,7 +29,8 @@ constexpr std::size_t AttachComparisons = 4096;
 // The boundary edges of counter-clockwise triangles: their sides that no other triangle has
 // reversed, in `boundary` (sides: scratch).
 void BoundarySides(const std::vector<std::array<std::int32_t, 3>>& triangles,
-  std::vector<std::array<std::int32_t, 2>>& sides, std::vector<std::array<std::int32_t, 2>>& boundary)
+  std::vector<std::array<std::int32_t, 2>>& sides,
+  std::vector<std::array<std::int32_t, 2>>& boundary)
 {
   sides.clear();
   for (const auto& tri : triangles)
