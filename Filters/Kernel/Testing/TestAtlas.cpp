@@ -2580,7 +2580,8 @@ TEST(Atlas, SliverDiscsGetValidAtlases)
     for (int k = 0; k < n; ++k)
     {
       const double angle = 2.0 * Pi * k / n;
-      disc.AddPoint(0.5 * std::cos(angle), 0.5 * std::sin(angle), c.Wave * std::sin(c.Waves * angle));
+      const double height = c.Wave * std::sin(c.Waves * angle);
+      disc.AddPoint(0.5 * std::cos(angle), 0.5 * std::sin(angle), height);
     }
     // The strip's last side runs from lo to hi; each step moves one end on.
     disc.AddTriangle(0, 1, n - 1);
