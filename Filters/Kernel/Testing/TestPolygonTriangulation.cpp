@@ -571,3 +571,140 @@ TEST(PolygonTriangulation, RandomPolygonsEndWithTrianglesTurningRightOrFail)
   RecordProperty("simple", simples);
   RecordProperty("failed", failed);
 }
+
+// QuadDiagonal: the diagonal inside the quad, and of two inside, the fatter split.
+TEST(QuadDiagonal, ConvexQuadsSplitAlongTheFatterDiagonal)
+{
+  auto diagonal = [](const Points& p) { return txk::QuadDiagonal(p[0].data()); };
+  // A parallelogram: 1-3 is the shorter diagonal; from another start point it is 0-2.
+  const Points slanted{ { 0, 0, 0 }, { 3, 0, 0 }, { 4, 1, 0 }, { 1, 1, 0 } };
+  EXPECT_EQ(diagonal(slanted), 1);
+  EXPECT_EQ(diagonal({ slanted[1], slanted[2], slanted[3], slanted[0] }), 0);
+  // Clockwise (seen from +z): the same diagonal, 0-2 in the reversed order.
+  EXPECT_EQ(diagonal({ slanted[3], slanted[2], slanted[1], slanted[0] }), 0);
+  // A square: either; the first.
+  EXPECT_EQ(diagonal({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } }), 0);
+  // Far from the origin, tiny and huge, tilted out of every coordinate plane.
+  for (const double scale : { 1e-200, 1e-3, 1.0, 1e200 })
+  {
+    for (const double offset : { 0.0, 1e7 * std::min(1.0, scale) })
+    {
+      Points p;
+      for (const auto& q : slanted)
+      {
+        const double x = q[0] * scale + offset, y = q[1] * scale + offset;
+        p.push_back({ x, 0.6 * y + offset, 0.8 * y - 0.3 * x + offset });
+      }
+      EXPECT_EQ(diagonal(p), 1) << scale << " " << offset;
+    }
+  }
+}
+
+TEST(QuadDiagonal, ConcaveQuadsSplitAtTheirReflexPoint)
+{
+  // An arrowhead with its reflex point at 3: 0-2, the shorter diagonal, lies outside it.
+  const Points arrow{ { 0, 0, 0 }, { 3, 1, 0 }, { 0, 2, 0 }, { 1, 1, 0 } };
+  EXPECT_EQ(txk::QuadDiagonal(arrow[0].data()), 1);
+  const Points turned{ arrow[3], arrow[0], arrow[1], arrow[2] }; // reflex point first
+  EXPECT_EQ(txk::QuadDiagonal(turned[0].data()), 0);
+}
+
+TEST(QuadDiagonal, QuadsWithoutTwoTrianglesGetNone)
+{
+  auto diagonal = [](const Points& p) { return txk::QuadDiagonal(p[0].data()); };
+  EXPECT_EQ(diagonal({ { 0, 0, 0 }, { 1, 1, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }), -1); // a bow tie
+  EXPECT_EQ(diagonal({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }), -1); // a triangle
+  EXPECT_EQ(diagonal({ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 3, 0, 0 } }), -1); // colinear
+  EXPECT_EQ(diagonal({ { 0, 0, 0 }, { 1, 0, 0 }, { NAN, 1, 0 }, { 0, 1, 0 } }), -1);
+  EXPECT_EQ(diagonal({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, INFINITY, 0 }, { 0, 1, 0 } }), -1);
+  EXPECT_EQ(diagonal({ { 2, 2, 2 }, { 2, 2, 2 }, { 2, 2, 2 }, { 2, 2, 2 } }), -1);
+  // A triangle with a point on a side is split at that point.
+  EXPECT_EQ(diagonal({ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 1, 1, 0 } }), 1);
+}
+
+// Random quads: planar ones in general position (convex, concave or crossed) against an exact
+// classification, and twisted ones (points off one plane), whose split must turn like the quad.
+TEST(QuadDiagonal, RandomQuadsAgainstTheirShape)
+{
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int convex = 0, concave = 0, crossed = 0;
+  for (int trial = 0; trial < 4000; ++trial)
+  {
+    Points p(4);
+    for (auto& q : p)
+    {
+      q = { unit(random), unit(random), trial % 2 ? 0.0 : 0.3 * unit(random) };
+    }
+    const int got = txk::QuadDiagonal(p[0].data());
+    const auto normal = [&p]() {
+      std::array<double, 3> n{ 0, 0, 0 };
+      for (int i = 0; i < 4; ++i)
+      {
+        const auto c = Cross(p[i], p[(i + 1) % 4]);
+        for (int k = 0; k < 3; ++k)
+        {
+          n[k] += c[k];
+        }
+      }
+      return n;
+    }();
+    auto turns = [&](int a, int b, int c) {
+      const auto x = Cross(Sub(p[b], p[a]), Sub(p[c], p[a]));
+      return x[0] * normal[0] + x[1] * normal[1] + x[2] * normal[2] > 0.0;
+    };
+    const bool ok02 = turns(0, 1, 2) && turns(0, 2, 3);
+    const bool ok13 = turns(0, 1, 3) && turns(1, 2, 3);
+    if (got >= 0)
+    {
+      EXPECT_TRUE(got == 0 ? ok02 : ok13) << trial;
+    }
+    if (trial % 2 == 1) // planar: exactly one of the three shapes
+    {
+      if (ok02 && ok13)
+      {
+        ++convex;
+        // The split whose thinner triangle is fatter (area over squared sides), unless the
+        // two are equal to rounding.
+        auto fatness = [&p](int a, int b, int c) {
+          const auto x = Cross(Sub(p[b], p[a]), Sub(p[c], p[a]));
+          double sides = 0.0;
+          for (const auto& [from, to] : { std::pair{ a, b }, std::pair{ b, c }, std::pair{ c, a } })
+          {
+            const auto d = Sub(p[to], p[from]);
+            sides += d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+          }
+          return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) / sides;
+        };
+        const double fat02 = std::min(fatness(0, 1, 2), fatness(0, 2, 3));
+        const double fat13 = std::min(fatness(0, 1, 3), fatness(1, 2, 3));
+        if (std::abs(fat02 - fat13) > 1e-9 * (fat02 + fat13))
+        {
+          EXPECT_EQ(got, fat13 > fat02 ? 1 : 0) << trial;
+        }
+        else
+        {
+          EXPECT_GE(got, 0) << trial;
+        }
+      }
+      else if (ok02 || ok13)
+      {
+        ++concave;
+        EXPECT_EQ(got, ok02 ? 0 : 1) << trial;
+      }
+      else
+      {
+        ++crossed;
+        EXPECT_EQ(got, -1) << trial;
+      }
+    }
+    else
+    {
+      EXPECT_EQ(got >= 0, ok02 || ok13) << trial;
+    }
+  }
+  // Every shape occurs often.
+  EXPECT_GT(convex, 300);
+  EXPECT_GT(concave, 300);
+  EXPECT_GT(crossed, 300);
+}

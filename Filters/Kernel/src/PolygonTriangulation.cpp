@@ -618,7 +618,39 @@ bool TriangulateByEarPasses(const PlanarPolygon& polygon, std::vector<std::size_
   return true;
 }
 
+// Twice the triangle's area over the sum of its squared sides: how far from a sliver it is
+// (1/(2 sqrt 3) for an equilateral triangle, 0 for one without area).
+double Fatness(const Point2& a, const Point2& b, const Point2& c)
+{
+  auto squared = [](const Point2& p, const Point2& q) {
+    return (p.X - q.X) * (p.X - q.X) + (p.Y - q.Y) * (p.Y - q.Y);
+  };
+  return Orient(a, b, c) / (squared(a, b) + squared(b, c) + squared(c, a));
+}
+
 } // namespace
+
+int QuadDiagonal(const double* points)
+{
+  PlanarPolygon quad;
+  if (!Project(points, 4, quad) || quad.Size() != 4)
+  {
+    return -1;
+  }
+  const std::vector<Point2>& p = quad.P;
+  // About its Newell normal the quad winds counter-clockwise, in the caller's order.
+  const bool split02 = ClearlyCounterClockwise(p[0], p[1], p[2]) &&
+    ClearlyCounterClockwise(p[0], p[2], p[3]);
+  const bool split13 = ClearlyCounterClockwise(p[0], p[1], p[3]) &&
+    ClearlyCounterClockwise(p[1], p[2], p[3]);
+  if (split02 && split13)
+  {
+    const double fat02 = std::min(Fatness(p[0], p[1], p[2]), Fatness(p[0], p[2], p[3]));
+    const double fat13 = std::min(Fatness(p[0], p[1], p[3]), Fatness(p[1], p[2], p[3]));
+    return fat13 > fat02 ? 1 : 0;
+  }
+  return split02 ? 0 : (split13 ? 1 : -1);
+}
 
 bool TriangulatePolygon(const double* points, std::size_t n, std::vector<long long>& triangles)
 {

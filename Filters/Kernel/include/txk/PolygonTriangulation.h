@@ -31,6 +31,13 @@ namespace txk
 // index triples into [0, n) to `triangles` and returns true; otherwise leaves it as it was.
 bool TriangulatePolygon(const double* points, std::size_t n, std::vector<long long>& triangles);
 
+// The diagonal that splits a quadrilateral (4 points, x y z each) into two triangles: 0 for
+// points 0-2 (triangles 0 1 2 and 0 2 3), 1 for 1-3 (0 1 3 and 1 2 3), or -1 when neither gives
+// two triangles strictly counter-clockwise about its Newell normal (a bow tie, a repeated point,
+// no area). Where both do (a convex quad), the one whose thinner triangle is fatter: the
+// shorter diagonal of a parallelogram. Constant time, for meshes of millions of quads.
+int QuadDiagonal(const double* points);
+
 } // namespace txk
 
 #endif
