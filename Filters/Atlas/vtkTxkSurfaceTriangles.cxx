@@ -64,10 +64,17 @@ SurfaceTriangles TriangulateSurface(vtkPolyData* surface)
   SurfaceTriangles result;
   vtkCellArray* polys = surface->GetPolys();
   const vtkIdType numPolys = surface->GetNumberOfPolys();
-  vtkIdType largest = 0;
+  const vtkIdType numStrips = surface->GetNumberOfStrips();
+  vtkIdType largest = 0, smallest = 3;
   for (vtkIdType c = 0; c < numPolys; ++c)
   {
     largest = std::max(largest, polys->GetCellSize(c));
+    smallest = std::min(smallest, polys->GetCellSize(c));
+  }
+  if (largest <= 3 && smallest == 3 && numStrips == 0)
+  {
+    result.Triangles = surface; // triangles only, as vtkTriangleFilter would leave them
+    return result;
   }
   if (largest <= 3)
   {
@@ -99,6 +106,10 @@ SurfaceTriangles TriangulateSurface(vtkPolyData* surface)
   const vtkIdType numPoints = points->GetNumberOfPoints();
   auto outOfRange = [numPoints](vtkIdType id) { return id < 0 || id >= numPoints; };
   std::vector<unsigned char> dropped(static_cast<std::size_t>(numPolys), 0);
+  // Whether any cell is left for vtkTriangleFilter: strips, and polygons that are neither
+  // triangles nor split here.
+  bool leftToVTK = numStrips > 0;
+  double quad[12];
   for (vtkIdType c = 0; c < numPolys; ++c)
   {
     polys->GetCellAtId(c, npts, pts);
@@ -114,6 +125,26 @@ SurfaceTriangles TriangulateSurface(vtkPolyData* surface)
       const vtkIdType bad[3] = { *outside, *outside, *outside };
       add(3, bad, c, c);
       continue;
+    }
+    if (npts == 4)
+    {
+      // Quads, a mesh of millions of them (VTK's ear cut takes microseconds each): along the
+      // diagonal of the fatter triangles.
+      for (int i = 0; i < 4; ++i)
+      {
+        points->GetPoint(pts[i], quad + 3 * i);
+      }
+      const int diagonal = txk::QuadDiagonal(quad);
+      if (diagonal >= 0)
+      {
+        // The diagonal runs from point k to point k + 2.
+        const int k = diagonal;
+        const vtkIdType first[3] = { pts[k], pts[k + 1], pts[k + 2] };
+        const vtkIdType second[3] = { pts[k], pts[k + 2], pts[(k + 3) % 4] };
+        add(3, first, c, c);
+        add(3, second, c, c);
+        continue;
+      }
     }
     if (npts > LargePolygonPoints)
     {
@@ -135,9 +166,9 @@ SurfaceTriangles TriangulateSurface(vtkPolyData* surface)
       }
     }
     add(npts, pts, c, c);
+    leftToVTK = leftToVTK || npts != 3;
   }
   prepared->SetPolys(newPolys);
-  const vtkIdType numStrips = surface->GetNumberOfStrips();
   if (numStrips > 0)
   {
     prepared->SetStrips(surface->GetStrips());
@@ -150,7 +181,7 @@ SurfaceTriangles TriangulateSurface(vtkPolyData* surface)
   }
   outCells->AddArray(source);
 
-  result.Triangles = VTKTriangles(prepared);
+  result.Triangles = leftToVTK ? VTKTriangles(prepared) : prepared;
   vtkCellData* triangleCells = result.Triangles->GetCellData();
   auto* fromPolygon = vtkIdTypeArray::SafeDownCast(triangleCells->GetArray(SourcePolygonArrayName));
   std::vector<vtkIdType> count(static_cast<std::size_t>(numPolys), 0);

@@ -26,6 +26,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -432,6 +433,130 @@ TEST(TxkTextureAtlas, QuadsAreTriangulatedIntoOneUndistortedChart)
   }
   const double du = bounds[2] - bounds[0], dv = bounds[3] - bounds[1];
   EXPECT_NEAR(std::max(du, dv) / std::min(du, dv), 5.0 / 3.0, 1e-3);
+}
+
+// Quads are split by txk::QuadDiagonal: a jittered grid of convex quads, slanted ones (split
+// along their shorter diagonal), arrowheads (split at their reflex point, the only diagonal
+// inside), and a quad with a repeated point (left to vtkTriangleFilter). Each quad's two
+// triangles turn like it and add up to its area, so they tile it.
+TEST(TxkTextureAtlas, QuadsAreSplitInsideAlongTheirFatterDiagonal)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  std::vector<std::array<double, 2>> corners; // per quad, its 4 corners in order (z = 0)
+  auto addQuad = [&](const std::array<std::array<double, 2>, 4>& q) {
+    vtkIdType ids[4];
+    for (int i = 0; i < 4; ++i)
+    {
+      ids[i] = points->InsertNextPoint(q[i][0], q[i][1], 0.0);
+      corners.push_back(q[i]);
+    }
+    polys->InsertNextCell(4, ids);
+  };
+  // Jittered grid cells, each its own points (separate charts do not matter here).
+  for (int i = 0; i < 6; ++i)
+  {
+    for (int j = 0; j < 6; ++j)
+    {
+      auto jitter = [](int a, int b) { return 0.2 * std::sin(7.0 * a + 3.0 * b); };
+      std::array<std::array<double, 2>, 4> q;
+      const int di[4] = { 0, 1, 1, 0 }, dj[4] = { 0, 0, 1, 1 };
+      for (int k = 0; k < 4; ++k)
+      {
+        const int a = i + di[k], b = j + dj[k];
+        q[k] = { a + jitter(a, b), b + jitter(b, a) };
+      }
+      addQuad(q);
+    }
+  }
+  // Slanted: 1-3 is the shorter diagonal; arrowheads with the reflex point at 3 and at 0.
+  addQuad({ { { 10, 0 }, { 13, 0 }, { 14, 1 }, { 11, 1 } } });
+  addQuad({ { { 10, 3 }, { 13, 4 }, { 10, 5 }, { 11, 4 } } });
+  addQuad({ { { 11, 7 }, { 10, 6 }, { 13, 7 }, { 10, 8 } } });
+  const vtkIdType numQuads = polys->GetNumberOfCells();
+  for (vtkIdType p = 0; p < points->GetNumberOfPoints(); ++p)
+  {
+    const double* x = points->GetPoint(p); // as stored (float)
+    corners[p] = { x[0], x[1] };
+  }
+  const vtkIdType repeated[4] = { 0, 1, 1, 2 }; // a triangle of the first quad's points
+  polys->InsertNextCell(4, repeated);
+  vtkNew<vtkPolyData> mesh;
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  vtkNew<vtkIntArray> id;
+  id->SetName("InputCell");
+  for (vtkIdType c = 0; c <= numQuads; ++c)
+  {
+    id->InsertNextValue(static_cast<int>(c));
+  }
+  mesh->GetCellData()->AddArray(id);
+
+  vtkNew<vtkTxkTextureAtlas> atlas;
+  atlas->SetInputData(mesh);
+  TxkMessageCatcher messages;
+  atlas->Update();
+  EXPECT_TRUE(messages.Errors().empty()) << messages.AllErrors();
+  vtkPolyData* out = atlas->GetOutput();
+  auto* outId = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("InputCell"));
+  ASSERT_NE(outId, nullptr);
+  // vtkTriangleFilter gives the repeated-point quad the triangle 0 1 1, which the atlas drops
+  // as degenerate; every quad gets two triangles.
+  ASSERT_EQ(out->GetNumberOfPolys(), 2 * numQuads);
+  EXPECT_EQ(Field(out, "AtlasDroppedDegenerateTriangles"), 1);
+  EXPECT_EQ(Field(out, "AtlasFlippedTriangles"), 0.0);
+  EXPECT_EQ(Field(out, "AtlasOverlappingCharts"), 0.0);
+  std::vector<double> area(static_cast<std::size_t>(numQuads), 0.0);
+  std::vector<int> count(static_cast<std::size_t>(numQuads), 0);
+  vtkIdType npts = 0;
+  const vtkIdType* pts = nullptr;
+  for (vtkIdType c = 0; c < out->GetNumberOfPolys(); ++c)
+  {
+    out->GetPolys()->GetCellAtId(c, npts, pts);
+    ASSERT_EQ(npts, 3);
+    double x[3][3];
+    for (int k = 0; k < 3; ++k)
+    {
+      out->GetPoint(pts[k], x[k]);
+    }
+    const double twice =
+      (x[1][0] - x[0][0]) * (x[2][1] - x[0][1]) - (x[1][1] - x[0][1]) * (x[2][0] - x[0][0]);
+    EXPECT_GT(twice, 1e-9) << "triangle " << c << " does not turn like its quad";
+    const int quad = outId->GetValue(c);
+    ASSERT_GE(quad, 0);
+    ASSERT_LT(quad, numQuads);
+    area[quad] += 0.5 * twice;
+    ++count[quad];
+  }
+  for (vtkIdType q = 0; q < numQuads; ++q)
+  {
+    double twice = 0.0; // the shoelace formula
+    for (int k = 0; k < 4; ++k)
+    {
+      const auto& a = corners[4 * q + k];
+      const auto& b = corners[4 * q + (k + 1) % 4];
+      twice += a[0] * b[1] - a[1] * b[0];
+    }
+    EXPECT_EQ(count[q], 2) << q;
+    EXPECT_NEAR(area[q], 0.5 * twice, 1e-12) << q;
+  }
+  // The slanted quad's split is its shorter diagonal: points 1 and 3 are in both triangles.
+  std::map<std::array<double, 2>, int> uses;
+  for (vtkIdType c = 0; c < out->GetNumberOfPolys(); ++c)
+  {
+    if (outId->GetValue(c) == 36)
+    {
+      out->GetPolys()->GetCellAtId(c, npts, pts);
+      for (int k = 0; k < 3; ++k)
+      {
+        double x[3];
+        out->GetPoint(pts[k], x);
+        ++uses[{ x[0], x[1] }];
+      }
+    }
+  }
+  EXPECT_EQ(uses[(std::array<double, 2>{ 13, 0 })], 2);
+  EXPECT_EQ(uses[(std::array<double, 2>{ 11, 1 })], 2);
 }
 
 // Polygons of more than vtkTxk::LargePolygonPoints points are triangulated by the kernel: VTK's
