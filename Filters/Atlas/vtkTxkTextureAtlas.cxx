@@ -341,8 +341,9 @@ int vtkTxkTextureAtlas::RequestData(
     const vtkIdType* pts = nullptr;
     for (polys->InitTraversal(); polys->GetNextCell(npts, pts);)
     {
-      // vtkTriangleFilter leaves only triangles; a degenerate polygon may come out with fewer
-      // points and is skipped (it covers nothing).
+      // TriangulateSurface leaves only triangles (vtkTriangleFilter's or its own); a degenerate
+      // polygon may come out of vtkTriangleFilter with fewer points and is skipped (it covers
+      // nothing).
       if (npts == 3)
       {
         connectivity.insert(connectivity.end(), pts, pts + 3);
