@@ -33,14 +33,17 @@ vtkSmartPointer<vtkPolyData> VTKTriangles(vtkPolyData* surface)
   return triangulate->GetOutput();
 }
 
-// The points of a polygon less consecutive repeats (the last against the first too).
-vtkIdType DistinctPoints(vtkPoints* points, vtkIdType npts, const vtkIdType* pts)
+// The corners of a polygon: its points less consecutive repeats (the last against the first
+// too), as ids and x y z each.
+void DistinctCorners(vtkPoints* points, vtkIdType npts, const vtkIdType* pts,
+  std::vector<vtkIdType>& ids, std::vector<double>& coordinates)
 {
-  if (npts < 3)
+  ids.clear();
+  coordinates.clear();
+  if (npts < 1)
   {
-    return npts;
+    return;
   }
-  vtkIdType distinct = 0;
   double previous[3], current[3];
   points->GetPoint(pts[npts - 1], previous);
   for (vtkIdType i = 0; i < npts; ++i)
@@ -48,13 +51,20 @@ vtkIdType DistinctPoints(vtkPoints* points, vtkIdType npts, const vtkIdType* pts
     points->GetPoint(pts[i], current);
     if (current[0] != previous[0] || current[1] != previous[1] || current[2] != previous[2])
     {
-      ++distinct;
+      ids.push_back(pts[i]);
+      coordinates.insert(coordinates.end(), current, current + 3);
     }
-    previous[0] = current[0];
-    previous[1] = current[1];
-    previous[2] = current[2];
+    std::copy(current, current + 3, previous);
   }
-  return std::max<vtkIdType>(distinct, 1);
+}
+
+// How many corners the polygon has (DistinctCorners), at least 1.
+vtkIdType DistinctPoints(vtkPoints* points, vtkIdType npts, const vtkIdType* pts)
+{
+  std::vector<vtkIdType> ids;
+  std::vector<double> coordinates;
+  DistinctCorners(points, npts, pts, ids, coordinates);
+  return std::max<vtkIdType>(static_cast<vtkIdType>(ids.size()), 1);
 }
 
 } // namespace
@@ -109,7 +119,7 @@ SurfaceTriangles TriangulateSurface(vtkPolyData* surface)
   // Whether any cell is left for vtkTriangleFilter: strips, and polygons that are neither
   // triangles nor split here.
   bool leftToVTK = numStrips > 0;
-  double quad[12];
+  std::vector<vtkIdType> corners;
   for (vtkIdType c = 0; c < numPolys; ++c)
   {
     polys->GetCellAtId(c, npts, pts);
@@ -126,23 +136,28 @@ SurfaceTriangles TriangulateSurface(vtkPolyData* surface)
       add(3, bad, c, c);
       continue;
     }
-    if (npts == 4)
+    if (npts > 3 && npts <= LargePolygonPoints)
     {
-      // Quads, a mesh of millions of them (VTK's ear cut takes microseconds each): along the
-      // diagonal of the fatter triangles.
-      for (int i = 0; i < 4; ++i)
-      {
-        points->GetPoint(pts[i], quad + 3 * i);
-      }
-      const int diagonal = txk::QuadDiagonal(quad);
+      // Without consecutive repeats (a triangle stored as a quad: vtkTriangleFilter would give
+      // it a triangle without area instead of its one), triangles pass and quads are split
+      // here (a mesh of millions of quads: VTK's ear cut takes microseconds each).
+      DistinctCorners(points, npts, pts, corners, coordinates);
+      const auto m = static_cast<vtkIdType>(corners.size());
+      const int diagonal = m == 4 ? txk::QuadDiagonal(coordinates.data()) : -1;
       if (diagonal >= 0)
       {
-        // The diagonal runs from point k to point k + 2.
+        // The diagonal runs from corner k to corner k + 2.
         const int k = diagonal;
-        const vtkIdType first[3] = { pts[k], pts[k + 1], pts[k + 2] };
-        const vtkIdType second[3] = { pts[k], pts[k + 2], pts[(k + 3) % 4] };
+        const vtkIdType first[3] = { corners[k], corners[k + 1], corners[k + 2] };
+        const vtkIdType second[3] = { corners[k], corners[k + 2], corners[(k + 3) % 4] };
         add(3, first, c, c);
         add(3, second, c, c);
+        continue;
+      }
+      if (m >= 3)
+      {
+        add(m, corners.data(), c, c);
+        leftToVTK = leftToVTK || m != 3;
         continue;
       }
     }

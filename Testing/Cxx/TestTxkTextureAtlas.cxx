@@ -437,8 +437,9 @@ TEST(TxkTextureAtlas, QuadsAreTriangulatedIntoOneUndistortedChart)
 
 // Quads are split by txk::QuadDiagonal: a jittered grid of convex quads, slanted ones (split
 // along their shorter diagonal), arrowheads (split at their reflex point, the only diagonal
-// inside), and a quad with a repeated point (left to vtkTriangleFilter). Each quad's two
-// triangles turn like it and add up to its area, so they tile it.
+// inside). Each quad's two triangles turn like it and add up to its area, so they tile it.
+// Polygons with repeated points lose them first: a quad with one is a triangle (which
+// vtkTriangleFilter gives a triangle without area), a pentagon with one a quad.
 TEST(TxkTextureAtlas, QuadsAreSplitInsideAlongTheirFatterDiagonal)
 {
   vtkNew<vtkPoints> points;
@@ -479,14 +480,21 @@ TEST(TxkTextureAtlas, QuadsAreSplitInsideAlongTheirFatterDiagonal)
     const double* x = points->GetPoint(p); // as stored (float)
     corners[p] = { x[0], x[1] };
   }
-  const vtkIdType repeated[4] = { 0, 1, 1, 2 }; // a triangle of the first quad's points
+  // A triangle with its point 1 twice, a quad with its point 2 twice.
+  const vtkIdType t0 = points->InsertNextPoint(20, 0, 0), t1 = points->InsertNextPoint(21, 0, 0),
+                  t2 = points->InsertNextPoint(20, 1, 0);
+  const vtkIdType repeated[4] = { t0, t1, t1, t2 };
   polys->InsertNextCell(4, repeated);
+  const vtkIdType q0 = points->InsertNextPoint(22, 0, 0), q1 = points->InsertNextPoint(24, 0, 0),
+                  q2 = points->InsertNextPoint(24, 1, 0), q3 = points->InsertNextPoint(22, 1, 0);
+  const vtkIdType pentagon[5] = { q0, q1, q2, q2, q3 };
+  polys->InsertNextCell(5, pentagon);
   vtkNew<vtkPolyData> mesh;
   mesh->SetPoints(points);
   mesh->SetPolys(polys);
   vtkNew<vtkIntArray> id;
   id->SetName("InputCell");
-  for (vtkIdType c = 0; c <= numQuads; ++c)
+  for (vtkIdType c = 0; c < numQuads + 2; ++c)
   {
     id->InsertNextValue(static_cast<int>(c));
   }
@@ -500,14 +508,13 @@ TEST(TxkTextureAtlas, QuadsAreSplitInsideAlongTheirFatterDiagonal)
   vtkPolyData* out = atlas->GetOutput();
   auto* outId = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("InputCell"));
   ASSERT_NE(outId, nullptr);
-  // vtkTriangleFilter gives the repeated-point quad the triangle 0 1 1, which the atlas drops
-  // as degenerate; every quad gets two triangles.
-  ASSERT_EQ(out->GetNumberOfPolys(), 2 * numQuads);
-  EXPECT_EQ(Field(out, "AtlasDroppedDegenerateTriangles"), 1);
+  // Every quad gets two triangles, the repeated-point quad one, the pentagon two.
+  ASSERT_EQ(out->GetNumberOfPolys(), 2 * numQuads + 3);
+  EXPECT_EQ(Field(out, "AtlasDroppedDegenerateTriangles"), 0);
   EXPECT_EQ(Field(out, "AtlasFlippedTriangles"), 0.0);
   EXPECT_EQ(Field(out, "AtlasOverlappingCharts"), 0.0);
-  std::vector<double> area(static_cast<std::size_t>(numQuads), 0.0);
-  std::vector<int> count(static_cast<std::size_t>(numQuads), 0);
+  std::vector<double> area(static_cast<std::size_t>(numQuads + 2), 0.0);
+  std::vector<int> count(static_cast<std::size_t>(numQuads + 2), 0);
   vtkIdType npts = 0;
   const vtkIdType* pts = nullptr;
   for (vtkIdType c = 0; c < out->GetNumberOfPolys(); ++c)
@@ -524,7 +531,7 @@ TEST(TxkTextureAtlas, QuadsAreSplitInsideAlongTheirFatterDiagonal)
     EXPECT_GT(twice, 1e-9) << "triangle " << c << " does not turn like its quad";
     const int quad = outId->GetValue(c);
     ASSERT_GE(quad, 0);
-    ASSERT_LT(quad, numQuads);
+    ASSERT_LT(quad, numQuads + 2);
     area[quad] += 0.5 * twice;
     ++count[quad];
   }
@@ -540,6 +547,11 @@ TEST(TxkTextureAtlas, QuadsAreSplitInsideAlongTheirFatterDiagonal)
     EXPECT_EQ(count[q], 2) << q;
     EXPECT_NEAR(area[q], 0.5 * twice, 1e-12) << q;
   }
+  // The triangle (area 1/2) and the 2 x 1 quad.
+  EXPECT_EQ(count[numQuads], 1);
+  EXPECT_EQ(area[numQuads], 0.5);
+  EXPECT_EQ(count[numQuads + 1], 2);
+  EXPECT_EQ(area[numQuads + 1], 2.0);
   // The slanted quad's split is its shorter diagonal: points 1 and 3 are in both triangles.
   std::map<std::array<double, 2>, int> uses;
   for (vtkIdType c = 0; c < out->GetNumberOfPolys(); ++c)
