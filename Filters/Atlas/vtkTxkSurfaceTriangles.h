@@ -3,10 +3,12 @@
 // vtkTriangleFilter's, except that polygons of more than LargePolygonPoints points are
 // triangulated by txk::TriangulatePolygon, in O(n log n): VTK's ear cut takes quadratic time,
 // and in VTK 9.1-9.2 leaves out all or part of a polygon of more than about 32,000 points
-// without a word. Quads are split by txk::QuadDiagonal (the ear cut takes a few microseconds
-// each: 1.3-1.9 s for 490,000 quads). A quad or large polygon that the kernel cannot split (one
-// that crosses itself) goes to vtkTriangleFilter too, and so do strips and polygons of 1, 2 or
-// 5 to 64 points; when none is left, vtkTriangleFilter is not run at all (a mesh of triangles
+// without a word. Polygons of 4 to LargePolygonPoints points first lose consecutive repeated
+// points (vtkTriangleFilter gives a quad with one a triangle without area, not its triangle):
+// triangles pass, and quads are split by txk::QuadDiagonal (the ear cut takes a few
+// microseconds each: 1.3-1.9 s for 490,000 quads). A quad or large polygon that the kernel
+// cannot split (one that crosses itself) goes to vtkTriangleFilter, and so do strips and the
+// other polygons; when none is left, vtkTriangleFilter is not run at all (a mesh of triangles
 // passes as it is). Every triangle keeps its polygon's or strip's cell data.
 //
 // A polygon that names a point index out of range becomes one triangle of that index (which the
