@@ -412,6 +412,8 @@ private:
     std::size_t MadeEdges = 0, LiveEdges = 0; // at Make, and now
     std::vector<std::array<std::int32_t, 2>> Edges; // as the triangles run
     std::vector<char> Alive;                        // 0 once an attached chart covers it
+    std::vector<std::uint32_t> SeenBy; // per edge, the last query that compared it
+    std::uint32_t Queries = 0;
     std::unordered_map<std::uint64_t, std::int32_t> EdgeOf; // the live ones, by their ends
     std::unordered_map<std::uint64_t, std::vector<std::int32_t>> Cells;
     std::vector<std::vector<std::int32_t>> TrianglesAt; // per local point
@@ -471,6 +473,7 @@ private:
       const auto e = static_cast<std::int32_t>(this->Edges.size());
       this->Edges.push_back({ from, to });
       this->Alive.push_back(1);
+      this->SeenBy.push_back(0);
       this->EdgeOf[Key(from, to)] = e;
       ++this->LiveEdges;
       this->ForCells(uv.data() + 2 * from, uv.data() + 2 * to, [&](std::uint64_t key) {
@@ -787,6 +790,13 @@ private:
       }
       const double* a = uv.data() + 2 * p;
       const double* c = uv.data() + 2 * q;
+      // An edge across many cells is in each of them: compared once per edge of the query.
+      if (++outline.Queries == 0) // after 2^32 queries, the stamps start again from none
+      {
+        std::fill(outline.SeenBy.begin(), outline.SeenBy.end(), 0);
+        outline.Queries = 1;
+      }
+      const std::uint32_t query = outline.Queries;
       const bool clear = outline.ForCells(a, c, [&](std::uint64_t key) {
         const auto cell = outline.Cells.find(key);
         if (cell == outline.Cells.end())
@@ -801,6 +811,11 @@ private:
           edges.end());
         for (const std::int32_t e : edges)
         {
+          if (outline.SeenBy[e] == query)
+          {
+            continue;
+          }
+          outline.SeenBy[e] = query;
           const std::int32_t from = outline.Edges[e][0], to = outline.Edges[e][1];
           if (from == p || from == q || to == p || to == q)
           {
