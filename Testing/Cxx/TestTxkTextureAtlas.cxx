@@ -57,6 +57,18 @@ vtkSmartPointer<vtkPolyData> Sphere(int theta, int phi)
   return copy;
 }
 
+// Adds a cell array `name` holding each cell's index, to follow the cells into the atlas.
+void NumberCells(vtkPolyData* mesh, const char* name)
+{
+  vtkNew<vtkIntArray> index;
+  index->SetName(name);
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    index->InsertNextValue(static_cast<int>(c));
+  }
+  mesh->GetCellData()->AddArray(index);
+}
+
 } // namespace
 
 TEST(TxkTextureAtlas, SphereAtlasSplitsSeamsAndCarriesEveryArray)
@@ -70,13 +82,7 @@ TEST(TxkTextureAtlas, SphereAtlasSplitsSeamsAndCarriesEveryArray)
     height->InsertNextValue(sphere->GetPoint(p)[2] * 10.0 + p * 1e-3);
   }
   sphere->GetPointData()->AddArray(height);
-  vtkNew<vtkIntArray> cellTag;
-  cellTag->SetName("Tag");
-  for (vtkIdType c = 0; c < sphere->GetNumberOfCells(); ++c)
-  {
-    cellTag->InsertNextValue(static_cast<int>(c));
-  }
-  sphere->GetCellData()->AddArray(cellTag);
+  NumberCells(sphere, "Tag");
 
   TxkMessageCatcher messages;
   vtkNew<vtkTxkTextureAtlas> atlas;
@@ -492,13 +498,7 @@ TEST(TxkTextureAtlas, QuadsAreSplitInsideAlongTheirFatterDiagonal)
   vtkNew<vtkPolyData> mesh;
   mesh->SetPoints(points);
   mesh->SetPolys(polys);
-  vtkNew<vtkIntArray> id;
-  id->SetName("InputCell");
-  for (vtkIdType c = 0; c < numQuads + 2; ++c)
-  {
-    id->InsertNextValue(static_cast<int>(c));
-  }
-  mesh->GetCellData()->AddArray(id);
+  NumberCells(mesh, "InputCell");
 
   vtkNew<vtkTxkTextureAtlas> atlas;
   atlas->SetInputData(mesh);
@@ -602,13 +602,7 @@ TEST(TxkTextureAtlas, PolygonsOfAnySizeAreTriangulatedInFull)
     const vtkIdType strip[5] = { first + 4, first + 5, first + 6, first + 7, first + 8 };
     strips->InsertNextCell(5, strip);
     mesh->SetStrips(strips);
-    vtkNew<vtkIntArray> id;
-    id->SetName("InputCell");
-    for (int c = 0; c < 3; ++c)
-    {
-      id->InsertNextValue(c);
-    }
-    mesh->GetCellData()->AddArray(id);
+    NumberCells(mesh, "InputCell");
 
     vtkNew<vtkTxkTextureAtlas> atlas;
     atlas->SetInputData(mesh);
