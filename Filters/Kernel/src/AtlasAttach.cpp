@@ -315,7 +315,7 @@ public:
       {
         if (outline.EdgeOf.count(Outline::Key(edge[1], edge[0])))
         {
-          outline.Remove(edge[1], edge[0]);
+          outline.Remove(large.UV, edge[1], edge[0]);
         }
         else
         {
@@ -402,27 +402,38 @@ private:
     }
   };
 
-  // A neighbour's boundary edges in cells of a hashed grid (each in every cell it passes
-  // through), and the triangles around each of its points: BoundaryClear's, made when first
-  // needed and kept up to date as charts are attached.
+  // A neighbour's boundary edges, and the triangles around each of its points: BoundaryClear's,
+  // made when first needed and kept up to date as charts are attached. The edges are kept in
+  // hashed grids of every scale, each level's cells twice the size of the level below's: an
+  // edge in the cells it passes through on the level where it spans at most about two, and a
+  // cell made on every level above one that holds an edge (kept when the edge goes: a cell
+  // that once held one). A query walks the top level's cells along its segment and goes down
+  // only into cells that are made and that it passes. So a long edge meets the short ones near
+  // it without visiting the empty cells between, and a short one the long ones, which are not
+  // in thousands of cells: a chart of long slivers side by side is bounded by two edges across
+  // it and thousands of tiny rim edges.
   struct Outline
   {
     bool Made = false;
-    double Cell = 0.0;
+    double Cell = 0.0; // the finest level's
+    int Levels = 0;
     std::size_t MadeEdges = 0, LiveEdges = 0; // at Make, and now
     std::vector<std::array<std::int32_t, 2>> Edges; // as the triangles run
-    std::vector<char> Alive;                        // 0 once an attached chart covers it
-    std::vector<std::uint32_t> SeenBy; // per edge, the last query that compared it
+    std::vector<int> LevelOf;          // per edge; -1 once an attached chart covers it
+    std::vector<std::uint32_t> SeenBy; // per edge, the last query that met it
     std::uint32_t Queries = 0;
     std::unordered_map<std::uint64_t, std::int32_t> EdgeOf; // the live ones, by their ends
-    std::unordered_map<std::uint64_t, std::vector<std::int32_t>> Cells;
+    // Per level, the cells made, by cell, with the edges kept in them.
+    std::vector<std::unordered_map<std::uint64_t, std::vector<std::int32_t>>> Nodes;
     std::vector<std::vector<std::int32_t>> TrianglesAt; // per local point
 
-    static std::uint64_t Key(std::int32_t x, std::int32_t y)
+    static std::uint64_t Key(std::int64_t x, std::int64_t y)
     {
       return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) |
         static_cast<std::uint32_t>(y);
     }
+
+    double CellAt(int level) const { return std::ldexp(this->Cell, level); }
 
     // The boundary of the chart's triangles (their sides that no other reverses) and the
     // triangles around each point. False for a chart too degenerate for cells.
@@ -435,22 +446,31 @@ private:
       {
         points = std::max({ points, tri[0] + 1, tri[1] + 1, tri[2] + 1 });
       }
-      // Cells of the area per boundary edge of the chart's box. Measured on discs of long
-      // slivers side by side (whose charts are long strips with tiny rim edges), against the
-      // boundary's length over the root of its edge count: 9.7 s instead of 16.6 s of
-      // flattening at 1,000,000 triangles, 0.74 s instead of 0.83 s at 160,000.
       PlaneBox box;
       for (std::size_t i = 0; i + 1 < chart.UV.size(); i += 2)
       {
         box.Add(chart.UV[i], chart.UV[i + 1]);
       }
-      this->Cell = boundary.empty()
-        ? 0.0
-        : std::sqrt(box.Width() * box.Height() / static_cast<double>(boundary.size()));
-      if (!(this->Cell > 0.0) || !std::isfinite(this->Cell))
+      // The finest cells about the median edge's size (at most 2^40 times finer than the box),
+      // the coarsest at least twice the box.
+      std::vector<double> extents;
+      for (const auto& edge : boundary)
+      {
+        extents.push_back(this->Extent(chart.UV, edge[0], edge[1]));
+      }
+      const double size = std::max(box.Width(), box.Height());
+      if (extents.empty() || !(size > 0.0) || !std::isfinite(size))
       {
         return false;
       }
+      std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
+      this->Cell = std::max(extents[extents.size() / 2], std::ldexp(size, -40));
+      this->Levels = 1;
+      while (this->CellAt(this->Levels - 1) < 2.0 * size)
+      {
+        ++this->Levels;
+      }
+      this->Nodes.assign(static_cast<std::size_t>(this->Levels), {});
       for (const auto& edge : boundary)
       {
         this->Add(chart.UV, edge[0], edge[1]);
@@ -468,39 +488,190 @@ private:
       return true;
     }
 
+    static double Extent(const std::vector<double>& uv, std::int32_t from, std::int32_t to)
+    {
+      return std::max(
+        std::abs(uv[2 * to] - uv[2 * from]), std::abs(uv[2 * to + 1] - uv[2 * from + 1]));
+    }
+
     void Add(const std::vector<double>& uv, std::int32_t from, std::int32_t to)
     {
       const auto e = static_cast<std::int32_t>(this->Edges.size());
       this->Edges.push_back({ from, to });
-      this->Alive.push_back(1);
+      this->LevelOf.push_back(this->LevelFor(Extent(uv, from, to)));
       this->SeenBy.push_back(0);
       this->EdgeOf[Key(from, to)] = e;
       ++this->LiveEdges;
-      this->ForCells(uv.data() + 2 * from, uv.data() + 2 * to, [&](std::uint64_t key) {
-        this->Cells[key].push_back(e);
-        return true;
-      });
+      this->Keep(uv, e, +1);
     }
 
-    void Remove(std::int32_t from, std::int32_t to)
+    void Remove(const std::vector<double>& uv, std::int32_t from, std::int32_t to)
     {
       const auto found = this->EdgeOf.find(Key(from, to));
       if (found != this->EdgeOf.end())
       {
-        this->Alive[found->second] = 0;
+        this->Keep(uv, found->second, -1);
+        this->LevelOf[found->second] = -1;
         this->EdgeOf.erase(found);
         --this->LiveEdges;
       }
     }
 
-    // Calls visit(key) for every cell the segment from a to b passes through, row by row, each
-    // range padded so that rounding loses none; false when visit stops.
-    template <typename Visit>
-    bool ForCells(const double* a, const double* b, Visit&& visit) const
+    // Enters (+1) or takes out (-1) edge e in the cells of its level that it passes through;
+    // entering makes the cells above them (those not made yet: the cells above a made one are).
+    void Keep(const std::vector<double>& uv, std::int32_t e, int change)
     {
-      const double c = this->Cell;
-      const double pad = 1e-6 * c +
+      const int level = this->LevelOf[e];
+      const double* a = uv.data() + 2 * this->Edges[e][0];
+      const double* b = uv.data() + 2 * this->Edges[e][1];
+      ForCells(a, b, this->CellAt(level), [&](std::int64_t x, std::int64_t y) {
+        std::vector<std::int32_t>& kept = this->Nodes[level][Key(x, y)];
+        if (change < 0)
+        {
+          const auto at = std::find(kept.begin(), kept.end(), e);
+          if (at != kept.end())
+          {
+            kept.erase(at);
+          }
+          return true;
+        }
+        kept.push_back(e);
+        // Arithmetic shifts: the cell above (floor division by 2, negative cells too).
+        for (int up = level + 1; up < this->Levels; ++up)
+        {
+          x >>= 1;
+          y >>= 1;
+          if (!this->Nodes[up].try_emplace(Key(x, y)).second)
+          {
+            break;
+          }
+        }
+        return true;
+      });
+    }
+
+    // The level of the cells an edge of these end points is kept in: the finest where it
+    // spans at most about two.
+    int LevelFor(double extent) const
+    {
+      int level = 0;
+      while (level + 1 < this->Levels && !(extent <= this->CellAt(level)))
+      {
+        ++level;
+      }
+      return level;
+    }
+
+    // Calls visit(e) for every edge kept in a cell that the segment from a to b passes through
+    // (at least: cells are padded), until it returns false; false then. From the cells of the
+    // segment's own level: the edges of coarser levels are in the cells above them, those of
+    // finer levels in the cells below that it passes.
+    template <typename Visit>
+    bool ForEdgesNear(const double* a, const double* b, Visit&& visit) const
+    {
+      const int level = this->LevelFor(std::max(std::abs(b[0] - a[0]), std::abs(b[1] - a[1])));
+      std::array<std::uint64_t, 64> last; // per level above, the last cell visited
+      last.fill(~std::uint64_t{ 0 });
+      return ForCells(a, b, this->CellAt(level), [&](std::int64_t x, std::int64_t y) {
+        std::int64_t ux = x, uy = y;
+        for (int up = level + 1; up < this->Levels; ++up)
+        {
+          ux >>= 1; // arithmetic shifts, as in Keep
+          uy >>= 1;
+          const std::uint64_t key = Key(ux, uy);
+          if (key == last[up])
+          {
+            continue;
+          }
+          last[up] = key;
+          const auto found = this->Nodes[up].find(key);
+          if (found == this->Nodes[up].end())
+          {
+            continue;
+          }
+          for (const std::int32_t e : found->second)
+          {
+            if (!visit(e))
+            {
+              return false;
+            }
+          }
+        }
+        return this->Descend(level, x, y, a, b, visit);
+      });
+    }
+
+    template <typename Visit>
+    bool Descend(int level, std::int64_t x, std::int64_t y, const double* a, const double* b,
+      Visit& visit) const
+    {
+      const auto found = this->Nodes[level].find(Key(x, y));
+      if (found == this->Nodes[level].end())
+      {
+        return true;
+      }
+      for (const std::int32_t e : found->second)
+      {
+        if (!visit(e))
+        {
+          return false;
+        }
+      }
+      for (int k = 0; level > 0 && k < 4; ++k)
+      {
+        const std::int64_t cx = 2 * x + (k & 1), cy = 2 * y + (k >> 1);
+        if (SegmentMeetsCell(a, b, this->CellAt(level - 1), cx, cy) &&
+          !this->Descend(level - 1, cx, cy, a, b, visit))
+        {
+          return false;
+        }
+      }
+      return true;
+    }
+
+    // The padding ForCells gives a cell of size c for the segment a-b: rounding loses none.
+    static double Pad(const double* a, const double* b, double c)
+    {
+      return 1e-6 * c +
         1e-12 * (std::abs(a[0]) + std::abs(a[1]) + std::abs(b[0]) + std::abs(b[1]));
+    }
+
+    // Whether the segment from a to b may pass through cell (x, y) of size c, padded: its box
+    // meets the cell's and the cell's corners are not all strictly on one side of its line.
+    static bool SegmentMeetsCell(
+      const double* a, const double* b, double c, std::int64_t x, std::int64_t y)
+    {
+      const double pad = Pad(a, b, c);
+      const double u0 = static_cast<double>(x) * c - pad;
+      const double u1 = static_cast<double>(x + 1) * c + pad;
+      const double v0 = static_cast<double>(y) * c - pad;
+      const double v1 = static_cast<double>(y + 1) * c + pad;
+      if (std::max(a[0], b[0]) < u0 || std::min(a[0], b[0]) > u1 || std::max(a[1], b[1]) < v0 ||
+        std::min(a[1], b[1]) > v1)
+      {
+        return false;
+      }
+      const double du = b[0] - a[0], dv = b[1] - a[1];
+      int above = 0, below = 0;
+      for (const double u : { u0, u1 })
+      {
+        for (const double v : { v0, v1 })
+        {
+          const double side = du * (v - a[1]) - dv * (u - a[0]);
+          above += side > 0.0 ? 1 : 0;
+          below += side < 0.0 ? 1 : 0;
+        }
+      }
+      return above < 4 && below < 4;
+    }
+
+    // Calls visit(column, row) for every cell of size c that the segment from a to b passes
+    // through, row by row, each range padded so that rounding loses none; false when visit
+    // stops.
+    template <typename Visit>
+    static bool ForCells(const double* a, const double* b, double c, Visit&& visit)
+    {
+      const double pad = Pad(a, b, c);
       const double low = std::min(a[1], b[1]) - pad, high = std::max(a[1], b[1]) + pad;
       const auto firstRow = static_cast<std::int64_t>(std::floor(low / c));
       const auto lastRow = static_cast<std::int64_t>(std::floor(high / c));
@@ -524,10 +695,7 @@ private:
         const auto lastColumn = static_cast<std::int64_t>(std::floor(uHigh / c));
         for (std::int64_t column = firstColumn; column <= lastColumn; ++column)
         {
-          const std::uint64_t key =
-            (static_cast<std::uint64_t>(static_cast<std::uint32_t>(column)) << 32) |
-            static_cast<std::uint32_t>(row);
-          if (!visit(key))
+          if (!visit(column, row))
           {
             return false;
           }
@@ -797,36 +965,18 @@ private:
         outline.Queries = 1;
       }
       const std::uint32_t query = outline.Queries;
-      const bool clear = outline.ForCells(a, c, [&](std::uint64_t key) {
-        const auto cell = outline.Cells.find(key);
-        if (cell == outline.Cells.end())
+      const bool clear = outline.ForEdgesNear(a, c, [&](std::int32_t e) {
+        if (outline.SeenBy[e] == query)
         {
           return true;
         }
-        // Edges gone since they were entered leave the cell here, once (attaches to a chart
-        // of slivers cover one long edge and add another, again and again).
-        std::vector<std::int32_t>& edges = cell->second;
-        edges.erase(std::remove_if(edges.begin(), edges.end(),
-                      [&outline](std::int32_t e) { return !outline.Alive[e]; }),
-          edges.end());
-        for (const std::int32_t e : edges)
+        outline.SeenBy[e] = query;
+        const std::int32_t from = outline.Edges[e][0], to = outline.Edges[e][1];
+        if (from == p || from == q || to == p || to == q)
         {
-          if (outline.SeenBy[e] == query)
-          {
-            continue;
-          }
-          outline.SeenBy[e] = query;
-          const std::int32_t from = outline.Edges[e][0], to = outline.Edges[e][1];
-          if (from == p || from == q || to == p || to == q)
-          {
-            continue; // meeting at a held point: the triangles there decide
-          }
-          if (!SegmentsStrictlyApart(a, c, uv.data() + 2 * from, uv.data() + 2 * to))
-          {
-            return false;
-          }
+          return true; // meeting at a held point: the triangles there decide
         }
-        return true;
+        return SegmentsStrictlyApart(a, c, uv.data() + 2 * from, uv.data() + 2 * to);
       });
       if (!clear)
       {
