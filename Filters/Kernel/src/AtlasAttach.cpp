@@ -407,11 +407,11 @@ private:
   // hashed grids of every scale, each level's cells twice the size of the level below's: an
   // edge in the cells it passes through on the level where it spans at most about two, and a
   // cell made on every level above one that holds an edge (kept when the edge goes: a cell
-  // that once held one). A query walks the top level's cells along its segment and goes down
-  // only into cells that are made and that it passes. So a long edge meets the short ones near
-  // it without visiting the empty cells between, and a short one the long ones, which are not
-  // in thousands of cells: a chart of long slivers side by side is bounded by two edges across
-  // it and thousands of tiny rim edges.
+  // that once held one). A query looks in the cells above its own level's cells along its
+  // segment, and goes down only into made cells that it passes. So a long edge meets the short
+  // ones near it without visiting the empty cells between, and a short one the long ones, which
+  // are not in thousands of cells: a chart of long slivers side by side is bounded by two edges
+  // across it and thousands of tiny rim edges.
   struct Outline
   {
     bool Made = false;
@@ -457,6 +457,10 @@ private:
       for (const auto& edge : boundary)
       {
         extents.push_back(this->Extent(chart.UV, edge[0], edge[1]));
+        if (!std::isfinite(extents.back()))
+        {
+          return false;
+        }
       }
       const double size = std::max(box.Width(), box.Height());
       if (extents.empty() || !(size > 0.0) || !std::isfinite(size))
