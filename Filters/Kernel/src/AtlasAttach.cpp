@@ -26,6 +26,14 @@ constexpr int AttachRounds = 3;
 constexpr std::size_t AttachComparisonsPerTriangle = 256;
 constexpr std::size_t AttachComparisons = 4096;
 
+// Two values in one hash key, the low 32 bits of each: an edge's end points (local indices), or
+// a grid cell's column and row (cells 2^31 apart share a key, which only adds candidates).
+inline std::uint64_t PairKey(std::int64_t x, std::int64_t y)
+{
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) |
+    static_cast<std::uint32_t>(y);
+}
+
 // The boundary edges of counter-clockwise triangles: their sides that no other triangle has
 // reversed, in `boundary` (sides: scratch).
 void BoundarySides(const std::vector<std::array<std::int32_t, 3>>& triangles,
@@ -313,7 +321,7 @@ public:
       this->FindSmallBoundary();
       for (const auto& edge : this->SmallBoundary)
       {
-        if (outline.EdgeOf.count(Outline::Key(edge[1], edge[0])))
+        if (outline.EdgeOf.count(PairKey(edge[1], edge[0])))
         {
           outline.Remove(large.UV, edge[1], edge[0]);
         }
@@ -376,9 +384,7 @@ private:
       {
         for (std::int64_t y = y0; y <= y1; ++y)
         {
-          const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) |
-            static_cast<std::uint32_t>(y);
-          if (!visit(key))
+          if (!visit(PairKey(x, y)))
           {
             return false;
           }
@@ -419,19 +425,13 @@ private:
     int Levels = 0;
     std::size_t MadeEdges = 0, LiveEdges = 0; // at Make, and now
     std::vector<std::array<std::int32_t, 2>> Edges; // as the triangles run
-    std::vector<int> LevelOf;          // per edge; -1 once an attached chart covers it
+    std::vector<int> LevelOf;          // per edge, the level of the cells it is kept in
     std::vector<std::uint32_t> SeenBy; // per edge, the last query that met it
     std::uint32_t Queries = 0;
     std::unordered_map<std::uint64_t, std::int32_t> EdgeOf; // the live ones, by their ends
     // Per level, the cells made, by cell, with the edges kept in them.
     std::vector<std::unordered_map<std::uint64_t, std::vector<std::int32_t>>> Nodes;
     std::vector<std::vector<std::int32_t>> TrianglesAt; // per local point
-
-    static std::uint64_t Key(std::int64_t x, std::int64_t y)
-    {
-      return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32) |
-        static_cast<std::uint32_t>(y);
-    }
 
     double CellAt(int level) const { return std::ldexp(this->Cell, level); }
 
@@ -446,11 +446,7 @@ private:
       {
         points = std::max({ points, tri[0] + 1, tri[1] + 1, tri[2] + 1 });
       }
-      PlaneBox box;
-      for (std::size_t i = 0; i + 1 < chart.UV.size(); i += 2)
-      {
-        box.Add(chart.UV[i], chart.UV[i + 1]);
-      }
+      const PlaneBox box = UVBox(chart);
       // The finest cells about the median edge's size (at most 2^40 times finer than the box),
       // the coarsest at least twice the box.
       std::vector<double> extents;
@@ -504,18 +500,17 @@ private:
       this->Edges.push_back({ from, to });
       this->LevelOf.push_back(this->LevelFor(Extent(uv, from, to)));
       this->SeenBy.push_back(0);
-      this->EdgeOf[Key(from, to)] = e;
+      this->EdgeOf[PairKey(from, to)] = e;
       ++this->LiveEdges;
       this->Keep(uv, e, +1);
     }
 
     void Remove(const std::vector<double>& uv, std::int32_t from, std::int32_t to)
     {
-      const auto found = this->EdgeOf.find(Key(from, to));
+      const auto found = this->EdgeOf.find(PairKey(from, to));
       if (found != this->EdgeOf.end())
       {
         this->Keep(uv, found->second, -1);
-        this->LevelOf[found->second] = -1;
         this->EdgeOf.erase(found);
         --this->LiveEdges;
       }
@@ -529,7 +524,7 @@ private:
       const double* a = uv.data() + 2 * this->Edges[e][0];
       const double* b = uv.data() + 2 * this->Edges[e][1];
       ForCells(a, b, this->CellAt(level), [&](std::int64_t x, std::int64_t y) {
-        std::vector<std::int32_t>& kept = this->Nodes[level][Key(x, y)];
+        std::vector<std::int32_t>& kept = this->Nodes[level][PairKey(x, y)];
         if (change < 0)
         {
           const auto at = std::find(kept.begin(), kept.end(), e);
@@ -545,7 +540,7 @@ private:
         {
           x >>= 1;
           y >>= 1;
-          if (!this->Nodes[up].try_emplace(Key(x, y)).second)
+          if (!this->Nodes[up].try_emplace(PairKey(x, y)).second)
           {
             break;
           }
@@ -582,7 +577,7 @@ private:
         {
           ux >>= 1; // arithmetic shifts, as in Keep
           uy >>= 1;
-          const std::uint64_t key = Key(ux, uy);
+          const std::uint64_t key = PairKey(ux, uy);
           if (key == last[up])
           {
             continue;
@@ -609,7 +604,7 @@ private:
     bool Descend(int level, std::int64_t x, std::int64_t y, const double* a, const double* b,
       Visit& visit) const
     {
-      const auto found = this->Nodes[level].find(Key(x, y));
+      const auto found = this->Nodes[level].find(PairKey(x, y));
       if (found == this->Nodes[level].end())
       {
         return true;
@@ -956,7 +951,7 @@ private:
     for (const auto& edge : this->SmallBoundary)
     {
       const std::int32_t p = edge[0], q = edge[1];
-      if (outline.EdgeOf.count(Outline::Key(q, p)))
+      if (outline.EdgeOf.count(PairKey(q, p)))
       {
         continue; // on the held arc
       }

@@ -242,6 +242,17 @@ inline double UVArea(const FlatChart& chart)
   return area;
 }
 
+// The box around the chart's uv.
+inline PlaneBox UVBox(const FlatChart& chart)
+{
+  PlaneBox box;
+  for (std::size_t i = 0; i + 1 < chart.UV.size(); i += 2)
+  {
+    box.Add(chart.UV[i], chart.UV[i + 1]);
+  }
+  return box;
+}
+
 // The packer's finest working grid by default, in cells per side (one cell per texel up to
 // it): AtlasOptions::MaxPackingGrid.
 constexpr int FinestWorkingGrid = 1024;

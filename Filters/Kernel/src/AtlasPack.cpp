@@ -1523,11 +1523,7 @@ std::vector<FlatChart> CutLongCharts(const std::vector<FlatChart>& charts, int r
     const FlatChart& chart = charts[c];
     // No side of the smallest rectangle is longer than the diagonal of the axis-aligned box: a
     // cheap pass leaves out most charts.
-    PlaneBox box;
-    for (std::size_t i = 0; i + 1 < chart.UV.size(); i += 2)
-    {
-      box.Add(chart.UV[i], chart.UV[i + 1]);
-    }
+    const PlaneBox box = UVBox(chart);
     if (chart.Triangles.size() < 2 || !(std::hypot(box.Width(), box.Height()) > maxLength))
     {
       continue;
