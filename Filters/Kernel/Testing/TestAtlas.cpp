@@ -1,6 +1,7 @@
 #include "txk/Atlas.h"
 
 #include "AtlasInternal.h" // the pair search alone (ExpectValidAtlas)
+#include "ZigzagStrip.h"
 
 #include <gtest/gtest.h>
 
@@ -2583,16 +2584,9 @@ TEST(Atlas, SliverDiscsGetValidAtlases)
       const double height = c.Wave * std::sin(c.Waves * angle);
       disc.AddPoint(0.5 * std::cos(angle), 0.5 * std::sin(angle), height);
     }
-    // The strip's last side runs from lo to hi; each step moves one end on.
-    disc.AddTriangle(0, 1, n - 1);
-    for (int lo = 1, hi = n - 1; hi - lo > 1;)
+    for (const auto& t : txktest::ZigzagStrip(n))
     {
-      disc.AddTriangle(lo, lo + 1, hi);
-      if (hi - ++lo > 1)
-      {
-        disc.AddTriangle(lo, hi - 1, hi);
-        --hi;
-      }
+      disc.AddTriangle(t[0], t[1], t[2]);
     }
     ASSERT_EQ(disc.Triangles.size(), 3u * static_cast<std::size_t>(c.Slivers));
     const txk::AtlasResult result = txk::ComputeAtlas(disc.View(), txk::AtlasOptions());

@@ -1,6 +1,7 @@
 // ProvedInjective, the flattening check's quick path, and ProvedOverlapFree, the pair search's
 // (internal pieces of ComputeAtlas).
 #include "AtlasInternal.h"
+#include "ZigzagStrip.h"
 
 #include <gtest/gtest.h>
 
@@ -465,16 +466,9 @@ TEST(AtlasInjective, SliverDiscsAreProvedQuickly)
       disc.UV.push_back(std::cos(2.0 * Pi * k / n));
       disc.UV.push_back(std::sin(2.0 * Pi * k / n));
     }
-    // The strip's last side runs from lo to hi; each step moves one end on.
-    disc.Triangles.insert(disc.Triangles.end(), { 0, 1, n - 1 });
-    for (int lo = 1, hi = n - 1; hi - lo > 1;)
+    for (const auto& t : txktest::ZigzagStrip(n))
     {
-      disc.Triangles.insert(disc.Triangles.end(), { lo, lo + 1, hi });
-      if (hi - ++lo > 1)
-      {
-        disc.Triangles.insert(disc.Triangles.end(), { lo, hi - 1, hi });
-        --hi;
-      }
+      disc.Triangles.insert(disc.Triangles.end(), t.begin(), t.end());
     }
     ASSERT_EQ(disc.Count(), n - 2);
     const auto start = std::chrono::steady_clock::now();
