@@ -5,7 +5,8 @@
  * Input port 0 takes any vtkDataSet with texture coordinates (the active TCoords, or the point array
  * named TCoordsArrayName; 2 or 3 components, the first two are u and v). Input port 1 takes the
  * texture: a vtkImageData with 1 to 4 component point scalars of any type over a 2D extent, such as
- * the output of vtkTxkImageReader. Its colour space comes from the reader's "IsSRGB" flag
+ * the output of vtkTxkImageReader (x and y are u and v, so a 1 x N image is a column; an image in
+ * the xz or yz plane has z as v). Its colour space comes from the reader's "IsSRGB" flag
  * (TextureColorSpace = AUTOMATIC) or is set: sRGB colour is linearised before filtering, DATA images
  * (height or normal maps) never are.
  *

@@ -59,21 +59,20 @@ std::optional<txk::TextureImage> ToTextureImage(
     *error = "the texture image has no texels";
     return std::nullopt;
   }
-  // The two axes that are not of size 1 (x before y before z); the point order then is row-major.
-  int size[2] = { 1, 1 };
-  int used = 0;
-  for (int axis = 0; axis < 3; ++axis)
+  // Width and height: x and y for an image in the xy plane, even one a texel wide (1 x N is a
+  // column, varying along v); x and z, or y and z, for one in the xz or yz plane. The point order
+  // is then row-major.
+  int size[2] = { dims[0], dims[1] };
+  if (dims[2] > 1)
   {
-    if (dims[axis] > 1)
+    if (dims[0] > 1 && dims[1] > 1)
     {
-      if (used == 2)
-      {
-        *error = "the texture image is 3D (" + std::to_string(dims[0]) + " x " +
-          std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + "); a 2D image is needed";
-        return std::nullopt;
-      }
-      size[used++] = dims[axis];
+      *error = "the texture image is 3D (" + std::to_string(dims[0]) + " x " +
+        std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + "); a 2D image is needed";
+      return std::nullopt;
     }
+    size[0] = dims[1] > 1 ? dims[1] : dims[0];
+    size[1] = dims[2];
   }
   const int channels = scalars->GetNumberOfComponents();
   if (channels < 1 || channels > 4)

@@ -28,7 +28,8 @@ enum class TextureColorSpace
 bool IsSRGBEncoded(vtkImageData* image, TextureColorSpace space);
 
 /// The texture held by the image's point scalars: any scalar type, 1 to 4 components, a 2D extent
-/// (one axis of size 1; the other two become width and height, the first one varying fastest).
+/// (z of size 1: x and y are width and height, so a 1 x N image is a column; else x or y of size
+/// 1: the other one and z are), the first one varying fastest.
 /// unsigned char and unsigned short are normalised to [0, 1]; every other type is used as given.
 /// sRGB-encoded colour channels (alpha excluded) are decoded to linear light. Returns nothing and
 /// a sentence in *error for an image that cannot be a texture (no scalars, no texels, a 3D extent,

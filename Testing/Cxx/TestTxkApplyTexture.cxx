@@ -150,6 +150,59 @@ TEST(TxkApplyTexture, PointSamplingGivesTheTexelUnderUV)
   EXPECT_NE(apply->GetOutput()->GetPointData()->GetTCoords(), nullptr);
 }
 
+// A 1 x N image is a column: v walks along it (it was taken for an N x 1 row). Images in the
+// xz and yz planes have z as their v axis.
+TEST(TxkApplyTexture, ImagesOneTexelWideOrInOtherPlanesKeepTheirAxes)
+{
+  const int n = 5;
+  auto level = [](int i) { return 10 + 50 * i; };
+  struct Case
+  {
+    int Dims[3];
+    bool AlongV;
+  };
+  const Case cases[] = { { { 1, n, 1 }, true }, { { n, 1, 1 }, false }, { { 1, 1, n }, true },
+    { { n, 1, 1 }, false }, { { 1, n, 1 }, true } };
+  for (const Case& c : cases)
+  {
+    auto texture = ByteImage(c.Dims[0] * c.Dims[1] * c.Dims[2], 1, 1,
+      [&level](int x, int, int) { return level(x); });
+    texture->SetDimensions(c.Dims[0], c.Dims[1], c.Dims[2]);
+    std::vector<std::pair<double, double>> uvs;
+    for (int i = 0; i < n; ++i)
+    {
+      const double along = (i + 0.5) / n;
+      uvs.emplace_back(c.AlongV ? 0.5 : along, c.AlongV ? along : 0.5);
+    }
+    vtkNew<vtkTxkApplyTexture> apply;
+    apply->SetInputData(PointsWithUV(uvs));
+    apply->SetTextureData(texture);
+    apply->SetFilterMethod(vtkTxkApplyTexture::POINT);
+    apply->SetTextureColorSpace(vtkTxkApplyTexture::LINEAR);
+    apply->Update();
+    vtkDataArray* colors = Result(apply->GetOutput());
+    ASSERT_NE(colors, nullptr);
+    for (int i = 0; i < n; ++i)
+    {
+      EXPECT_NEAR(colors->GetComponent(i, 0), level(i) / 255.0, 1e-6)
+        << c.Dims[0] << " x " << c.Dims[1] << " x " << c.Dims[2] << ", texel " << i;
+    }
+  }
+  // A 3 x 2 image in the yz plane: y is u, z is v.
+  auto yz = ByteImage(6, 1, 1, [](int x, int, int) { return 20 * x; });
+  yz->SetDimensions(1, 3, 2);
+  vtkNew<vtkTxkApplyTexture> apply;
+  apply->SetInputData(PointsWithUV({ { 0.9, 0.25 }, { 0.1, 0.75 } }));
+  apply->SetTextureData(yz);
+  apply->SetFilterMethod(vtkTxkApplyTexture::POINT);
+  apply->SetTextureColorSpace(vtkTxkApplyTexture::LINEAR);
+  apply->Update();
+  vtkDataArray* colors = Result(apply->GetOutput());
+  ASSERT_NE(colors, nullptr);
+  EXPECT_NEAR(colors->GetComponent(0, 0), 20 * 2 / 255.0, 1e-6); // y 2, z 0: point 2
+  EXPECT_NEAR(colors->GetComponent(1, 0), 20 * 3 / 255.0, 1e-6); // y 0, z 1: point 3
+}
+
 TEST(TxkApplyTexture, BilinearIsTheLerpOfTheFourSurroundingTexels)
 {
   auto texture = ByteImage(4, 2, 3, Texel4x2);
