@@ -100,24 +100,55 @@ glm::dvec3 AnyPerpendicular(const glm::dvec3& n)
   return glm::normalize(glm::cross(n, axis));
 }
 
+// The vector scaled by a power of two (exact) that brings its largest component into [1, 2) (a
+// zero vector stays one): its length neither overflows nor vanishes.
+glm::dvec3 ScaledToAboutOne(const glm::dvec3& v)
+{
+  const double largest = std::max({ std::abs(v.x), std::abs(v.y), std::abs(v.z) });
+  const int exponent = largest > 0.0 ? std::ilogb(largest) : 0;
+  return { std::ldexp(v.x, -exponent), std::ldexp(v.y, -exponent), std::ldexp(v.z, -exponent) };
+}
+
 // The Jacobian J (rows: grad u, grad v) applied to two orthogonal tangent vectors of length spacing.
 // The first tangent follows grad u projected into the tangent plane, so the result does not depend
-// on an arbitrary choice of axes.
-txk::Footprint FootprintFromJacobian(const double j[6], const double* normal, double spacing)
+// on an arbitrary choice of axes. Bad entries follow the kernel's rules for derivatives
+// (txk/Footprint.h): a NaN counts as 0, an infinite one makes the footprint infinite (the coarsest
+// level). J is scaled to about 1 first, and the footprint back: the length of a gradient of 1e200
+// would overflow, and read as no footprint (the finest level).
+txk::Footprint FootprintFromJacobian(const double jacobian[6], const double* normal, double spacing)
 {
-  const glm::dvec3 gu(j[0], j[1], j[2]), gv(j[3], j[4], j[5]);
   txk::Footprint footprint;
+  double j[6];
+  for (int i = 0; i < 6; ++i)
+  {
+    if (std::isinf(jacobian[i]))
+    {
+      const double inf = std::numeric_limits<double>::infinity();
+      footprint.dUVdx = { inf, 0.0 };
+      footprint.dUVdy = { 0.0, inf };
+      return footprint;
+    }
+    j[i] = std::isnan(jacobian[i]) ? 0.0 : jacobian[i];
+  }
+  const double largest = std::max({ std::abs(j[0]), std::abs(j[1]), std::abs(j[2]), std::abs(j[3]),
+    std::abs(j[4]), std::abs(j[5]) });
+  if (!(largest > 0.0))
+  {
+    return footprint; // no variation: level 0
+  }
+  const int exponent = std::ilogb(largest);
+  auto row = [&j, exponent](int first) {
+    return glm::dvec3(std::ldexp(j[first], -exponent), std::ldexp(j[first + 1], -exponent),
+      std::ldexp(j[first + 2], -exponent));
+  };
+  const glm::dvec3 gu = row(0), gv = row(3);
   const double scale = std::max(glm::length(gu), glm::length(gv));
-  if (!(scale > 0.0) || !std::isfinite(scale))
-  {
-    return footprint; // no variation (or no finite one): level 0
-  }
   glm::dvec3 n(0.0);
-  if (normal)
+  if (normal && std::isfinite(normal[0]) && std::isfinite(normal[1]) && std::isfinite(normal[2]))
   {
-    n = glm::dvec3(normal[0], normal[1], normal[2]);
+    n = ScaledToAboutOne(glm::dvec3(normal[0], normal[1], normal[2]));
   }
-  if (!(glm::length(n) > 0.0) || !std::isfinite(glm::length(n)))
+  if (!(glm::length(n) > 0.0))
   {
     n = glm::cross(gu / scale, gv / scale);
   }
@@ -139,8 +170,10 @@ txk::Footprint FootprintFromJacobian(const double j[6], const double* normal, do
     n = AnyPerpendicular(t1);
   }
   t2 = glm::cross(n, t1);
-  footprint.dUVdx = spacing * glm::dvec2(glm::dot(gu, t1), glm::dot(gv, t1));
-  footprint.dUVdy = spacing * glm::dvec2(glm::dot(gu, t2), glm::dot(gv, t2));
+  // Back to J's scale: beyond the largest double, the footprint is infinite (the coarsest level).
+  auto scaled = [spacing, exponent](double value) { return std::ldexp(spacing * value, exponent); };
+  footprint.dUVdx = { scaled(glm::dot(gu, t1)), scaled(glm::dot(gv, t1)) };
+  footprint.dUVdy = { scaled(glm::dot(gu, t2)), scaled(glm::dot(gv, t2)) };
   return footprint;
 }
 

@@ -24,7 +24,9 @@
  * - FOOTPRINT_JACOBIAN: the mapping's 6-component point array "TCoordsJacobian" (du/dx du/dy du/dz
  *   dv/dx dv/dy dv/dz, written by the Texkit mappings with ComputeJacobian on) applied to two
  *   orthogonal tangent vectors of length SampleSpacing (world units per sample); the tangent plane
- *   is ⟂ to the point normals when there are some, else the one spanned by the gradients of u and v;
+ *   is ⟂ to the point normals when there are some, else the one spanned by the gradients of u and v
+ *   (any magnitude; as for derivative arrays, NaN entries count as 0 and infinite ones give the
+ *   coarsest level);
  * - FOOTPRINT_MESH: the uv extent of each point's 1-ring (the points of its cells), divided by the
  *   ring's world size (twice the mean distance to its neighbours) and multiplied by SampleSpacing
  *   (SampleSpacing <= 0: the mean neighbour distance, one sample per vertex). When the request

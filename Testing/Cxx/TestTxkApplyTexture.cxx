@@ -11,6 +11,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -608,6 +609,88 @@ TEST(TxkApplyTexture, JacobianFootprintScalesWithTheSampleSpacing)
       EXPECT_NEAR(colors->GetComponent(id, 0), spacing < 0.1 ? level0 : 0.5, 1e-5)
         << "spacing " << spacing << " point " << id;
     }
+  }
+}
+
+// Jacobians far from 1 (their squares overflow or vanish) give the footprint they give at 1 with
+// the spacing scaled back, infinite ones the coarsest level, NaN entries count as 0 (the
+// kernel's rules for derivatives, txk/Footprint.h). A gradient of 1e200 read as none: level 0.
+TEST(TxkApplyTexture, JacobiansOfAnyMagnitudeGiveTheirFootprint)
+{
+  auto texture = ByteImage(32, 32, 1, [](int x, int y, int) { return (x * 37 + y * 91) % 256; });
+  auto mesh = PointsWithUV({ { 0.3, 0.7 }, { 0.55, 0.15 }, { 0.9, 0.42 } });
+  double skew[6] = { 0.8, 0.3, 0.1, -0.2, 1.5, 0.4 };
+  // The filtered values for a Jacobian of `skew` times `scale` at a spacing (du/dz NaN with
+  // nanEntry).
+  auto sample = [&](double scale, double spacing, int method, bool nanEntry = false) {
+    auto input = vtkSmartPointer<vtkPolyData>::New();
+    input->DeepCopy(mesh);
+    vtkNew<vtkDoubleArray> jacobian;
+    jacobian->SetName("TCoordsJacobian");
+    jacobian->SetNumberOfComponents(6);
+    jacobian->SetNumberOfTuples(input->GetNumberOfPoints());
+    for (vtkIdType id = 0; id < input->GetNumberOfPoints(); ++id)
+    {
+      for (int k = 0; k < 6; ++k)
+      {
+        jacobian->SetComponent(id, k, skew[k] * scale);
+      }
+      if (nanEntry)
+      {
+        jacobian->SetComponent(id, 2, std::nan(""));
+      }
+    }
+    input->GetPointData()->AddArray(jacobian);
+    vtkNew<vtkTxkApplyTexture> apply;
+    apply->SetInputData(input);
+    apply->SetTextureData(texture);
+    apply->SetFilterMethod(method);
+    apply->SetTextureColorSpace(vtkTxkApplyTexture::DATA);
+    apply->SetFootprintSource(vtkTxkApplyTexture::FOOTPRINT_JACOBIAN);
+    apply->SetSampleSpacing(spacing);
+    apply->Update();
+    std::vector<double> values;
+    if (vtkDataArray* colors = Result(apply->GetOutput()))
+    {
+      for (vtkIdType id = 0; id < colors->GetNumberOfTuples(); ++id)
+      {
+        values.push_back(colors->GetComponent(id, 0));
+      }
+    }
+    return values;
+  };
+  double mean = 0.0;
+  for (vtkIdType t = 0; t < 32 * 32; ++t)
+  {
+    mean += texture->GetPointData()->GetScalars()->GetComponent(t, 0) / 255.0 / (32 * 32);
+  }
+  for (const int method : { vtkTxkApplyTexture::TRILINEAR, vtkTxkApplyTexture::EWA })
+  {
+    const std::vector<double> reference = sample(1.0, 0.05, method);
+    ASSERT_EQ(reference.size(), 3u);
+    // Powers of two scale exactly: the same footprint, the same bits.
+    for (const int e : { -1000, -600, 600, 1000 })
+    {
+      EXPECT_EQ(sample(std::ldexp(1.0, e), std::ldexp(0.05, -e), method), reference)
+        << "method " << method << ", J times 2^" << e;
+    }
+    const std::vector<double> finest = sample(0.0, 0.05, method);
+    EXPECT_EQ(sample(1e-300, 0.05, method), finest) << "method " << method;
+    for (const double scale : { 1e200, 1e300, std::numeric_limits<double>::infinity() })
+    {
+      const std::vector<double> values = sample(scale, 0.05, method);
+      ASSERT_EQ(values.size(), 3u);
+      for (const double value : values)
+      {
+        EXPECT_NEAR(value, mean, 1e-4) << "method " << method << ", J times " << scale;
+      }
+    }
+    // A NaN entry counts as 0: J with du/dz = 0.
+    const std::vector<double> withNaN = sample(1.0, 0.05, method, true);
+    const double saved = skew[2];
+    skew[2] = 0.0;
+    EXPECT_EQ(withNaN, sample(1.0, 0.05, method)) << "method " << method;
+    skew[2] = saved;
   }
 }
 
