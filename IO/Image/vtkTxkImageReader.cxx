@@ -83,6 +83,30 @@ bool IsSRGBSpace(const std::string& colorSpace, int vtkType)
   return name.find("srgb") != std::string::npos;
 }
 
+// OpenImageIO's message, cut to its first lines: a damaged file may give one line per row (70,000
+// "failed reading line" lines for a truncated 70000 x 70000 TIFF), which no one can read.
+std::string ShortMessage(const std::string& message)
+{
+  constexpr int keptLines = 3;
+  std::size_t rest = 0; // where the lines after the kept ones start
+  for (int line = 0; line < keptLines; ++line)
+  {
+    const std::size_t end = message.find('\n', rest);
+    if (end == std::string::npos)
+    {
+      return message;
+    }
+    rest = end + 1;
+  }
+  if (rest >= message.size())
+  {
+    return message;
+  }
+  const auto more = std::count(message.begin() + static_cast<std::ptrdiff_t>(rest), message.end(), '\n') +
+    (message.back() == '\n' ? 0 : 1);
+  return message.substr(0, rest) + "(and " + std::to_string(more) + " more lines)";
+}
+
 // Opens the file keeping the stored pixel values: OpenImageIO would otherwise premultiply the colour
 // of files with unassociated alpha (PNG, TIFF) by their alpha.
 std::unique_ptr<OIIO::ImageInput> OpenImage(const char* path)
@@ -224,7 +248,7 @@ int vtkTxkImageReader::RequestInformation(
     in = OpenImage(this->FileName);
     if (!in)
     {
-      vtkErrorMacro("Cannot read '" << this->FileName << "' as an image: " << OIIO::geterror());
+      vtkErrorMacro("Cannot read '" << this->FileName << "' as an image: " << ShortMessage(OIIO::geterror()));
       this->SetErrorCode(vtkErrorCode::UnrecognizedFileTypeError);
       return 1;
     }
@@ -368,7 +392,7 @@ int vtkTxkImageReader::RequestData(
   if (!ok)
   {
     vtkErrorMacro("Reading the pixels of '" << this->FileName << "' failed (the file may be truncated or "
-                                            << "corrupt): " << why);
+                                            << "corrupt): " << ShortMessage(why));
     this->SetErrorCode(vtkErrorCode::PrematureEndOfFileError);
     output->Initialize();
     return 1;

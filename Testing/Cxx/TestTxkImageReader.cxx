@@ -254,6 +254,61 @@ TEST(ReaderBadInput, TruncatedPNG)
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
 }
 
+// A grey 8-bit TIFF header claiming width x height pixels in one strip, followed by only 16
+// bytes of pixels.
+std::string TruncatedTIFF(std::uint32_t width, std::uint32_t height)
+{
+  std::string bytes = std::string("II*\0", 4);
+  auto put = [&bytes](std::uint32_t value, int size) {
+    for (int k = 0; k < size; ++k)
+    {
+      bytes.push_back(static_cast<char>((value >> (8 * k)) & 0xFF));
+    }
+  };
+  // tag, type (3 short, 4 long), value; sorted by tag.
+  const std::uint32_t entries[][3] = { { 256, 4, width }, { 257, 4, height }, { 258, 3, 8 },
+    { 259, 3, 1 }, { 262, 3, 1 }, { 273, 4, 0 }, { 277, 3, 1 }, { 278, 4, height },
+    { 279, 4, 16 }, { 284, 3, 1 } };
+  const auto count = static_cast<std::uint32_t>(std::size(entries));
+  put(8, 4); // the directory's offset
+  put(count, 2);
+  for (const auto& entry : entries)
+  {
+    put(entry[0], 2);
+    put(entry[1], 2);
+    put(1, 4);
+    // The strip's offset: right after the directory (its 2-byte count, 12 bytes per entry and
+    // the 4-byte next-directory offset).
+    const std::uint32_t value = entry[0] == 273 ? 8 + 2 + 12 * count + 4 : entry[2];
+    put(value, entry[1] == 3 ? 2 : 4);
+    if (entry[1] == 3)
+    {
+      put(0, 2);
+    }
+  }
+  put(0, 4);
+  bytes.append(16, '\x40');
+  return bytes;
+}
+
+// OpenImageIO reports a truncated TIFF row by row: the error keeps the first lines and counts the
+// others (a truncated 70000 x 70000 file made a message of 70,000 lines).
+TEST(ReaderBadInput, TruncatedTIFFGivesAShortMessage)
+{
+  WriteBytes(TempPath("truncated.tif"), TruncatedTIFF(64, 3000));
+  TxkMessageCatcher catcher;
+  vtkNew<vtkTxkImageReader> reader;
+  reader->SetFileName(TempPath("truncated.tif").c_str());
+  reader->Update();
+  ASSERT_EQ(catcher.Errors().size(), 1u) << catcher.AllErrors();
+  const std::string& message = catcher.Errors()[0];
+  EXPECT_NE(message.find("truncated"), std::string::npos) << message;
+  EXPECT_LT(std::count(message.begin(), message.end(), '\n'), 8) << message;
+  EXPECT_NE(message.find("more lines)"), std::string::npos) << message;
+  EXPECT_EQ(reader->GetErrorCode(), vtkErrorCode::PrematureEndOfFileError);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+}
+
 // A PNG whose header claims a 0 x 0 image.
 TEST(ReaderBadInput, ZeroSizePNG)
 {
