@@ -53,7 +53,8 @@ if (VTK_DIR STREQUAL TEXKIT_PARAVIEW_VTK_DIR)
 endif ()
 
 set(TEXKIT_VTK_COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc CommonSystem CommonTransforms
+  CommonComputationalGeometry CommonCore CommonDataModel CommonExecutionModel CommonMath CommonMisc
+  CommonSystem CommonTransforms
   FiltersCore FiltersExtraction FiltersGeneral FiltersGeometry FiltersHybrid FiltersModeling
   FiltersParallel FiltersSources
   IOCore IOGeometry IOImage IOLegacy IOPLY IOXML

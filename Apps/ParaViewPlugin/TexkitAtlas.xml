@@ -88,17 +88,18 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle" number_of_elements="1" default_values="60">
         <DoubleRangeDomain name="range" min="0" max="180"/>
-        <Documentation>Dihedral angle (degrees) above which an edge is a feature edge.</Documentation>
+        <Documentation>Dihedral angle (degrees) above which an edge is a feature edge (0: every edge
+          that is not flat).</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="RespectFeatureEdges" value="1"/>
         </Hints>
       </DoubleVectorProperty>
       <StringVectorProperty name="MaterialArrayName" command="SetMaterialArrayName" number_of_elements="1" default_values="">
-        <Documentation>An integer cell array (e.g. material ids) whose changes are chart boundaries;
-          empty: none.</Documentation>
+        <Documentation>A one-component cell array (e.g. material ids, of any type, compared
+          exactly) whose changes are chart boundaries; empty: none.</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1" default_values="1024">
-        <IntRangeDomain name="range" min="8" max="16384"/>
+        <IntRangeDomain name="range" min="8" max="65536"/>
         <Documentation>Texels along each side of the square texture the atlas is packed for.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaxPackingGrid" command="SetMaxPackingGrid" number_of_elements="1" default_values="1024">

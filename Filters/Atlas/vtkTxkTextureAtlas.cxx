@@ -28,14 +28,18 @@
 #include "vtkSmartPointer.h"
 #include "vtkTypeInt64Array.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVariant.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <sstream>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 vtkStandardNewMacro(vtkTxkTextureAtlas);
@@ -217,6 +221,35 @@ void KeepOwnCells(vtkPolyData* output, int rank)
   output->GetCellData()->RemoveArray(OwnerArrayName);
 }
 
+// One group per distinct value of a one-component cell array, numbered in order of first
+// appearance: values compared exactly, in their own type (a cast to int made 0.2 and 0.7 one
+// material, and 2^32 and 2^33), every NaN one value and -0 the same as 0.
+std::vector<int> MaterialGroups(vtkDataArray* material)
+{
+  const bool floating =
+    material->GetDataType() == VTK_FLOAT || material->GetDataType() == VTK_DOUBLE;
+  std::unordered_map<std::uint64_t, int> groupOf;
+  std::vector<int> groups(static_cast<std::size_t>(material->GetNumberOfTuples()));
+  for (vtkIdType t = 0; t < material->GetNumberOfTuples(); ++t)
+  {
+    std::uint64_t key = 0;
+    if (floating)
+    {
+      double value = material->GetTuple1(t);
+      value = std::isnan(value) ? std::numeric_limits<double>::quiet_NaN() : value + 0.0;
+      std::memcpy(&key, &value, sizeof key);
+    }
+    else
+    {
+      // Integers of up to 64 bits, exactly (a double holds 53): unsigned 64-bit wraps, one to
+      // one, for the signed types.
+      key = material->GetVariantValue(t).ToTypeUInt64();
+    }
+    groups[t] = groupOf.emplace(key, static_cast<int>(groupOf.size())).first->second;
+  }
+  return groups;
+}
+
 } // namespace
 
 vtkTxkTextureAtlas::vtkTxkTextureAtlas() = default;
@@ -372,16 +405,12 @@ int vtkTxkTextureAtlas::RequestData(
       }
       return 1;
     }
-    groups.resize(static_cast<std::size_t>(mesh.NumberOfTriangles));
-    for (vtkIdType t = 0; t < mesh.NumberOfTriangles; ++t)
-    {
-      groups[t] = static_cast<int>(material->GetTuple1(t));
-    }
+    groups = MaterialGroups(material);
     mesh.TriangleGroup = groups.data();
   }
   txk::AtlasOptions options;
   options.MaxNormalDeviationDegrees = this->MaxNormalDeviation;
-  options.FeatureAngleDegrees = this->RespectFeatureEdges ? this->FeatureAngle : 0.0;
+  options.FeatureAngleDegrees = this->RespectFeatureEdges ? this->FeatureAngle : -1.0;
   options.MaxChartArea = this->MaxChartArea;
   options.MaxCharts = this->MaxCharts;
   options.MaxChartTriangles = this->MaxChartTriangles;
@@ -448,14 +477,16 @@ int vtkTxkTextureAtlas::RequestData(
     output->GetPointData()->RemoveArray("TCoords");
   }
   vtkTxk::ExtendAttributes(output->GetPointData(), 0, sources);
-  vtkNew<vtkFloatArray> tcoords;
+  // Doubles, the kernel's own uv: rounded to float, needles of a 1e-8 aspect collapse or flip
+  // (the torus's seam, regr01.obj), which the kernel's checks in double did not see.
+  vtkNew<vtkDoubleArray> tcoords;
   tcoords->SetName("TCoords");
   tcoords->SetNumberOfComponents(2);
   tcoords->SetNumberOfTuples(numVertices);
-  for (vtkIdType k = 0; k < 2 * numVertices; ++k)
-  {
-    tcoords->SetValue(k, static_cast<float>(result.UV[k]));
-  }
+  std::copy(result.UV.begin(), result.UV.begin() + 2 * numVertices, tcoords->GetPointer(0));
+  // The input's texture coordinates under another name stay, as an ordinary array: SetTCoords
+  // would replace the array that holds the role.
+  output->GetPointData()->SetActiveAttribute(-1, vtkDataSetAttributes::TCOORDS);
   output->GetPointData()->SetTCoords(tcoords);
 
   // Cells: the kept triangles in input order, with their cell data.

@@ -38,19 +38,21 @@
  * charting, so meshes whose readers split the points where normals or texture coordinates
  * change (OBJ, PLY) and triangle soups are charted as surfaces (each input point still keeps a
  * vertex of its own, with its arrays, at the shared uv: "AtlasMergedPoints" counts them);
- * degenerate triangles (no area, a repeated point), triangles with a NaN or infinite point and
- * repeated triangles are dropped; unreferenced points are not passed; an edge shared by three or
- * more triangles, or by two with opposite orientations, is cut (charts never cross it), and a
- * vertex where charts or fans meet gets one copy per chart, so non-manifold edges and vertices
- * are split. Vertices and lines are not passed. Several connected components are fine. An input
- * without any triangle with an area gives one error and an empty output. When the charts'
- * gutters alone take over a quarter of the texture (many small charts, as a noisy scan's
- * isosurface gives), or the charts cover under a tenth of it (a resolution too low for the
- * chart count), a warning says so: the chart count then caps the utilization.
+ * degenerate triangles (no area, a repeated point) and repeated triangles are dropped;
+ * unreferenced points are not passed; an edge shared by three or more triangles, or by two with
+ * opposite orientations, is cut (charts never cross it), and a vertex where charts or fans meet
+ * gets one copy per chart, so non-manifold edges and vertices are split. Vertices and lines are
+ * not passed. Several connected components are fine. An input without any triangle with an
+ * area, or with a NaN or infinite point (used by a cell or not), gives one error and an empty
+ * output. When the charts' gutters alone take over a quarter of the texture (many small charts,
+ * as a noisy scan's isosurface gives), or the charts cover under a tenth of it (a resolution too
+ * low for the chart count), a warning says so: the chart count then caps the utilization.
  *
  * Output: the kept triangles (input order, their cell data copied), with seams split: a point on
  * a chart boundary has one copy per chart, each copy carrying every point array of the input.
- * Point array "TCoords" (2 floats, the active texture coordinates); cell arrays "ChartId"
+ * Point array "TCoords" (2 doubles, the active texture coordinates: rounded to float, the uv of
+ * needle triangles can flip; an input array of that name is replaced, the input's active texture
+ * coordinates under another name stay as an ordinary array); cell arrays "ChartId"
  * (int), "L2Stretch", "LinfStretch" (Sander et al.'s stretch, normalized so that a uniform
  * scale of the atlas is 1), "ConformalDistortion" (ratio of the singular values, 1 = angles
  * kept) and "AreaDistortion" (max(r, 1/r) of the normalized area ratio, 1 = areas kept); field
@@ -162,7 +164,7 @@ public:
 
   ///@{
   /// Whether sharp edges (dihedral angle above FeatureAngle degrees, default 60) are chart
-  /// boundaries (off).
+  /// boundaries (off). At 0 every edge that is not flat is (within rounding: 1e-4 degrees).
   vtkSetMacro(RespectFeatureEdges, bool);
   vtkGetMacro(RespectFeatureEdges, bool);
   vtkBooleanMacro(RespectFeatureEdges, bool);
@@ -171,7 +173,8 @@ public:
   ///@}
 
   ///@{
-  /// An integer cell array (e.g. material ids) whose changes are chart boundaries (none).
+  /// A one-component cell array (e.g. material ids) whose changes are chart boundaries (none):
+  /// values of any type, compared exactly (every NaN one value).
   vtkSetStringMacro(MaterialArrayName);
   vtkGetStringMacro(MaterialArrayName);
   ///@}

@@ -55,7 +55,8 @@ texkit_add_vtk_gtest(TestTxkProbeVolumeTexture
 texkit_add_vtk_gtest(TestTxkProcedural
   Texkit::FiltersProcedural VTK::CommonCore VTK::CommonDataModel VTK::CommonMath VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkTextureAtlas
-  Texkit::FiltersAtlas VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources)
+  Texkit::FiltersAtlas VTK::CommonComputationalGeometry VTK::CommonCore VTK::CommonDataModel
+  VTK::FiltersSources)
 texkit_add_vtk_gtest(TestTxkImageSolidTexture
   Texkit::FiltersVolume Texkit::FiltersProcedural Texkit::FiltersCarving Texkit::IOOpenVDB
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::ImagingCore)

@@ -12,7 +12,10 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIntArray.h"
+#include "vtkParametricFunctionSource.h"
+#include "vtkParametricTorus.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
@@ -22,6 +25,9 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkSphereSource.h"
+#include "vtkTypeInt64Array.h"
+#include "vtkTypeUInt64Array.h"
+#include "vtkVariant.h"
 
 #include <gtest/gtest.h>
 
@@ -825,6 +831,135 @@ TEST(TxkTextureAtlas, MaterialBoundariesAndFeatureEdgesSplitCharts)
   sharp->Update();
   EXPECT_GT(sharp->GetNumberOfCharts(), loose);
   EXPECT_EQ(sharp->GetNumberOfFlippedTriangles(), 0);
+}
+
+// Material values of every type are compared exactly: cast to int, 0.2 and 0.7 were one
+// material, and so were 2^32 and 2^33 (and 1e10 and 2e10, out of int's range).
+TEST(TxkTextureAtlas, MaterialValuesOfAnyTypeAreComparedExactly)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(4, 4);
+  plane->Update();
+  const std::array<double, 2> floats{ 0.2, 0.7 }, doubles{ 1e10, 2e10 }, signs{ -0.0, 0.0 };
+  const std::array<long long, 2> wide{ 1LL << 32, 1LL << 33 }, negative{ -1, 1 };
+  const std::array<unsigned long long, 2> huge{ ~0ULL, ~0ULL - 1 };
+  auto charts = [&](vtkDataArray* material, auto values) {
+    vtkNew<vtkPolyData> mesh;
+    mesh->DeepCopy(plane->GetOutput());
+    material->SetName("Material");
+    material->SetNumberOfTuples(mesh->GetNumberOfCells());
+    for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+    {
+      material->SetVariantValue(c, vtkVariant(values[c < 8 ? 0 : 1]));
+    }
+    mesh->GetCellData()->AddArray(material);
+    vtkNew<vtkTxkTextureAtlas> atlas;
+    atlas->SetInputData(mesh);
+    atlas->SetMaterialArrayName("Material");
+    atlas->Update();
+    // No chart holds two materials.
+    vtkPolyData* out = atlas->GetOutput();
+    vtkDataArray* chart = out->GetCellData()->GetArray("ChartId");
+    vtkDataArray* kept = out->GetCellData()->GetArray("Material");
+    EXPECT_TRUE(chart && kept);
+    const bool floating = material->GetDataType() == VTK_FLOAT || material->GetDataType() == VTK_DOUBLE;
+    std::map<int, std::set<std::string>> materials;
+    for (vtkIdType c = 0; chart && kept && c < out->GetNumberOfCells(); ++c)
+    {
+      // Floating values as numbers (-0 is 0), integers as their digits (exact to 64 bits).
+      materials[static_cast<int>(chart->GetTuple1(c))].insert(floating
+          ? std::to_string(kept->GetTuple1(c) + 0.0)
+          : kept->GetVariantValue(c).ToString());
+    }
+    for (const auto& entry : materials)
+    {
+      EXPECT_EQ(entry.second.size(), 1u) << material->GetClassName() << ", chart " << entry.first;
+    }
+    return atlas->GetNumberOfCharts();
+  };
+  EXPECT_EQ(charts(vtkSmartPointer<vtkFloatArray>::New(), floats), 2);
+  EXPECT_EQ(charts(vtkSmartPointer<vtkDoubleArray>::New(), doubles), 2);
+  EXPECT_EQ(charts(vtkSmartPointer<vtkTypeInt64Array>::New(), wide), 2);
+  EXPECT_EQ(charts(vtkSmartPointer<vtkTypeInt64Array>::New(), negative), 2);
+  EXPECT_EQ(charts(vtkSmartPointer<vtkTypeUInt64Array>::New(), huge), 2);
+  // -0 and 0 are one value.
+  EXPECT_EQ(charts(vtkSmartPointer<vtkDoubleArray>::New(), signs), 1);
+}
+
+// FeatureAngle 0 makes every edge that is not flat a feature (0 read as "no feature edges" in the
+// kernel: the sphere got the charts it gets with feature edges off); flat edges stay inside.
+TEST(TxkTextureAtlas, FeatureAngleZeroCutsEveryCreaseButNotFlatEdges)
+{
+  auto sphere = Sphere(12, 8);
+  auto charts = [](vtkPolyData* mesh, bool respect, double angle) {
+    vtkNew<vtkTxkTextureAtlas> atlas;
+    atlas->SetInputData(mesh);
+    atlas->SetRespectFeatureEdges(respect);
+    atlas->SetFeatureAngle(angle);
+    atlas->Update();
+    EXPECT_EQ(atlas->GetNumberOfFlippedTriangles(), 0);
+    return atlas->GetNumberOfCharts();
+  };
+  const int off = charts(sphere, false, 0.0);
+  const int tiny = charts(sphere, true, 0.001);
+  EXPECT_GT(tiny, off);
+  EXPECT_EQ(charts(sphere, true, 0.0), tiny);
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(6, 6);
+  plane->SetNormal(0.3, -0.5, 0.8); // normals that differ by rounding
+  plane->Update();
+  EXPECT_EQ(charts(plane->GetOutput(), true, 0.0), 1);
+}
+
+// The input's texture coordinates under another name stay (as an ordinary array: SetTCoords
+// replaced the array in that role, so vtkPlaneSource's "TextureCoordinates" were lost), and the
+// new TCoords are doubles whose triangles all have area: rounded to float, needles of a torus's
+// seam lost theirs.
+TEST(TxkTextureAtlas, InputTextureCoordinatesStayAndTheNewOnesHaveArea)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(3, 3);
+  plane->Update();
+  ASSERT_NE(plane->GetOutput()->GetPointData()->GetTCoords(), nullptr);
+  const std::string inputName = plane->GetOutput()->GetPointData()->GetTCoords()->GetName();
+  vtkNew<vtkTxkTextureAtlas> atlas;
+  atlas->SetInputConnection(plane->GetOutputPort());
+  atlas->Update();
+  vtkPointData* points = atlas->GetOutput()->GetPointData();
+  ASSERT_NE(points->GetTCoords(), nullptr);
+  EXPECT_STREQ(points->GetTCoords()->GetName(), "TCoords");
+  EXPECT_EQ(points->GetTCoords()->GetDataType(), VTK_DOUBLE);
+  vtkDataArray* kept = points->GetArray(inputName.c_str());
+  ASSERT_NE(kept, nullptr) << inputName;
+  EXPECT_EQ(kept->GetNumberOfTuples(), atlas->GetOutput()->GetNumberOfPoints());
+
+  vtkNew<vtkParametricTorus> torus;
+  vtkNew<vtkParametricFunctionSource> surface;
+  surface->SetParametricFunction(torus);
+  surface->Update();
+  vtkNew<vtkTxkTextureAtlas> torusAtlas;
+  torusAtlas->SetInputConnection(surface->GetOutputPort());
+  torusAtlas->Update();
+  vtkPolyData* out = torusAtlas->GetOutput();
+  ASSERT_GT(out->GetNumberOfCells(), 0);
+  EXPECT_EQ(torusAtlas->GetNumberOfFlippedTriangles(), 0);
+  vtkDataArray* uv = out->GetPointData()->GetTCoords();
+  ASSERT_NE(uv, nullptr);
+  vtkIdType withoutArea = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    out->GetPolys()->GetCellAtId(c, n, ids);
+    ASSERT_EQ(n, 3);
+    double a[3], b[3], p[3];
+    uv->GetTuple(ids[0], a);
+    uv->GetTuple(ids[1], b);
+    uv->GetTuple(ids[2], p);
+    const double area = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+    withoutArea += area > 0.0 ? 0 : 1;
+  }
+  EXPECT_EQ(withoutArea, 0);
 }
 
 TEST(TxkTextureAtlas, MaxChartTrianglesAndAreaBoundEveryChart)

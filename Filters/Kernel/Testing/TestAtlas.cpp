@@ -2746,7 +2746,7 @@ RandomCase MakeRandomCase(unsigned seed)
   options.MaxChartArea = pick(5) == 0 ? uniform(0.001, 0.5) : 0.0;
   options.RigidIterations = pick(4) == 0 ? 1 + pick(5) : 0;
   options.MaxNormalDeviationDegrees = pick(4) == 0 ? uniform(1, 179) : 55.0;
-  options.FeatureAngleDegrees = pick(4) == 0 ? uniform(1, 120) : 0.0;
+  options.FeatureAngleDegrees = pick(4) == 0 ? uniform(1, 120) : -1.0;
   options.MergeCoincidentPoints = pick(4) != 0;
   options.MergeSmallCharts = pick(5) != 0;
   options.MergeFlattenedCharts = pick(5) != 0;

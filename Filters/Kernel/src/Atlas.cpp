@@ -279,8 +279,10 @@ void FindNeighbours(const AtlasMesh& mesh, const AtlasOptions& options, CleanMes
     features.emplace_back(std::min(a, b), std::max(a, b));
   }
   std::sort(features.begin(), features.end());
-  const double cosFeature = options.FeatureAngleDegrees > 0.0
-    ? std::cos(options.FeatureAngleDegrees * 3.14159265358979323846 / 180.0)
+  // Normals of flat neighbours differ by rounding: their dot stays above 1 - 1e-12 (angles under
+  // about 1e-4 degrees are not features).
+  const double cosFeature = options.FeatureAngleDegrees >= 0.0
+    ? std::min(std::cos(options.FeatureAngleDegrees * 3.14159265358979323846 / 180.0), 1.0 - 1e-12)
     : -2.0;
   clean.Neighbour.assign(static_cast<std::size_t>(3 * n), -1);
   for (std::size_t first = 0; first < edges.size();)

@@ -175,7 +175,9 @@ struct AtlasOptions
   // points of a chart keep their own vertices, with their own arrays, and share the uv.
   bool MergeCoincidentPoints = true;
   double MaxNormalDeviationDegrees = 55.0; // in (0, 180)
-  double FeatureAngleDegrees = 0.0;        // > 0: edges with a larger dihedral angle are cuts
+  // >= 0: edges with a larger dihedral angle are cuts (at 0, every edge that is not flat within
+  // rounding); < 0 or NaN: none.
+  double FeatureAngleDegrees = -1.0;
   // MaxChartArea and MaxChartTriangles bound every chart, grown, merged or attached.
   double MaxChartArea = 0.0;               // > 0: in the mesh's area units; 0: no limit
   // > 0: a limit; 0: none. The default bounds the cost of each chart's sparse factorization,
