@@ -48,6 +48,21 @@ AxisMappingArrays MapAllPoints(
   return MapWithEvaluate(input, mapping, request);
 }
 
+std::vector<std::string> ComputedArrayNames(
+  const char* tcoordsName, bool jacobian, bool objectCoordinates)
+{
+  std::vector<std::string> names{ tcoordsName };
+  if (jacobian)
+  {
+    names.emplace_back(JacobianArrayName);
+  }
+  if (objectCoordinates)
+  {
+    names.emplace_back(ObjectCoordinatesArrayName);
+  }
+  return names;
+}
+
 double OnAxisToleranceFor(vtkDataSet* input)
 {
   vtkPointSet* pointSet = vtkPointSet::SafeDownCast(input);
@@ -142,12 +157,12 @@ bool AttachAndSplit(vtkDataSet* input, vtkDataSet* output, const AxisMappingArra
   pd->SetTCoords(arrays.TCoords);
   if (arrays.Jacobian)
   {
-    arrays.Jacobian->SetName("TCoordsJacobian");
+    arrays.Jacobian->SetName(JacobianArrayName);
     pd->AddArray(arrays.Jacobian);
   }
   if (arrays.ObjectCoordinates)
   {
-    arrays.ObjectCoordinates->SetName("ObjectCoordinates");
+    arrays.ObjectCoordinates->SetName(ObjectCoordinatesArrayName);
     pd->AddArray(arrays.ObjectCoordinates);
   }
   if (!split)

@@ -55,6 +55,15 @@ struct AxisMappingRequest
   bool ObjectCoordinates = false; // 3 components: PointTexture::Local
 };
 
+/// Names of AxisMappingRequest's optional point arrays in the output.
+inline constexpr const char* JacobianArrayName = "TCoordsJacobian";
+inline constexpr const char* ObjectCoordinatesArrayName = "ObjectCoordinates";
+
+/// The point arrays a map with these optional arrays writes (what its
+/// vtkTxkTextureMapFilter::GetComputedPointArrayNames returns).
+std::vector<std::string> ComputedArrayNames(
+  const char* tcoordsName, bool jacobian, bool objectCoordinates);
+
 /// The arrays produced (optional ones are null when not requested) and one pole flag per point.
 struct AxisMappingArrays
 {

@@ -14,33 +14,26 @@
 
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace
 {
 
-// "" when every point array the filter added to output is finite; else the message that names
-// the first overflowed one.
-std::string DescribeOverflow(vtkDataSet* input, vtkDataSet* output)
+// "" when every point array the filter wrote (those named in `computed`) is finite; else the
+// message that names the first overflowed one. Only those: the input's other arrays pass through
+// as they are (NaN included), while an input array of a computed name has been replaced.
+std::string DescribeOverflow(vtkDataSet* output, const std::vector<std::string>& computed)
 {
-  vtkPointData* inputArrays = input->GetPointData();
   vtkPointData* outputArrays = output->GetPointData();
-  for (int a = 0; a < outputArrays->GetNumberOfArrays(); ++a)
+  for (const std::string& name : computed)
   {
-    vtkDataArray* array = outputArrays->GetArray(a);
-    if (!array)
-    {
-      continue;
-    }
-    // An input array is passed on as it is, or copied point by point where seams duplicate
-    // points: by the same name. The texture coordinates are always the filter's own.
-    const bool fromInput = array != outputArrays->GetTCoords() &&
-      array->GetName() && inputArrays->HasArray(array->GetName());
-    const vtkIdType bad = fromInput ? -1 : vtkTxk::FindFirstNonFiniteTuple(array);
+    vtkDataArray* array = outputArrays->GetArray(name.c_str());
+    const vtkIdType bad = array ? vtkTxk::FindFirstNonFiniteTuple(array) : -1;
     if (bad >= 0)
     {
       std::ostringstream message;
-      message << "The " << (array->GetName() ? array->GetName() : "unnamed") << " of point " << bad
-              << " overflow their " << (array->GetDataType() == VTK_FLOAT ? "float" : "double")
+      message << "The " << name << " of point " << bad << " overflow their "
+              << (array->GetDataType() == VTK_FLOAT ? "float" : "double")
               << " storage: no texture coordinates are output (map to a smaller range, or set "
                  "OutputPrecision to DOUBLE_PRECISION).";
       return message.str();
@@ -93,11 +86,11 @@ int vtkTxkTextureMapFilter::RequestData(
   const int result = this->MapTextureCoordinates(input, output);
   this->InputInformation = nullptr;
   this->OutputInformation = nullptr;
-  // The point arrays the filter added (the input's pass through as they are, NaN included). From
-  // finite points they are finite, so a value that is not finite overflowed its storage: float by
-  // default, which a plane map of a mesh 1e39 across passes. One error and an empty output, not
-  // inf handed on.
-  const std::string overflow = DescribeOverflow(input, output);
+  // The point arrays the filter wrote (the input's others pass through as they are, NaN
+  // included). From finite points they are finite, so a value that is not finite overflowed its
+  // storage: float by default, which a plane map of a mesh 1e39 across passes. One error and an
+  // empty output, not inf handed on.
+  const std::string overflow = DescribeOverflow(output, this->GetComputedPointArrayNames());
   const bool overflowed = !overflow.empty();
   if (ranks.IsDistributed() ? ranks.Any(overflowed) : overflowed)
   {
@@ -172,6 +165,11 @@ bool vtkTxkTextureMapFilter::ValidateInput(vtkDataSet* input)
     }
   }
   return true;
+}
+
+std::vector<std::string> vtkTxkTextureMapFilter::GetComputedPointArrayNames() const
+{
+  return { this->GetTCoordsArrayNameOrDefault() };
 }
 
 const char* vtkTxkTextureMapFilter::GetTCoordsArrayNameOrDefault() const

@@ -7,8 +7,9 @@
  * (OutputPrecision). RequestData does what they all share: it empties the output, refuses an
  * input without points or with a NaN or infinite point with one error message, and then calls
  * the subclass's MapTextureCoordinates, which leaves the output empty on any error of its own.
- * An array it added whose values overflow their storage (texture coordinates beyond the float
- * range, the default) gets one error and an empty output too.
+ * An array it wrote whose values overflow their storage (texture coordinates beyond the float
+ * range, the default) gets one error and an empty output too, also where the input had an array
+ * of that name (the output's is the filter's own).
  *
  * Distributed runs (pvbatch with MPI, the request one piece of several): automatic parameters are
  * reduced over all ranks, so every piece gets the mapping of the whole dataset. An empty piece is
@@ -20,6 +21,9 @@
 
 #include "vtkDataSetAlgorithm.h"
 #include "vtkTxkFiltersTextureModule.h"
+
+#include <string> // for GetComputedPointArrayNames
+#include <vector> // for GetComputedPointArrayNames
 
 class VTKTXKFILTERSTEXTURE_EXPORT vtkTxkTextureMapFilter : public vtkDataSetAlgorithm
 {
@@ -60,6 +64,10 @@ protected:
 
   /// False, after one error message, when the input has no points or a non-finite point.
   bool ValidateInput(vtkDataSet* input);
+
+  /// Names of the point arrays MapTextureCoordinates writes: the texture coordinates here, and a
+  /// subclass's optional arrays. RequestData checks these, and only these, for overflow.
+  virtual std::vector<std::string> GetComputedPointArrayNames() const;
 
   /// TCoordsArrayName, or "TCoords" when it was set to nothing.
   const char* GetTCoordsArrayNameOrDefault() const;

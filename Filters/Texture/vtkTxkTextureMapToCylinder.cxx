@@ -112,6 +112,12 @@ int vtkTxkTextureMapToCylinder::MapTextureCoordinates(vtkDataSet* input, vtkData
   return 1;
 }
 
+std::vector<std::string> vtkTxkTextureMapToCylinder::GetComputedPointArrayNames() const
+{
+  return vtkTxk::ComputedArrayNames(
+    this->GetTCoordsArrayNameOrDefault(), this->ComputeJacobian, this->ComputeObjectCoordinates);
+}
+
 void vtkTxkTextureMapToCylinder::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -121,6 +121,7 @@ protected:
   ~vtkTxkTextureMapToCylinder() override;
 
   int MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output) override;
+  std::vector<std::string> GetComputedPointArrayNames() const override;
 
   double Base[3];
   double Axis[3];

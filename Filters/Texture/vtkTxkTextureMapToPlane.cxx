@@ -107,12 +107,12 @@ void AddOptionalArrays(vtkDataSet* input, vtkDataSet* output, const txk::PlaneMa
     request);
   if (arrays.Jacobian)
   {
-    arrays.Jacobian->SetName("TCoordsJacobian");
+    arrays.Jacobian->SetName(vtkTxk::JacobianArrayName);
     output->GetPointData()->AddArray(arrays.Jacobian);
   }
   if (arrays.ObjectCoordinates)
   {
-    arrays.ObjectCoordinates->SetName("ObjectCoordinates");
+    arrays.ObjectCoordinates->SetName(vtkTxk::ObjectCoordinatesArrayName);
     output->GetPointData()->AddArray(arrays.ObjectCoordinates);
   }
 }
@@ -297,6 +297,12 @@ bool vtkTxkTextureMapToPlane::ChoosePlane(
     axisJ[c] = this->AxisJ[c];
   }
   return true;
+}
+
+std::vector<std::string> vtkTxkTextureMapToPlane::GetComputedPointArrayNames() const
+{
+  return vtkTxk::ComputedArrayNames(
+    this->GetTCoordsArrayNameOrDefault(), this->ComputeJacobian, this->ComputeObjectCoordinates);
 }
 
 void vtkTxkTextureMapToPlane::PrintSelf(ostream& os, vtkIndent indent)

@@ -122,6 +122,7 @@ protected:
   ~vtkTxkTextureMapToPlane() override;
 
   int MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output) override;
+  std::vector<std::string> GetComputedPointArrayNames() const override;
 
   double Origin[3];
   double AxisI[3];

@@ -81,6 +81,12 @@ int vtkTxkTextureMapToSphere::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
   return 1;
 }
 
+std::vector<std::string> vtkTxkTextureMapToSphere::GetComputedPointArrayNames() const
+{
+  return vtkTxk::ComputedArrayNames(
+    this->GetTCoordsArrayNameOrDefault(), this->ComputeJacobian, this->ComputeObjectCoordinates);
+}
+
 void vtkTxkTextureMapToSphere::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -121,6 +121,7 @@ protected:
   ~vtkTxkTextureMapToSphere() override;
 
   int MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output) override;
+  std::vector<std::string> GetComputedPointArrayNames() const override;
 
   double Center[3];
   double PolarAxis[3];

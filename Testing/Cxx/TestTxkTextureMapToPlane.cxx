@@ -601,6 +601,27 @@ TEST(TxkTextureMapToPlaneBadInput, CoordinatesBeyondTheFloatStorage)
   }
 }
 
+// A mesh 1e-40 across on axes 1e-40 long: (s, t) lie in [-1, 1], but the Jacobian (1e40)
+// passes the float range. One error and an empty output, also when the input carries a
+// "TCoordsJacobian" (an earlier map's, which this one replaces).
+TEST(TxkTextureMapToPlaneBadInput, JacobianBeyondTheFloatStorage)
+{
+  auto mesh = Sphere(0, 0, 0, 1e-40);
+  vtkNew<vtkTxkTextureMapToPlane> earlier;
+  earlier->SetInputData(mesh);
+  earlier->ComputeJacobianOn();
+  earlier->Update();
+  ASSERT_NE(earlier->GetOutput()->GetPointData()->GetArray("TCoordsJacobian"), nullptr);
+  vtkNew<vtkTxkTextureMapToPlane> map;
+  map->SetAxisI(1e-40, 0.0, 0.0);
+  map->SetAxisJ(0.0, 1e-40, 0.0);
+  map->ComputeJacobianOn();
+  map->SetInputData(mesh);
+  ExpectOneErrorAndEmptyOutput(map, "TCoordsJacobian of point");
+  map->SetInputConnection(earlier->GetOutputPort());
+  ExpectOneErrorAndEmptyOutput(map, "TCoordsJacobian of point");
+}
+
 TEST(TxkTextureMapToPlaneBadInput, EmptySRange)
 {
   vtkNew<vtkTxkTextureMapToPlane> map;

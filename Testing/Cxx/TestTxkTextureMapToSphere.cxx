@@ -562,6 +562,35 @@ TEST(TxkTextureMapToSphere, InputArraysWithNaNArePassedOn)
 
 // ---- bad input: exactly one clear error and an empty output ----
 
+// A sphere 1e-40 across has gradients of about 1e40, beyond the default float storage of the
+// Jacobian: one error and an empty output, also when the input already has a "TCoordsJacobian"
+// (an earlier map's, in double): the map replaces it, so the check must not take it for an input
+// array passed on.
+TEST(TxkTextureMapToSphereBadInput, JacobianBeyondTheFloatStorage)
+{
+  auto tiny = UnitSphere();
+  vtkPoints* points = tiny->GetPoints();
+  for (vtkIdType id = 0; id < points->GetNumberOfPoints(); ++id)
+  {
+    double p[3];
+    points->GetPoint(id, p);
+    points->SetPoint(id, 1e-40 * p[0], 1e-40 * p[1], 1e-40 * p[2]);
+  }
+  vtkNew<vtkTxkTextureMapToSphere> map;
+  map->ComputeJacobianOn();
+  map->SetInputData(tiny);
+  ExpectOneErrorAndEmptyOutput(map, "TCoordsJacobian of point");
+
+  vtkNew<vtkTxkTextureMapToSphere> earlier;
+  earlier->ComputeJacobianOn();
+  earlier->SetOutputPrecision(vtkTxkTextureMapToSphere::DOUBLE_PRECISION);
+  earlier->SetInputData(tiny);
+  earlier->Update();
+  ASSERT_NE(earlier->GetOutput()->GetPointData()->GetArray("TCoordsJacobian"), nullptr);
+  map->SetInputConnection(earlier->GetOutputPort());
+  ExpectOneErrorAndEmptyOutput(map, "TCoordsJacobian of point");
+}
+
 TEST(TxkTextureMapToSphereBadInput, EmptyMesh)
 {
   vtkNew<vtkPolyData> empty;
