@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 namespace vtkTxk
@@ -61,6 +62,19 @@ std::vector<std::string> ComputedArrayNames(
     names.emplace_back(ObjectCoordinatesArrayName);
   }
   return names;
+}
+
+void SetActiveTCoordsKeepingOthers(vtkPointData* pointData, vtkDataArray* tcoords)
+{
+  vtkDataArray* current = pointData->GetTCoords();
+  const bool sameName = current && current->GetName() && tcoords->GetName() &&
+    std::strcmp(current->GetName(), tcoords->GetName()) == 0;
+  if (current && !sameName)
+  {
+    // No longer active, so SetTCoords leaves it where it is.
+    pointData->SetActiveAttribute(-1, vtkDataSetAttributes::TCOORDS);
+  }
+  pointData->SetTCoords(tcoords);
 }
 
 double OnAxisToleranceFor(vtkDataSet* input)
@@ -154,7 +168,7 @@ bool AttachAndSplit(vtkDataSet* input, vtkDataSet* output, const AxisMappingArra
   output->ShallowCopy(input);
   vtkPointData* pd = output->GetPointData();
   arrays.TCoords->SetName(tcoordsName ? tcoordsName : "TCoords");
-  pd->SetTCoords(arrays.TCoords);
+  SetActiveTCoordsKeepingOthers(pd, arrays.TCoords);
   if (arrays.Jacobian)
   {
     arrays.Jacobian->SetName(JacobianArrayName);

@@ -4,9 +4,13 @@
  *
  * Subclasses compute 2-component texture coordinates for the points of any vtkDataSet and store
  * them as the active texture coordinates under TCoordsArrayName, as float or double
- * (OutputPrecision). RequestData does what they all share: it empties the output, refuses an
- * input without points or with a NaN or infinite point with one error message, and then calls
- * the subclass's MapTextureCoordinates, which leaves the output empty on any error of its own.
+ * (OutputPrecision). The input's own active texture coordinates under another name stay in the
+ * output as an ordinary point array of that name; an input array with the name of one the filter
+ * writes is replaced (see GetComputedPointArrayNames).
+ *
+ * RequestData does what they all share: it empties the output, refuses an input without points
+ * or with a NaN or infinite point with one error message, and then calls the subclass's
+ * MapTextureCoordinates, which leaves the output empty on any error of its own.
  * An array it wrote whose values overflow their storage (texture coordinates beyond the float
  * range, the default) gets one error and an empty output too, also where the input had an array
  * of that name (the output's is the filter's own).

@@ -199,7 +199,7 @@ int vtkTxkTextureMapToPlane::MapTextureCoordinates(vtkDataSet* input, vtkDataSet
     tcoords = array;
   }
   tcoords->SetName(this->GetTCoordsArrayNameOrDefault());
-  output->GetPointData()->SetTCoords(tcoords);
+  vtkTxk::SetActiveTCoordsKeepingOthers(output->GetPointData(), tcoords);
   if (this->ComputeJacobian || this->ComputeObjectCoordinates)
   {
     vtkTxk::AxisMappingRequest request;

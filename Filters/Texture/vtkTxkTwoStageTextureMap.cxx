@@ -416,7 +416,7 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
     }
     empty->SetNumberOfComponents(2);
     empty->SetName(this->GetTCoordsArrayNameOrDefault());
-    output->GetPointData()->SetTCoords(empty);
+    vtkTxk::SetActiveTCoordsKeepingOthers(output->GetPointData(), empty);
     return 1;
   }
 

@@ -4,6 +4,7 @@
 #include "TxkMessageCatcher.h"
 
 #include "vtkTxkTextureMapToCylinder.h"
+#include "vtkTxkTextureMapToPlane.h"
 #include "vtkTxkTextureMapToSphere.h"
 #include "vtkTxkTwoStageTextureMap.h"
 
@@ -33,6 +34,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -356,6 +358,67 @@ TEST(TxkTwoStageTextureMap, SplitsTheCylinderSeamAndCarriesTheMissFlags)
       hi = std::max(hi, tc->GetComponent(ids->GetId(k), 0));
     }
     EXPECT_LE(hi - lo, 0.5) << "cell " << c << " spans the seam";
+  }
+}
+
+// The input's own active texture coordinates under another name (a scan's, or vtkPlaneSource's
+// "TextureCoordinates") stay in the output as an ordinary point array, copied to seam and pole
+// copies like any other; the new coordinates become the active ones. An input array of the new
+// one's name is replaced. The same in all four maps.
+TEST(TxkTextureMapFilters, KeepTheInputsTextureCoordinatesOfAnotherName)
+{
+  std::vector<vtkSmartPointer<vtkTxkTextureMapFilter>> maps{
+    vtkSmartPointer<vtkTxkTextureMapToPlane>::New(),
+    vtkSmartPointer<vtkTxkTextureMapToCylinder>::New(),
+    vtkSmartPointer<vtkTxkTextureMapToSphere>::New(),
+    vtkSmartPointer<vtkTxkTwoStageTextureMap>::New() };
+  auto scanned = SphereMesh();
+  vtkNew<vtkFloatArray> scanUV;
+  scanUV->SetName("ScanUV");
+  scanUV->SetNumberOfComponents(2);
+  scanUV->SetNumberOfTuples(scanned->GetNumberOfPoints());
+  scanUV->Fill(0.25);
+  scanned->GetPointData()->SetTCoords(scanUV);
+  vtkNew<vtkPlaneSource> plane; // its "TextureCoordinates" are active
+  plane->SetResolution(4, 3);
+  plane->Update();
+  for (vtkTxkTextureMapFilter* map : maps)
+  {
+    const std::string what = map->GetClassName();
+    map->SetInputData(scanned);
+    map->Update();
+    vtkPointData* out = vtkDataSet::SafeDownCast(map->GetOutputDataObject(0))->GetPointData();
+    ASSERT_NE(out->GetTCoords(), nullptr) << what;
+    EXPECT_STREQ(out->GetTCoords()->GetName(), "TCoords") << what;
+    vtkDataArray* kept = out->GetArray("ScanUV");
+    ASSERT_NE(kept, nullptr) << what;
+    ASSERT_EQ(kept->GetNumberOfTuples(), out->GetTCoords()->GetNumberOfTuples()) << what;
+    double range[2];
+    kept->GetRange(range, -1); // the tuples' norm: every one, copies included, is (0.25, 0.25)
+    EXPECT_FLOAT_EQ(range[0], std::hypot(0.25, 0.25)) << what;
+    EXPECT_FLOAT_EQ(range[1], std::hypot(0.25, 0.25)) << what;
+
+    map->SetInputConnection(plane->GetOutputPort());
+    map->Update();
+    out = vtkDataSet::SafeDownCast(map->GetOutputDataObject(0))->GetPointData();
+    ASSERT_NE(out->GetArray("TextureCoordinates"), nullptr) << what;
+    EXPECT_NE(out->GetArray("TextureCoordinates"), out->GetTCoords()) << what;
+
+    // An input array of the new one's name: replaced, not kept twice.
+    map->SetTCoordsArrayName("ScanUV");
+    map->SetInputData(scanned);
+    map->Update();
+    out = vtkDataSet::SafeDownCast(map->GetOutputDataObject(0))->GetPointData();
+    ASSERT_NE(out->GetTCoords(), nullptr) << what;
+    EXPECT_EQ(out->GetArray("ScanUV"), out->GetTCoords()) << what;
+    out->GetTCoords()->GetRange(range, -1);
+    EXPECT_LT(range[0], range[1]) << what; // the map's coordinates, not the constant input ones
+    int named = 0;
+    for (int a = 0; a < out->GetNumberOfArrays(); ++a)
+    {
+      named += out->GetArrayName(a) && std::string(out->GetArrayName(a)) == "ScanUV" ? 1 : 0;
+    }
+    EXPECT_EQ(named, 1) << what;
   }
 }
 
