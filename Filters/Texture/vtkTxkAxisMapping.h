@@ -22,6 +22,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <cmath>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -33,6 +34,14 @@ namespace vtkTxk
 
 /// Angles are degrees in the VTK and ParaView properties, radians in the kernel.
 constexpr double DegreesToRadians = 3.1415926535897932384626433832795 / 180.0;
+
+/// An angle that only matters modulo a turn (Theta0), in radians: reduced in degrees first, where
+/// std::fmod is exact, so whole turns added to it change nothing (converted first, 360° · 1e12
+/// turns moved u by 1.6e-4). Not for Phi0: v is linear in it.
+inline double PeriodicDegreesToRadians(double degrees)
+{
+  return std::fmod(degrees, 360.0) * DegreesToRadians;
+}
 
 /// A VTK double[3] property as a kernel vector.
 inline glm::dvec3 ToVec3(const double v[3])

@@ -36,8 +36,8 @@ vtkTxkTextureMapToCylinder::~vtkTxkTextureMapToCylinder()
 int vtkTxkTextureMapToCylinder::MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output)
 {
   txk::CylinderFrame frame{ vtkTxk::ToVec3(this->Base), vtkTxk::ToVec3(this->Axis), vtkTxk::ToVec3(this->ReferenceDirection) };
-  txk::CylinderCover cover{ this->A, this->Theta0 * vtkTxk::DegreesToRadians, this->B, this->Z0,
-    this->Height };
+  txk::CylinderCover cover{ this->A, vtkTxk::PeriodicDegreesToRadians(this->Theta0), this->B,
+    this->Z0, this->Height };
   if (this->AutomaticFrame)
   {
     const vtkTxk::AutomaticFrame fit = vtkTxk::ComputeAutomaticFrame(input,

@@ -31,7 +31,7 @@ vtkTxkTextureMapToSphere::~vtkTxkTextureMapToSphere()
 int vtkTxkTextureMapToSphere::MapTextureCoordinates(vtkDataSet* input, vtkDataSet* output)
 {
   txk::SphereFrame frame{ vtkTxk::ToVec3(this->Center), vtkTxk::ToVec3(this->PolarAxis), vtkTxk::ToVec3(this->ReferenceDirection) };
-  const txk::SphereCover cover{ this->A, this->Theta0 * vtkTxk::DegreesToRadians, this->B,
+  const txk::SphereCover cover{ this->A, vtkTxk::PeriodicDegreesToRadians(this->Theta0), this->B,
     this->Phi0 * vtkTxk::DegreesToRadians };
   if (this->AutomaticCenter != OFF)
   {

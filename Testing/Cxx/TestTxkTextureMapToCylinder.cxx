@@ -403,6 +403,33 @@ TEST(TxkTextureMapToCylinder, UnstructuredGridIsSplitAndImageDataIsNot)
   }
 }
 
+// u is periodic in Theta0 with a period of 360 degrees: whole turns added to it change nothing,
+// however many (reduced in degrees, where whole turns are exact, before the conversion).
+TEST(TxkTextureMapToCylinder, WholeTurnsOfTheta0ChangeNoU)
+{
+  const Placement& pl = Placements[1];
+  auto input = Moved(Cylinder(pl.Radius, pl.Height), pl.RotationAxis, pl.Angle, pl.Translation);
+  double axis[3], reference[3];
+  auto map = ExplicitFilter(input, pl, axis, reference);
+  map->SetSeamMode(vtkTxkTextureMapToCylinder::NO_SPLIT);
+  map->SetTheta0(30.0);
+  map->Update();
+  // Kept when the filter runs again.
+  vtkSmartPointer<vtkDataArray> base = map->GetOutput()->GetPointData()->GetTCoords();
+  for (double turns : { 1.0, 1e6, 1e12, -1e9 })
+  {
+    map->SetTheta0(30.0 + 360.0 * turns);
+    map->Update();
+    vtkDataArray* tc = map->GetOutput()->GetPointData()->GetTCoords();
+    ASSERT_EQ(tc->GetNumberOfTuples(), base->GetNumberOfTuples());
+    for (vtkIdType id = 0; id < tc->GetNumberOfTuples(); ++id)
+    {
+      EXPECT_LE(PeriodicDistance(tc->GetComponent(id, 0), base->GetComponent(id, 0), pl.A), 1e-15)
+        << turns << " turns, point " << id;
+    }
+  }
+}
+
 // ---- extremes ----
 
 TEST(TxkTextureMapToCylinderExtremes, FarFromTheOriginAndTinyAndHugeRadii)

@@ -505,6 +505,29 @@ TEST(TxkTextureMapToSphereExtremes, DegenerateAndZeroAreaTriangles)
   }
 }
 
+// u is periodic in Theta0 with a period of 360 degrees: whole turns added to it change nothing,
+// however many. (v is linear in Phi0, which is therefore used as it is.)
+TEST(TxkTextureMapToSphere, WholeTurnsOfTheta0ChangeNoU)
+{
+  Placement pl = Placements[1];
+  pl.Theta0Degrees = 30.0;
+  const MappedMesh run = MapMovedSphere(pl, vtkTxkTextureMapToSphere::NO_SPLIT);
+  vtkSmartPointer<vtkDataArray> base = run.Output->GetPointData()->GetTCoords(); // kept on reruns
+  for (double turns : { 1.0, 1e6, 1e12, -1e9 })
+  {
+    run.Filter->SetTheta0(30.0 + 360.0 * turns);
+    run.Filter->Update();
+    vtkDataArray* tc = run.Filter->GetOutput()->GetPointData()->GetTCoords();
+    ASSERT_EQ(tc->GetNumberOfTuples(), base->GetNumberOfTuples());
+    for (vtkIdType id = 0; id < tc->GetNumberOfTuples(); ++id)
+    {
+      EXPECT_LE(PeriodicDistance(tc->GetComponent(id, 0), base->GetComponent(id, 0), pl.A), 1e-15)
+        << turns << " turns, point " << id;
+      EXPECT_EQ(tc->GetComponent(id, 1), base->GetComponent(id, 1));
+    }
+  }
+}
+
 TEST(TxkTextureMapToSphere, MapsImageDataWithoutSplitting)
 {
   vtkNew<vtkImageData> image;
