@@ -179,7 +179,9 @@ bool AttachAndSplit(vtkDataSet* input, vtkDataSet* output, const AxisMappingArra
     arrays.ObjectCoordinates->SetName(ObjectCoordinatesArrayName);
     pd->AddArray(arrays.ObjectCoordinates);
   }
-  if (!split)
+  // Coordinates that overflowed their storage (u of A = 1e300 in float) cannot be split: they are
+  // left to vtkTxkTextureMapFilter's overflow check, whose one error names them.
+  if (!split || FindFirstNonFiniteTuple(arrays.TCoords) >= 0)
   {
     return true;
   }

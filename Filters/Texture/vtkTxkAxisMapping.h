@@ -248,8 +248,9 @@ std::string AxisPrecisionWarning(
 /// Shallow-copies input into output, attaches the arrays, and when splitSeams is set and output is
 /// a vtkPolyData or vtkUnstructuredGrid, splits seams (and poles with splitPoles): the split builds
 /// the output's points, point data and cells once, with the copies appended, and never writes
-/// into anything the input owns. Returns false with the reason in
-/// *error when splitting fails; output is then left for the caller to empty.
+/// into anything the input owns. Texture coordinates that are not finite (they overflowed their
+/// storage) are attached unsplit, for the caller's overflow check. Returns false with the reason
+/// in *error when splitting fails; output is then left for the caller to empty.
 bool AttachAndSplit(vtkDataSet* input, vtkDataSet* output, const AxisMappingArrays& arrays,
   const char* tcoordsName, double uPeriod, bool splitSeams, bool splitPoles, std::string* error);
 

@@ -32,10 +32,11 @@ std::string DescribeOverflow(vtkDataSet* output, const std::vector<std::string>&
     if (bad >= 0)
     {
       std::ostringstream message;
+      const bool isFloat = array->GetDataType() == VTK_FLOAT;
       message << "The " << name << " of point " << bad << " overflow their "
-              << (array->GetDataType() == VTK_FLOAT ? "float" : "double")
-              << " storage: no texture coordinates are output (map to a smaller range, or set "
-                 "OutputPrecision to DOUBLE_PRECISION).";
+              << (isFloat ? "float" : "double")
+              << " storage: no texture coordinates are output (map to a smaller range"
+              << (isFloat ? ", or set OutputPrecision to DOUBLE_PRECISION)." : ").");
       return message.str();
     }
   }

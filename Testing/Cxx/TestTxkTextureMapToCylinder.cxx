@@ -544,6 +544,25 @@ TEST(TxkTextureMapToCylinderBadInput, NaNPoint)
   }
 }
 
+// Covers whose coordinates pass their storage: one error naming what overflowed (before, the
+// seam split refused the infinite coordinates and was blamed).
+TEST(TxkTextureMapToCylinderBadInput, CoversThatOverflow)
+{
+  auto mesh = Cylinder(1.0, 1.0);
+  vtkNew<vtkTxkTextureMapToCylinder> map;
+  map->SetInputData(mesh);
+  map->AutomaticFrameOff();
+  map->SetAxis(0, 1, 0);
+  map->SetA(1e300); // u beyond float
+  ExpectOneErrorAndEmptyOutput(map, "The TCoords of point");
+  map->SetOutputPrecision(vtkTxkTextureMapToCylinder::DOUBLE_PRECISION);
+  map->SetA(1.5e308); // the seam copies' u + A beyond double
+  ExpectOneErrorAndEmptyOutput(map, "overflow their double storage");
+  map->SetA(1.0);
+  map->SetHeight(1e-320); // B / Height is infinite
+  ExpectOneErrorAndEmptyOutput(map, "Height is too small");
+}
+
 TEST(TxkTextureMapToCylinderBadInput, InvalidFrames)
 {
   auto mesh = Cylinder(1.0, 1.0);

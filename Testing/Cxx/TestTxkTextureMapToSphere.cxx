@@ -675,6 +675,16 @@ TEST(TxkTextureMapToSphereBadInput, NaNImplicitPoints)
   }
 }
 
+// u beyond the float storage: one error naming the coordinates (before, the seam split refused
+// them and was blamed).
+TEST(TxkTextureMapToSphereBadInput, CoverThatOverflows)
+{
+  vtkNew<vtkTxkTextureMapToSphere> map;
+  map->SetInputData(UnitSphere());
+  map->SetA(1e300);
+  ExpectOneErrorAndEmptyOutput(map, "The TCoords of point");
+}
+
 TEST(TxkTextureMapToSphereBadInput, InvalidFrames)
 {
   auto mesh = UnitSphere();

@@ -265,7 +265,10 @@ TEST(CylinderMapping, RefusesBadFrames)
   EXPECT_EQ(errorOf(ok, { 1.0, 0, 1, 0, -2.0 }), E::BadCover);
   EXPECT_EQ(errorOf(ok, { 1.0, nan, 1, 0, 1 }), E::BadCover);
   EXPECT_EQ(errorOf(ok, { 1.0, 0, 1, inf, 1 }), E::BadCover);
-  for (E e : { E::None, E::NotFinite, E::ZeroAxis, E::ReferenceAlongAxis, E::BadCover })
+  EXPECT_EQ(errorOf(ok, { 1.0, 0, 1, 0, 1e-320 }), E::HeightTooSmall);
+  EXPECT_TRUE(txk::CylinderMapping::Create(ok, { 1.0, 0, 1e-20, 0, 1e-320 }).has_value()); // 1e300
+  for (E e : { E::None, E::NotFinite, E::ZeroAxis, E::ReferenceAlongAxis, E::BadCover,
+         E::HeightTooSmall })
   {
     EXPECT_FALSE(txk::Describe(e).empty());
   }

@@ -24,6 +24,14 @@ std::optional<CylinderMapping> CylinderMapping::Create(
     }
     return std::nullopt;
   }
+  if (!std::isfinite(cover.B / cover.Height)) // Height 1e-320, say
+  {
+    if (error)
+    {
+      *error = FrameError::HeightTooSmall;
+    }
+    return std::nullopt;
+  }
   CylinderMapping m;
   m.Frame = *axisFrame;
   m.Cover = cover;

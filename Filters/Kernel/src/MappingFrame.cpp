@@ -42,6 +42,8 @@ std::string Describe(FrameError error)
       return "the reference direction is zero or parallel to the axis";
     case FrameError::BadCover:
       return "the cover is invalid (A must be > 0, B non-zero, Height > 0, all finite)";
+    case FrameError::HeightTooSmall:
+      return "the Height is too small: B / Height overflows double, so v would not be finite";
   }
   return "unknown error";
 }

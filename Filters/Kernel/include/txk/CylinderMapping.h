@@ -23,7 +23,7 @@ struct CylinderFrame
 };
 
 // u = A*(theta - Theta0)/(2*pi) with (theta - Theta0) wrapped into [0, 2*pi);
-// v = B*(z - Z0)/Height. Angles in radians. Requires A > 0, B != 0, Height > 0.
+// v = B*(z - Z0)/Height. Angles in radians. Requires A > 0, B != 0, Height > 0, B/Height finite.
 struct CylinderCover
 {
   double A = 1, Theta0 = 0, B = 1, Z0 = 0, Height = 1;

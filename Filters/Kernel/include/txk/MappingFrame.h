@@ -23,6 +23,7 @@ enum class FrameError
   ZeroAxis,           // the axis has zero length
   ReferenceAlongAxis, // the reference direction is zero or parallel to the axis
   BadCover,           // A <= 0, B == 0, Height <= 0, or a cover value is not finite
+  HeightTooSmall,     // B / Height overflows (a cylinder's v would be infinite or NaN everywhere)
 };
 
 std::string Describe(FrameError error);
