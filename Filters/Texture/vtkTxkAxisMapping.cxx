@@ -8,6 +8,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <cstring>
@@ -99,12 +100,12 @@ AxisMappingArrays MapAboutAxisWith(vtkDataSet* input, Mapping mapping,
   auto onAxis = [](const AxisMappingArrays& a) {
     return static_cast<vtkIdType>(std::count(a.IsPole.begin(), a.IsPole.end(), 1));
   };
-  const vtkIdType points = static_cast<vtkIdType>(arrays.IsPole.size());
-  const vtkIdType first = onAxis(arrays);
-  if (!ranks.Any(TooManyOnAxis(first, points)))
+  if (!ranks.Any(OnAxisTestTooCoarse(input, arrays.IsPole)))
   {
     return arrays;
   }
+  const vtkIdType points = static_cast<vtkIdType>(arrays.IsPole.size());
+  const vtkIdType first = onAxis(arrays);
   mapping.SetOnAxisTolerance(txk::AxisFrame::DefaultOnAxisTolerance);
   mapping.SetOnAxisRelativeToOffset(true);
   AxisMappingArrays remapped = MapAllPoints(input, mapping, request);
@@ -120,6 +121,28 @@ AxisMappingArrays MapAboutAxisWith(vtkDataSet* input, Mapping mapping,
 bool TooManyOnAxis(vtkIdType onAxis, vtkIdType points)
 {
   return onAxis > 8 && 10 * onAxis > points;
+}
+
+bool OnAxisTestTooCoarse(vtkDataSet* input, const std::vector<unsigned char>& onAxis)
+{
+  const auto points = static_cast<vtkIdType>(onAxis.size());
+  if (!TooManyOnAxis(std::count(onAxis.begin(), onAxis.end(), 1), points))
+  {
+    return false;
+  }
+  std::vector<std::array<double, 3>> positions;
+  for (vtkIdType id = 0; id < points; ++id)
+  {
+    if (onAxis[id])
+    {
+      std::array<double, 3> p;
+      input->GetPoint(id, p.data());
+      positions.push_back(p);
+    }
+  }
+  std::sort(positions.begin(), positions.end());
+  const auto distinct = std::unique(positions.begin(), positions.end()) - positions.begin();
+  return TooManyOnAxis(distinct, points);
 }
 
 std::string AxisPrecisionWarning(

@@ -226,19 +226,26 @@ AxisMappingArrays MapAllPoints(
 /// roundings of float for float points, of double otherwise.
 double OnAxisToleranceFor(vtkDataSet* input);
 
-/// MapAllPoints with the axis test of OnAxisToleranceFor. Where that puts more than a tenth of
-/// the points (and more than 8) on the axis, on any rank, the mesh is too small for the precision
-/// of its coordinates; they are then mapped again with the test relative to each point's offset
-/// from the mapping's origin (AxisFrame::OnAxisRelativeToOffset), and *warning says so. Collective
-/// in a distributed scope.
+/// MapAllPoints with the axis test of OnAxisToleranceFor. Where that test is too coarse for the
+/// mesh (OnAxisTestTooCoarse, on any rank) the points are mapped again with the test relative to
+/// each point's offset from the mapping's origin (AxisFrame::OnAxisRelativeToOffset), and
+/// *warning says so. Collective in a distributed scope.
 AxisMappingArrays MapAboutAxis(vtkDataSet* input, txk::CylinderMapping mapping,
   const AxisMappingRequest& request, const RankReduction& ranks, std::string* warning);
 AxisMappingArrays MapAboutAxis(vtkDataSet* input, txk::SphereMapping mapping,
   const AxisMappingRequest& request, const RankReduction& ranks, std::string* warning);
 
 /// Whether onAxis of the points on the axis is more than a mapping of a real shape has (over a
-/// tenth, and over 8): the sign that the tolerance for the point storage is too coarse.
+/// tenth, and over 8).
 bool TooManyOnAxis(vtkIdType onAxis, vtkIdType points);
+
+/// Whether the points flagged in onAxis (one flag per point of input) are too many (TooManyOnAxis)
+/// at as many different positions: the sign that the tolerance for the point storage is too
+/// coarse for the mesh (a float mesh 10 m across at UTM coordinates, all within the rounding of
+/// the axis). Points of a real shape on its axis sit at a few positions, however many copies of
+/// them there are (the split poles of a mesh mapped before, the ends of a surface of revolution's
+/// profile).
+bool OnAxisTestTooCoarse(vtkDataSet* input, const std::vector<unsigned char>& onAxis);
 
 /// MapAboutAxis's warning: first of points were on the axis with the relative tolerance for the
 /// input's storage, second with the test relative to the offset.

@@ -583,12 +583,12 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
     return static_cast<vtkIdType>(std::count(onAxis.begin(), onAxis.end(), 1));
   };
   // As in the cylinder and sphere maps (vtkTxk::MapAboutAxis): where the tolerance for the
-  // input's point storage puts over a tenth of the hits on the axis, the mesh is too small for
-  // the precision of its coordinates, and the hits are mapped again with the test relative to
-  // their offset from the surface's origin. Decided piece by piece, not collectively: empty
-  // pieces and pieces with bad normals have returned already.
+  // input's point storage is too coarse for the mesh (over a tenth of the points, at as many
+  // positions, on the axis), the hits are mapped again with the test relative to their offset
+  // from the surface's origin. Decided piece by piece, not collectively: empty pieces and pieces
+  // with bad normals have returned already.
   const vtkIdType first = fillAll();
-  if (vtkTxk::TooManyOnAxis(first, numPoints))
+  if (vtkTxk::OnAxisTestTooCoarse(input, onAxis))
   {
     surface = BuildSurface(this->IntermediateSurface, place, txk::AxisFrame::DefaultOnAxisTolerance,
       true, &error);

@@ -10,6 +10,7 @@
 #include "vtkCylinderSource.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkSphereSource.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <limits>
@@ -401,6 +402,49 @@ TEST(TxkTextureMapToCylinder, UnstructuredGridIsSplitAndImageDataIsNot)
     EXPECT_NEAR(tc->GetComponent(id, 1), l[2], 1e-6);
     EXPECT_LE(PeriodicDistance(tc->GetComponent(id, 0), frame.Theta(image->GetPoint(id)) / (2 * Pi), 1.0), 1e-6);
   }
+}
+
+// A mesh mapped before with split poles has many points on the axis (the poles and a copy of them
+// for every cell around them: a quarter of the points here), but at only two positions. That is
+// a real shape, not a mesh too small for the precision of its coordinates: no warning, and the
+// points at both poles count as on the axis and are split again (before, the test relative to
+// the offset from the base left the south pole, at the automatic base, off the axis).
+TEST(TxkTextureMapToCylinder, RemappingAMeshWithSplitPolesKeepsThemOnTheAxis)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  vtkNew<vtkTxkTextureMapToCylinder> first;
+  first->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkTxkTextureMapToCylinder> second;
+  second->SetInputConnection(first->GetOutputPort());
+  TxkMessageCatcher catcher;
+  second->Update();
+  EXPECT_TRUE(catcher.Errors().empty()) << catcher.AllErrors();
+  EXPECT_TRUE(catcher.Warnings().empty()) << catcher.Warnings().front();
+  vtkPolyData* out = second->GetPolyDataOutput();
+  vtkDataArray* tc = out->GetPointData()->GetTCoords();
+  ASSERT_NE(tc, nullptr);
+  vtkNew<vtkIdList> ids;
+  int cellsAtPoles = 0;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    out->GetCellPoints(c, ids);
+    double lo = 1e300, hi = -1e300;
+    bool atPole = false;
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      const double* p = out->GetPoint(ids->GetId(k));
+      atPole = atPole || (p[0] == 0.0 && p[1] == 0.0);
+      lo = std::min(lo, tc->GetComponent(ids->GetId(k), 0));
+      hi = std::max(hi, tc->GetComponent(ids->GetId(k), 0));
+    }
+    if (atPole)
+    {
+      ++cellsAtPoles;
+      EXPECT_LE(hi - lo, 0.2) << "cell " << c; // an eighth of a turn, pole copy included
+    }
+  }
+  EXPECT_EQ(cellsAtPoles, 16);
 }
 
 // u is periodic in Theta0 with a period of 360 degrees: whole turns added to it change nothing,
