@@ -39,6 +39,7 @@
 #include <optional>
 #include <sstream>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkTxkTwoStageTextureMap);
@@ -525,9 +526,6 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
   missed->SetName("TwoStageMiss");
   missed->SetNumberOfComponents(1);
   missed->SetNumberOfTuples(numPoints);
-  vtkTxk::AxisMappingArrays arrays;
-  arrays.IsPole.assign(static_cast<std::size_t>(numPoints), 0);
-  unsigned char* pole = arrays.IsPole.data();
   unsigned char* miss = missed->GetPointer(0);
   // The box split needs each point's face and surface point.
   const bool splitBox = this->IntermediateSurface == BOX && this->SeamMode == SPLIT_SEAM &&
@@ -535,7 +533,8 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
   std::vector<std::uint8_t> faceOfPoint(splitBox ? static_cast<std::size_t>(numPoints) : 0);
   std::vector<glm::dvec3> surfacePoint(faceOfPoint.size());
   std::vector<unsigned char> planar(faceOfPoint.size());
-  // Where theta is undefined at the hit (the cylinder's axis, the sphere's poles).
+  // Where theta is undefined at the hit (the cylinder's axis, the sphere's poles): the pole points
+  // that SPLIT_POLES splits, as the direct cylinder and sphere maps split theirs.
   std::vector<unsigned char> onAxis(static_cast<std::size_t>(numPoints), 0);
   const bool closestPoints = this->Projection == INTERMEDIATE_NORMAL;
   auto fill = [&](auto* uv) {
@@ -553,7 +552,6 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
       uv[2 * id] = static_cast<ValueT>(r.UV.x);
       uv[2 * id + 1] = static_cast<ValueT>(r.UV.y);
       miss[id] = r.Missed ? 1 : 0;
-      pole[id] = r.Pole ? 1 : 0;
       // (The cylinder's closest point, also where a ray missed, turns p about the axis: p on it
       // has no direction.)
       const auto& cylinder = surface->Cylinder();
@@ -598,7 +596,9 @@ int vtkTxkTwoStageTextureMap::MapTextureCoordinates(vtkDataSet* input, vtkDataSe
       vtkWarningMacro(<< vtkTxk::AxisPrecisionWarning(input, onAxisTolerance, first, numPoints, second));
     }
   }
+  vtkTxk::AxisMappingArrays arrays;
   arrays.TCoords = tcoords;
+  arrays.IsPole = std::move(onAxis);
 
   // Extra point arrays go on a shallow copy first, so that seam copies carry them too.
   vtkSmartPointer<vtkDataSet> withArrays = vtkSmartPointer<vtkDataSet>::Take(input->NewInstance());

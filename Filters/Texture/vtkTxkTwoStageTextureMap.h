@@ -48,8 +48,12 @@
  * AREA_WEIGHTED_CENTROID, the default) also gives the centroid of CENTROID_RAY.
  *
  * Seams: for CYLINDER and SPHERE, SeamMode SPLIT_SEAM (default) duplicates the points of cells
- * straddling u = 0/1 and PoleMode SPLIT_POLES gives each cell its own copy of a sphere pole, as
- * in vtkTxkTextureMapToCylinder (vtkPolyData and vtkUnstructuredGrid only).
+ * straddling u = 0/1 and PoleMode SPLIT_POLES gives each cell its own copy of a point whose hit
+ * has no theta, as vtkTxkTextureMapToCylinder and vtkTxkTextureMapToSphere do (vtkPolyData and
+ * vtkUnstructuredGrid only): a point projected to a sphere pole, or a point on the cylinder's
+ * axis that reaches the cylinder by its closest point (INTERMEDIATE_NORMAL, or a ray that
+ * missed), which has no direction about the axis. A ray that hits the cylinder gives a point
+ * on the axis a theta: it is not split.
  * For BOX, SPLIT_SEAM keeps every cell inside one tile of the atlas: a cell whose points project
  * onto different faces is given the face of the mean of its projected points, and each of its
  * points from another face is replaced by a copy (same position, every point array copied; shared

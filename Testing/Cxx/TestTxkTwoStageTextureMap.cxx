@@ -73,7 +73,8 @@ void PlaceCylinder(vtkTxkTwoStageTextureMap* map)
 }
 
 // The same cylinder through the direct (one-stage) cylinder filter.
-vtkSmartPointer<vtkDataArray> DirectCylinderMap(vtkPolyData* mesh)
+vtkSmartPointer<vtkDataArray> DirectCylinderMap(
+  vtkPolyData* mesh, int seamMode = vtkTxkTextureMapToCylinder::NO_SPLIT)
 {
   vtkNew<vtkTxkTextureMapToCylinder> direct;
   direct->SetInputData(mesh);
@@ -82,7 +83,7 @@ vtkSmartPointer<vtkDataArray> DirectCylinderMap(vtkPolyData* mesh)
   direct->SetAxis(0, 0, 1);
   direct->SetReferenceDirection(1, 0, 0);
   direct->SetHeight(2.0);
-  direct->SetSeamMode(vtkTxkTextureMapToCylinder::NO_SPLIT);
+  direct->SetSeamMode(seamMode);
   direct->SetOutputPrecision(vtkTxkTextureMapToCylinder::DOUBLE_PRECISION);
   direct->Update();
   return direct->GetOutput()->GetPointData()->GetTCoords();
@@ -359,6 +360,35 @@ TEST(TxkTwoStageTextureMap, SplitsTheCylinderSeamAndCarriesTheMissFlags)
     }
     EXPECT_LE(hi - lo, 0.5) << "cell " << c << " spans the seam";
   }
+}
+
+// The sphere's poles lie on the cylinder's axis, where the closest point of the cylinder (and so
+// u) is undefined: with SPLIT_POLES each cell touching them gets its own copy with the cell's
+// mean u, the same split as the direct cylinder map's (which it was not: the pole triangles
+// interpolated u from 0 across half the texture).
+TEST(TxkTwoStageTextureMap, SplitsPointsOnTheCylinderAxisLikeTheDirectCylinderMap)
+{
+  auto mesh = SphereMesh();
+  vtkNew<vtkTxkTwoStageTextureMap> map;
+  map->SetInputData(mesh);
+  PlaceCylinder(map);
+  map->SetSeamMode(vtkTxkTwoStageTextureMap::SPLIT_SEAM);
+  map->SetPoleMode(vtkTxkTwoStageTextureMap::SPLIT_POLES);
+  map->Update();
+  vtkDataSet* out = map->GetOutput();
+  vtkDataArray* tc = out->GetPointData()->GetTCoords();
+  auto direct = DirectCylinderMap(mesh, vtkTxkTextureMapToCylinder::SPLIT_SEAM);
+  ASSERT_NE(tc, nullptr);
+  ASSERT_NE(direct, nullptr);
+  ASSERT_EQ(tc->GetNumberOfTuples(), direct->GetNumberOfTuples());
+  vtkIdType onAxis = 0;
+  for (vtkIdType id = 0; id < tc->GetNumberOfTuples(); ++id)
+  {
+    onAxis += OnAxis(out->GetPoint(id)) ? 1 : 0;
+    EXPECT_NEAR(tc->GetComponent(id, 0), direct->GetComponent(id, 0), 1e-12) << id;
+    EXPECT_NEAR(tc->GetComponent(id, 1), direct->GetComponent(id, 1), 1e-12) << id;
+  }
+  EXPECT_EQ(onAxis, 2 + 2 * 24); // the two poles, and a copy for each of their 24 triangles
 }
 
 // The input's own active texture coordinates under another name (a scan's, or vtkPlaneSource's
