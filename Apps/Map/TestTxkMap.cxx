@@ -280,7 +280,8 @@ TEST(TxkMap, CylinderAndSphereCoordinatesSurviveOBJAndPLY)
 
 // ---- bad command lines and files ----
 
-void ExpectFailure(const std::string& arguments, int status, const std::string& wordInMessage)
+// Returns what txk-map printed.
+std::string ExpectFailure(const std::string& arguments, int status, const std::string& wordInMessage)
 {
   // One log per test: ctest runs the failure tests in parallel.
   const std::string logName =
@@ -289,6 +290,7 @@ void ExpectFailure(const std::string& arguments, int status, const std::string& 
   const std::string log = ReadLog(logName);
   EXPECT_EQ(got, status) << arguments << '\n' << log;
   EXPECT_NE(log.find(wordInMessage), std::string::npos) << arguments << '\n' << log;
+  return log;
 }
 
 TEST(TxkMapFailures, ReportsBadOptionsWithStatus2)
@@ -324,8 +326,13 @@ TEST(TxkMapFailures, ReportsUnreadableInputAndFailedMappingsWithStatus1)
   ExpectFailure("--in \"" + Models + "/PLY/Wuson.ply\"" + out + " --plane 0,0,0,1,0,0,2,0,0", 1,
     "colinear");
   ExpectFailure("--in \"" + Models + "/PLY/Wuson.ply\"" + out + " --t-range 3,3", 1, "TRange");
-  ExpectFailure("--in \"" + Models + "/PLY/Wuson.ply\" --out \"" + Temp + "/no/such/dir/x.obj\"", 1,
-    "cannot write");
+  for (const std::string extension : { ".obj", ".ply", ".vtp", ".vtk" })
+  {
+    const std::string arguments =
+      "--in \"" + Models + "/PLY/Wuson.ply\" --out \"" + Temp + "/no/such/dir/x" + extension + "\"";
+    EXPECT_EQ(ExpectFailure(arguments, 1, "cannot write").find("wrote"), std::string::npos)
+      << extension;
+  }
 }
 
 TEST(TxkMap, HelpDocumentsTheOptions)

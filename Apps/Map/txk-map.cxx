@@ -26,8 +26,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -470,15 +472,32 @@ void WriteMesh(vtkDataSet* mesh, const Options& options, ErrorCollector& errors)
   {
     case MeshFormat::LegacyVTK:
     {
+      // vtkGenericDataObjectWriter passes on none of its inner writer's errors (a file it cannot
+      // open is only printed, and Write succeeds): it writes to a string, and the file is written
+      // and checked here.
       vtkNew<vtkGenericDataObjectWriter> w;
       errors.Watch(w);
       w->SetInputData(mesh);
-      w->SetFileName(path.c_str());
+      w->WriteToOutputStringOn();
       if (options.Ascii)
         w->SetFileTypeToASCII();
       else
         w->SetFileTypeToBinary();
       ok = w->Write();
+      if (ok && !errors.Any())
+      {
+        std::ofstream file(path, std::ios::binary);
+        if (!file)
+        {
+          throw std::runtime_error("cannot write '" + path + "': " + std::strerror(errno));
+        }
+        file.write(w->GetOutputString(), w->GetOutputStringLength());
+        file.close();
+        if (!file)
+        {
+          throw std::runtime_error("cannot write '" + path + "': writing the file failed");
+        }
+      }
       break;
     }
     case MeshFormat::VTP:
