@@ -335,6 +335,19 @@ TEST(TxkMapFailures, ReportsUnreadableInputAndFailedMappingsWithStatus1)
   }
 }
 
+// PLY and OBJ store texture coordinates as float: double ones beyond its range are refused with
+// one error (they were written as Infinity); .vtk keeps them in double.
+TEST(TxkMapFailures, RefusesDoubleCoordinatesThatOverflowFloatFiles)
+{
+  const std::string in = "--in \"" + Models + "/PLY/Wuson.ply\" --double --plane 0,0,0,1e-300,0,0,0,1e-300,0";
+  for (const std::string extension : { ".obj", ".ply" })
+  {
+    ExpectFailure(in + " --out \"" + Temp + "/overflow" + extension + "\"", 1, "beyond the float range");
+  }
+  ASSERT_EQ(RunTxkMap(in + " --out \"" + Temp + "/overflow.vtk\"", "overflow-vtk.log"), 0)
+    << ReadLog("overflow-vtk.log");
+}
+
 TEST(TxkMap, HelpDocumentsTheOptions)
 {
   ASSERT_EQ(RunTxkMap("--help", "help.log"), 0);

@@ -73,7 +73,7 @@ Options:
                   cylinder and sphere, with --seams split: give every face its own copy of a
                   point on the axis (split, default) or share it (keep)
   --double        compute and store the coordinates in double precision (.vtk and .vtp keep
-                  them; PLY and OBJ always store float)
+                  them; PLY and OBJ always store float, and refuse coordinates beyond its range)
   --ascii         write .vtk and .ply files as text rather than binary
   --help          show this help
 
@@ -438,8 +438,8 @@ vtkSmartPointer<vtkAlgorithm> MakeMapping(const Options& options)
   throw UsageError{ "unknown mapping --" + options.Mapping };
 }
 
-// PLY and OBJ need a vtkPolyData whose texture coordinates are float.
-vtkSmartPointer<vtkPolyData> AsPolyDataWithFloatTCoords(vtkDataSet* mesh)
+// mesh itself when it is a vtkPolyData, else its surface: what the polydata formats store.
+vtkSmartPointer<vtkPolyData> AsPolyData(vtkDataSet* mesh)
 {
   vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(mesh);
   if (!surface)
@@ -449,6 +449,14 @@ vtkSmartPointer<vtkPolyData> AsPolyDataWithFloatTCoords(vtkDataSet* mesh)
     geometry->Update();
     surface = geometry->GetOutput();
   }
+  return surface;
+}
+
+// PLY and OBJ (format) need a vtkPolyData whose texture coordinates are float. Coordinates that
+// narrowing to float makes infinite are refused: those files would hold Infinity.
+vtkSmartPointer<vtkPolyData> AsPolyDataWithFloatTCoords(vtkDataSet* mesh, const char* format)
+{
+  vtkSmartPointer<vtkPolyData> surface = AsPolyData(mesh);
   vtkDataArray* tcoords = surface->GetPointData()->GetTCoords();
   if (tcoords && !vtkFloatArray::SafeDownCast(tcoords))
   {
@@ -457,6 +465,21 @@ vtkSmartPointer<vtkPolyData> AsPolyDataWithFloatTCoords(vtkDataSet* mesh)
     vtkNew<vtkFloatArray> single;
     single->DeepCopy(tcoords);
     single->SetName(tcoords->GetName());
+    const int components = single->GetNumberOfComponents();
+    for (vtkIdType i = 0; i < single->GetNumberOfValues(); ++i)
+    {
+      if (!std::isfinite(single->GetValue(i)) &&
+        std::isfinite(tcoords->GetComponent(i / components, static_cast<int>(i % components))))
+      {
+        std::ostringstream message;
+        message << "the texture coordinates of point " << i / components << " ("
+                << tcoords->GetComponent(i / components, 0) << ", "
+                << tcoords->GetComponent(i / components, 1) << ") are beyond the float range, in "
+                << "which " << format << " files store them: nothing is written (map to a "
+                << "smaller range, or write .vtk or .vtp, which keep double coordinates)";
+        throw std::runtime_error(message.str());
+      }
+    }
     copy->GetPointData()->SetTCoords(single);
     surface = copy;
   }
@@ -467,7 +490,6 @@ void WriteMesh(vtkDataSet* mesh, const Options& options, ErrorCollector& errors)
 {
   const std::string& path = options.Out;
   int ok = 0;
-  vtkSmartPointer<vtkObject> writer;
   switch (FormatOf(path))
   {
     case MeshFormat::LegacyVTK:
@@ -502,14 +524,7 @@ void WriteMesh(vtkDataSet* mesh, const Options& options, ErrorCollector& errors)
     }
     case MeshFormat::VTP:
     {
-      vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(mesh);
-      if (!surface)
-      {
-        vtkNew<vtkGeometryFilter> geometry;
-        geometry->SetInputData(mesh);
-        geometry->Update();
-        surface = geometry->GetOutput();
-      }
+      vtkSmartPointer<vtkPolyData> surface = AsPolyData(mesh);
       vtkNew<vtkXMLPolyDataWriter> w;
       errors.Watch(w);
       w->SetInputData(surface);
@@ -521,7 +536,7 @@ void WriteMesh(vtkDataSet* mesh, const Options& options, ErrorCollector& errors)
     {
       vtkNew<vtkPLYWriter> w;
       errors.Watch(w);
-      w->SetInputData(AsPolyDataWithFloatTCoords(mesh));
+      w->SetInputData(AsPolyDataWithFloatTCoords(mesh, "PLY"));
       w->SetFileName(path.c_str());
       w->SetTextureCoordinatesNameToUV();
       if (options.Ascii)
@@ -535,7 +550,7 @@ void WriteMesh(vtkDataSet* mesh, const Options& options, ErrorCollector& errors)
     {
       vtkNew<vtkOBJWriter> w;
       errors.Watch(w);
-      w->SetInputData(AsPolyDataWithFloatTCoords(mesh));
+      w->SetInputData(AsPolyDataWithFloatTCoords(mesh, "OBJ"));
       w->SetFileName(path.c_str());
       ok = w->Write();
       break;
