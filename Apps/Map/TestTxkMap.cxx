@@ -4,6 +4,7 @@
 #include "vtkTxkTextureMapToPlane.h"
 #include "vtkTxkTextureMapToSphere.h"
 
+#include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkGenericDataObjectReader.h"
@@ -13,9 +14,12 @@
 #include "vtkOBJReader.h"
 #include "vtkPLYReader.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridWriter.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include <gtest/gtest.h>
@@ -275,6 +279,57 @@ TEST(TxkMap, CylinderAndSphereCoordinatesSurviveOBJAndPLY)
       auto written = extension == ".obj" ? ReadPolyData<vtkOBJReader>(out) : ReadPolyData<vtkPLYReader>(out);
       ExpectSameTCoordsOnUsedPoints(written, direct, c.Options + " " + extension);
     }
+  }
+}
+
+// An unstructured grid written as PLY is its surface: the message counts what the file holds.
+TEST(TxkMap, ReportsThePointsAndCellsItWrote)
+{
+  // A 2 x 2 x 2 block of hexahedra: 27 points and 8 cells; its surface has 26 points, 24 quads.
+  vtkNew<vtkUnstructuredGrid> block;
+  vtkNew<vtkPoints> points;
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+        points->InsertNextPoint(i, j, k);
+  block->SetPoints(points);
+  auto id = [](int i, int j, int k) { return static_cast<vtkIdType>(i + 3 * j + 9 * k); };
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i)
+      {
+        const vtkIdType hex[8] = { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
+          id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) };
+        block->InsertNextCell(VTK_HEXAHEDRON, 8, hex);
+      }
+  const std::string in = Temp + "/block.vtk";
+  vtkNew<vtkUnstructuredGridWriter> writer;
+  writer->SetInputData(block);
+  writer->SetFileName(in.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  for (const std::string extension : { ".ply", ".vtk" })
+  {
+    const std::string out = Temp + "/block-mapped" + extension;
+    ASSERT_EQ(RunTxkMap("--plane bbox --in \"" + in + "\" --out \"" + out + "\"", "block.log"), 0)
+      << ReadLog("block.log");
+    vtkSmartPointer<vtkDataSet> written;
+    if (extension == ".ply")
+    {
+      written = ReadPolyData<vtkPLYReader>(out);
+    }
+    else
+    {
+      vtkNew<vtkGenericDataObjectReader> reader;
+      reader->SetFileName(out.c_str());
+      reader->Update();
+      written = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+    }
+    ASSERT_NE(written, nullptr);
+    EXPECT_EQ(written->GetNumberOfPoints(), extension == ".ply" ? 26 : 27);
+    const std::string expected = "wrote " + std::to_string(written->GetNumberOfPoints()) +
+      " points and " + std::to_string(written->GetNumberOfCells()) + " cells";
+    EXPECT_NE(ReadLog("block.log").find(expected), std::string::npos)
+      << expected << '\n' << ReadLog("block.log");
   }
 }
 

@@ -486,10 +486,13 @@ vtkSmartPointer<vtkPolyData> AsPolyDataWithFloatTCoords(vtkDataSet* mesh, const 
   return surface;
 }
 
-void WriteMesh(vtkDataSet* mesh, const Options& options, ErrorCollector& errors)
+// Writes mesh as the extension of the output path says; returns the dataset the file holds (the
+// surface of a non-polydata mesh in the polydata formats), for the report.
+vtkSmartPointer<vtkDataSet> WriteMesh(vtkDataSet* mesh, const Options& options, ErrorCollector& errors)
 {
   const std::string& path = options.Out;
   int ok = 0;
+  vtkSmartPointer<vtkDataSet> written = mesh;
   switch (FormatOf(path))
   {
     case MeshFormat::LegacyVTK:
@@ -525,6 +528,7 @@ void WriteMesh(vtkDataSet* mesh, const Options& options, ErrorCollector& errors)
     case MeshFormat::VTP:
     {
       vtkSmartPointer<vtkPolyData> surface = AsPolyData(mesh);
+      written = surface;
       vtkNew<vtkXMLPolyDataWriter> w;
       errors.Watch(w);
       w->SetInputData(surface);
@@ -534,9 +538,11 @@ void WriteMesh(vtkDataSet* mesh, const Options& options, ErrorCollector& errors)
     }
     case MeshFormat::PLY:
     {
+      vtkSmartPointer<vtkPolyData> surface = AsPolyDataWithFloatTCoords(mesh, "PLY");
+      written = surface;
       vtkNew<vtkPLYWriter> w;
       errors.Watch(w);
-      w->SetInputData(AsPolyDataWithFloatTCoords(mesh, "PLY"));
+      w->SetInputData(surface);
       w->SetFileName(path.c_str());
       w->SetTextureCoordinatesNameToUV();
       if (options.Ascii)
@@ -548,9 +554,11 @@ void WriteMesh(vtkDataSet* mesh, const Options& options, ErrorCollector& errors)
     }
     case MeshFormat::OBJ:
     {
+      vtkSmartPointer<vtkPolyData> surface = AsPolyDataWithFloatTCoords(mesh, "OBJ");
+      written = surface;
       vtkNew<vtkOBJWriter> w;
       errors.Watch(w);
-      w->SetInputData(AsPolyDataWithFloatTCoords(mesh, "OBJ"));
+      w->SetInputData(surface);
       w->SetFileName(path.c_str());
       ok = w->Write();
       break;
@@ -562,6 +570,7 @@ void WriteMesh(vtkDataSet* mesh, const Options& options, ErrorCollector& errors)
   {
     throw std::runtime_error("cannot write '" + path + "'" + (errors.Any() ? ": " + errors.First() : ""));
   }
+  return written;
 }
 
 } // namespace
@@ -595,9 +604,9 @@ int main(int argc, char* argv[])
     }
 
     ErrorCollector writeErrors;
-    WriteMesh(mapped, options, writeErrors);
-    std::cout << "txk-map: wrote " << mapped->GetNumberOfPoints() << " points and "
-              << mapped->GetNumberOfCells() << " cells with texture coordinates to " << options.Out
+    vtkSmartPointer<vtkDataSet> written = WriteMesh(mapped, options, writeErrors);
+    std::cout << "txk-map: wrote " << written->GetNumberOfPoints() << " points and "
+              << written->GetNumberOfCells() << " cells with texture coordinates to " << options.Out
               << '\n';
     return EXIT_SUCCESS;
   }
