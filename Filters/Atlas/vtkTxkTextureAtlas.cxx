@@ -1,5 +1,6 @@
 #include "vtkTxkTextureAtlas.h"
 
+#include "vtkTxkActiveTCoords.h"
 #include "vtkTxkArrayChecks.h"
 #include "vtkTxkPointDuplicator.h"
 #include "vtkTxkRankReduction.h"
@@ -484,10 +485,7 @@ int vtkTxkTextureAtlas::RequestData(
   tcoords->SetNumberOfComponents(2);
   tcoords->SetNumberOfTuples(numVertices);
   std::copy(result.UV.begin(), result.UV.begin() + 2 * numVertices, tcoords->GetPointer(0));
-  // The input's texture coordinates under another name stay, as an ordinary array: SetTCoords
-  // would replace the array that holds the role.
-  output->GetPointData()->SetActiveAttribute(-1, vtkDataSetAttributes::TCOORDS);
-  output->GetPointData()->SetTCoords(tcoords);
+  vtkTxk::SetActiveTCoordsKeepingOthers(output->GetPointData(), tcoords);
 
   // Cells: the kept triangles in input order, with their cell data.
   vtkNew<vtkIdList> kept;

@@ -16,6 +16,7 @@ vtk_module_add_module(Texkit::FiltersTexture
     vtkTxkPieceRequests.h
     vtkTxkRankReduction.h
   PRIVATE_HEADERS
+    vtkTxkActiveTCoords.h
     vtkTxkArrayChecks.h
     vtkTxkSMPParallelFor.h
     vtkTxkAxisMapping.h
@@ -29,6 +30,7 @@ vtk_module_add_module(Texkit::FiltersTexture
     vtkTxkSurfaceDetailCache.h
     vtkTxkSurfaceDetailInput.h
   SOURCES
+    vtkTxkActiveTCoords.cxx
     vtkTxkArrayChecks.cxx
     vtkTxkAxisMapping.cxx
     vtkTxkTextureImageConversion.cxx

@@ -1,5 +1,6 @@
 #include "vtkTxkAxisMapping.h"
 
+#include "vtkTxkActiveTCoords.h"
 #include "vtkTxkArrayChecks.h"
 #include "vtkTxkSeamSplitter.h"
 
@@ -11,7 +12,6 @@
 #include <array>
 #include <cfloat>
 #include <cmath>
-#include <cstring>
 #include <sstream>
 
 namespace vtkTxk
@@ -63,19 +63,6 @@ std::vector<std::string> ComputedArrayNames(
     names.emplace_back(ObjectCoordinatesArrayName);
   }
   return names;
-}
-
-void SetActiveTCoordsKeepingOthers(vtkPointData* pointData, vtkDataArray* tcoords)
-{
-  vtkDataArray* current = pointData->GetTCoords();
-  const bool sameName = current && current->GetName() && tcoords->GetName() &&
-    std::strcmp(current->GetName(), tcoords->GetName()) == 0;
-  if (current && !sameName)
-  {
-    // No longer active, so SetTCoords leaves it where it is.
-    pointData->SetActiveAttribute(-1, vtkDataSetAttributes::TCOORDS);
-  }
-  pointData->SetTCoords(tcoords);
 }
 
 double OnAxisToleranceFor(vtkDataSet* input)

@@ -27,8 +27,6 @@
 #include <type_traits>
 #include <vector>
 
-class vtkPointData;
-
 namespace vtkTxk
 {
 
@@ -74,11 +72,6 @@ inline constexpr const char* ObjectCoordinatesArrayName = "ObjectCoordinates";
 /// vtkTxkTextureMapFilter::GetComputedPointArrayNames returns).
 std::vector<std::string> ComputedArrayNames(
   const char* tcoordsName, bool jacobian, bool objectCoordinates);
-
-/// Makes tcoords the active texture coordinates of pointData. Active ones of another name stay as
-/// an ordinary point array under that name (SetTCoords alone would remove them); an array of
-/// tcoords's own name is replaced.
-void SetActiveTCoordsKeepingOthers(vtkPointData* pointData, vtkDataArray* tcoords);
 
 /// The arrays produced (optional ones are null when not requested) and one pole flag per point.
 struct AxisMappingArrays

@@ -1,5 +1,6 @@
 #include "vtkTxkTextureMapToPlane.h"
 
+#include "vtkTxkActiveTCoords.h"
 #include "vtkTxkAutomaticFrame.h"
 #include "vtkTxkAxisMapping.h"
 

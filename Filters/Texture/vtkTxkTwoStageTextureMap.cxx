@@ -1,5 +1,6 @@
 #include "vtkTxkTwoStageTextureMap.h"
 
+#include "vtkTxkActiveTCoords.h"
 #include "vtkTxkArrayChecks.h"
 #include "vtkTxkAutomaticFrame.h"
 #include "vtkTxkAxisMapping.h"
