@@ -198,11 +198,17 @@ void LoadLeafValues(GridT& grid)
 
 // The voxels of `extent` (inclusive, in the grid's index space) into a new point array, background
 // where the grid holds nothing. VTK's x-fastest order is OpenVDB's LayoutXYZ.
+// The index box of an extent (inclusive, in the grid's index space).
+openvdb::CoordBBox IndexBoxOf(const int extent[6])
+{
+  return openvdb::CoordBBox(openvdb::Coord(extent[0], extent[2], extent[4]),
+    openvdb::Coord(extent[1], extent[3], extent[5]));
+}
+
 template <typename GridT>
 vtkSmartPointer<vtkDataArray> CopyExtent(const GridT& grid, const int extent[6], const std::string& name)
 {
-  const openvdb::CoordBBox box(openvdb::Coord(extent[0], extent[2], extent[4]),
-    openvdb::Coord(extent[1], extent[3], extent[5]));
+  const openvdb::CoordBBox box = IndexBoxOf(extent);
   auto array = NewArray<GridT>(static_cast<vtkIdType>(box.volume()), name);
   openvdb::tools::Dense<typename GridT::ValueType, openvdb::tools::LayoutXYZ> dense(
     box, ValuesOf<GridT>(array));
@@ -356,17 +362,13 @@ vtkSmartPointer<vtkDoubleArray> InactiveTiles(const GridT& grid, const int* regi
   return tiles;
 }
 
-// The world-space box that covers an index box under the grid's transform.
-openvdb::BBoxd WorldBoxOf(const openvdb::math::Transform& transform, const int extent[6])
+// The smallest box of whole leaf nodes (8^3, at multiples of 8) that holds the index box.
+openvdb::CoordBBox LeafAlignedBoxOf(const int extent[6])
 {
-  openvdb::BBoxd world;
-  for (int corner = 0; corner < 8; ++corner)
-  {
-    const openvdb::Vec3d index(extent[(corner & 1) ? 1 : 0], extent[(corner & 2) ? 3 : 2],
-      extent[(corner & 4) ? 5 : 4]);
-    world.expand(transform.indexToWorld(index));
-  }
-  return world;
+  const int mask = ~(openvdb::FloatTree::LeafNodeType::DIM - 1);
+  const int lastInLeaf = openvdb::FloatTree::LeafNodeType::DIM - 1;
+  return openvdb::CoordBBox(openvdb::Coord(extent[0] & mask, extent[2] & mask, extent[4] & mask),
+    openvdb::Coord(extent[1] | lastInLeaf, extent[3] | lastInLeaf, extent[5] | lastInLeaf));
 }
 } // namespace
 
@@ -687,24 +689,22 @@ int vtkTxkOpenVDBReader::RequestData(
     return 1;
   }
 
+  // The index box read: the requested extent (dense), the Region (sparse with UseRegion), or all.
+  const int* box = image ? extent : (this->UseRegion ? this->Region : nullptr);
   openvdb::GridBase::Ptr grid;
   try
   {
     openvdb::io::File file(this->FileName);
-    file.open(true); // delayed loading: only the leaf nodes in the box are read from the file
-    if (image)
-    {
-      grid = file.readGrid(this->ChosenGrid, WorldBoxOf(*file.readGridMetadata(this->ChosenGrid)->transformPtr(), extent));
-    }
-    else if (this->UseRegion)
-    {
-      grid = file.readGrid(this->ChosenGrid, WorldBoxOf(*file.readGridMetadata(this->ChosenGrid)->transformPtr(), this->Region));
-    }
-    else
-    {
-      grid = file.readGrid(this->ChosenGrid);
-    }
+    file.open(true); // delayed loading: a leaf node's values are read when first used
+    grid = file.readGrid(this->ChosenGrid);
     file.close();
+    if (box)
+    {
+      // Clipped in index space (OpenVDB's clip by a world box rounds the box's corners back and
+      // can drop the last layer), to whole leaf nodes: the leaves outside go unread, and no leaf
+      // needs its values yet. The exact clip follows once the values are loaded.
+      grid->clip(LeafAlignedBoxOf(box));
+    }
   }
   catch (const std::exception& e)
   {
@@ -733,6 +733,10 @@ int vtkTxkOpenVDBReader::RequestData(
     const auto read = [&](auto& typed) {
       leafNodes = static_cast<vtkIdType>(typed.tree().leafCount());
       LoadLeafValues(typed);
+      if (box)
+      {
+        typed.clip(IndexBoxOf(box));
+      }
       background = BackgroundArray(typed);
       if (image)
       {

@@ -38,6 +38,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -294,6 +295,74 @@ TEST_F(OpenVDBTest, TransformIsStoredAsOpenVDBSeesIt)
   EXPECT_DOUBLE_EQ(world.z(), 34.0);
   EXPECT_FLOAT_EQ(grid->tree().getValue(openvdb::Coord(3, 2, 1)), static_cast<float>(Pattern(3, 2, 1)));
   EXPECT_EQ(grid->activeVoxelCount(), 24u);
+}
+
+// Spacings and origins whose index-to-world rounding put an extent's last corner a hair inside the
+// last voxel: a clip by the world box of the corners lost that layer (16 of these 56 cases).
+TEST_F(OpenVDBTest, DenseAndRegionReadsKeepEveryLayerOfTheExtent)
+{
+  const int extent[6] = { 0, 11, 0, 10, 0, 9 };
+  double rotation[9];
+  RotatedDirection(rotation);
+  const double identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  const double origins[4][3] = { { 0, 0, 0 }, { 0.3, 0.7, -1.1 }, { 5, -2, 1 }, { 123.4, -55.5, 0.001 } };
+  for (const double* direction : { identity, static_cast<const double*>(rotation) })
+  {
+    for (double spacing : { 0.1, 0.3, 0.7, 1.1, 0.01, 2.5, 0.17 })
+    {
+      for (const auto& origin : origins)
+      {
+        auto image = MakeImage(extent);
+        image->SetSpacing(spacing, spacing, spacing);
+        image->SetOrigin(origin[0], origin[1], origin[2]);
+        image->SetDirectionMatrix(direction);
+        const std::string path = TempPath("layers.vdb");
+        ASSERT_TRUE(Write(image, path));
+        std::ostringstream where;
+        where << "spacing " << spacing << ", origin (" << origin[0] << ", " << origin[1] << ", "
+              << origin[2] << ")" << (direction == identity ? "" : ", rotated");
+
+        vtkNew<vtkTxkOpenVDBReader> dense;
+        dense->SetFileName(path.c_str());
+        dense->Update();
+        vtkImageData* output = vtkImageData::SafeDownCast(dense->GetOutputDataObject(0));
+        ASSERT_NE(output, nullptr);
+        for (int c = 0; c < 6; ++c)
+        {
+          ASSERT_EQ(output->GetExtent()[c], extent[c]) << where.str();
+        }
+        ASSERT_EQ(PatternMismatch(output, extent), 0.0) << where.str();
+
+        // A requested sub-extent that ends at the grid's last layer, and the Region of the whole box.
+        const int lastLayers[6] = { 9, 11, 0, 10, 7, 9 };
+        vtkNew<vtkTxkOpenVDBReader> part;
+        part->SetFileName(path.c_str());
+        part->UpdateExtent(lastLayers);
+        ASSERT_EQ(PatternMismatch(vtkImageData::SafeDownCast(part->GetOutputDataObject(0)), lastLayers), 0.0)
+          << where.str();
+
+        vtkNew<vtkTxkOpenVDBReader> sparse;
+        sparse->SetFileName(path.c_str());
+        sparse->SetOutputModeToSparse();
+        sparse->SetRegion(const_cast<int*>(extent));
+        sparse->UseRegionOn();
+        sparse->Update();
+        auto blocks = vtkMultiBlockDataSet::SafeDownCast(sparse->GetOutputDataObject(0));
+        ASSERT_NE(blocks, nullptr);
+        double active = 0.0;
+        for (unsigned int b = 0; b < blocks->GetNumberOfBlocks(); ++b)
+        {
+          vtkDataArray* states =
+            vtkImageData::SafeDownCast(blocks->GetBlock(b))->GetPointData()->GetArray("TxkActive");
+          for (vtkIdType id = 0; id < states->GetNumberOfTuples(); ++id)
+          {
+            active += states->GetComponent(id, 0);
+          }
+        }
+        ASSERT_EQ(active, image->GetNumberOfPoints()) << where.str();
+      }
+    }
+  }
 }
 
 TEST_F(OpenVDBTest, ToleranceMakesTheFileSparseAndErrorsStayWithinIt)
