@@ -128,11 +128,14 @@ bool TransformFromGeometry(
   {
     if (identity)
     {
-      const openvdb::math::Vec3d scale(
-        geometry.Spacing[0], geometry.Spacing[1], geometry.Spacing[2]);
-      const openvdb::math::Vec3d origin(geometry.Origin[0], geometry.Origin[1], geometry.Origin[2]);
-      openvdb::math::MapBase::Ptr map(new openvdb::math::ScaleTranslateMap(scale, origin));
-      *transform = openvdb::math::Transform::Ptr(new openvdb::math::Transform(map));
+      // Scaled, then translated: each step stores its values as given. A map handed to
+      // Transform's constructor is simplified through its affine matrix instead, which takes the
+      // scale as (origin + spacing) − origin and so rounds it at the origin's magnitude.
+      *transform = openvdb::math::Transform::createLinearTransform(1.0);
+      (*transform)->postScale(openvdb::math::Vec3d(
+        geometry.Spacing[0], geometry.Spacing[1], geometry.Spacing[2]));
+      (*transform)->postTranslate(
+        openvdb::math::Vec3d(geometry.Origin[0], geometry.Origin[1], geometry.Origin[2]));
     }
     else
     {

@@ -28,7 +28,8 @@ bool GeometryFromTransform(const openvdb::math::Transform& transform, ImageGeome
   std::string* why);
 
 // The OpenVDB transform of an image geometry (scale+translate when the direction is the identity,
-// affine otherwise); false with a reason when the spacing or direction is degenerate.
+// keeping the spacing and origin as given, affine otherwise); false with a reason when the spacing
+// or direction is degenerate.
 bool TransformFromGeometry(const ImageGeometry& geometry, openvdb::math::Transform::Ptr* transform,
   std::string* why);
 

@@ -8,7 +8,11 @@
  * array). Any scalar type is accepted: 1 component gives a float grid, 3 components a Vec3f grid.
  *
  * Point (i,j,k) of the image becomes voxel (i,j,k) of the grid, and the image's origin, spacing and
- * direction become the grid's linear transform (the reader gives them back exactly). A voxel whose
+ * direction become the grid's linear transform. The reader gives an axis-aligned image's origin and
+ * spacing back exactly, except that spacings within 1e-15 of each other (OpenVDB's tolerance) are
+ * stored as one voxel size, the first; with another direction OpenVDB stores the direction times
+ * the spacing, so the origin comes back exactly and the spacing and direction to within a few
+ * units in the last place. A voxel whose
  * value is within Tolerance of the Background (every component, for vectors) is left inactive, so
  * the file holds only what differs from the background and reads back as the background there.
  * An image or brick that carries the point array "TxkActive" (as the reader's sparse bricks do)

@@ -365,6 +365,33 @@ TEST_F(OpenVDBTest, DenseAndRegionReadsKeepEveryLayerOfTheExtent)
   }
 }
 
+// An axis-aligned image's origin and spacing come back bit for bit, whatever the origin's size.
+TEST_F(OpenVDBTest, AxisAlignedSpacingAndOriginComeBackExactly)
+{
+  const int extent[6] = { 0, 3, 0, 3, 0, 3 };
+  const double cases[][6] = { { 0.3, 0.3, 0.3, 0.1, 0.2, 0.3 }, { 0.3, 0.3, 0.3, 5, -2, 1 },
+    { 0.001, 0.001, 0.001, 1e6, 1e6, 1e6 }, { 0.001, 0.002, 0.003, -7.7, 1e5, 0.1 },
+    { 1.0 / 3, 1.0 / 7, 1.0 / 9, 123.4, -55.5, 0.001 } };
+  for (const auto& c : cases)
+  {
+    auto image = MakeImage(extent);
+    image->SetSpacing(c[0], c[1], c[2]);
+    image->SetOrigin(c[3], c[4], c[5]);
+    const std::string path = TempPath("exact.vdb");
+    ASSERT_TRUE(Write(image, path));
+    vtkNew<vtkTxkOpenVDBReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkImageData* output = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+    ASSERT_NE(output, nullptr);
+    for (int a = 0; a < 3; ++a)
+    {
+      EXPECT_EQ(output->GetSpacing()[a], c[a]) << "spacing " << c[a] << " at origin " << c[3 + a];
+      EXPECT_EQ(output->GetOrigin()[a], c[3 + a]);
+    }
+  }
+}
+
 TEST_F(OpenVDBTest, ToleranceMakesTheFileSparseAndErrorsStayWithinIt)
 {
   const int extent[6] = { 0, 39, 0, 39, 0, 39 };
