@@ -27,11 +27,14 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 #include <sys/stat.h>
 
@@ -106,21 +109,29 @@ void Components(const openvdb::Vec3s& v, double* out)
 template <typename GridT>
 using ScalarOf = typename openvdb::VecTraits<typename GridT::ValueType>::ElementType;
 
+// A point array of `tuples` grid values; nullptr when its memory cannot be allocated. The memory
+// is allocated here rather than by SetNumberOfTuples, which reports a failure itself and then
+// throws std::bad_alloc (aborts in debug builds).
 template <typename GridT>
 vtkSmartPointer<vtkDataArray> NewArray(vtkIdType tuples, const std::string& name)
 {
   using Element = ScalarOf<GridT>;
-  vtkSmartPointer<vtkDataArray> array;
-  if (std::is_same<Element, double>::value)
+  using ArrayT = typename std::conditional<std::is_same<Element, double>::value, vtkDoubleArray,
+    vtkFloatArray>::type;
+  constexpr int components = openvdb::VecTraits<typename GridT::ValueType>::Size;
+  if (static_cast<std::size_t>(tuples) > std::numeric_limits<std::size_t>::max() / (components * sizeof(Element)))
   {
-    array = vtkSmartPointer<vtkDoubleArray>::New();
+    return nullptr; // more bytes than size_t counts
   }
-  else
+  const std::size_t values = static_cast<std::size_t>(tuples) * components;
+  auto* memory = static_cast<Element*>(std::malloc(std::max<std::size_t>(values, 1) * sizeof(Element)));
+  if (!memory)
   {
-    array = vtkSmartPointer<vtkFloatArray>::New();
+    return nullptr;
   }
-  array->SetNumberOfComponents(openvdb::VecTraits<typename GridT::ValueType>::Size);
-  array->SetNumberOfTuples(tuples);
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetNumberOfComponents(components);
+  array->SetArray(memory, static_cast<vtkIdType>(values), 0, ArrayT::VTK_DATA_ARRAY_FREE);
   array->SetName(name.c_str());
   return array;
 }
@@ -196,8 +207,6 @@ void LoadLeafValues(GridT& grid)
   }
 }
 
-// The voxels of `extent` (inclusive, in the grid's index space) into a new point array, background
-// where the grid holds nothing. VTK's x-fastest order is OpenVDB's LayoutXYZ.
 // The index box of an extent (inclusive, in the grid's index space).
 openvdb::CoordBBox IndexBoxOf(const int extent[6])
 {
@@ -205,13 +214,37 @@ openvdb::CoordBBox IndexBoxOf(const int extent[6])
     openvdb::Coord(extent[1], extent[3], extent[5]));
 }
 
-template <typename GridT>
-vtkSmartPointer<vtkDataArray> CopyExtent(const GridT& grid, const int extent[6], const std::string& name)
+// The number of points of a non-empty extent, or -1 when vtkIdType cannot count them (OpenVDB's
+// CoordBBox::volume() wraps around instead: 2^22 x 2^21 x 2^21 voxels gives 0).
+vtkIdType PointCountOf(const int extent[6])
 {
-  const openvdb::CoordBBox box = IndexBoxOf(extent);
-  auto array = NewArray<GridT>(static_cast<vtkIdType>(box.volume()), name);
+  long long count = 1;
+  for (int a = 0; a < 3; ++a)
+  {
+    const long long size = static_cast<long long>(extent[2 * a + 1]) - extent[2 * a] + 1; // <= 2^32
+    if (size > std::numeric_limits<vtkIdType>::max() / count)
+    {
+      return -1;
+    }
+    count *= size;
+  }
+  return static_cast<vtkIdType>(count);
+}
+
+// The voxels of `extent` (inclusive, in the grid's index space), `count` of them, into a new point
+// array, background where the grid holds nothing; nullptr when the array cannot be allocated.
+// VTK's x-fastest order is OpenVDB's LayoutXYZ.
+template <typename GridT>
+vtkSmartPointer<vtkDataArray> CopyExtent(
+  const GridT& grid, const int extent[6], vtkIdType count, const std::string& name)
+{
+  auto array = NewArray<GridT>(count, name);
+  if (!array)
+  {
+    return nullptr;
+  }
   openvdb::tools::Dense<typename GridT::ValueType, openvdb::tools::LayoutXYZ> dense(
-    box, ValuesOf<GridT>(array));
+    IndexBoxOf(extent), ValuesOf<GridT>(array));
   openvdb::tools::copyToDense(grid, dense);
   return array;
 }
@@ -689,6 +722,19 @@ int vtkTxkOpenVDBReader::RequestData(
     return 1;
   }
 
+  // Checked before anything is read: OpenVDB's own count of a box wraps around past 2^64.
+  const vtkIdType densePoints = image ? PointCountOf(extent) : 0;
+  if (densePoints < 0)
+  {
+    vtkErrorMacro("Cannot read grid '" << this->ChosenGrid << "' of '" << this->FileName
+                                       << "' densely: the extent (" << extent[0] << ".." << extent[1]
+                                       << ", " << extent[2] << ".." << extent[3] << ", " << extent[4]
+                                       << ".." << extent[5] << ") has more voxels than vtkIdType can "
+                                       << "count; read it sparsely or set a Region.");
+    this->SetErrorCode(vtkErrorCode::UserError);
+    return 1;
+  }
+
   // The index box read: the requested extent (dense), the Region (sparse with UseRegion), or all.
   const int* box = image ? extent : (this->UseRegion ? this->Region : nullptr);
   openvdb::GridBase::Ptr grid;
@@ -740,11 +786,15 @@ int vtkTxkOpenVDBReader::RequestData(
       background = BackgroundArray(typed);
       if (image)
       {
+        auto values = CopyExtent(typed, extent, densePoints, name);
+        if (!values)
+        {
+          return false;
+        }
         image->SetOrigin(geometry.Origin);
         image->SetSpacing(geometry.Spacing);
         image->SetDirectionMatrix(geometry.Direction);
         image->SetExtent(extent);
-        auto values = CopyExtent(typed, extent, name);
         voxelsCopied = values->GetNumberOfTuples();
         image->GetPointData()->SetScalars(values);
       }
@@ -760,18 +810,20 @@ int vtkTxkOpenVDBReader::RequestData(
           blocks, &voxelsCopied);
         tiles = InactiveTiles(typed, this->UseRegion ? this->Region : nullptr);
       }
+      return true;
     };
+    bool allocated = true;
     if (auto f = openvdb::GridBase::grid<openvdb::FloatGrid>(grid))
     {
-      read(*f);
+      allocated = read(*f);
     }
     else if (auto d = openvdb::GridBase::grid<openvdb::DoubleGrid>(grid))
     {
-      read(*d);
+      allocated = read(*d);
     }
     else if (auto v = openvdb::GridBase::grid<openvdb::Vec3SGrid>(grid))
     {
-      read(*v);
+      allocated = read(*v);
     }
     else
     {
@@ -779,6 +831,15 @@ int vtkTxkOpenVDBReader::RequestData(
                              << grid->valueType() << " values; the reader reads float, double and "
                              << "vec3s (Vec3f) grids.");
       this->SetErrorCode(vtkErrorCode::FileFormatError);
+      return 1;
+    }
+    if (!allocated)
+    {
+      vtkErrorMacro("Cannot read grid '" << this->ChosenGrid << "' of '" << this->FileName
+                                         << "' densely: the memory for its " << densePoints
+                                         << " voxels cannot be allocated; read it sparsely or set "
+                                         << "a smaller Region.");
+      this->SetErrorCode(vtkErrorCode::UserError);
       return 1;
     }
   }

@@ -37,7 +37,9 @@
  *
  * A missing, empty, truncated or corrupt file, a grid name the file does not have, a grid of
  * another value type, or a non-affine transform gives one error message, an error code and an
- * empty output.
+ * empty output. So does a dense read of an extent with more voxels than vtkIdType can count, or
+ * whose memory cannot be allocated (error code UserError): read such a grid sparsely, or a Region
+ * of it.
  */
 #ifndef vtkTxkOpenVDBReader_h
 #define vtkTxkOpenVDBReader_h

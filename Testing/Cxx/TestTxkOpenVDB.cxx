@@ -892,6 +892,65 @@ TEST_F(OpenVDBTest, NonAffineTransformIsRefused)
   ExpectEmpty(failed.Output);
 }
 
+// Two active voxels at opposite corners of a huge box (a small file): the dense read of the box is
+// refused with one error when vtkIdType cannot count its voxels (2^64 of them wrapped OpenVDB's
+// count to 0 and crashed in copyToDense) or when their memory cannot be allocated (2^62 bytes,
+// beyond any address space, or 2^61 Vec3f voxels, more bytes than size_t counts); the sparse read
+// still gives the two voxels' bricks.
+TEST_F(OpenVDBTest, DenseReadsOfBoxesTooLargeToHoldGiveOneError)
+{
+  struct HugeBox
+  {
+    const char* Name;
+    openvdb::Coord Low, High;
+    const char* Why;
+    bool Vector = false;
+  };
+  const HugeBox boxes[] = {
+    { "wrap64.vdb", { 0, 0, 0 }, { (1 << 22) - 1, (1 << 21) - 1, (1 << 21) - 1 }, "vtkIdType" },
+    { "cube2e9.vdb", openvdb::Coord(-1000000000), openvdb::Coord(1000000000), "vtkIdType" },
+    { "unallocatable.vdb", { -(1 << 19), -(1 << 19), -(1 << 19) },
+      { (1 << 19) - 1, (1 << 19) - 1, (1 << 19) - 1 }, "cannot be allocated" },
+    { "uncountable-bytes.vdb", { 0, 0, 0 }, { (1 << 21) - 1, (1 << 20) - 1, (1 << 20) - 1 },
+      "cannot be allocated", true },
+  };
+  for (const HugeBox& box : boxes)
+  {
+    openvdb::GridBase::Ptr grid;
+    if (box.Vector)
+    {
+      auto vectors = openvdb::Vec3SGrid::create(openvdb::Vec3s(0.0f));
+      vectors->tree().setValueOn(box.Low, openvdb::Vec3s(1.0f));
+      vectors->tree().setValueOn(box.High, openvdb::Vec3s(2.0f));
+      grid = vectors;
+    }
+    else
+    {
+      auto scalars = openvdb::FloatGrid::create(0.0f);
+      scalars->tree().setValueOn(box.Low, 1.0f);
+      scalars->tree().setValueOn(box.High, 2.0f);
+      grid = scalars;
+    }
+    grid->setName("corners");
+    const std::string path = TempPath(box.Name);
+    openvdb::io::File(path).write({ grid });
+
+    FailedRead failed = ReadExpectingError(path);
+    ASSERT_EQ(failed.Errors.size(), 1u) << box.Name;
+    EXPECT_NE(failed.Errors[0].find(box.Why), std::string::npos) << failed.Errors[0];
+    EXPECT_EQ(failed.ErrorCode, vtkErrorCode::UserError) << box.Name;
+    ExpectEmpty(failed.Output);
+
+    vtkNew<vtkTxkOpenVDBReader> sparse;
+    sparse->SetFileName(path.c_str());
+    sparse->SetOutputModeToSparse();
+    sparse->Update();
+    auto blocks = vtkMultiBlockDataSet::SafeDownCast(sparse->GetOutputDataObject(0));
+    ASSERT_NE(blocks, nullptr);
+    EXPECT_EQ(blocks->GetNumberOfBlocks(), 2u) << box.Name;
+  }
+}
+
 TEST_F(OpenVDBTest, BadFilesGiveOneErrorAndAnEmptyOutput)
 {
   // A good file to damage.
