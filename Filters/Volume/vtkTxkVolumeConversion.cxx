@@ -134,6 +134,19 @@ bool CheckArray(vtkDataArray* scalars, const std::string& where, std::string* er
   }
   return true;
 }
+
+// One tuple of the scalars per point of the image: the kernel volumes read as many.
+bool CheckTuplesPerPoint(vtkImageData* image, vtkDataArray* scalars, const std::string& where, std::string* error)
+{
+  if (scalars->GetNumberOfTuples() != image->GetNumberOfPoints())
+  {
+    return Fail(error, where + "'s scalars " + Describe(scalars) + " have " +
+        std::to_string(scalars->GetNumberOfTuples()) + " tuples for " +
+        std::to_string(image->GetNumberOfPoints()) + " points");
+  }
+  return true;
+}
+
 // Gives the inactive bricks under each tile of `tiles` (see the header) the tile's value; lo is
 // the index of the volume's voxel (0,0,0).
 bool ApplyTiles(vtkDataArray* tiles, const int lo[3], int c, txk::SparseVolume& sparse, std::string* error)
@@ -197,11 +210,8 @@ KernelVolume VolumeFromImage(vtkImageData* image, std::string* error)
   {
     return result;
   }
-  if (scalars->GetNumberOfTuples() != image->GetNumberOfPoints())
+  if (!CheckTuplesPerPoint(image, scalars, "the volume", error))
   {
-    Fail(error, "the volume's scalars " + Describe(scalars) + " have " +
-        std::to_string(scalars->GetNumberOfTuples()) + " tuples for " +
-        std::to_string(image->GetNumberOfPoints()) + " points");
     return result;
   }
   const int c = scalars->GetNumberOfComponents();
@@ -309,6 +319,10 @@ KernelVolume VolumeFromBricks(vtkMultiBlockDataSet* bricks, std::string* error)
     {
       Fail(error, which + "'s point scalars differ from brick 0's " + Describe(firstScalars) +
           " (name, type or " + std::to_string(c) + " components)");
+      return result;
+    }
+    if (!CheckTuplesPerPoint(image, s, which, error))
+    {
       return result;
     }
     const int* extent = image->GetExtent();

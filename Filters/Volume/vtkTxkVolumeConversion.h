@@ -42,13 +42,14 @@ struct KernelVolume
 
 /// The image's point scalars (the active scalars, else the only point array with 1..4 components)
 /// as a dense volume: float arrays are viewed without a copy, other types converted once. Nothing,
-/// with a sentence in *error, for an image without points or scalars, more than 4 components or a
-/// non-finite value.
+/// with a sentence in *error, for an image without points or scalars, scalars with another number
+/// of tuples than the image has points, more than 4 components or a non-finite value.
 KernelVolume VolumeFromImage(vtkImageData* image, std::string* error);
 
 /// The bricked multiblock as a sparse volume (see above); nothing, with a sentence in *error, for
-/// no bricks, leaves that are not vtkImageData, bricks of different grids or arrays, unaligned
-/// extents or tiles, more than 4 components or non-finite values.
+/// no bricks, leaves that are not vtkImageData, bricks of different grids or arrays, a brick whose
+/// scalars have another number of tuples than it has points, unaligned extents or tiles, more than
+/// 4 components or non-finite values.
 KernelVolume VolumeFromBricks(vtkMultiBlockDataSet* bricks, std::string* error);
 
 /// Either of the above, by type; anything else is an error.

@@ -537,6 +537,21 @@ TEST(TxkProbeVolumeTexture, BadInputGivesOneErrorAndAnEmptyOutput)
     ExpectOneError(f, points, bricks, "multiple of 8");
   }
   {
+    // A brick whose scalars have fewer (or more) tuples than its 512 points: it was read past its
+    // array's end.
+    auto wide = Volume<vtkFloatArray>(16, 8, 8, 1, false);
+    for (vtkIdType tuples : { 1, 511, 513 })
+    {
+      vtkNew<vtkTxkProbeVolumeTexture> f;
+      auto bricks = Bricks(wide, 0.0, false);
+      vtkDataArray* scalars = vtkImageData::SafeDownCast(bricks->GetBlock(1))->GetPointData()->GetScalars();
+      scalars->SetNumberOfTuples(tuples);
+      ExpectOneError(f, Points(wide, 20, 0.0, 5), bricks,
+        "brick 1's scalars '" + std::string(scalars->GetName()) + "' have " + std::to_string(tuples) +
+          " tuples for 512 points");
+    }
+  }
+  {
     // a good run after a bad one works again (nothing cached from the failure)
     vtkNew<vtkTxkProbeVolumeTexture> f;
     TxkMessageCatcher catcher;
