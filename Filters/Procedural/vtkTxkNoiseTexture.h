@@ -8,7 +8,7 @@
  *
  * - Seed (default 0): each seed gives a different, reproducible texture.
  * - Octaves (5, valid 1..16), Lacunarity (2, > 1), Gain (0.5, in (0, 1]), Frequency of octave 0
- *   (1, > 0, in cycles of the noise lattice per texture unit).
+ *   (1, > 0, in cycles of the noise lattice per texture unit; the last octave's at most 1e300).
  * - BandLimit (default on): fade every detail whose wavelength is below about twice the footprint
  *   to its mean instead of aliasing it; off, the footprint is ignored.
  * - Colour points (t, linear r, g, b, a in [0, 1]); none = the subclass's default spline.

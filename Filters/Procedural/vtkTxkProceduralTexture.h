@@ -20,8 +20,8 @@
  * for wood, white and grey-green veined marble, a grey ramp otherwise). Colours are linear RGBA.
  *
  * Parameter errors (GetParameterError): Octaves outside 1..16, Lacunarity <= 1, Gain outside
- * (0, 1], Frequency <= 0, a zero axis or direction, a non-positive ring spacing, a colour point
- * outside [0, 1], NaN anywhere.
+ * (0, 1], Frequency <= 0 or a last octave's frequency above 1e300, a zero axis or direction, a
+ * non-positive ring spacing, a colour point outside [0, 1], NaN anywhere.
  */
 #ifndef vtkTxkProceduralTexture_h
 #define vtkTxkProceduralTexture_h

@@ -116,6 +116,50 @@ TEST(ProceduralTexture, ParameterErrorsNameTheParameter)
   EXPECT_TRUE(std::isfinite(texture->EvaluateScalar(p, 0.01)));
 }
 
+// Points whose squares or products overflow (wood's radius at 1e155, marble's stripe count at
+// 1e308) gave NaN.
+TEST(ProceduralTexture, FarPointsNeverGiveNaN)
+{
+  const double largest = std::numeric_limits<double>::max();
+  const double points[][3] = { { 1e155, 0, 0 }, { 1e300, 1e300, 1e300 }, { 1e308, 0, 0 },
+    { -largest, largest, -largest } };
+  for (int pattern = vtkTxkProceduralTexture::NOISE; pattern <= vtkTxkProceduralTexture::MARBLE; ++pattern)
+  {
+    vtkNew<vtkTxkProceduralTexture> texture;
+    texture->SetPattern(pattern);
+    for (const auto& p : points)
+    {
+      for (double footprint : { 0.0, 0.01 })
+      {
+        EXPECT_TRUE(std::isfinite(texture->EvaluateScalar(p, footprint))) << "pattern " << pattern << " at " << p[0];
+        float rgba[4];
+        texture->EvaluateRGBA(p, footprint, rgba);
+        for (float c : rgba)
+        {
+          EXPECT_TRUE(c >= 0.0f && c <= 1.0f) << "pattern " << pattern << " at " << p[0];
+        }
+      }
+    }
+  }
+  // Sampled into an image far from the origin: every sample a number.
+  vtkNew<vtkTxkProceduralTexture> wood;
+  wood->SetPatternToWood();
+  vtkNew<vtkTxkSolidTextureSource> source;
+  source->SetTexture(wood);
+  source->SetWholeExtent(0, 3, 0, 3, 0, 3);
+  source->SetOrigin(1e300, 0.0, 0.0);
+  source->SetSpacing(0.1, 0.1, 0.1);
+  source->SetOutputMode(vtkTxkSolidTextureSource::SCALAR_FLOAT);
+  source->Update();
+  vtkDataArray* scalars = source->GetOutput()->GetPointData()->GetScalars();
+  ASSERT_NE(scalars, nullptr);
+  ASSERT_EQ(scalars->GetNumberOfTuples(), 64);
+  for (vtkIdType id = 0; id < scalars->GetNumberOfTuples(); ++id)
+  {
+    EXPECT_TRUE(std::isfinite(scalars->GetComponent(id, 0))) << id;
+  }
+}
+
 TEST(ProceduralTexture, SeedsAndParametersRebuildTheTexture)
 {
   vtkNew<vtkTxkProceduralTexture> texture;
@@ -301,6 +345,16 @@ TEST(Hypertexture, PresetsDensitiesAndModulation)
 
   fire->SetDensityBias(0.0);
   EXPECT_NE(fire->GetParameterError().find("DensityBias"), std::string::npos);
+  // A NaN DensityGain is reported, and clamped: the densities stay numbers.
+  cloud->SetDensityGain(std::numeric_limits<double>::quiet_NaN());
+  EXPECT_NE(cloud->GetParameterError().find("DensityGain"), std::string::npos);
+  const double inside[3] = { 0.1, 0.2, 0.3 };
+  EXPECT_TRUE(std::isfinite(cloud->EvaluateScalar(inside, 0.0)));
+  cloud->EvaluateRGBA(inside, 0.0, rgba);
+  for (float c : rgba)
+  {
+    EXPECT_TRUE(std::isfinite(c));
+  }
   TxkMessageCatcher catcher;
   fire->SetPreset(7);
   EXPECT_EQ(catcher.Errors().size(), 1u);

@@ -1,3 +1,5 @@
+#include "ExtremeInputs.h"
+
 #include "txk/FractalNoise.h"
 #include "txk/GradientNoise.h"
 
@@ -333,6 +335,9 @@ TEST(FractalNoise, ValidationNamesTheBadParameter)
   EXPECT_NE(txk::FractalParameters({ 4, 2.0, 0.0, 1.0 }).Validate().find("Gain"), std::string::npos);
   EXPECT_NE(txk::FractalParameters({ 4, 2.0, 0.5, std::nan("") }).Validate().find("Frequency"),
     std::string::npos);
+  // A highest octave above 1e300 (here 1.7e308) would overflow the gradient it scales.
+  EXPECT_NE(txk::FractalParameters({ 4, 553.0, 0.5, 1e300 }).Validate().find("Lacunarity^"),
+    std::string::npos);
   // Clamped parameters evaluate without NaN.
   const txk::FractalNoise clamped(1, { 99, std::nan(""), -3.0, 0.0 });
   EXPECT_EQ(clamped.Parameters().Octaves, txk::FractalParameters::MaxOctaves);
@@ -349,6 +354,44 @@ TEST(FractalNoise, OctavesDoNotShareLatticeZeros)
     sumAbs += std::abs(fbm.FBm({ double(i), double(2 * i), double(-i) }));
   }
   EXPECT_GT(sumAbs / 100, 0.02);
+}
+
+// Every sum at every finite point up to the largest double, with parameters that are NaN,
+// infinite or extreme (the constructor clamps them): values in range, gradients finite.
+TEST(FractalNoise, NeverNaNForExtremePointsOrParameters)
+{
+  std::vector<txk::FractalParameters> parameters = { {}, { 16, 1e3, 1.0, 1e300 },
+    { 4, 553.0, 1.0, 1e300 }, // a highest octave of 1.7e308 before clamping
+    { 16, 1.0 + 1e-9, 1.0, 1e-300 } };
+  for (double v : txktest::ExtremeParameterValues())
+  {
+    parameters.push_back({ 5, v, 0.5, 1.0 });
+    parameters.push_back({ 5, 2.0, v, 1.0 });
+    parameters.push_back({ 5, 2.0, 0.5, v });
+  }
+  const auto finite = [](const txk::NoiseSample& s) {
+    return std::isfinite(s.Value) && std::isfinite(s.Gradient.x) && std::isfinite(s.Gradient.y) &&
+      std::isfinite(s.Gradient.z);
+  };
+  const std::vector<glm::dvec3> points = txktest::ExtremeFinitePoints();
+  for (const auto& p : parameters)
+  {
+    const txk::FractalNoise noise(8, p);
+    for (std::size_t i = 0; i < points.size(); i += 3)
+    {
+      for (double footprint : { 0.0, 0.3 })
+      {
+        const auto f = noise.FBmWithGradient(points[i], footprint);
+        const auto t = noise.TurbulenceWithGradient(points[i], footprint);
+        ASSERT_TRUE(finite(f) && std::abs(f.Value) <= 1.0)
+          << "Lacunarity " << p.Lacunarity << " Gain " << p.Gain << " Frequency " << p.Frequency
+          << " at " << points[i].x << ", " << points[i].y << ", " << points[i].z;
+        ASSERT_TRUE(finite(t) && t.Value >= 0.0 && t.Value <= 1.0)
+          << "Lacunarity " << p.Lacunarity << " Gain " << p.Gain << " Frequency " << p.Frequency
+          << " at " << points[i].x << ", " << points[i].y << ", " << points[i].z;
+      }
+    }
+  }
 }
 
 } // namespace

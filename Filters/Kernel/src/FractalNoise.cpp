@@ -27,9 +27,10 @@ std::string FractalParameters::Validate() const
   {
     error << "Frequency is " << this->Frequency << "; it must be finite and > 0.";
   }
-  else if (!std::isfinite(this->Frequency * std::pow(this->Lacunarity, this->Octaves - 1)))
+  else if (!(this->Frequency * std::pow(this->Lacunarity, this->Octaves - 1) <= MaxFrequency))
   {
-    error << "Frequency x Lacunarity^(Octaves-1) overflows.";
+    error << "Frequency x Lacunarity^(Octaves-1) exceeds " << MaxFrequency
+          << " (the noise gradient would overflow).";
   }
   return error.str();
 }
@@ -41,8 +42,8 @@ FractalParameters FractalParameters::Clamped() const
   c.Octaves = std::clamp(c.Octaves, 1, MaxOctaves);
   c.Lacunarity = std::isfinite(c.Lacunarity) ? std::clamp(c.Lacunarity, 1.0 + 1e-6, 1e3) : defaults.Lacunarity;
   c.Gain = c.Gain == c.Gain ? std::clamp(c.Gain, 1e-6, 1.0) : defaults.Gain;
-  c.Frequency = std::isfinite(c.Frequency) ? std::clamp(c.Frequency, 1e-300, 1e300) : defaults.Frequency;
-  while (c.Octaves > 1 && !std::isfinite(c.Frequency * std::pow(c.Lacunarity, c.Octaves - 1)))
+  c.Frequency = std::isfinite(c.Frequency) ? std::clamp(c.Frequency, 1e-300, MaxFrequency) : defaults.Frequency;
+  while (c.Octaves > 1 && !(c.Frequency * std::pow(c.Lacunarity, c.Octaves - 1) <= MaxFrequency))
   {
     --c.Octaves;
   }

@@ -1,5 +1,7 @@
 #include "txk/Hypertexture.h"
 
+#include "PowerOfTwo.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -11,8 +13,9 @@ namespace txk
 
 double Bias(double b, double t)
 {
-  t = std::clamp(t, 0.0, 1.0);
-  b = std::clamp(b, 1e-6, 1.0 - 1e-6);
+  // std::clamp passes NaN through, and pow would spread it.
+  t = t == t ? std::clamp(t, 0.0, 1.0) : 0.0;
+  b = b == b ? std::clamp(b, 1e-6, 1.0 - 1e-6) : 0.5;
   if (t <= 0.0)
   {
     return 0.0;
@@ -22,8 +25,8 @@ double Bias(double b, double t)
 
 double Gain(double g, double t)
 {
-  t = std::clamp(t, 0.0, 1.0);
-  g = std::clamp(g, 0.0, 1.0);
+  t = t == t ? std::clamp(t, 0.0, 1.0) : 0.0;
+  g = g == g ? std::clamp(g, 0.0, 1.0) : 0.5;
   return t < 0.5 ? 0.5 * Bias(1.0 - g, 2.0 * t) : 1.0 - 0.5 * Bias(1.0 - g, 2.0 - 2.0 * t);
 }
 
@@ -33,6 +36,9 @@ bool FiniteVector(const glm::dvec3& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
+
+// The largest NoiseAmplitude used: 4·amplitude·noise stays finite.
+constexpr double MaxNoiseAmplitude = 1e300;
 } // namespace
 
 std::string HypertextureParameters::Validate() const
@@ -99,8 +105,12 @@ Hypertexture::Hypertexture(std::uint64_t seed, const HypertextureParameters& par
   }
   p.Softness = p.Softness == p.Softness ? std::clamp(p.Softness, 1e-6, 1.0) : 0.5;
   p.BaseDensity = p.BaseDensity == p.BaseDensity ? std::clamp(p.BaseDensity, 0.0, 1.0) : 0.5;
-  p.NoiseAmplitude = std::isfinite(p.NoiseAmplitude) ? std::max(p.NoiseAmplitude, 0.0) : 0.0;
-  this->Displaced = glm::length(p.Displacement) > 0.0;
+  // Capped so that 4·NoiseAmplitude·noise stays finite (a larger one saturates the density anyway).
+  p.NoiseAmplitude =
+    std::isfinite(p.NoiseAmplitude) ? std::clamp(p.NoiseAmplitude, 0.0, MaxNoiseAmplitude) : 0.0;
+  p.DensityGain = p.DensityGain == p.DensityGain ? std::clamp(p.DensityGain, 0.0, 1.0) : 0.5;
+  p.DensityBias = p.DensityBias == p.DensityBias ? std::clamp(p.DensityBias, 0.0, 1.0) : 0.5;
+  this->Displaced = detail::OverflowFreeLength(p.Displacement) > 0.0;
 }
 
 double Hypertexture::SignedShape(const glm::dvec3& p) const
@@ -110,10 +120,12 @@ double Hypertexture::SignedShape(const glm::dvec3& p) const
   {
     return params.BaseDensity;
   }
-  const glm::dvec3 q = (p - params.Center) / (params.Scale * params.Radius);
+  // At a quarter of its size, p − Center cannot overflow; divided by Scale and Radius in turn
+  // (their product can overflow) it is finite or infinite (far outside), never NaN.
+  const glm::dvec3 quarter = (0.25 * p - 0.25 * params.Center) / params.Scale / params.Radius;
   // 1 at (1 − Softness)·Radius, 0 on the surface, negative outside: far from the ball no noise
   // can lift the density above 0, so no stray puffs appear in empty space.
-  return (1.0 - glm::length(q)) / params.Softness;
+  return (1.0 - 4.0 * detail::OverflowFreeLength(quarter)) / params.Softness;
 }
 
 namespace
@@ -127,6 +139,10 @@ double SmoothUnit(double x)
 
 double Hypertexture::ShapeDensity(const glm::dvec3& p) const
 {
+  if (!FiniteVector(p))
+  {
+    return 0.0;
+  }
   const double s = this->SignedShape(p);
   return this->Params.Shape == HypertextureShape::Everywhere ? s : SmoothUnit(s);
 }

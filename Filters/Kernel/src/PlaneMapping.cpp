@@ -16,13 +16,6 @@ bool IsFinite(const glm::dvec3& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
-
-// The power of two that brings v's largest component into [1, 2) (0 for a zero vector).
-int UnitExponent(const glm::dvec3& v)
-{
-  const double largest = std::max({ std::abs(v.x), std::abs(v.y), std::abs(v.z) });
-  return largest > 0.0 ? -std::ilogb(largest) : 0;
-}
 } // namespace
 
 std::string Describe(PlaneFrameError error)
@@ -58,7 +51,7 @@ std::optional<PlaneMapping> PlaneMapping::Create(const glm::dvec3& origin, const
   // Each axis is scaled by a power of two to about unit length first (exact, and the same bits
   // as without it wherever nothing overflows), so that the squares and the cross product's
   // square below neither overflow nor vanish for axes of 1e-300 or 1e300.
-  const int exponentI = UnitExponent(axisI), exponentJ = UnitExponent(axisJ);
+  const int exponentI = detail::UnitExponent(axisI), exponentJ = detail::UnitExponent(axisJ);
   const glm::dvec3 i = detail::ScaledByPowerOfTwo(axisI, exponentI);
   const glm::dvec3 j = detail::ScaledByPowerOfTwo(axisJ, exponentJ);
   const double lengthI = glm::length(i);

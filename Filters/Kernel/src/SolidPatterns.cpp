@@ -1,5 +1,7 @@
 #include "txk/SolidPatterns.h"
 
+#include "PowerOfTwo.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -20,8 +22,29 @@ bool FiniteVector(const glm::dvec3& v)
 
 glm::dvec3 UnitOr(const glm::dvec3& v, const glm::dvec3& fallback)
 {
-  const double length = glm::length(v);
+  const double length = detail::OverflowFreeLength(v);
   return FiniteVector(v) && length > 0.0 && std::isfinite(length) ? v / length : fallback;
+}
+
+// x − floor(x), in [0, 1). A double of magnitude 2^52 or more is an integer, so its fraction is
+// 0; so is an infinite one's (a phase that overflowed), which x − floor(x) would make NaN.
+double Fraction(double x)
+{
+  if (!(std::abs(x) < 0x1p52))
+  {
+    return 0.0;
+  }
+  const double fraction = x - std::floor(x);
+  return fraction < 1.0 ? fraction : 0.0; // rounds up to 1 just below an integer
+}
+
+// A point far from everything: the pattern faded to its mean, as an unresolved one is.
+PatternSample MeanSample(const glm::dvec4& mean)
+{
+  PatternSample sample;
+  sample.Color = mean;
+  sample.Parameter = 0.5;
+  return sample;
 }
 
 double SmoothStep(double x)
@@ -49,7 +72,7 @@ std::string WoodParameters::Validate() const
   {
     return "The wood Center is not finite.";
   }
-  if (!FiniteVector(this->Axis) || !(glm::length(this->Axis) > 0.0))
+  if (!FiniteVector(this->Axis) || !(detail::OverflowFreeLength(this->Axis) > 0.0))
   {
     return "The wood Axis must be a finite, non-zero direction.";
   }
@@ -104,22 +127,30 @@ WoodPattern::WoodPattern(std::uint64_t seed, const WoodParameters& parameters, C
 
 PatternSample WoodPattern::Evaluate(const glm::dvec3& p, double footprint) const
 {
+  if (!FiniteVector(p))
+  {
+    return MeanSample(this->Mean);
+  }
   const auto& params = this->Params;
-  const glm::dvec3 q = p - params.Center;
-  const double along = glm::dot(q, this->UnitAxis);
-  const glm::dvec3 radial = q - along * this->UnitAxis;
-  const double r = glm::length(radial);
+  // The point relative to the axis at a quarter of its size: exact, and neither the difference
+  // to Center, nor its projection on the axis, nor the radial part overflows for any finite
+  // point and Center (up to ±1.8e308).
+  const glm::dvec3 quarter = 0.25 * p - 0.25 * params.Center;
+  const double alongQuarter = glm::dot(quarter, this->UnitAxis);
+  const glm::dvec3 radialQuarter = quarter - alongQuarter * this->UnitAxis;
+  const double r = 4.0 * detail::OverflowFreeLength(radialQuarter); // infinite past 1.8e308
   const NoiseSample n = this->Perturbation.FBmWithGradient(p, footprint);
-  const double amplitude = params.RingNoise * params.RingSpacing;
-  const double s = (r + amplitude * n.Value) / params.RingSpacing;
-  // |∇s| <= (|∇r| + amplitude·|∇n|)/RingSpacing with |∇r| = 1 (also on the axis, where r has no
+  // s = (r + RingNoise·RingSpacing·n)/RingSpacing, without the product, which can overflow.
+  const double s = r / params.RingSpacing + params.RingNoise * n.Value;
+  // |∇s| <= |∇r|/RingSpacing + RingNoise·|∇n| with |∇r| = 1 (also on the axis, where r has no
   // gradient but the rings are densest): a bound that cannot cancel (see MarblePattern).
-  const double gradLength = (1.0 + amplitude * glm::length(n.Gradient)) / params.RingSpacing;
+  const double gradLength =
+    1.0 / params.RingSpacing + params.RingNoise * detail::OverflowFreeLength(n.Gradient);
   const double wavelength = gradLength > 0.0 ? 1.0 / gradLength : INFINITY;
   const double weight = BandLimitWeight(wavelength, footprint);
 
   PatternSample result;
-  const double t = RingProfile(s - std::floor(s));
+  const double t = RingProfile(Fraction(s));
   glm::dvec4 color = weight > 0.0 ? this->Colors.Evaluate(t) : this->Mean;
   if (weight < 1.0)
   {
@@ -129,7 +160,10 @@ PatternSample WoodPattern::Evaluate(const glm::dvec3& p, double footprint) const
   if (params.Grain > 0.0)
   {
     // Grain coordinates: across the axis at GrainFrequency, along it GrainStretch times slower.
-    const glm::dvec3 g = (radial + (along / params.GrainStretch) * this->UnitAxis) * params.GrainFrequency;
+    // From the quarter-size parts: (radial + along/GrainStretch·axis)·GrainFrequency, where a
+    // coordinate that overflows is infinite and the noise reads 0 there.
+    const glm::dvec3 g = (radialQuarter + (alongQuarter / params.GrainStretch) * this->UnitAxis) *
+      (4.0 * params.GrainFrequency);
     const double grain = this->GrainNoise.FBm(g, footprint * params.GrainFrequency);
     const double darkening = params.Grain * std::clamp(0.5 + 2.0 * grain, 0.0, 1.0);
     color = glm::dvec4(glm::dvec3(color) * (1.0 - darkening), color.a);
@@ -140,7 +174,7 @@ PatternSample WoodPattern::Evaluate(const glm::dvec3& p, double footprint) const
 
 std::string MarbleParameters::Validate() const
 {
-  if (!FiniteVector(this->Direction) || !(glm::length(this->Direction) > 0.0))
+  if (!FiniteVector(this->Direction) || !(detail::OverflowFreeLength(this->Direction) > 0.0))
   {
     return "The marble Direction must be a finite, non-zero direction.";
   }
@@ -175,19 +209,25 @@ MarblePattern::MarblePattern(std::uint64_t seed, const MarbleParameters& paramet
 
 PatternSample MarblePattern::Evaluate(const glm::dvec3& p, double footprint) const
 {
+  if (!FiniteVector(p))
+  {
+    return MeanSample(this->Mean);
+  }
   const auto& params = this->Params;
   const NoiseSample turbulence = this->Turbulence.TurbulenceWithGradient(p, footprint);
-  const double phase =
-    TwoPi * params.StripeFrequency * glm::dot(p, this->UnitDirection) + params.Strength * turbulence.Value;
+  // The stripes' phase reduced to one period before it is scaled by 2π: 2π times the stripe
+  // count StripeFrequency·(p·d̂) overflows at 1e308, and loses the fraction long before.
+  const double stripes = params.StripeFrequency * glm::dot(p, this->UnitDirection);
+  const double phase = TwoPi * Fraction(stripes) + params.Strength * turbulence.Value;
   // The local frequency bound |∇φ| <= 2π·StripeFrequency + Strength·|∇turbulence|: the plain
   // |∇φ| can cancel to near zero at single points amid unresolved stripes and would leave
   // full-contrast speckles there.
-  const double gradLength =
-    TwoPi * params.StripeFrequency + params.Strength * glm::length(turbulence.Gradient);
+  const double gradLength = TwoPi * params.StripeFrequency +
+    params.Strength * detail::OverflowFreeLength(turbulence.Gradient);
   const double wavelength = gradLength > 0.0 ? TwoPi / gradLength : INFINITY;
   const double weight = BandLimitWeight(wavelength, footprint);
   PatternSample result;
-  // sin of a large phase: reduce it first so 1e7 coordinates keep their stripes.
+  // sin of a large phase (a strong turbulence): reduce it first.
   const double t = 0.5 + 0.5 * std::sin(std::remainder(phase, TwoPi));
   result.Parameter = weight * t + (1.0 - weight) * 0.5;
   glm::dvec4 color = weight > 0.0 ? this->Colors.Evaluate(t) : this->Mean;

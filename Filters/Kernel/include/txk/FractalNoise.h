@@ -29,6 +29,8 @@ struct FractalParameters
   double Frequency = 1.0;  // of octave 0, > 0
 
   static constexpr int MaxOctaves = 16;
+  // The highest octave's frequency at most: the gradient it scales (a few units) stays finite.
+  static constexpr double MaxFrequency = 1e300;
   // Empty when usable, else which parameter is wrong and why.
   std::string Validate() const;
   // The nearest usable parameters (NaN becomes the default).

@@ -11,6 +11,10 @@
 //
 // The noise is band-limited with the footprint like txk::FractalNoise (an unresolved octave
 // contributes its mean), so a coarse voxel grid gets a smooth, alias-free density.
+//
+// Every density is in [0, 1], never NaN: a NaN or infinite point gives 0, every finite point
+// (up to ±1.8e308) and finite parameters of any size give a density, and the constructor clamps
+// invalid parameters to the nearest usable value (NaN to the default).
 #ifndef txk_Hypertexture_h
 #define txk_Hypertexture_h
 
@@ -23,9 +27,11 @@
 namespace txk
 {
 
-// Perlin's bias: t^(ln b / ln ½); Bias(b, ½) = b, Bias(½, t) = t. t and b in [0, 1].
+// Perlin's bias: t^(ln b / ln ½); Bias(b, ½) = b, Bias(½, t) = t. t and b in [0, 1] (clamped
+// into it; a NaN t counts as 0, a NaN b as ½).
 double Bias(double b, double t);
-// Perlin's gain: an S-curve (g > ½) or its inverse (g < ½) through (½, ½); Gain(½, t) = t.
+// Perlin's gain: an S-curve (g > ½) or its inverse (g < ½) through (½, ½); Gain(½, t) = t
+// (clamped like Bias; a NaN g counts as ½).
 double Gain(double g, double t);
 
 enum class HypertextureShape
@@ -42,7 +48,7 @@ struct HypertextureParameters
   glm::dvec3 Scale{ 1.0, 1.0, 1.0 };   // ellipsoid semi-axes in Radius units, each > 0
   double Softness = 0.5;               // (0, 1]: fraction of the radius the edge falls over
   double BaseDensity = 0.5;            // [0, 1], for Everywhere
-  double NoiseAmplitude = 0.6;         // >= 0
+  double NoiseAmplitude = 0.6;         // >= 0 (at most 1e300 is used: more saturates anyway)
   bool Turbulent = false;              // modulate by turbulence (cloud puffs) instead of fBm
   glm::dvec3 Displacement{ 0.0 };      // turbulence displacement of the lookup (fire), finite
   double DensityGain = 0.5;            // [0, 1]

@@ -6,6 +6,11 @@
 // fade the pattern to its mean colour (the average of the spline over one period of the pattern)
 // as its wavelength falls from 4f to 2f — the same weight the noise octaves use
 // (txk::OctaveWeight). Points are in texture units; footprint 0 is point sampling.
+//
+// No sample is NaN: every finite point (up to ±1.8e308) and finite parameters of any size give a
+// colour in [0, 1] (where a ring or stripe count overflows, its fraction is taken as 0), a NaN or
+// infinite point gives the faded sample (mean colour, parameter ½), and the constructors clamp
+// invalid parameters to the nearest usable value.
 #ifndef txk_SolidPatterns_h
 #define txk_SolidPatterns_h
 
