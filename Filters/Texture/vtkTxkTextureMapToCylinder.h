@@ -6,7 +6,8 @@
  * with the partial cover (u,v) = (A (theta - Theta0)/2pi, B (z - Z0)/Height), inverted: each
  * point gets the angle theta about the axis and the height z along it. theta is measured
  * right-handed about Axis from ReferenceDirection (its part perpendicular to the axis), z from
- * Base along the unit axis. u lies in [0, A): u = A is the seam where theta wraps.
+ * Base along the unit axis. u lies in [0, A): u = A is the seam where theta wraps (stored as float,
+ * a u within half a float step of A rounds to A).
  *
  * With AutomaticFrame on (the default), Base, Axis, ReferenceDirection and Height come from the
  * input: the axis is the principal axis (of the area-weighted moments) whose variance differs

@@ -6,7 +6,8 @@
  * (u,v) = (theta/2pi, phi/pi), with the partial cover
  * (u,v) = (A (theta - Theta0)/2pi, B (phi - Phi0)/pi), inverted: each point gets its longitude
  * theta (right-handed about PolarAxis from ReferenceDirection) and colatitude phi in [0, pi]
- * (from PolarAxis) seen from Center. u lies in [0, A): u = A is the seam where theta wraps.
+ * (from PolarAxis) seen from Center. u lies in [0, A): u = A is the seam where theta wraps (stored
+ * as float, a u within half a float step of A rounds to A).
  * phi is computed as atan2(distance from the axis, height), accurate near the poles.
  *
  * AutomaticCenter chooses Center from the input: OFF uses the Center property,
