@@ -53,3 +53,11 @@ target_link_libraries(TexkitGalleryScenes PRIVATE Texkit::IOOpenVDB
 target_sources(TexkitGalleryScenes PRIVATE TxkGalleryDetailScenes.cxx)
 target_link_libraries(TexkitGalleryScenes PRIVATE Texkit::FiltersTexture
   VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources)
+
+if (BUILD_TESTING)
+  add_test(NAME app.TxkGallery.UnwritableOutputFailsWithStatus1
+    COMMAND "${CMAKE_COMMAND}" -DGALLERY=$<TARGET_FILE:txk-gallery>
+      -DOUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary/gallery-output-is-a-file
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunGalleryUnwritableOutput.cmake")
+  set_tests_properties(app.TxkGallery.UnwritableOutputFailsWithStatus1 PROPERTIES LABELS "unit")
+endif ()

@@ -2,6 +2,7 @@
 //   txk-gallery --data <Texkit's Data folder> --output <folder> [scene ...]
 #include "TxkGalleryScenes.h"
 
+#include "vtkErrorCode.h"
 #include "vtkNew.h"
 #include "vtkPNGWriter.h"
 #include "vtkRenderWindow.h"
@@ -81,6 +82,14 @@ int main(int argc, char* argv[])
     writer->SetFileName(path.c_str());
     writer->SetInputConnection(grab->GetOutputPort());
     writer->Write();
+    // The writer reports a file it cannot open (a missing or read-only folder) only through its
+    // error code and a message of its own.
+    if (writer->GetErrorCode() != vtkErrorCode::NoError)
+    {
+      std::cerr << "txk-gallery: " << name << ": cannot write '" << path << "'\n";
+      ++failures;
+      continue;
+    }
     std::cout << "wrote " << path << "  (" << scene->Description << ")\n";
   }
   return failures == 0 ? 0 : 1;
