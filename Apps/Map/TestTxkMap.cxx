@@ -28,6 +28,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -388,6 +389,26 @@ TEST(TxkMapFailures, ReportsUnreadableInputAndFailedMappingsWithStatus1)
     EXPECT_EQ(ExpectFailure(arguments, 1, "cannot write").find("wrote"), std::string::npos)
       << extension;
   }
+}
+
+// A legacy .vtk file cut short: VTK's reader only warns and keeps what it read (11,344 points
+// and no cells of the Wuson), which was mapped and written with exit status 0.
+TEST(TxkMapFailures, RefusesATruncatedLegacyFile)
+{
+  const std::string full = Temp + "/whole.vtk", cut = Temp + "/truncated.vtk";
+  ASSERT_EQ(RunTxkMap("--in \"" + Models + "/PLY/Wuson.ply\" --out \"" + full + "\" --ascii",
+              "truncated-source.log"),
+    0)
+    << ReadLog("truncated-source.log");
+  {
+    std::ifstream in(full, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_GT(bytes.size(), 3000u);
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, 3000);
+  }
+  const std::string log =
+    ExpectFailure("--in \"" + cut + "\" --out \"" + Temp + "/from-truncated.vtp\"", 1, "truncated");
+  EXPECT_EQ(log.find("wrote"), std::string::npos) << log;
 }
 
 // PLY and OBJ store texture coordinates as float: double ones beyond its range are refused with

@@ -15,6 +15,7 @@
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkOBJWriter.h"
+#include "vtkOutputWindow.h"
 #include "vtkPLYReader.h"
 #include "vtkPLYWriter.h"
 #include "vtkPointData.h"
@@ -338,11 +339,33 @@ vtkSmartPointer<vtkDataSet> ReadMesh(const std::string& path, ErrorCollector& er
       break;
   }
   errors.Watch(reader);
+  // The legacy reader reports data cut short ("Error reading ascii data", a truncated file) as a
+  // warning of no object, and keeps what it read: taken as a read error here.
+  std::string shortData;
+  vtkNew<vtkCallbackCommand> onWarning;
+  onWarning->SetClientData(&shortData);
+  onWarning->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
+    const std::string text = call ? static_cast<const char*>(call) : "";
+    auto* first = static_cast<std::string*>(client);
+    if (first->empty() && text.find("Error reading") != std::string::npos)
+    {
+      *first = text.substr(0, text.find_last_not_of(" \n") + 1);
+    }
+  });
+  vtkOutputWindow* window = vtkOutputWindow::GetInstance();
+  const unsigned long observer = window->AddObserver(vtkCommand::WarningEvent, onWarning);
   reader->Update();
+  window->RemoveObserver(observer);
   vtkDataSet* mesh = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
   if (errors.Any())
   {
     throw std::runtime_error("cannot read '" + path + "': " + errors.First());
+  }
+  if (!shortData.empty())
+  {
+    const std::size_t start = shortData.find("Error reading");
+    throw std::runtime_error("cannot read '" + path + "' (truncated or corrupt?): " +
+      shortData.substr(start));
   }
   if (!mesh || mesh->GetNumberOfPoints() == 0)
   {
