@@ -34,4 +34,9 @@ if (BUILD_TESTING)
     PASS_REGULAR_EXPRESSION "voxels: 64000 total, [0-9]+ visible .*texture evaluated at [0-9]+.*saved: .*wrote")
   add_test(NAME app.txk-carve-bad-option COMMAND txk-carve --phantom 1 --output x.png)
   set_tests_properties(app.txk-carve-bad-option PROPERTIES LABELS unit WILL_FAIL TRUE)
+  # A plane without a normal cuts nothing: refused (it gave the uncut picture).
+  add_test(NAME app.txk-carve-zero-plane-normal
+    COMMAND txk-carve --phantom 40 --plane 0,0,0,0,0,0 --output x.png)
+  set_tests_properties(app.txk-carve-zero-plane-normal PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "normal that is not zero")
 endif ()

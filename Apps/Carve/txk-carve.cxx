@@ -195,6 +195,10 @@ int main(int argc, char* argv[])
   {
     return Fail("use --cutaway or --plane, not both");
   }
+  if (!plane.empty() && plane[3] == 0.0 && plane[4] == 0.0 && plane[5] == 0.0)
+  {
+    return Fail("--plane needs a normal that is not zero (a zero one has no side to cut away)");
+  }
 
   std::string error;
   vtkSmartPointer<vtkImageData> volume =
