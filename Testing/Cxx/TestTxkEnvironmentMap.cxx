@@ -207,6 +207,33 @@ TEST(TxkEnvironmentMap, ConstantMapGivesConstantLinearColours)
   }
 }
 
+// A finite camera however far away has a view ray at every point: with it 1e308 away, 2(d·n)
+// overflowed and half the points got 0.
+TEST(TxkEnvironmentMap, DistantCameraStillSeesTheEnvironment)
+{
+  const double cameras[][3] = { { 1e308, 1e308, 1e308 }, { 0, 0, 1.7e308 }, { 0, -1e-300, 1e308 } };
+  for (const auto& camera : cameras)
+  {
+    vtkNew<vtkTxkEnvironmentMap> map;
+    map->SetInputData(Sphere(16, 8));
+    map->SetTextureData(ConstantBytes(16, 8, 200, 200, 200));
+    map->SetTextureColorSpace(3); // DATA: the colour is 200 / 255
+    map->SetCameraPosition(camera[0], camera[1], camera[2]);
+    TxkMessageCatcher catcher;
+    map->Update();
+    ASSERT_TRUE(catcher.Errors().empty()) << catcher.AllErrors();
+    vtkDataArray* colors = map->GetOutput()->GetPointData()->GetArray("EnvironmentColor");
+    ASSERT_NE(colors, nullptr);
+    ASSERT_GT(colors->GetNumberOfTuples(), 0);
+    int dark = 0;
+    for (vtkIdType id = 0; id < colors->GetNumberOfTuples(); ++id)
+    {
+      dark += std::abs(colors->GetComponent(id, 0) - 200.0 / 255) > 1e-5;
+    }
+    EXPECT_EQ(dark, 0) << "camera " << camera[0] << ", " << camera[1] << ", " << camera[2];
+  }
+}
+
 TEST(TxkEnvironmentMap, UndefinedDirectionsGiveZero)
 {
   vtkSmartPointer<vtkPolyData> sphere = Sphere(24, 12);

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -66,6 +67,41 @@ TEST(EnvironmentMap, ReflectOfBadInputIsZero)
   // Tiny but non-zero normals still define a plane.
   const glm::dvec3 r = txk::Reflect({ 0, 0, -1 }, { 0, 0, 1e-310 });
   EXPECT_DOUBLE_EQ(r.z, 1.0);
+}
+
+// A view ray from a camera 1.7e308 away (2(d·n) overflowed: no uv, the border colour) or 1e-320
+// away (subnormal: the products lost their bits) mirrors as the same ray scaled by a power of two
+// to about 1 does.
+TEST(EnvironmentMap, ReflectOfExtremeRaysKeepsTheDirection)
+{
+  const glm::dvec3 n = glm::normalize(glm::dvec3(1.0, 2.0, -0.5));
+  for (const double scale : { 1e308, 1.7e308, 1e-308, 1e-320 })
+  {
+    const glm::dvec3 d = scale * glm::dvec3(-0.6, -0.7, -0.8);
+    const int exponent = -std::ilogb(std::abs(d.z));
+    const glm::dvec3 unitD(std::ldexp(d.x, exponent), std::ldexp(d.y, exponent), std::ldexp(d.z, exponent));
+    const glm::dvec3 expected = glm::normalize(txk::Reflect(unitD, n));
+    const glm::dvec3 r = txk::Reflect(d, 1e300 * n);
+    ASSERT_TRUE(std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z)) << scale;
+    const double largest = std::max({ std::abs(r.x), std::abs(r.y), std::abs(r.z) });
+    ASSERT_GT(largest, 0.0) << scale;
+    const glm::dvec3 direction = glm::normalize(r / largest);
+    EXPECT_NEAR(direction.x, expected.x, 1e-15) << scale;
+    EXPECT_NEAR(direction.y, expected.y, 1e-15) << scale;
+    EXPECT_NEAR(direction.z, expected.z, 1e-15) << scale;
+    EXPECT_TRUE(txk::LatLongUV(r).has_value()) << scale;
+  }
+  // A mirror image longer than any double: the direction, shortened by a power of two.
+  const glm::dvec3 turned = txk::Reflect({ 1.7e308, 1.7e308, 0.0 }, { 1.0 - std::sqrt(2.0), 1.0, 0.0 });
+  EXPECT_NEAR(turned.x, 1.7e308 / 4 * std::sqrt(2.0), 1e293); // 2^1021 / 2^1023
+  EXPECT_NEAR(turned.y / turned.x, 0.0, 1e-15);
+  EXPECT_EQ(turned.z, 0.0);
+  // Between 2^-1021 and 2^1022 the length is kept.
+  const glm::dvec3 d(-0.6, -0.7, -0.8);
+  const glm::dvec3 far = txk::Reflect(1e307 * d, n);
+  EXPECT_NEAR(glm::length(far / 1e307), glm::length(d), 1e-15);
+  const glm::dvec3 near = txk::Reflect(1e-300 * d, n);
+  EXPECT_NEAR(glm::length(near * 1e300), glm::length(d), 1e-15);
 }
 
 TEST(EnvironmentMap, AxisDirectionsLandWhereTheConventionSays)

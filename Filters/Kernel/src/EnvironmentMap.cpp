@@ -1,5 +1,7 @@
 #include "txk/EnvironmentMap.h"
 
+#include "PowerOfTwo.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -49,8 +51,15 @@ glm::dvec3 Reflect(const glm::dvec3& d, const glm::dvec3& n)
     return glm::dvec3(0.0);
   }
   const glm::dvec3 unitN = *scaledN / glm::length(*scaledN);
-  const glm::dvec3 r = d - 2.0 * glm::dot(d, unitN) * unitN;
-  return IsFinite(r) ? r : glm::dvec3(0.0);
+  // Reflect d brought to [1, 2) by a power of two: 2(d·n) of a d near 1e308 would overflow, and a
+  // subnormal d would lose its bits.
+  const int exponent = detail::UnitExponent(d);
+  const glm::dvec3 unitD = detail::ScaledByPowerOfTwo(d, exponent);
+  const glm::dvec3 r = unitD - 2.0 * glm::dot(unitD, unitN) * unitN;
+  // Scaled back, exactly, as far as the result stays a normal double: |r| = |unitD| is in
+  // [1, 4), so r's largest component is at least 1/sqrt(3), and 2^±1021 neither overflows nor
+  // goes subnormal.
+  return detail::ScaledByPowerOfTwo(r, std::clamp(-exponent, -1021, 1021));
 }
 
 std::optional<glm::dvec2> LatLongUV(const glm::dvec3& direction)

@@ -33,8 +33,11 @@
 namespace txk
 {
 
-// The mirror direction d − 2(d·n)n of d about the plane of normal n (normalized first; d keeps
-// its length). A zero or non-finite d or n gives (0, 0, 0), which has no uv.
+// The mirror direction d − 2(d·n)n of d about the plane of normal n (normalized first). d keeps
+// its length unless its components are all below 2^-1021 (4.5e-308) or reach 2^1022 (4.5e307):
+// then the length changes by a power of two, so that the mirror image neither overflows nor goes
+// subnormal, and the direction is as exact as for a unit d. A zero or non-finite d or n gives
+// (0, 0, 0), which has no uv.
 glm::dvec3 Reflect(const glm::dvec3& d, const glm::dvec3& n);
 
 // The lat-long (u, v) of a direction (see above), u in [0, 1], v in [0, 1]; nothing for a zero or
