@@ -1,5 +1,6 @@
 #include "vtkTxkDisplacementMap.h"
 
+#include "vtkTxkArrayChecks.h"
 #include "vtkTxkPieceRequests.h"
 #include "vtkTxkSurfaceDetailCache.h"
 #include "vtkTxkSurfaceDetailInput.h"
@@ -63,11 +64,36 @@ int vtkTxkDisplacementMap::RequestData(
       const glm::dvec3 moved = txk::Displace(
         surface.Points[id], surface.Normals[id], h, this->Scale, this->MidLevel);
       points->SetPoint(id, moved.x, moved.y, moved.z);
-      // A zero normal moves nothing: report what really happened.
-      offsets->SetValue(id, moved == surface.Points[id] ? 0.0f
-                                                       : static_cast<float>(this->Scale * (h - this->MidLevel)));
+      // A zero normal moves nothing: report what really happened. An offset beyond the doubles
+      // (Displace then leaves the point) stays infinite, for the check below.
+      const double offset = this->Scale * (h - this->MidLevel);
+      offsets->SetValue(id, moved == surface.Points[id] && std::isfinite(offset)
+          ? 0.0f
+          : static_cast<float>(offset));
     }
   });
+  // The points and the heights are finite, so a value that is not finite overflowed its storage (float
+  // points pass 3.4e38 at a Scale of 1e39): one error and an empty output, not inf handed on.
+  const vtkIdType badPoint = vtkTxk::FindFirstNonFiniteTuple(points->GetData());
+  const vtkIdType badOffset = vtkTxk::FindFirstNonFiniteTuple(offsets);
+  if (badPoint >= 0 || badOffset >= 0)
+  {
+    const bool floatPoints = points->GetDataType() == VTK_FLOAT;
+    if (badPoint >= 0)
+    {
+      vtkErrorMacro("The displaced point " << badPoint << " overflows its "
+                                           << (floatPoints ? "float" : "double")
+                                           << " storage: no output (use a smaller Scale"
+                                           << (floatPoints ? ", or double points)." : ")."));
+    }
+    else
+    {
+      vtkErrorMacro("The Displacement of point " << badOffset << ", Scale·(h − MidLevel), overflows "
+                                                 << "its float storage: no output (use a smaller "
+                                                 << "Scale).");
+    }
+    return 1;
+  }
   output->ShallowCopy(input);
   output->SetPoints(points);
   output->GetPointData()->AddArray(offsets);

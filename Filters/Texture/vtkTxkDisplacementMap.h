@@ -7,6 +7,8 @@
  * footprints). Heights above MidLevel move outwards, along the normal. The output has the input's
  * cells and arrays (the normals are the input's: recompute them, e.g. with vtkPolyDataNormals, to
  * shade the displaced surface) and the point array "Displacement" (float, Scale·(h − MidLevel)).
+ * Displaced points beyond their storage (float points pass 3.4e38) or a Displacement beyond float
+ * give one error and an empty output.
  */
 #ifndef vtkTxkDisplacementMap_h
 #define vtkTxkDisplacementMap_h

@@ -167,6 +167,58 @@ TEST(TxkDisplacementMap, ConstantHeightGrowsTheSphere)
   }
 }
 
+// Offsets past the storage: float points beyond 3.4e38, a Displacement beyond float, an offset
+// beyond the doubles. These were handed on as inf (or, the last, as points left in place with a
+// Displacement of 0) without an error.
+TEST(TxkDisplacementMap, ValuesBeyondTheirStorageGiveOneErrorAndAnEmptyOutput)
+{
+  struct Case
+  {
+    double Scale, Height;
+    bool DoublePoints;
+    const char* Expected; // "" for a good case
+  };
+  const Case cases[] = {
+    { 1e38, 1.0, false, "" }, // 5e37 fits a float
+    { 1e39, 1.0, false, "The displaced point 0 overflows its float storage" },
+    { 1e300, 1.0, false, "The displaced point 0 overflows its float storage" },
+    { 1e300, 1.0, true, "The Displacement of point 0" },
+    { 1e308, 4.0, true, "The Displacement of point 0" }, // 3.5e308: beyond the doubles
+  };
+  for (const Case& c : cases)
+  {
+    vtkSmartPointer<vtkPolyData> sphere = Sphere(8, 6);
+    ASSERT_EQ(sphere->GetPoints()->GetDataType(), VTK_FLOAT);
+    if (c.DoublePoints)
+    {
+      vtkNew<vtkPoints> points;
+      points->SetDataTypeToDouble();
+      points->DeepCopy(sphere->GetPoints());
+      sphere->SetPoints(points);
+    }
+    vtkNew<vtkTxkDisplacementMap> displace;
+    displace->SetInputData(sphere);
+    displace->SetTextureData(FloatImage(1, 1, 1, [&](double, double, int) { return c.Height; }));
+    displace->SetScale(c.Scale);
+    TxkMessageCatcher catcher;
+    displace->Update();
+    vtkPolyData* out = displace->GetOutput();
+    if (!*c.Expected)
+    {
+      ASSERT_TRUE(catcher.Errors().empty()) << catcher.AllErrors();
+      ASSERT_EQ(out->GetNumberOfPoints(), sphere->GetNumberOfPoints());
+      double p[3];
+      out->GetPoint(0, p);
+      EXPECT_NEAR(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]), 5e37, 1e31);
+      continue;
+    }
+    ASSERT_EQ(catcher.Errors().size(), 1u) << c.Scale << ":\n" << catcher.AllErrors();
+    EXPECT_NE(catcher.Errors()[0].find(c.Expected), std::string::npos) << catcher.Errors()[0];
+    EXPECT_EQ(out->GetNumberOfPoints(), 0) << c.Scale;
+    EXPECT_EQ(out->GetPointData()->GetArray("Displacement"), nullptr) << c.Scale;
+  }
+}
+
 // Blinn on the plane P = (2u, 3v, 0) with h = scale·(0.3 + 0.4u + 0.2v): the normal of the
 // displaced plane z = scale·(0.4x/2 + 0.2y/3) at every interior point.
 TEST(TxkBumpMap, LinearRampGivesTheAnalyticTiltedNormal)
