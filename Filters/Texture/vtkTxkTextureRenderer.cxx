@@ -27,9 +27,15 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <new>
+#include <sstream>
+#include <stdexcept>
 #include <vector>
 
 vtkStandardNewMacro(vtkTxkTextureRenderer);
@@ -58,6 +64,37 @@ struct PinholeCamera
   glm::dvec3 DirectionPerPixelX() const { return this->PixelStepX * this->Right; }
   glm::dvec3 DirectionPerPixelY() const { return this->PixelStepY * this->Up; }
 };
+
+// v brought by a power of two to a largest component in [1, 2) (exact; a zero v stays zero), as
+// the kernel's PowerOfTwo.h does: the squares of its length neither overflow nor vanish.
+glm::dvec3 UnitScaled(const glm::dvec3& v)
+{
+  const double largest = std::max({ std::abs(v.x), std::abs(v.y), std::abs(v.z) });
+  const int exponent = largest > 0.0 ? -std::ilogb(largest) : 0;
+  return { std::ldexp(v.x, exponent), std::ldexp(v.y, exponent), std::ldexp(v.z, exponent) };
+}
+
+// A 4-component array of `tuples` pixels, or nullptr when its memory cannot be allocated. The
+// memory is allocated here rather than by SetNumberOfTuples, which reports a failure itself and
+// then throws std::bad_alloc.
+template <typename ArrayT>
+vtkSmartPointer<ArrayT> NewPixels(vtkIdType tuples)
+{
+  using Value = typename ArrayT::ValueType;
+  if (static_cast<std::size_t>(tuples) > std::numeric_limits<std::size_t>::max() / (4 * sizeof(Value)))
+  {
+    return nullptr; // more bytes than size_t counts
+  }
+  auto* memory = static_cast<Value*>(std::malloc(static_cast<std::size_t>(tuples) * 4 * sizeof(Value)));
+  if (!memory)
+  {
+    return nullptr;
+  }
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetNumberOfComponents(4);
+  array->SetArray(memory, 4 * tuples, 0, ArrayT::VTK_DATA_ARRAY_FREE);
+  return array;
+}
 
 // One triangle in screen space with what perspective-correct interpolation needs: the barycentric
 // coordinates are affine in the pixel position, lambda_k = A[k] x + B[k] y + C[k].
@@ -138,7 +175,9 @@ bool SetUpTriangle(const PinholeCamera& camera, const glm::dvec3 p[3], ScreenTri
   {
     return false;
   }
-  const glm::dvec3 n = glm::cross(p[1] - p[0], p[2] - p[0]);
+  // Only the direction counts: edges scaled to about 1 keep the cross product of a triangle 1e160
+  // across from overflowing (and of one 1e-160 across from vanishing).
+  const glm::dvec3 n = glm::cross(UnitScaled(p[1] - p[0]), UnitScaled(p[2] - p[0]));
   tri.FaceNormal = glm::length(n) > 0 ? glm::normalize(n) : glm::dvec3(0, 0, 1);
   return true;
 }
@@ -175,8 +214,9 @@ void InterpolateWithDerivatives(const ScreenTriangle& tri, const Interpolation& 
     ny += tri.B[k] * tri.InverseDepth[k] * f[k];
   }
   value = n / in.Q;
-  dx = (nx * in.Q - n * in.Qx) / (in.Q * in.Q);
-  dy = (ny * in.Q - n * in.Qy) / (in.Q * in.Q);
+  // (nx Q - n Qx) / Q², without Q², which vanishes when Q = 1 / depth is 1e-160.
+  dx = (nx - value * in.Qx) / in.Q;
+  dy = (ny - value * in.Qy) / in.Q;
 }
 
 } // namespace
@@ -261,6 +301,49 @@ int vtkTxkTextureRenderer::RequestData(
   }
   output->Initialize(); // every early return below leaves an empty output
 
+  // RequestInformation announces at least 1 x 1, so that this refusal is reached.
+  const int width = this->OutputSize[0], height = this->OutputSize[1];
+  if (width < 1 || height < 1)
+  {
+    vtkErrorMacro("OutputSize is " << width << " x " << height << "; both must be at least 1.");
+    return 1;
+  }
+  // 4 values per pixel, each indexed by a vtkIdType.
+  if (static_cast<vtkIdType>(height) > std::numeric_limits<vtkIdType>::max() / 4 / width)
+  {
+    vtkErrorMacro("OutputSize " << width << " x " << height
+                                << " has more pixel values than a vtkIdType counts.");
+    return 1;
+  }
+  const vtkIdType numPixels = static_cast<vtkIdType>(width) * height;
+  // The vtkSet*Macros let NaN through (the clamps too) and infinity where they do not clamp; a
+  // non-finite camera, angle or colour gives a picture of NaN or of background alone.
+  const struct
+  {
+    const char* Name;
+    const double* Values;
+    int Count;
+  } parameters[] = { { "CameraPosition", this->CameraPosition, 3 },
+    { "CameraFocalPoint", this->CameraFocalPoint, 3 }, { "CameraViewUp", this->CameraViewUp, 3 },
+    { "ViewAngle", &this->ViewAngle, 1 }, { "Ambient", &this->Ambient, 1 },
+    { "Background", this->Background, 4 }, { "BorderColor", this->BorderColor, 4 },
+    { "LodBias", &this->LodBias, 1 }, { "SurfaceColor", this->SurfaceColor, 4 },
+    { "BlendColor", this->BlendColor, 3 } };
+  for (const auto& parameter : parameters)
+  {
+    if (!std::all_of(parameter.Values, parameter.Values + parameter.Count,
+          [](double v) { return std::isfinite(v); }))
+    {
+      std::ostringstream values;
+      for (int k = 0; k < parameter.Count; ++k)
+      {
+        values << (k ? ", " : "") << parameter.Values[k];
+      }
+      vtkErrorMacro(<< parameter.Name << " (" << values.str() << ") must be finite.");
+      return 1;
+    }
+  }
+
   if (!image && !(this->PyramidFileName && *this->PyramidFileName))
   {
     vtkErrorMacro("No texture: connect a vtkImageData to input port 1 (SetTextureConnection) or "
@@ -310,17 +393,26 @@ int vtkTxkTextureRenderer::RequestData(
   }
 
   PinholeCamera camera;
-  camera.Width = std::max(1, this->OutputSize[0]);
-  camera.Height = std::max(1, this->OutputSize[1]);
+  camera.Width = width;
+  camera.Height = height;
   camera.Origin = glm::dvec3(this->CameraPosition[0], this->CameraPosition[1], this->CameraPosition[2]);
   const glm::dvec3 focal(this->CameraFocalPoint[0], this->CameraFocalPoint[1], this->CameraFocalPoint[2]);
-  const glm::dvec3 up(this->CameraViewUp[0], this->CameraViewUp[1], this->CameraViewUp[2]);
-  const glm::dvec3 forward = focal - camera.Origin;
+  const glm::dvec3 difference = focal - camera.Origin;
+  if (!(std::isfinite(difference.x) && std::isfinite(difference.y) && std::isfinite(difference.z)))
+  {
+    vtkErrorMacro("CameraPosition and CameraFocalPoint are too far apart: their difference "
+                  "overflows the doubles.");
+    return 1;
+  }
+  // Only directions count: scaled to about 1, the squared lengths of a camera 1e160 away no longer
+  // overflow, which refused it as degenerate.
+  const glm::dvec3 forward = UnitScaled(difference);
+  const glm::dvec3 up = UnitScaled(glm::dvec3(this->CameraViewUp[0], this->CameraViewUp[1], this->CameraViewUp[2]));
   const glm::dvec3 right = glm::cross(forward, up);
   if (!(glm::length(forward) > 0.0) || !(glm::length(right) > 1e-12 * glm::length(forward) * glm::length(up)))
   {
     vtkErrorMacro("Degenerate camera: the focal point equals the position or the view-up is "
-                  "parallel to the view direction.");
+                  "zero or parallel to the view direction.");
     return 1;
   }
   camera.Forward = glm::normalize(forward);
@@ -330,8 +422,32 @@ int vtkTxkTextureRenderer::RequestData(
   camera.PixelStepY = 2.0 * halfHeight / camera.Height;
   camera.PixelStepX = camera.PixelStepY; // square pixels
 
-  const int width = camera.Width, height = camera.Height;
-  const vtkIdType numPixels = static_cast<vtkIdType>(width) * height;
+  const bool bytes = this->OutputEncoding == 1;
+  vtkSmartPointer<vtkDataArray> pixels;
+  vtkUnsignedCharArray* bytePixels = nullptr;
+  vtkFloatArray* floatPixels = nullptr;
+  if (bytes)
+  {
+    auto array = NewPixels<vtkUnsignedCharArray>(numPixels);
+    bytePixels = array;
+    pixels = array;
+  }
+  else
+  {
+    auto array = NewPixels<vtkFloatArray>(numPixels);
+    floatPixels = array;
+    pixels = array;
+  }
+  const auto tooLarge = [&]() {
+    vtkErrorMacro("OutputSize " << width << " x " << height
+                                << " is too large: its buffers cannot be allocated.");
+  };
+  if (!pixels)
+  {
+    tooLarge();
+    return 1;
+  }
+  pixels->SetName("Picture");
 
   // MESH: rasterise into a buffer of the nearest triangle per pixel, in parallel over rows (each row
   // visits the triangles in the same order, so the picture does not depend on the threads).
@@ -341,25 +457,53 @@ int vtkTxkTextureRenderer::RequestData(
   if (!plane)
   {
     normals = this->Shading == LAMBERT ? mesh->GetPointData()->GetNormals() : nullptr;
-    for (const auto& ids : Triangles(mesh))
+    // Allocation failures must not leave the filter, here nor in the rows' threads below, where
+    // no caller could catch them.
+    try
     {
-      glm::dvec3 p[3];
-      for (int k = 0; k < 3; ++k)
+      for (const auto& ids : Triangles(mesh))
       {
-        double x[3];
-        mesh->GetPoint(ids[k], x);
-        p[k] = glm::dvec3(x[0], x[1], x[2]);
-      }
-      ScreenTriangle tri;
-      if (SetUpTriangle(camera, p, tri))
-      {
-        std::copy(ids.begin(), ids.end(), tri.Points);
-        triangles.push_back(tri);
+        glm::dvec3 p[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          double x[3];
+          mesh->GetPoint(ids[k], x);
+          p[k] = glm::dvec3(x[0], x[1], x[2]);
+        }
+        ScreenTriangle tri;
+        if (SetUpTriangle(camera, p, tri))
+        {
+          std::copy(ids.begin(), ids.end(), tri.Points);
+          triangles.push_back(tri);
+        }
       }
     }
-    nearest.assign(static_cast<std::size_t>(numPixels), -1);
+    catch (const std::bad_alloc&)
+    {
+      vtkErrorMacro("The mesh has too many triangles: their screen-space setup cannot be allocated.");
+      return 1;
+    }
+    try
+    {
+      nearest.assign(static_cast<std::size_t>(numPixels), -1);
+    }
+    catch (const std::exception&) // bad_alloc, or length_error beyond max_size()
+    {
+      tooLarge();
+      return 1;
+    }
+    std::atomic<bool> depthFailed(false);
     vtkSMPTools::For(0, height, [&](vtkIdType rowBegin, vtkIdType rowEnd) {
-      std::vector<double> depth(static_cast<std::size_t>(width));
+      std::vector<double> depth;
+      try
+      {
+        depth.resize(static_cast<std::size_t>(width));
+      }
+      catch (const std::bad_alloc&)
+      {
+        depthFailed = true;
+        return;
+      }
       for (vtkIdType row = rowBegin; row < rowEnd; ++row)
       {
         std::fill(depth.begin(), depth.end(), 0.0); // inverse depth: larger is nearer
@@ -389,32 +533,18 @@ int vtkTxkTextureRenderer::RequestData(
         }
       }
     });
+    if (depthFailed)
+    {
+      tooLarge();
+      return 1;
+    }
   }
 
   const txk::SampleOptions options = vtkTxk::MakeSampleOptions(this->FilterMethod, this->WrapU,
     this->WrapV, this->BorderColor, this->LodRule, this->LodBias, this->MaxAnisotropy,
     this->ProbeWeights);
   const int channels = pyramid->Level(0).Channels();
-  const bool bytes = this->OutputEncoding == 1;
   const bool srgb = bytes && space != vtkTxk::TextureColorSpace::Data;
-  vtkSmartPointer<vtkDataArray> pixels;
-  vtkUnsignedCharArray* bytePixels = nullptr;
-  vtkFloatArray* floatPixels = nullptr;
-  if (bytes)
-  {
-    auto array = vtkSmartPointer<vtkUnsignedCharArray>::New();
-    bytePixels = array;
-    pixels = array;
-  }
-  else
-  {
-    auto array = vtkSmartPointer<vtkFloatArray>::New();
-    floatPixels = array;
-    pixels = array;
-  }
-  pixels->SetNumberOfComponents(4);
-  pixels->SetNumberOfTuples(numPixels);
-  pixels->SetName("Picture");
 
   const float background[4] = { static_cast<float>(this->Background[0]),
     static_cast<float>(this->Background[1]), static_cast<float>(this->Background[2]),

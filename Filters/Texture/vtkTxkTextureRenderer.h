@@ -30,7 +30,11 @@
  * RGBA.
  *
  * Bad input (no texture or a bad one, a bad pyramid file, a mesh without texture coordinates in
- * MESH mode, a degenerate camera) gives one error message and an empty output.
+ * MESH mode, a degenerate camera or one whose focal point is too far away to subtract, an
+ * OutputSize below 1 x 1 or too large to count or allocate, a NaN or infinite CameraPosition,
+ * CameraFocalPoint, CameraViewUp, ViewAngle, Ambient, Background, BorderColor, LodBias,
+ * SurfaceColor, BlendColor or, in INFINITE_PLANE mode, PlaneTileSize) gives one error message and
+ * an empty output. A camera may be as far away as the doubles allow.
  */
 #ifndef vtkTxkTextureRenderer_h
 #define vtkTxkTextureRenderer_h
@@ -68,7 +72,7 @@ public:
   ///@}
 
   ///@{
-  /// Picture size in pixels (default 512 x 512).
+  /// Picture size in pixels (default 512 x 512; both at least 1).
   vtkSetVector2Macro(OutputSize, int);
   vtkGetVector2Macro(OutputSize, int);
   ///@}

@@ -27,7 +27,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace
@@ -1100,6 +1102,165 @@ TEST(TxkTextureRenderer, BadInputGivesOneErrorAndAnEmptyPicture)
     renderer->Update();
     EXPECT_EQ(messages.Errors().size(), 1u) << messages.AllErrors();
     EXPECT_EQ(renderer->GetOutput()->GetNumberOfPoints(), 0);
+  }
+  // Sizes below 1 x 1 gave a 1 x 1 or 1 x 10 picture; INT_MAX x INT_MAX threw std::length_error
+  // out of the filter (the process aborted) and sizes whose buffers cannot be allocated threw
+  // std::bad_alloc. Both encodings: 16 bytes a pixel pass size_t sooner than 4.
+  const int huge = std::numeric_limits<int>::max();
+  struct SizeCase
+  {
+    int Width, Height;
+    const char* Expected;
+  };
+  const SizeCase sizes[] = { { 0, 0, "both must be at least 1" }, { -7, -7, "both must be at least 1" },
+    { -5, 10, "both must be at least 1" }, { 10, 0, "both must be at least 1" },
+    { huge, huge, "more pixel values than a vtkIdType counts" },
+    { 1 << 30, 1 << 30, "cannot be allocated" } };
+  for (const SizeCase& size : sizes)
+  {
+    for (const int mode : { vtkTxkTextureRenderer::MESH, vtkTxkTextureRenderer::INFINITE_PLANE })
+    {
+      for (const int encoding : { 0, 1 })
+      {
+        vtkNew<vtkPlaneSource> plane;
+        TxkMessageCatcher messages;
+        vtkNew<vtkTxkTextureRenderer> renderer;
+        renderer->SetInputConnection(plane->GetOutputPort());
+        renderer->SetTextureData(texture);
+        renderer->SetGeometryMode(mode);
+        renderer->SetCameraPosition(0, 0.5, 3);
+        renderer->SetOutputEncoding(encoding);
+        renderer->SetOutputSize(size.Width, size.Height);
+        renderer->Update();
+        ASSERT_EQ(messages.Errors().size(), 1u)
+          << size.Width << " x " << size.Height << ":\n" << messages.AllErrors();
+        EXPECT_NE(messages.Errors()[0].find(size.Expected), std::string::npos) << messages.Errors()[0];
+        EXPECT_EQ(renderer->GetOutput()->GetNumberOfPoints(), 0);
+      }
+    }
+  }
+  // The setters let NaN through (their clamps too) and infinity where they do not clamp: a NaN
+  // ViewAngle gave only background, a NaN Ambient or SurfaceColor NaN pixels, without an error.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  struct ParameterCase
+  {
+    const char* Name;
+    std::function<void(vtkTxkTextureRenderer*)> Set;
+  };
+  const ParameterCase parameters[] = {
+    { "CameraPosition", [=](vtkTxkTextureRenderer* r) { r->SetCameraPosition(0, nan, 3); } },
+    { "CameraFocalPoint", [=](vtkTxkTextureRenderer* r) { r->SetCameraFocalPoint(inf, 0, 0); } },
+    { "CameraViewUp", [=](vtkTxkTextureRenderer* r) { r->SetCameraViewUp(0, nan, 0); } },
+    { "ViewAngle", [=](vtkTxkTextureRenderer* r) { r->SetViewAngle(nan); } },
+    { "Ambient", [=](vtkTxkTextureRenderer* r) { r->SetAmbient(nan); } },
+    { "Background", [=](vtkTxkTextureRenderer* r) { r->SetBackground(0, 0, inf, 1); } },
+    { "BorderColor", [=](vtkTxkTextureRenderer* r) { r->SetBorderColor(0, 0, 0, nan); } },
+    { "LodBias", [=](vtkTxkTextureRenderer* r) { r->SetLodBias(nan); } },
+    { "SurfaceColor", [=](vtkTxkTextureRenderer* r) { r->SetSurfaceColor(nan, nan, nan, 1); } },
+    { "BlendColor", [=](vtkTxkTextureRenderer* r) { r->SetBlendColor(0, -inf, 0); } },
+  };
+  for (const ParameterCase& parameter : parameters)
+  {
+    vtkNew<vtkPlaneSource> plane;
+    TxkMessageCatcher messages;
+    vtkNew<vtkTxkTextureRenderer> renderer;
+    renderer->SetInputConnection(plane->GetOutputPort());
+    renderer->SetTextureData(texture);
+    renderer->SetCameraPosition(0, 0, 3);
+    renderer->SetOutputSize(16, 16);
+    renderer->SetOutputEncoding(0);
+    parameter.Set(renderer);
+    renderer->Update();
+    ASSERT_EQ(messages.Errors().size(), 1u) << parameter.Name << ":\n" << messages.AllErrors();
+    EXPECT_NE(messages.Errors()[0].find(std::string(parameter.Name) + " ("), std::string::npos)
+      << messages.Errors()[0];
+    EXPECT_EQ(renderer->GetOutput()->GetNumberOfPoints(), 0) << parameter.Name;
+  }
+  {
+    // Too far apart to subtract: the real reason, not a "degenerate" camera.
+    TxkMessageCatcher messages;
+    vtkNew<vtkTxkTextureRenderer> renderer;
+    renderer->SetTextureData(texture);
+    renderer->SetGeometryMode(vtkTxkTextureRenderer::INFINITE_PLANE);
+    renderer->SetCameraPosition(0, 1, 1e308);
+    renderer->SetCameraFocalPoint(0, 0, -1e308);
+    renderer->Update();
+    ASSERT_EQ(messages.Errors().size(), 1u) << messages.AllErrors();
+    EXPECT_NE(messages.Errors()[0].find("too far apart"), std::string::npos) << messages.Errors()[0];
+    EXPECT_EQ(renderer->GetOutput()->GetNumberOfPoints(), 0);
+  }
+}
+
+// The scene scaled by 2^532 (1e160) or 2^1000 (1e301), camera included, is the same picture: the
+// camera's squared lengths overflowed and it was refused ("view-up is parallel"), a face normal's
+// cross product overflowed, and 1 / depth² vanished in the derivatives.
+TEST(TxkTextureRenderer, DistantCameraSeesWhatANearOneSees)
+{
+  auto texture = ByteImage(32, 32, 3, [](int x, int y, int k) { return ((x / 4 + y / 4) % 2) * 200 + 20 * k; });
+  auto render = [&](int exponent, int mode) {
+    const double scale = std::ldexp(1.0, exponent);
+    vtkNew<vtkPolyData> quad;
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    vtkNew<vtkFloatArray> uv;
+    uv->SetNumberOfComponents(2);
+    const double corners[4][3] = { { -1, -1, -0.3 }, { 1, -1, 0.2 }, { 1, 1, 0.4 }, { -1, 1, -0.1 } };
+    for (const auto& c : corners)
+    {
+      points->InsertNextPoint(scale * c[0], scale * c[1], scale * c[2]);
+      uv->InsertNextTuple2(1.5 * (c[0] + 1), 1.5 * (c[1] + 1));
+    }
+    const vtkIdType ids[4] = { 0, 1, 2, 3 };
+    vtkNew<vtkCellArray> polys;
+    polys->InsertNextCell(4, ids);
+    quad->SetPoints(points);
+    quad->SetPolys(polys);
+    quad->GetPointData()->SetTCoords(uv);
+    vtkNew<vtkTxkTextureRenderer> renderer;
+    renderer->SetInputData(quad);
+    renderer->SetTextureData(texture);
+    renderer->SetGeometryMode(mode);
+    renderer->SetPlaneTileSize(scale);
+    renderer->SetOutputSize(24, 16);
+    renderer->SetCameraPosition(0.3 * scale, 1.2 * scale, 2.5 * scale);
+    renderer->SetCameraFocalPoint(0.0, 0.0, 0.0);
+    renderer->SetShading(vtkTxkTextureRenderer::FLAT);
+    renderer->SetFilterMethod(vtkTxkApplyTexture::EWA);
+    renderer->SetOutputEncoding(0);
+    TxkMessageCatcher messages;
+    renderer->Update();
+    EXPECT_TRUE(messages.Errors().empty()) << "2^" << exponent << ":\n" << messages.AllErrors();
+    vtkSmartPointer<vtkImageData> picture = renderer->GetOutput();
+    return picture;
+  };
+  for (const int mode : { vtkTxkTextureRenderer::MESH, vtkTxkTextureRenderer::INFINITE_PLANE })
+  {
+    vtkSmartPointer<vtkImageData> near = render(0, mode);
+    vtkDataArray* expected = near->GetPointData()->GetScalars();
+    ASSERT_NE(expected, nullptr);
+    ASSERT_EQ(expected->GetNumberOfTuples(), 24 * 16);
+    int lit = 0;
+    for (vtkIdType p = 0; p < expected->GetNumberOfTuples(); ++p)
+    {
+      lit += std::abs(expected->GetComponent(p, 0) - 0.02) > 1e-6; // not background
+    }
+    EXPECT_GT(lit, 24 * 16 / 4) << "mode " << mode;
+    for (const int exponent : { 532, 1000 })
+    {
+      vtkSmartPointer<vtkImageData> far = render(exponent, mode);
+      vtkDataArray* actual = far->GetPointData()->GetScalars();
+      ASSERT_NE(actual, nullptr) << "2^" << exponent << ", mode " << mode;
+      ASSERT_EQ(actual->GetNumberOfTuples(), expected->GetNumberOfTuples());
+      for (vtkIdType p = 0; p < expected->GetNumberOfTuples(); ++p)
+      {
+        for (int k = 0; k < 4; ++k)
+        {
+          ASSERT_EQ(actual->GetComponent(p, k), expected->GetComponent(p, k))
+            << "2^" << exponent << ", mode " << mode << ", pixel " << p << " channel " << k;
+        }
+      }
+    }
   }
 }
 
