@@ -1,6 +1,7 @@
 #include "vtkTxkApplySolidTexture.h"
 
 #include "vtkTxkArrayChecks.h"
+#include "vtkTxkPieceRequests.h"
 #include "vtkTxkSolidTexture.h"
 
 #include "vtkCell.h"
@@ -118,6 +119,24 @@ int vtkTxkApplySolidTexture::RequestDataObject(
     : this->Superclass::RequestDataObject(request, inputVector, outputVector);
 }
 
+bool vtkTxkApplySolidTexture::ReadsNeighbourCells() const
+{
+  // A point's footprint is the mean of all its edges; a cell's comes from the cell alone.
+  return this->FootprintMode == FOOTPRINT_EDGE_LENGTH && this->OutputAssociation == POINTS;
+}
+
+int vtkTxkApplySolidTexture::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (this->ReadsNeighbourCells())
+  {
+    // A point on a piece boundary has edges in the next piece: ask for its cells.
+    vtkTxk::RequestNeighbourGhostLevel(
+      inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0));
+  }
+  return 1;
+}
+
 int vtkTxkApplySolidTexture::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -127,6 +146,7 @@ int vtkTxkApplySolidTexture::RequestData(
   {
     return 0;
   }
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const vtkIdType numPoints = input->GetNumberOfPoints();
   const bool atCells = this->OutputAssociation == CELLS;
   vtkDataArray* objectCoordinates = nullptr;
@@ -203,6 +223,11 @@ int vtkTxkApplySolidTexture::RequestData(
     return 1; // the output stays empty
   }
 
+  if (this->ReadsNeighbourCells() && vtkTxk::MissesNeighbourGhostLevel(input, outInfo))
+  {
+    vtkWarningMacro("The input brought no ghost cells: edge-length footprints on this piece's "
+                    "boundary see only this piece's edges (add a Ghost Cells Generator upstream).");
+  }
   output->ShallowCopy(input);
   const double* p = positions->GetPointer(0);
   const vtkIdType numCells = input->GetNumberOfCells();
@@ -330,6 +355,10 @@ int vtkTxkApplySolidTexture::RequestData(
   if (scalars)
   {
     attributes->AddArray(scalars);
+  }
+  if (this->ReadsNeighbourCells())
+  {
+    vtkTxk::RemoveNeighbourGhostLevel(output, outInfo);
   }
   return 1;
 }

@@ -12,6 +12,10 @@
  * (SampleSpacing for every sample) or FOOTPRINT_EDGE_LENGTH (default; per point the mean length
  * of its adjacent edges, per cell the mean length of its edges, measured in the same
  * coordinates the texture is evaluated at; points on no edge get the mesh's mean edge length).
+ * Per point, a piece of a distributed dataset asks its input for one ghost level more than its
+ * output was asked for, so that a point on the piece boundary sees all its edges, and removes
+ * those ghost cells again from an output asked for none; an input that cannot make ghost cells
+ * (a warning says so) needs a Ghost Cells Generator upstream.
  *
  * Output: a shallow copy of the input with the colour array OutputArrayName (default
  * "SolidTextureColor", set as the active scalars): OutputEncoding SRGB_8BIT (default; unsigned
@@ -104,6 +108,7 @@ protected:
 
   /// No input or a non-dataset one gets an empty output, so the executive names the problem.
   int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkTxkSolidTexture* Texture = nullptr;
@@ -116,6 +121,9 @@ protected:
   bool ComputeScalar = false;
 
 private:
+  /// Whether the samples depend on neighbouring cells (per-point edge-length footprints).
+  bool ReadsNeighbourCells() const;
+
   vtkTxkApplySolidTexture(const vtkTxkApplySolidTexture&) = delete;
   void operator=(const vtkTxkApplySolidTexture&) = delete;
 };
