@@ -1,11 +1,16 @@
 #include "vtkTxkCarveSurface.h"
 
 #include "vtkTxkCarvingHelpers.h"
+#include "vtkTxkPieceRequests.h"
 
 #include "vtkArrayDispatch.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDataArrayRange.h"
 #include "vtkFlyingEdges3D.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkImplicitFunction.h"
 #include "vtkInformation.h"
@@ -13,9 +18,12 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <cmath>
@@ -66,6 +74,44 @@ struct CarvedField
     }
   }
 };
+
+// Marks as ghost cells the triangles of voxels outside the owned point extent. A triangle lies in
+// the closed voxel that made it, so it goes to its centre's voxel; a centre on a voxel face goes
+// to the voxel above it, the same choice on every piece, so that exactly one piece keeps it.
+void MarkTrianglesOutside(vtkPolyData* surface, vtkImageData* volume, const int owned[6], const int whole[6])
+{
+  vtkNew<vtkUnsignedCharArray> ghosts;
+  ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+  ghosts->SetNumberOfTuples(surface->GetNumberOfCells());
+  vtkCellArray* triangles = surface->GetPolys();
+  vtkPoints* points = surface->GetPoints();
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    triangles->GetCellAtId(c, ids);
+    double centre[3] = { 0.0, 0.0, 0.0 };
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      double x[3];
+      points->GetPoint(ids->GetId(k), x);
+      for (int d = 0; d < 3; ++d)
+      {
+        centre[d] += x[d] / static_cast<double>(ids->GetNumberOfIds());
+      }
+    }
+    double index[3];
+    volume->TransformPhysicalPointToContinuousIndex(centre, index);
+    bool inside = true;
+    for (int d = 0; d < 3 && inside; ++d)
+    {
+      const double voxel = std::clamp(std::floor(index[d]), static_cast<double>(whole[2 * d]),
+        static_cast<double>(whole[2 * d + 1] - 1));
+      inside = voxel >= owned[2 * d] && voxel < owned[2 * d + 1];
+    }
+    ghosts->SetValue(c, inside ? 0 : vtkDataSetAttributes::DUPLICATECELL);
+  }
+  surface->GetCellData()->AddArray(ghosts);
+}
 } // namespace
 
 vtkTxkCarveSurface::vtkTxkCarveSurface() = default;
@@ -98,6 +144,17 @@ vtkMTimeType vtkTxkCarveSurface::GetMTime()
 int vtkTxkCarveSurface::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+int vtkTxkCarveSurface::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  // The normals at a piece's boundary are central differences reaching one voxel into the next
+  // piece: ask for that layer.
+  vtkTxk::RequestNeighbourGhostExtent(
+    inputVector[0]->GetInformationObject(0), outputVector->GetInformationObject(0));
   return 1;
 }
 
@@ -185,6 +242,27 @@ int vtkTxkCarveSurface::RequestData(
   contour->ComputeScalarsOff();
   contour->Update();
   output->ShallowCopy(contour->GetOutput());
+
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  int owned[6];
+  if (vtkTxk::OwnedPieceExtent(inInfo, outInfo, owned))
+  {
+    int requested[6];
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), requested);
+    bool complete = true;
+    for (int d = 0; d < 3; ++d)
+    {
+      complete = complete && extent[2 * d] <= requested[2 * d] && extent[2 * d + 1] >= requested[2 * d + 1];
+    }
+    if (!complete)
+    {
+      vtkWarningMacro("The input brought less than the voxel layer asked for around this piece: "
+                      "normals on the piece's boundary see only this piece.");
+    }
+    MarkTrianglesOutside(output, input, owned, inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()));
+    vtkTxk::RemoveNeighbourGhostLevel(output, outInfo);
+  }
   return 1;
 }
 

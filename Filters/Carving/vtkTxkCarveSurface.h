@@ -26,6 +26,11 @@
  * Because the texture is evaluated at the surface points' positions, the grain on a cap is the
  * interior of the same material that the isosurface shows outside.
  *
+ * A piece of a distributed volume asks its input for one voxel layer more than its output was
+ * asked for (a ghost level), so that the normals on the piece boundary see the next piece's
+ * voxels, and keeps only the triangles of the voxels its piece owns (ghost cells, marked, when
+ * the output was asked for ghost levels).
+ *
  * Bad input gives one error and an empty output: no input or an empty volume, no scalars or
  * more than one component, a NaN or infinite density, a non-finite IsoValue. An IsoValue
  * outside the density range, or tools that cut everything away, give an empty surface without
@@ -72,6 +77,7 @@ protected:
   ~vtkTxkCarveSurface() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double IsoValue = 0.5;

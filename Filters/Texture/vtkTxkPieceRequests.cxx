@@ -3,8 +3,10 @@
 
 #include "vtkCellData.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkExtentTranslator.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include "vtkInformationIntegerRequestKey.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -71,6 +73,50 @@ bool RequestNeighbourGhostLevel(vtkInformation* inputInfo, vtkInformation* outpu
   inputInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(),
     RequestedGhostLevels(outputInfo) + 1);
   return true;
+}
+
+namespace
+{
+// The extent the executive gives a structured input for a piece request (see
+// vtkStreamingDemandDrivenPipeline::CopyDefaultInformation): the same translator and split mode.
+bool PieceExtent(vtkInformation* inputInfo, vtkInformation* outputInfo, int ghostLevels, int extent[6])
+{
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  if (!inputInfo || !inputInfo->Has(Pipeline::WHOLE_EXTENT()) || !IsPieceOfSeveral(outputInfo))
+  {
+    return false;
+  }
+  int whole[6];
+  inputInfo->Get(Pipeline::WHOLE_EXTENT(), whole);
+  const int splitMode = inputInfo->Has(vtkExtentTranslator::UPDATE_SPLIT_MODE())
+    ? inputInfo->Get(vtkExtentTranslator::UPDATE_SPLIT_MODE())
+    : vtkExtentTranslator::BLOCK_MODE;
+  vtkNew<vtkExtentTranslator> translator;
+  translator->PieceToExtentThreadSafe(outputInfo->Get(Pipeline::UPDATE_PIECE_NUMBER()),
+    outputInfo->Get(Pipeline::UPDATE_NUMBER_OF_PIECES()), ghostLevels, whole, extent, splitMode, 0);
+  return true;
+}
+}
+
+bool RequestNeighbourGhostExtent(vtkInformation* inputInfo, vtkInformation* outputInfo)
+{
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  int extent[6];
+  if (!PieceExtent(inputInfo, outputInfo, RequestedGhostLevels(outputInfo) + 1, extent))
+  {
+    return false;
+  }
+  // As one whole request: a structured producer asked for a piece splits the extent again.
+  inputInfo->Set(Pipeline::UPDATE_EXTENT(), extent, 6);
+  inputInfo->Set(Pipeline::UPDATE_PIECE_NUMBER(), 0);
+  inputInfo->Set(Pipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  inputInfo->Set(Pipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  return true;
+}
+
+bool OwnedPieceExtent(vtkInformation* inputInfo, vtkInformation* outputInfo, int extent[6])
+{
+  return PieceExtent(inputInfo, outputInfo, 0, extent);
 }
 
 bool MissesNeighbourGhostLevel(vtkDataSet* input, vtkInformation* outputInfo)

@@ -35,6 +35,21 @@ VTKTXKFILTERSTEXTURE_EXPORT bool IsPieceOfSeveral(vtkInformation* outputInfo);
 VTKTXKFILTERSTEXTURE_EXPORT bool RequestNeighbourGhostLevel(
   vtkInformation* inputInfo, vtkInformation* outputInfo);
 
+/// For RequestUpdateExtent of a filter with a structured input (WHOLE_EXTENT): when
+/// IsPieceOfSeveral(outputInfo), asks inputInfo for the extent of outputInfo's piece grown by one
+/// ghost level more than outputInfo asks for (clamped to the whole extent), as piece 0 of 1 with no
+/// ghost levels, since a structured producer asked for a piece would split that extent again.
+/// Returns whether it did.
+VTKTXKFILTERSTEXTURE_EXPORT bool RequestNeighbourGhostExtent(
+  vtkInformation* inputInfo, vtkInformation* outputInfo);
+
+/// For RequestData of a filter that called RequestNeighbourGhostExtent: the extent of the input's
+/// whole extent that outputInfo's piece owns, without ghost levels (as the executive splits it).
+/// False, and extent untouched, when the request is not one piece of several or the input has no
+/// WHOLE_EXTENT. The owned extents of the pieces share their boundary points, not their cells.
+VTKTXKFILTERSTEXTURE_EXPORT bool OwnedPieceExtent(
+  vtkInformation* inputInfo, vtkInformation* outputInfo, int extent[6]);
+
 /// For RequestData of a filter that called RequestNeighbourGhostLevel: true when the request is
 /// one piece of several of a distributed run (see vtkTxkRankReduction.h) and the input brought no
 /// ghost cells, so that neighbourhoods on the piece's boundary are cut (the filter warns then).

@@ -63,8 +63,8 @@ if (TEXKIT_HAVE_PARAVIEW AND TEXKIT_PVPYTHON)
         --out "${TEXKIT_TEST_TEMP_DIR}")
     set_tests_properties(python.surface-detail-distributed PROPERTIES LABELS python
       RESOURCE_LOCK texkit-x-display TIMEOUT 600 ENVIRONMENT "${_texkit_python_env}")
-    # Solid-texture edge-length footprints: serial and 2 ranks agree exactly with the ghost level
-    # the filter asks for.
+    # Solid-texture edge-length footprints and carved-surface normals: serial and 2 ranks agree
+    # exactly with the ghost level / voxel layer the filters ask for.
     add_test(NAME python.solid-carving-distributed
       COMMAND "${TEXKIT_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestTxkSolidCarvingDistributed.py"
         "$<TARGET_FILE:Texkit>" --pvbatch "${TEXKIT_PVBATCH}" --mpirun "${TEXKIT_MPIRUN}" --np 2

@@ -1,5 +1,5 @@
-"""Solid texture edge-length footprints: serial and distributed (mpirun -np 2 pvbatch --symmetric)
-runs must agree.
+"""Solid texture edge-length footprints and carved-surface normals: serial and distributed
+(mpirun -np 2 pvbatch --symmetric) runs must agree.
 
 Driver (pvpython):
     TestTxkSolidCarvingDistributed.py PLUGIN --pvbatch PVBATCH --mpirun MPIRUN --out DIR [--np 2]
@@ -11,6 +11,11 @@ each point's edges, so a point on a piece boundary needs the next piece's cells:
 the Wavelet source every point of the distributed run must equal its serial counterpart exactly
 with the ghost level the filter asks for; behind RemoveGhostInformation (no ghost cells) the
 boundary points differ, which shows the test can tell, and only the distributed run warns.
+
+vtkTxkCarveSurface's normals are central differences of the carved density, so the voxels on a
+piece boundary need the next piece's voxel layer: on the Shepp-Logan phantom cut by a plane, every
+point's normal must equal the serial one, and the pieces together must hold the serial triangles,
+each once (the extra layer's triangles are the next piece's and are dropped), with no ghost marks.
 """
 import argparse
 import os
@@ -47,6 +52,15 @@ def run_worker(plugin, prefix):
                 data.GetPointData().GetArray("SolidTextureColor")).astype(float)
             result["solid_%s_ghosts" % tag] = np.array([data.GetCellData().GetArray("vtkGhostType") is not None])
 
+    phantom = TxkSheppLoganPhantom(WholeExtent=[0, 31, 0, 31, 0, 31])  # noqa: F821
+    carved = TxkCarveSurface(Input=phantom)  # noqa: F821
+    carved.CarvingFunction = "Plane"
+    data = servermanager.Fetch(carved)
+    if rank == 0:
+        result["carve_points"] = vtk_to_numpy(data.GetPoints().GetData()).astype(float)
+        result["carve_values"] = vtk_to_numpy(data.GetPointData().GetNormals()).astype(float)
+        result["carve_triangles"] = np.array([data.GetNumberOfCells()])
+        result["carve_ghosts"] = np.array([data.GetCellData().GetArray("vtkGhostType") is not None])
     if rank == 0:
         np.savez(prefix + ".npz", **result)
 
@@ -105,6 +119,13 @@ def run_driver(args):
     check(SOLID_WARNING in outputs[1] and SOLID_WARNING not in outputs[0],
           "the %d-rank run (only) warns that the input %s" % (args.np, SOLID_WARNING))
 
+    unmatched, largest, differing = point_differences(s, p, "carve")
+    check(unmatched == 0 and largest == 0.0,
+          "carved surface: %d points, normals all equal to serial (unmatched %d, %d differ, largest %g)"
+          % (len(p["carve_points"]), unmatched, differing, largest))
+    check(int(p["carve_triangles"][0]) == int(s["carve_triangles"][0]) and not p["carve_ghosts"][0],
+          "carved surface: the pieces hold the serial %d triangles (they hold %d), no ghost cells"
+          % (int(s["carve_triangles"][0]), int(p["carve_triangles"][0])))
     return 1 if failures else 0
 
 
