@@ -77,8 +77,8 @@ bool RequestNeighbourGhostLevel(vtkInformation* inputInfo, vtkInformation* outpu
 
 namespace
 {
-// The extent the executive gives a structured input for a piece request (see
-// vtkStreamingDemandDrivenPipeline::CopyDefaultInformation): the same translator and split mode.
+// A piece's part of the input's whole extent, by vtkExtentTranslator in the input's split mode
+// (block by default): every rank computes the same split, so the pieces tile the whole extent.
 bool PieceExtent(vtkInformation* inputInfo, vtkInformation* outputInfo, int ghostLevels, int extent[6])
 {
   using Pipeline = vtkStreamingDemandDrivenPipeline;

@@ -44,7 +44,7 @@ VTKTXKFILTERSTEXTURE_EXPORT bool RequestNeighbourGhostExtent(
   vtkInformation* inputInfo, vtkInformation* outputInfo);
 
 /// For RequestData of a filter that called RequestNeighbourGhostExtent: the extent of the input's
-/// whole extent that outputInfo's piece owns, without ghost levels (as the executive splits it).
+/// whole extent that outputInfo's piece owns, without ghost levels (vtkExtentTranslator's split).
 /// False, and extent untouched, when the request is not one piece of several or the input has no
 /// WHOLE_EXTENT. The owned extents of the pieces share their boundary points, not their cells.
 VTKTXKFILTERSTEXTURE_EXPORT bool OwnedPieceExtent(
