@@ -30,6 +30,10 @@ add_subdirectory(Filters/Kernel)
 if (NOT TEXKIT_KERNEL_ONLY)
   include(TexkitModules)
   if (BUILD_TESTING)
+    # Where tests write their files; set here, as Apps' tests use it too (set in Testing/, it was
+    # empty there, and the example tests wrote to /example-built.vtp and /example-installed).
+    set(TEXKIT_TEST_TEMP_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary")
+    file(MAKE_DIRECTORY "${TEXKIT_TEST_TEMP_DIR}")
     add_subdirectory(Testing)
   endif ()
   add_subdirectory(Apps)

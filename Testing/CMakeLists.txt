@@ -1,6 +1,4 @@
 # Texkit's tests. Labels: unit (GoogleTest), image (regression images), python (pvpython), bench-smoke.
-set(TEXKIT_TEST_TEMP_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary")
-file(MAKE_DIRECTORY "${TEXKIT_TEST_TEMP_DIR}")
 
 # Tests that render need an X server (Debian's VTK has no EGL/OSMesa): run ctest under xvfb-run, as
 # Utilities/texkit does. Everything else runs without one.
