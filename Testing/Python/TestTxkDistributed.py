@@ -28,7 +28,6 @@ sphere map's centroid must agree to 1e-12 when the points have global ids (with 
 marks) and must differ without either. Atlas: vtkTxkTextureAtlas must give every triangle the
 same texture coordinates and chart id as serially, and every rank the serial totals.
 """
-import argparse
 import json
 import os
 import sys
@@ -36,7 +35,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from txk_mpi_driver import run_serial_and_parallel  # noqa: E402
+from txk_mpi_driver import parse_arguments, run_serial_and_parallel  # noqa: E402
 
 TEXKIT_MAPS = ["txk_plane", "txk_cylinder", "txk_sphere_centroid", "txk_sphere_box", "txk_two_stage",
                "txk_plane_huge", "txk_cylinder_huge", "txk_two_stage_huge",
@@ -501,14 +500,7 @@ def run_driver(args):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("plugin")
-    parser.add_argument("--worker")
-    parser.add_argument("--pvbatch", default="pvbatch")
-    parser.add_argument("--mpirun", default="mpirun")
-    parser.add_argument("--np", type=int, default=2)
-    parser.add_argument("--out", default=os.environ.get("TEXKIT_TEST_TEMP_DIR", ".") + "/distributed")
-    args = parser.parse_args()
+    args = parse_arguments("distributed")
     data_dir = os.environ["TEXKIT_DATA_DIR"]
     if args.worker:
         run_worker(args.plugin, args.worker, data_dir)

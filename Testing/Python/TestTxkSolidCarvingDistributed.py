@@ -17,14 +17,13 @@ piece boundary need the next piece's voxel layer: on the Shepp-Logan phantom cut
 point's normal must equal the serial one, and the pieces together must hold the serial triangles,
 each once (the extra layer's triangles are the next piece's and are dropped), with no ghost marks.
 """
-import argparse
 import os
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from txk_mpi_driver import run_serial_and_parallel  # noqa: E402
+from txk_mpi_driver import parse_arguments, run_serial_and_parallel  # noqa: E402
 
 SOLID_WARNING = "brought no ghost cells: edge-length footprints"
 
@@ -130,14 +129,7 @@ def run_driver(args):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("plugin")
-    parser.add_argument("--worker")
-    parser.add_argument("--pvbatch", default="pvbatch")
-    parser.add_argument("--mpirun", default="mpirun")
-    parser.add_argument("--np", type=int, default=2)
-    parser.add_argument("--out", default=os.environ.get("TEXKIT_TEST_TEMP_DIR", "."))
-    args = parser.parse_args()
+    args = parse_arguments()
     if args.worker:
         run_worker(args.plugin, args.worker)
         return 0

@@ -11,14 +11,13 @@ a point on a piece boundary needs the next piece's cells: with the ghost level t
 every point of the distributed run must equal its serial counterpart exactly; behind
 RemoveGhostInformation (no ghost cells) the boundary points differ, which shows the test can tell.
 """
-import argparse
 import os
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from txk_mpi_driver import run_serial_and_parallel  # noqa: E402
+from txk_mpi_driver import parse_arguments, run_serial_and_parallel  # noqa: E402
 
 
 def run_worker(plugin, prefix, data_dir):
@@ -94,14 +93,7 @@ def run_driver(args):
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("plugin")
-    parser.add_argument("--worker")
-    parser.add_argument("--pvbatch", default="pvbatch")
-    parser.add_argument("--mpirun", default="mpirun")
-    parser.add_argument("--np", type=int, default=2)
-    parser.add_argument("--out", default=os.environ.get("TEXKIT_TEST_TEMP_DIR", "."))
-    args = parser.parse_args()
+    args = parse_arguments()
     if args.worker:
         run_worker(args.plugin, args.worker, os.environ["TEXKIT_DATA_DIR"])
         return 0

@@ -1,7 +1,23 @@
 """What the distributed tests' drivers share: run a worker script once serially (pvbatch) and once
 under mpirun with --symmetric pvbatch ranks, each writing its results under its own prefix."""
+import argparse
 import os
 import subprocess
+
+
+def parse_arguments(out_subfolder=""):
+    """The distributed tests' command line: the plugin, --worker PREFIX (one run's worker), the
+    pvbatch and mpirun to use, the rank count and the folder results go to (the tests' temporary
+    folder, or out_subfolder in it)."""
+    parser = argparse.ArgumentParser()
+    parser.add_argument("plugin")
+    parser.add_argument("--worker")
+    parser.add_argument("--pvbatch", default="pvbatch")
+    parser.add_argument("--mpirun", default="mpirun")
+    parser.add_argument("--np", type=int, default=2)
+    out = os.environ.get("TEXKIT_TEST_TEMP_DIR", ".")
+    parser.add_argument("--out", default=os.path.join(out, out_subfolder) if out_subfolder else out)
+    return parser.parse_args()
 
 
 def run_serial_and_parallel(args, script, serial, parallel, tail=4000):
