@@ -2,6 +2,7 @@
 
 #include "vtkTxkArrayChecks.h"
 #include "vtkTxkPieceRequests.h"
+#include "vtkTxkRankReduction.h"
 #include "vtkTxkSolidTexture.h"
 
 #include "vtkCell.h"
@@ -148,6 +149,11 @@ int vtkTxkApplySolidTexture::RequestData(
   }
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const vtkIdType numPoints = input->GetNumberOfPoints();
+  if (numPoints == 0 && this->Texture && vtkTxk::RankReduction::ForRequest(outInfo).IsDistributed())
+  {
+    output->ShallowCopy(input); // an empty piece of a distributed dataset is no error
+    return 1;
+  }
   const bool atCells = this->OutputAssociation == CELLS;
   vtkDataArray* objectCoordinates = nullptr;
   std::ostringstream error;

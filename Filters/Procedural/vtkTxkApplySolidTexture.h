@@ -24,7 +24,8 @@
  *
  * Bad input (no texture, invalid texture parameters, no points, a NaN or infinite point or
  * object coordinate, a missing or non-3-component object-coordinate array, a negative or
- * non-finite SampleSpacing) gives one error and an empty output.
+ * non-finite SampleSpacing) gives one error and an empty output. An empty piece of a
+ * distributed dataset (a rank holding nothing) is no error: it gives an empty output.
  */
 #ifndef vtkTxkApplySolidTexture_h
 #define vtkTxkApplySolidTexture_h

@@ -26,6 +26,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from txk_mpi_driver import parse_arguments, run_serial_and_parallel  # noqa: E402
 
 SOLID_WARNING = "brought no ghost cells: edge-length footprints"
+EMPTY_PIECE_ERROR = "The input has no points"
 
 
 def run_worker(plugin, prefix):
@@ -50,6 +51,22 @@ def run_worker(plugin, prefix):
             result["solid_%s_values" % tag] = vtk_to_numpy(
                 data.GetPointData().GetArray("SolidTextureColor")).astype(float)
             result["solid_%s_ghosts" % tag] = np.array([data.GetCellData().GetArray("vtkGhostType") is not None])
+
+    # A sphere on rank 0 only: the empty rank's piece is no error (it said "no points").
+    lopsided = pv.ProgrammableSource()
+    lopsided.OutputDataSetType = "vtkPolyData"
+    lopsided.Script = (
+        "from vtkmodules.vtkFiltersSources import vtkSphereSource\n"
+        "from vtkmodules.vtkParallelCore import vtkMultiProcessController\n"
+        "controller = vtkMultiProcessController.GetGlobalController()\n"
+        "if controller is None or controller.GetLocalProcessId() == 0:\n"
+        "    sphere = vtkSphereSource()\n"
+        "    sphere.Update()\n"
+        "    self.GetOutput().ShallowCopy(sphere.GetOutput())\n")
+    on_one_rank = TxkApplySolidTexture(Input=lopsided, FootprintMode="Global")  # noqa: F821
+    data = servermanager.Fetch(on_one_rank)
+    if rank == 0:
+        result["lopsided_points"] = np.array([data.GetNumberOfPoints()])
 
     phantom = TxkSheppLoganPhantom(WholeExtent=[0, 31, 0, 31, 0, 31])  # noqa: F821
     carved = TxkCarveSurface(Input=phantom)  # noqa: F821
@@ -115,6 +132,9 @@ def run_driver(args):
             check(unmatched == 0 and differing > 0,
                   "solid texture without ghost cells: %d boundary points differ from serial (largest %g)"
                   % (differing, largest))
+    check(EMPTY_PIECE_ERROR not in outputs[1] and int(p["lopsided_points"][0]) == int(s["lopsided_points"][0]),
+          "solid texture of a sphere on one rank: no error on the empty one, the serial %d points"
+          % int(s["lopsided_points"][0]))
     check(SOLID_WARNING in outputs[1] and SOLID_WARNING not in outputs[0],
           "the %d-rank run (only) warns that the input %s" % (args.np, SOLID_WARNING))
 
