@@ -19,6 +19,7 @@
 #include "txk/SurfaceDetail.h"
 
 #include <cmath>
+#include <limits>
 
 vtkStandardNewMacro(vtkTxkDisplacementMap);
 
@@ -57,19 +58,27 @@ int vtkTxkDisplacementMap::RequestData(
   offsets->SetName("Displacement");
   offsets->SetNumberOfTuples(numPoints);
   const txk::MipPyramid& pyramid = *surface.Pyramid;
+  // A double beyond the float range is stored as an infinite float (its cast alone would be
+  // undefined), which the check below then finds.
+  const bool floatPoints = points->GetDataType() == VTK_FLOAT;
+  auto stored = [](double value, bool asFloat) {
+    constexpr double largest = std::numeric_limits<float>::max();
+    return asFloat && std::abs(value) > largest ? std::copysign(HUGE_VAL, value) : value;
+  };
   vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType id = begin; id < end; ++id)
     {
       const double h = txk::SampleHeight(pyramid, options, surface.UVs[id], footprints[id]);
       const glm::dvec3 moved = txk::Displace(
         surface.Points[id], surface.Normals[id], h, this->Scale, this->MidLevel);
-      points->SetPoint(id, moved.x, moved.y, moved.z);
+      points->SetPoint(
+        id, stored(moved.x, floatPoints), stored(moved.y, floatPoints), stored(moved.z, floatPoints));
       // A zero normal moves nothing: report what really happened. An offset beyond the doubles
       // (Displace then leaves the point) stays infinite, for the check below.
       const double offset = this->Scale * (h - this->MidLevel);
       offsets->SetValue(id, moved == surface.Points[id] && std::isfinite(offset)
           ? 0.0f
-          : static_cast<float>(offset));
+          : static_cast<float>(stored(offset, true)));
     }
   });
   // The points and the heights are finite, so a value that is not finite overflowed its storage (float
@@ -78,7 +87,6 @@ int vtkTxkDisplacementMap::RequestData(
   const vtkIdType badOffset = vtkTxk::FindFirstNonFiniteTuple(offsets);
   if (badPoint >= 0 || badOffset >= 0)
   {
-    const bool floatPoints = points->GetDataType() == VTK_FLOAT;
     if (badPoint >= 0)
     {
       vtkErrorMacro("The displaced point " << badPoint << " overflows its "
