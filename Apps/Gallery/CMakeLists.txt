@@ -60,4 +60,8 @@ if (BUILD_TESTING)
       -DOUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary/gallery-output-is-a-file
       -P "${CMAKE_CURRENT_SOURCE_DIR}/RunGalleryUnwritableOutput.cmake")
   set_tests_properties(app.TxkGallery.UnwritableOutputFailsWithStatus1 PROPERTIES LABELS "unit")
+  add_test(NAME app.TxkGallery.CommandLine
+    COMMAND "${CMAKE_COMMAND}" -DGALLERY=$<TARGET_FILE:txk-gallery>
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunGalleryCommandLine.cmake")
+  set_tests_properties(app.TxkGallery.CommandLine PROPERTIES LABELS "unit")
 endif ()

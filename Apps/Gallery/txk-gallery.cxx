@@ -1,5 +1,5 @@
 // txk-gallery: renders Texkit's demo scenes to PNG files.
-//   txk-gallery --data <Texkit's Data folder> --output <folder> [scene ...]
+//   txk-gallery [--data DIR] [--output DIR] [--list] [--help] [SCENE ...]
 #include "TxkGalleryScenes.h"
 
 #include "vtkErrorCode.h"
@@ -11,6 +11,25 @@
 #include <cstring>
 #include <iostream>
 #include <sys/stat.h>
+
+namespace
+{
+void PrintUsage(std::ostream& out)
+{
+  out << "Usage: txk-gallery [--data DIR] [--output DIR] [--list] [--help] [SCENE ...]\n"
+         "\n"
+         "Renders Texkit's demo scenes offscreen, one PNG per scene (SCENE.png), every scene\n"
+         "when none is named.\n"
+         "\n"
+         "  --data DIR    Texkit's Data folder (default: that of the source tree built from)\n"
+         "  --output DIR  where the pictures go (default: gallery; made when missing)\n"
+         "  --list        print the scenes' names and descriptions, and exit\n"
+         "  --help        print this, and exit\n"
+         "\n"
+         "Exit status: 0 when every picture was written, 1 when a scene failed or a picture\n"
+         "could not be written, 2 for a bad command line.\n";
+}
+} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -35,9 +54,15 @@ int main(int argc, char* argv[])
       }
       return 0;
     }
+    else if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h"))
+    {
+      PrintUsage(std::cout);
+      return 0;
+    }
     else if (argv[i][0] == '-')
     {
-      std::cerr << "usage: txk-gallery [--data DIR] [--output DIR] [--list] [scene ...]\n";
+      std::cerr << "txk-gallery: unknown option or missing value: '" << argv[i] << "'\n\n";
+      PrintUsage(std::cerr);
       return 2;
     }
     else
