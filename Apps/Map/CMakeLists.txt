@@ -1,6 +1,6 @@
 # txk-map: applies a Texkit texture mapping to a mesh file (VTK, VTP, PLY, OBJ, STL in; VTK, VTP,
 # PLY, OBJ out).
-add_executable(txk-map txk-map.cxx)
+add_executable(txk-map txk-map.cxx TxkPLYCheck.cxx)
 target_link_libraries(txk-map PRIVATE
   Texkit::FiltersTexture
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersGeometry

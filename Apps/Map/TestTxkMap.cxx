@@ -411,6 +411,67 @@ TEST(TxkMapFailures, RefusesATruncatedLegacyFile)
   EXPECT_EQ(log.find("wrote"), std::string::npos) << log;
 }
 
+// VTK 9.2's PLY reader aborts the process on PLY files cut short or with values missing (an
+// assertion for ASCII, a double free for binary): txk-map checks the file against its header
+// first, with exit status 1 and a message naming the element.
+TEST(TxkMapFailures, RefusesPLYFilesCutShortOrWithValuesMissing)
+{
+  auto bytesOf = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string ascii = bytesOf(Models + "/PLY/Wuson.ply");
+  const std::string binaryPath = Temp + "/wuson-binary.ply";
+  ASSERT_EQ(RunTxkMap("--in \"" + Models + "/PLY/Wuson.ply\" --out \"" + binaryPath + "\"",
+              "ply-binary-source.log"),
+    0)
+    << ReadLog("ply-binary-source.log");
+  const std::string binary = bytesOf(binaryPath);
+  const std::size_t binaryData = binary.find("end_header\n") + 11;
+  ASSERT_GT(binary.size(), binaryData + 1000);
+  const std::size_t asciiCut = ascii.rfind('\n', 600000) + 1; // after a whole vertex line
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                             "property float y\nproperty float z\n";
+  const std::string triangle = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::string face = "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  struct Case
+  {
+    const char* Name;
+    std::string Bytes;
+    const char* Message;
+  };
+  const Case cases[] = {
+    { "ascii-cut-between-lines", ascii.substr(0, asciiCut), "ends at line" },
+    { "ascii-cut-inside-a-line", ascii.substr(0, 600000), "fewer than its properties need" },
+    { "binary-cut-in-vertices", binary.substr(0, binaryData + 1000), "in element 'vertex'" },
+    { "binary-cut-in-faces", binary.substr(0, binary.size() - 7), "in element 'face'" },
+    { "list-count-missing", bytesOf(Models + "/PLY/issue623.ply"), "fewer than its properties need" },
+    { "blank-data-line", header + face + "0 0 0\n\n1 0 0\n0 1 0\n3 0 1 2\n", "has 0 values" },
+    { "unknown-type", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float128 x\n" + triangle,
+      "unknown value type 'float128'" },
+    { "property-before-element", "ply\nformat ascii 1.0\nproperty float x\n" + header + face + triangle,
+      "before any element" },
+    { "count-not-a-number", "ply\nformat ascii 1.0\nelement vertex lots\n" + triangle,
+      "a name and a count" },
+    { "no-end-header", header, "no end_header" },
+  };
+  for (const Case& c : cases)
+  {
+    const std::string path = Temp + "/" + c.Name + ".ply";
+    std::ofstream(path, std::ios::binary) << c.Bytes;
+    const std::string log = ExpectFailure(
+      "--in \"" + path + "\" --out \"" + Temp + "/from-" + c.Name + ".vtp\"", 1, c.Message);
+    EXPECT_EQ(log.find("wrote"), std::string::npos) << c.Name << '\n' << log;
+  }
+  // The same header and data, whole, are read.
+  const std::string whole = Temp + "/whole-triangle.ply";
+  std::ofstream(whole, std::ios::binary) << header + face + triangle;
+  EXPECT_EQ(RunTxkMap("--in \"" + whole + "\" --out \"" + Temp + "/whole-triangle.vtp\"",
+              "ply-whole.log"),
+    0)
+    << ReadLog("ply-whole.log");
+}
+
 // PLY and OBJ store texture coordinates as float: double ones beyond its range are refused with
 // one error (they were written as Infinity); .vtk keeps them in double.
 TEST(TxkMapFailures, RefusesDoubleCoordinatesThatOverflowFloatFiles)

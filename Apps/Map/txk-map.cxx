@@ -1,5 +1,6 @@
 // txk-map: applies one of Texkit's texture mappings to a mesh file and writes the result with its
 // texture coordinates. Run `txk-map --help` for the options.
+#include "TxkPLYCheck.h"
 #include "vtkTxkTextureMapToCylinder.h"
 #include "vtkTxkTextureMapToPlane.h"
 #include "vtkTxkTextureMapToSphere.h"
@@ -315,6 +316,12 @@ vtkSmartPointer<vtkDataSet> ReadMesh(const std::string& path, ErrorCollector& er
       if (!vtkPLYReader::CanReadFile(path.c_str()))
       {
         throw std::runtime_error("'" + path + "' is not a PLY file");
+      }
+      // VTK's reader aborts the process on a file cut short or with values missing.
+      const std::string damage = txkmap::CheckPLYFile(path);
+      if (!damage.empty())
+      {
+        throw std::runtime_error("cannot read '" + path + "': " + damage);
       }
       auto r = vtkSmartPointer<vtkPLYReader>::New();
       r->SetFileName(path.c_str());

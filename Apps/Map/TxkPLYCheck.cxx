@@ -1,0 +1,338 @@
+#include "TxkPLYCheck.h"
+
+#include <climits>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace txkmap
+{
+namespace
+{
+
+// A value type of the header: its size in bytes (0: a name VTK's reader does not know).
+struct ValueType
+{
+  int Size = 0;
+  bool Integer = false, Signed = false;
+};
+
+ValueType TypeNamed(const std::string& name)
+{
+  struct Named
+  {
+    const char* Name;
+    ValueType Type;
+  };
+  // The names VTK 9.2's PLY reader knows (vtkPLY.cxx's type_names).
+  static const Named types[] = { { "char", { 1, true, true } }, { "int8", { 1, true, true } },
+    { "uchar", { 1, true, false } }, { "uint8", { 1, true, false } },
+    { "short", { 2, true, true } }, { "int16", { 2, true, true } },
+    { "ushort", { 2, true, false } }, { "uint16", { 2, true, false } },
+    { "int", { 4, true, true } }, { "int32", { 4, true, true } },
+    { "uint", { 4, true, false } }, { "uint32", { 4, true, false } },
+    { "float", { 4, false, true } }, { "float32", { 4, false, true } },
+    { "double", { 8, false, true } }, { "float64", { 8, false, true } } };
+  for (const Named& t : types)
+  {
+    if (name == t.Name)
+    {
+      return t.Type;
+    }
+  }
+  return {};
+}
+
+struct Property
+{
+  bool List = false;
+  ValueType Count; // lists only
+  ValueType Item;
+};
+
+struct Element
+{
+  std::string Name;
+  long long Count = 0;
+  std::vector<Property> Properties;
+};
+
+// Words of a line as VTK's reader splits them: on spaces, tabs and carriage returns.
+std::vector<std::string> WordsOf(const std::string& data, std::size_t begin, std::size_t end)
+{
+  std::vector<std::string> words;
+  std::size_t i = begin;
+  while (i < end)
+  {
+    while (i < end && (data[i] == ' ' || data[i] == '\t' || data[i] == '\r'))
+    {
+      ++i;
+    }
+    const std::size_t start = i;
+    while (i < end && data[i] != ' ' && data[i] != '\t' && data[i] != '\r')
+    {
+      ++i;
+    }
+    if (i > start)
+    {
+      words.emplace_back(data, start, i - start);
+    }
+  }
+  return words;
+}
+
+// A count written as a plain decimal integer in [0, INT_MAX] (VTK's reader keeps counts in an
+// int), or -1.
+long long CountFrom(const std::string& word)
+{
+  if (word.empty() || word.size() > 10)
+  {
+    return -1;
+  }
+  long long value = 0;
+  for (const char c : word)
+  {
+    if (c < '0' || c > '9')
+    {
+      return -1;
+    }
+    value = 10 * value + (c - '0');
+  }
+  return value <= INT_MAX ? value : -1;
+}
+
+std::string CutShort(const Element& element, long long index, const std::string& where)
+{
+  std::ostringstream message;
+  message << "the file ends " << where << " in element '" << element.Name << "' " << index
+          << " of " << element.Count << " (cut short?)";
+  return message.str();
+}
+
+// VTK reads an ASCII element from one line of at most this many characters, newline included.
+constexpr std::size_t LongestASCIILine = 4095;
+
+std::string CheckASCII(const std::string& data, std::size_t pos, long long line,
+  const std::vector<Element>& elements)
+{
+  for (const Element& element : elements)
+  {
+    for (long long index = 0; index < element.Count; ++index, ++line)
+    {
+      if (pos >= data.size())
+      {
+        return CutShort(element, index, "at line " + std::to_string(line));
+      }
+      std::size_t end = data.find('\n', pos);
+      end = end == std::string::npos ? data.size() : end;
+      if (end - pos + 1 > LongestASCIILine)
+      {
+        return "line " + std::to_string(line) + " is longer than VTK's PLY reader reads (" +
+          std::to_string(LongestASCIILine) + " characters)";
+      }
+      const std::vector<std::string> words = WordsOf(data, pos, end);
+      std::size_t word = 0;
+      for (const Property& property : element.Properties)
+      {
+        long long values = 1;
+        if (property.List)
+        {
+          const long long count = word < words.size() ? CountFrom(words[word]) : 0;
+          if (word < words.size() && count < 0)
+          {
+            return "line " + std::to_string(line) + ": the list count '" + words[word] +
+              "' of element '" + element.Name + "' " + std::to_string(index) +
+              " is not a count";
+          }
+          values = 1 + count;
+        }
+        if (words.size() - word < static_cast<std::size_t>(values))
+        {
+          std::ostringstream message;
+          message << "line " << line << " (element '" << element.Name << "' " << index
+                  << ") has " << words.size() << " values, fewer than its properties need";
+          return message.str();
+        }
+        word += static_cast<std::size_t>(values);
+      }
+      pos = end + 1;
+    }
+  }
+  return {};
+}
+
+std::uint64_t ReadUnsigned(const unsigned char* bytes, int size, bool bigEndian)
+{
+  std::uint64_t value = 0;
+  for (int i = 0; i < size; ++i)
+  {
+    value = (value << 8) | bytes[bigEndian ? i : size - 1 - i];
+  }
+  return value;
+}
+
+std::string CheckBinary(const std::string& data, std::size_t pos, bool bigEndian,
+  const std::vector<Element>& elements)
+{
+  const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
+  const std::size_t size = data.size();
+  for (const Element& element : elements)
+  {
+    bool fixed = true;
+    std::size_t rowBytes = 0;
+    for (const Property& property : element.Properties)
+    {
+      fixed = fixed && !property.List;
+      rowBytes += static_cast<std::size_t>(property.Item.Size);
+    }
+    if (fixed && rowBytes == 0)
+    {
+      continue; // an element without properties takes no bytes
+    }
+    if (fixed)
+    {
+      // Counts are below 2^31 and rows below 2^20 bytes: no overflow.
+      const std::size_t need = static_cast<std::size_t>(element.Count) * rowBytes;
+      if (need > size - pos)
+      {
+        const long long whole = static_cast<long long>((size - pos) / rowBytes);
+        return CutShort(element, whole, "at byte " + std::to_string(pos + whole * rowBytes));
+      }
+      pos += need;
+      continue;
+    }
+    for (long long index = 0; index < element.Count; ++index)
+    {
+      for (const Property& property : element.Properties)
+      {
+        if (!property.List)
+        {
+          if (static_cast<std::size_t>(property.Item.Size) > size - pos)
+          {
+            return CutShort(element, index, "at byte " + std::to_string(pos));
+          }
+          pos += static_cast<std::size_t>(property.Item.Size);
+          continue;
+        }
+        const int countSize = property.Count.Size;
+        if (static_cast<std::size_t>(countSize) > size - pos)
+        {
+          return CutShort(element, index, "at byte " + std::to_string(pos));
+        }
+        std::uint64_t raw = ReadUnsigned(bytes + pos, countSize, bigEndian);
+        const bool negative = property.Count.Signed && (raw >> (8 * countSize - 1)) != 0;
+        if (negative || raw > static_cast<std::uint64_t>(INT_MAX))
+        {
+          return "element '" + element.Name + "' " + std::to_string(index) + " (byte " +
+            std::to_string(pos) + ") has a list count that is negative or beyond 2^31 - 1";
+        }
+        pos += static_cast<std::size_t>(countSize);
+        const std::uint64_t items = raw * static_cast<std::uint64_t>(property.Item.Size);
+        if (items > size - pos)
+        {
+          return CutShort(element, index, "inside a list of " + std::to_string(raw) + " values");
+        }
+        pos += static_cast<std::size_t>(items);
+      }
+    }
+  }
+  return {};
+}
+
+} // namespace
+
+std::string CheckPLYFile(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    return "cannot open the file";
+  }
+  const std::string data{ std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>() };
+  std::vector<Element> elements;
+  std::string format;
+  std::size_t pos = 0;
+  long long line = 1;
+  for (;; ++line)
+  {
+    if (pos >= data.size())
+    {
+      return "the header has no end_header line";
+    }
+    std::size_t end = data.find('\n', pos);
+    end = end == std::string::npos ? data.size() : end;
+    const std::vector<std::string> words = WordsOf(data, pos, end);
+    pos = end + 1;
+    const std::string where = "header line " + std::to_string(line) + ": ";
+    if (words.empty())
+    {
+      return where + "empty";
+    }
+    const std::string& keyword = words[0];
+    if (keyword == "end_header")
+    {
+      break;
+    }
+    if (keyword == "format")
+    {
+      if (words.size() < 3 ||
+        (words[1] != "ascii" && words[1] != "binary_little_endian" &&
+          words[1] != "binary_big_endian"))
+      {
+        return where + "the format is not ascii, binary_little_endian or binary_big_endian";
+      }
+      format = words[1];
+    }
+    else if (keyword == "element")
+    {
+      const long long count = words.size() >= 3 ? CountFrom(words[2]) : -1;
+      if (count < 0)
+      {
+        return where + "an element needs a name and a count from 0 to 2^31 - 1";
+      }
+      elements.push_back({ words[1], count, {} });
+    }
+    else if (keyword == "property")
+    {
+      if (elements.empty())
+      {
+        return where + "a property before any element";
+      }
+      Property property;
+      property.List = words.size() >= 2 && words[1] == "list";
+      const std::size_t needed = property.List ? 5 : 3;
+      if (words.size() < needed)
+      {
+        return where + (property.List ? "a list property needs a count type, a value type and a name"
+                                      : "a property needs a type and a name");
+      }
+      property.Item = TypeNamed(words[property.List ? 3 : 1]);
+      if (property.List)
+      {
+        property.Count = TypeNamed(words[2]);
+        if (!property.Count.Integer)
+        {
+          return where + "the list count type '" + words[2] + "' is not an integer type";
+        }
+      }
+      if (property.Item.Size == 0)
+      {
+        return where + "unknown value type '" + words[property.List ? 3 : 1] + "'";
+      }
+      elements.back().Properties.push_back(property);
+    }
+    // "comment", "obj_info" and other lines: VTK's reader skips them.
+  }
+  if (format.empty())
+  {
+    return "the header has no format line";
+  }
+  return format == "ascii" ? CheckASCII(data, pos, line + 1, elements)
+                           : CheckBinary(data, pos, format == "binary_big_endian", elements);
+}
+
+} // namespace txkmap
