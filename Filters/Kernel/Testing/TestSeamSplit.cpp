@@ -30,7 +30,8 @@ struct TestMesh
     this->IsPole.push_back(pole ? 1 : 0);
     return static_cast<txk::SeamIndex>(this->IsPole.size()) - 1;
   }
-  void AddCell(std::initializer_list<txk::SeamIndex> ids)
+  void AddCell(std::initializer_list<txk::SeamIndex> ids) { this->AddCell(std::vector<txk::SeamIndex>(ids)); }
+  void AddCell(const std::vector<txk::SeamIndex>& ids)
   {
     this->Connectivity.insert(this->Connectivity.end(), ids.begin(), ids.end());
     this->Offsets.push_back(static_cast<txk::SeamIndex>(this->Connectivity.size()));
@@ -341,6 +342,33 @@ TEST(SeamSplit, LargePolygonCutsAtItsWidestGap)
   EXPECT_EQ(r.SourcePoints, (std::vector<txk::SeamIndex>{ 4, 5, 6, 7 }));
   EXPECT_EQ(r.Connectivity, (std::vector<txk::SeamIndex>{ 0, 1, 2, 3, 8, 9, 10, 11 }));
   EXPECT_NEAR(URange(mesh, r, 0), 0.55, 1e-15);
+}
+
+// A regular polygon around the axis (a cylinder's cap) has equal gaps between its u values but
+// for rounding: it is left as it is at every rotation, not cut wherever the last bits of its u
+// values put the widest gap (which rotated vtkCylinderSource's caps of 20 points by whole gaps).
+TEST(SeamSplit, RegularPolygonAroundTheAxisIsLeftAtEveryRotation)
+{
+  for (const int sides : { 3, 4, 7, 20, 64 })
+  {
+    for (int step = 0; step < 1000; ++step)
+    {
+      const double offset = step / (1000.0 * sides);
+      TestMesh mesh;
+      std::vector<txk::SeamIndex> cell;
+      for (int k = 0; k < sides; ++k)
+      {
+        const double angle = 2.0 * M_PI * (offset + static_cast<double>(k) / sides);
+        // u as a mapping computes it: an angle from atan2, over 2 pi, wrapped into [0, 1).
+        double u = std::atan2(std::sin(angle), std::cos(angle)) / (2.0 * M_PI);
+        u = u < 0.0 ? u + 1.0 : u;
+        cell.push_back(mesh.AddPoint(u >= 1.0 ? 0.0 : u, 0.0));
+      }
+      mesh.AddCell(cell);
+      const auto r = Split(mesh);
+      ASSERT_TRUE(r.SourcePoints.empty()) << sides << " sides, rotated by " << offset;
+    }
+  }
 }
 
 // A latitude-longitude grid in u = theta in [0, 2*pi): period 2*pi, poles at both ends.

@@ -24,8 +24,13 @@ struct SpecialCell
   SeamIndex FirstPoleCopy; // index of its first pole copy among the pole copies (pass 2)
 };
 
-// Where a straddling cell is cut: the upper end of the widest gap between its sorted u values,
-// when that gap is wider than the gap across the seam. Returns NoShift when no cut helps.
+// Gaps between a cell's u values that differ by less than this fraction of the period are equal
+// (the u values of one cell carry a rounding error of a few ulps of the period).
+constexpr double EqualGapTolerance = 1e-9;
+
+// Where a straddling cell is cut: the upper end of the widest gap between its sorted u values
+// (the first of equal ones), when that gap is wider than the gap across the seam. Returns
+// NoShift when no cut helps.
 double FindCut(std::vector<double>& u, double period)
 {
   std::sort(u.begin(), u.end());
@@ -34,14 +39,16 @@ double FindCut(std::vector<double>& u, double period)
   for (std::size_t i = 0; i + 1 < u.size(); ++i)
   {
     const double gap = u[i + 1] - u[i];
-    if (gap > widest)
+    if (gap > widest + EqualGapTolerance * period)
     {
       widest = gap;
       cut = u[i + 1];
     }
   }
   const double acrossSeam = u.front() + period - u.back();
-  return widest > acrossSeam ? cut : NoShift;
+  // Wider by more than rounding: the gaps of a regular polygon around the axis (a cap) are equal
+  // but for their last bits, which would otherwise pick its cut, and rotate it, at random.
+  return widest > acrossSeam + EqualGapTolerance * period ? cut : NoShift;
 }
 
 void RunParallel(const ParallelFor& parallel, SeamIndex count,

@@ -6,8 +6,11 @@
 // computes new connectivity that fixes both, by appending copies of points:
 //  - A cell whose u-range (over its non-pole points) exceeds P/2 straddles the seam. Its points
 //    below the largest gap between its sorted u values are referred to a copy with u + P (the cut
-//    that gives the smallest range). Copies are keyed by source point, so every straddling cell
-//    that shifts a point shares one copy and the mesh stays connected on the shifted side.
+//    that gives the smallest range). Gaps within 1e-9 P of each other count as equal (the lowest
+//    is taken, and none when the gap across the seam is as wide), so rounding does not choose the
+//    cut of a regular polygon around the axis. Copies are keyed by source point, so every
+//    straddling cell that shifts a point shares one copy and the mesh stays connected on the
+//    shifted side.
 //  - With SplitPoles, every cell that has a pole point and at least one non-pole point gets its own
 //    copy of each pole point it uses, with u = mean u of the cell's non-pole points (after the
 //    shift) and v unchanged. Without it, pole points stay, but never count towards a u-range.
