@@ -1,4 +1,5 @@
 #include "txk/BoxMapping.h"
+#include "PowerOfTwo.h"
 
 #include <glm/geometric.hpp>
 
@@ -13,14 +14,6 @@ namespace
 bool IsFinite(const glm::dvec3& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-
-// Unit vector without overflow or underflow for lengths like 1e-300 or 1e300.
-glm::dvec3 SafeNormalize(const glm::dvec3& v)
-{
-  const double m = std::max({ std::abs(v.x), std::abs(v.y), std::abs(v.z) });
-  const glm::dvec3 s = v / m;
-  return s / glm::length(s);
 }
 
 struct FaceAxes
@@ -66,8 +59,8 @@ std::optional<BoxMapping> BoxMapping::Create(const BoxFrame& frame, std::string*
   {
     return fail("the box size must be positive along every axis");
   }
-  const glm::dvec3 x = SafeNormalize(frame.AxisX);
-  const glm::dvec3 yDirection = SafeNormalize(frame.AxisY);
+  const glm::dvec3 x = detail::UnitVector(frame.AxisX);
+  const glm::dvec3 yDirection = detail::UnitVector(frame.AxisY);
   const glm::dvec3 yPerpendicular = yDirection - glm::dot(yDirection, x) * x;
   if (!(glm::length(yPerpendicular) > 1e-12))
   {

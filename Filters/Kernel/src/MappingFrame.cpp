@@ -1,4 +1,5 @@
 #include "txk/MappingFrame.h"
+#include "PowerOfTwo.h"
 
 #include <glm/geometric.hpp>
 
@@ -18,13 +19,6 @@ bool IsFinite(const glm::dvec3& v)
 double MaxAbs(const glm::dvec3& v)
 {
   return std::max({ std::abs(v.x), std::abs(v.y), std::abs(v.z) });
-}
-
-// Unit vector along v without overflow or underflow for any finite, non-zero v.
-glm::dvec3 SafeNormalize(const glm::dvec3& v)
-{
-  const glm::dvec3 scaled = v / MaxAbs(v);
-  return scaled / glm::length(scaled);
 }
 } // namespace
 
@@ -72,16 +66,16 @@ std::optional<AxisFrame> AxisFrame::Create(const glm::dvec3& origin, const glm::
   }
   AxisFrame frame;
   frame.Origin = origin;
-  frame.Axis = SafeNormalize(axis);
-  const glm::dvec3 ref = SafeNormalize(reference);
+  frame.Axis = detail::UnitVector(axis);
+  const glm::dvec3 ref = detail::UnitVector(reference);
   glm::dvec3 perp = ref - glm::dot(ref, frame.Axis) * frame.Axis;
   if (!(glm::length(perp) > ParallelTolerance))
   {
     return fail(FrameError::ReferenceAlongAxis);
   }
   // A second Gram-Schmidt pass removes the rounding left by the first for nearly parallel input.
-  perp = SafeNormalize(perp);
-  perp = SafeNormalize(perp - glm::dot(perp, frame.Axis) * frame.Axis);
+  perp = detail::UnitVector(perp);
+  perp = detail::UnitVector(perp - glm::dot(perp, frame.Axis) * frame.Axis);
   frame.E1 = perp;
   frame.E2 = glm::cross(frame.Axis, frame.E1);
   if (error)

@@ -42,6 +42,25 @@ inline double OverflowFreeLength(const glm::dvec3& v)
   return std::ldexp(glm::length(ScaledByPowerOfTwo(v, exponent)), -exponent);
 }
 
+// v / |v| for any finite, non-zero v, without the overflow or underflow of its squares (the
+// scaling is exact, so it gives normalize(v)'s bits wherever that neither overflows nor
+// vanishes, and v and v times any power of two give the same bits); (0, 0, 0) for a zero or
+// non-finite v.
+inline glm::dvec3 UnitVector(const glm::dvec3& v)
+{
+  if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)))
+  {
+    return glm::dvec3(0.0);
+  }
+  const int exponent = UnitExponent(v);
+  if (exponent == 0 && v.x == 0.0 && v.y == 0.0 && v.z == 0.0)
+  {
+    return glm::dvec3(0.0);
+  }
+  const glm::dvec3 scaled = ScaledByPowerOfTwo(v, exponent);
+  return scaled / glm::length(scaled);
+}
+
 } // namespace detail
 } // namespace txk
 

@@ -1,4 +1,5 @@
 #include "txk/SurfaceDetail.h"
+#include "PowerOfTwo.h"
 
 #include <glm/geometric.hpp>
 
@@ -18,28 +19,6 @@ bool IsFinite(const glm::dvec3& v)
 bool IsFinite(const glm::dvec2& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y);
-}
-
-// normalize(v), or (0, 0, 0) for a zero or non-finite v.
-glm::dvec3 SafeNormalize(const glm::dvec3& v)
-{
-  if (!IsFinite(v))
-  {
-    return glm::dvec3(0.0);
-  }
-  const double length = glm::length(v);
-  if (!(length > 0.0) || !std::isfinite(length))
-  {
-    // Tiny components can underflow when squared: rescale first.
-    const double largest = std::max({ std::abs(v.x), std::abs(v.y), std::abs(v.z) });
-    if (!(largest > 0.0))
-    {
-      return glm::dvec3(0.0);
-    }
-    const glm::dvec3 scaled = v / largest;
-    return scaled / glm::length(scaled);
-  }
-  return v / length;
 }
 
 // Two unit vectors completing the unit vector n to a right-handed orthonormal basis.
@@ -95,7 +74,7 @@ TangentBasis OrthonormalTangentBasis(
   const glm::dvec3& n, const glm::dvec3& dPdu, const glm::dvec3& dPdv)
 {
   TangentBasis basis;
-  basis.N = SafeNormalize(n);
+  basis.N = detail::UnitVector(n);
   if (basis.N == glm::dvec3(0.0))
   {
     return basis;
@@ -111,7 +90,7 @@ TangentBasis OrthonormalTangentBasis(
   {
     return basis;
   }
-  basis.T = SafeNormalize(tangential);
+  basis.T = detail::UnitVector(tangential);
   basis.B = Handedness(basis.N, dPdu, dPdv) * glm::cross(basis.N, basis.T);
   basis.Valid = true;
   return basis;
@@ -162,7 +141,7 @@ HeightGradient SampleHeightGradient(
 glm::dvec3 BumpNormal(const glm::dvec3& n, const glm::dvec3& dPdu, const glm::dvec3& dPdv,
   double dHdu, double dHdv)
 {
-  const glm::dvec3 unit = SafeNormalize(n);
+  const glm::dvec3 unit = detail::UnitVector(n);
   if (unit == glm::dvec3(0.0) || !IsFinite(dPdu) || !IsFinite(dPdv) || !std::isfinite(dHdu) ||
     !std::isfinite(dHdv))
   {
@@ -175,7 +154,7 @@ glm::dvec3 BumpNormal(const glm::dvec3& n, const glm::dvec3& dPdu, const glm::dv
   }
   const glm::dvec3 offset =
     (dHdu * glm::cross(unit, dPdv) - dHdv * glm::cross(unit, dPdu)) / d;
-  const glm::dvec3 perturbed = SafeNormalize(unit + offset);
+  const glm::dvec3 perturbed = detail::UnitVector(unit + offset);
   return perturbed == glm::dvec3(0.0) ? unit : perturbed;
 }
 
@@ -185,7 +164,7 @@ glm::dvec3 BumpMappedNormal(const MipPyramid& heights, const SampleOptions& opti
 {
   if (!std::isfinite(scale))
   {
-    return SafeNormalize(n);
+    return detail::UnitVector(n);
   }
   const HeightGradient g = SampleHeightGradient(heights, options, uv, footprint);
   return BumpNormal(n, dPdu, dPdv, scale * g.dHdu, scale * g.dHdv);
@@ -210,7 +189,7 @@ glm::dvec3 NormalMappedNormal(const glm::dvec3& n, const glm::dvec3& dPdu, const
     return basis.N;
   }
   const glm::dvec3 world =
-    SafeNormalize(basis.T * tangentNormal.x + basis.B * tangentNormal.y + basis.N * tangentNormal.z);
+    detail::UnitVector(basis.T * tangentNormal.x + basis.B * tangentNormal.y + basis.N * tangentNormal.z);
   return world == glm::dvec3(0.0) ? basis.N : world;
 }
 
@@ -220,7 +199,7 @@ glm::dvec3 SampleNormalMap(const MipPyramid& normals, const SampleOptions& optio
 {
   if (normals.Level(0).Channels() < 3 || !IsFinite(uv) || !IsFinite(SanitizeFootprint(footprint)))
   {
-    return SafeNormalize(n);
+    return detail::UnitVector(n);
   }
   float texel[4];
   Sample(normals, options, uv, footprint, texel);
@@ -229,7 +208,7 @@ glm::dvec3 SampleNormalMap(const MipPyramid& normals, const SampleOptions& optio
 
 glm::dvec3 Displace(const glm::dvec3& p, const glm::dvec3& n, double h, double scale, double midLevel)
 {
-  const glm::dvec3 unit = SafeNormalize(n);
+  const glm::dvec3 unit = detail::UnitVector(n);
   const double offset = scale * (h - midLevel);
   if (!IsFinite(p) || unit == glm::dvec3(0.0) || !std::isfinite(offset))
   {
