@@ -35,7 +35,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from txk_mpi_driver import parse_arguments, run_serial_and_parallel  # noqa: E402
+from txk_mpi_driver import parse_arguments, run_serial_and_parallel, sphere_on_rank_zero  # noqa: E402
 
 TEXKIT_MAPS = ["txk_plane", "txk_cylinder", "txk_sphere_centroid", "txk_sphere_box", "txk_two_stage",
                "txk_plane_huge", "txk_cylinder_huge", "txk_two_stage_huge",
@@ -104,20 +104,8 @@ def run_worker(plugin, prefix, data_dir):
         "scaled.SetData(numpy_to_vtk(vtk_to_numpy(source.GetPoints().GetData()).astype('float64')"
         " * 2.0 ** %d, deep=1))\n"
         "output.SetPoints(scaled)\n" % HUGE_SCALE_EXPONENT)
-    lopsided = pv.ProgrammableSource()
-    lopsided.OutputDataSetType = "vtkPolyData"
-    lopsided.Script = (
-        "from vtkmodules.vtkFiltersSources import vtkSphereSource\n"
-        "from vtkmodules.vtkParallelCore import vtkMultiProcessController\n"
-        "controller = vtkMultiProcessController.GetGlobalController()\n"
-        "if controller is None or controller.GetLocalProcessId() == 0:\n"
-        "    sphere = vtkSphereSource()\n"
-        "    sphere.SetCenter(500000.0, 4000000.0, 100.0)\n"
-        "    sphere.SetRadius(10.0)\n"
-        "    sphere.SetThetaResolution(24)\n"
-        "    sphere.SetPhiResolution(13)\n"
-        "    sphere.Update()\n"
-        "    self.GetOutput().ShallowCopy(sphere.GetOutput())\n")
+    lopsided = sphere_on_rank_zero(pv, Center=(500000.0, 4000000.0, 100.0), Radius=10.0,
+                                   ThetaResolution=24, PhiResolution=13)
     maps["txk_sphere_lopsided"] = TxkTextureMapToSphere(  # noqa: F821
         Input=lopsided, AutomaticCenter="Area-Weighted Centroid")
     maps["txk_cylinder_lopsided"] = TxkTextureMapToCylinder(Input=lopsided, AutomaticFrame=1)  # noqa: F821

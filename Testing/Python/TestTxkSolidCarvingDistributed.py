@@ -23,7 +23,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from txk_mpi_driver import parse_arguments, run_serial_and_parallel  # noqa: E402
+from txk_mpi_driver import parse_arguments, run_serial_and_parallel, sphere_on_rank_zero  # noqa: E402
 
 SOLID_WARNING = "brought no ghost cells: edge-length footprints"
 EMPTY_PIECE_ERROR = "The input has no points"
@@ -53,16 +53,7 @@ def run_worker(plugin, prefix):
             result["solid_%s_ghosts" % tag] = np.array([data.GetCellData().GetArray("vtkGhostType") is not None])
 
     # A sphere on rank 0 only: the empty rank's piece is no error (it said "no points").
-    lopsided = pv.ProgrammableSource()
-    lopsided.OutputDataSetType = "vtkPolyData"
-    lopsided.Script = (
-        "from vtkmodules.vtkFiltersSources import vtkSphereSource\n"
-        "from vtkmodules.vtkParallelCore import vtkMultiProcessController\n"
-        "controller = vtkMultiProcessController.GetGlobalController()\n"
-        "if controller is None or controller.GetLocalProcessId() == 0:\n"
-        "    sphere = vtkSphereSource()\n"
-        "    sphere.Update()\n"
-        "    self.GetOutput().ShallowCopy(sphere.GetOutput())\n")
+    lopsided = sphere_on_rank_zero(pv)
     on_one_rank = TxkApplySolidTexture(Input=lopsided, FootprintMode="Global")  # noqa: F821
     data = servermanager.Fetch(on_one_rank)
     if rank == 0:

@@ -56,3 +56,23 @@ def run_serial_and_parallel(args, script, serial, parallel, tail=4000):
             return None
         outputs.append(done.stdout)
     return outputs
+
+
+def sphere_on_rank_zero(pv, **settings):
+    """A ProgrammableSource with vtkSphereSource's sphere on rank 0 (or in a serial run) and
+    nothing on the other ranks; `settings` name the sphere's setters without 'Set', e.g.
+    Center=(1.0, 2.0, 3.0), Radius=10.0."""
+    def arguments(value):
+        return ", ".join(repr(v) for v in (value if isinstance(value, tuple) else (value,)))
+    source = pv.ProgrammableSource()
+    source.OutputDataSetType = "vtkPolyData"
+    source.Script = (
+        "from vtkmodules.vtkFiltersSources import vtkSphereSource\n"
+        "from vtkmodules.vtkParallelCore import vtkMultiProcessController\n"
+        "controller = vtkMultiProcessController.GetGlobalController()\n"
+        "if controller is None or controller.GetLocalProcessId() == 0:\n"
+        "    sphere = vtkSphereSource()\n"
+        + "".join("    sphere.Set%s(%s)\n" % (name, arguments(value)) for name, value in settings.items())
+        + "    sphere.Update()\n"
+        "    self.GetOutput().ShallowCopy(sphere.GetOutput())\n")
+    return source
