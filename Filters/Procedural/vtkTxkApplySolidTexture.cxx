@@ -357,9 +357,13 @@ int vtkTxkApplySolidTexture::RequestData(
   vtkDataSetAttributes* attributes = atCells
     ? static_cast<vtkDataSetAttributes*>(output->GetCellData())
     : static_cast<vtkDataSetAttributes*>(output->GetPointData());
+  // Input arrays of the same names are removed first: SetScalars and AddArray would put the
+  // new arrays in their places and roles (e.g. as the texture coordinates).
+  attributes->RemoveArray(colors->GetName());
   attributes->SetScalars(colors);
   if (scalars)
   {
+    attributes->RemoveArray(scalars->GetName());
     attributes->AddArray(scalars);
   }
   if (this->ReadsNeighbourCells())

@@ -21,6 +21,8 @@
  * "SolidTextureColor", set as the active scalars): OutputEncoding SRGB_8BIT (default; unsigned
  * char RGBA, colour sRGB-encoded for display) or LINEAR_FLOAT; with ComputeScalar also
  * "SolidTextureScalar" (float).
+ * An input array with the output's name is replaced, and loses any role it had (with the name of
+ * the input's texture coordinates or normals, the output has none).
  *
  * Bad input (no texture, invalid texture parameters, no points, a NaN or infinite point or
  * object coordinate, a missing or non-3-component object-coordinate array, a negative or

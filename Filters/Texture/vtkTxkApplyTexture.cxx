@@ -640,14 +640,14 @@ int vtkTxkApplyTexture::RequestData(
   });
 
   output->ShallowCopy(input);
-  if (atCells)
-  {
-    output->GetCellData()->AddArray(result);
-  }
-  else
-  {
-    output->GetPointData()->AddArray(result);
-  }
+  // An input array of the same name is removed first: AddArray would put the colours in its
+  // place and so in its role (with the input's texture coordinates' name, the colours became
+  // the output's texture coordinates).
+  vtkDataSetAttributes* attributes = atCells
+    ? static_cast<vtkDataSetAttributes*>(output->GetCellData())
+    : static_cast<vtkDataSetAttributes*>(output->GetPointData());
+  attributes->RemoveArray(result->GetName());
+  attributes->AddArray(result);
   if (this->FootprintSource == FOOTPRINT_MESH)
   {
     vtkTxk::RemoveNeighbourGhostLevel(output, outputVector->GetInformationObject(0));

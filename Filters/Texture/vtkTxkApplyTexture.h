@@ -17,6 +17,8 @@
  * point array SurfaceColorArrayName, or the constant SurfaceColor) with the OpenGL fixed-function
  * equations of DECAL, MODULATE, BLEND (with BlendColor) or ADD. OutputEncoding SRGB_8BIT stores
  * unsigned char for display, colour channels sRGB-encoded (DATA textures are quantised only).
+ * An input array with the output's name is replaced, and loses any role it had (with the name of
+ * the input's texture coordinates or normals, the output has none).
  *
  * The mip-mapped methods need a footprint, the texture-coordinate derivatives of one sample:
  * - FOOTPRINT_NONE: none (level 0 everywhere);

@@ -24,6 +24,8 @@
  * The output is the input with one more point array, OutputArrayName (default "EnvironmentColor"),
  * float, as many components as the image. A point whose lookup direction is undefined (a zero
  * normal, or, in REFLECTION mode, a point at the camera position) gets 0 in every component.
+ * An input array with the output's name is replaced, and loses any role it had (with the name of
+ * the input's texture coordinates or normals, the output has none).
  *
  * Bad input (no points, no normals, no image or an empty one, NaN or infinite points, normals or
  * texels, a NaN or infinite CameraPosition in REFLECTION mode, an empty OutputArrayName) gives one

@@ -236,6 +236,9 @@ int vtkTxkProbeVolumeTexture::RequestData(
         out + static_cast<std::size_t>(id) * channels);
     }
   });
+  // An input array of the same name is removed first: AddArray would put the result in its place
+  // and role (with the name of the input's normals, the result became the normals).
+  output->GetPointData()->RemoveArray(result->GetName());
   output->GetPointData()->AddArray(result);
 
   vtkFieldData* fd = output->GetFieldData();

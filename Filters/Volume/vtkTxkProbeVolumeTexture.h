@@ -36,6 +36,8 @@
  * "TxkPyramidVoxelsBuilt" and "TxkPyramidBytes" (level 0: the source volume). A sparse volume's
  * inactive tiles (the field array "TxkTiles" of vtkTxkOpenVDBReader's sparse output) read their own
  * value, as in OpenVDB.
+ * An input array with the output's name is replaced, and loses any role it had (with the name of
+ * the input's texture coordinates or normals, the output has none).
  *
  * Bad input gives one error message and an empty output: no or empty volume, scalars with more
  * than 4 components or non-finite values, an inconsistent sparse volume, NaN/infinite points,

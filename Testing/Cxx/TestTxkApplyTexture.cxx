@@ -153,6 +153,36 @@ TEST(TxkApplyTexture, PointSamplingGivesTheTexelUnderUV)
   EXPECT_NE(apply->GetOutput()->GetPointData()->GetTCoords(), nullptr);
 }
 
+// An OutputArrayName naming an input array replaces that array, without its role: with the
+// name of the input's texture coordinates, the colours were the output's texture coordinates.
+TEST(TxkApplyTexture, AnOutputNamedAsAnInputArrayReplacesItWithoutItsRole)
+{
+  auto mesh = PointsWithUV({ { 0.125, 0.25 }, { 0.3, 0.9 } });
+  vtkNew<vtkFloatArray> other;
+  other->SetName("Other");
+  other->SetNumberOfTuples(2);
+  other->FillValue(7.0f);
+  mesh->GetPointData()->AddArray(other);
+  for (const char* name : { "UV", "Other" })
+  {
+    vtkNew<vtkTxkApplyTexture> apply;
+    apply->SetInputData(mesh);
+    apply->SetTextureData(ByteImage(4, 2, 3, Texel4x2));
+    apply->SetOutputArrayName(name);
+    apply->Update();
+    vtkPointData* out = apply->GetOutput()->GetPointData();
+    ASSERT_NE(out->GetArray(name), nullptr) << name;
+    EXPECT_EQ(out->GetArray(name)->GetNumberOfComponents(), 3) << name;
+    EXPECT_EQ(out->GetNumberOfArrays(), 2) << name;
+    const bool replacedTheCoordinates = std::string(name) == "UV";
+    EXPECT_EQ(out->GetTCoords() == nullptr, replacedTheCoordinates) << name;
+    if (!replacedTheCoordinates)
+    {
+      EXPECT_EQ(out->GetTCoords()->GetNumberOfComponents(), 2);
+    }
+  }
+}
+
 // A 1 x N image is a column: v walks along it (it was taken for an N x 1 row). Images in the
 // xz and yz planes have z as their v axis.
 TEST(TxkApplyTexture, ImagesOneTexelWideOrInOtherPlanesKeepTheirAxes)

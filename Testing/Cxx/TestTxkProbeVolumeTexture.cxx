@@ -197,6 +197,27 @@ TEST(TxkProbeVolumeTexture, TrilinearMatchesProbeFilterAndImageInterpolator)
   CompareWithVTK<vtkUnsignedCharArray>(true, 4);
 }
 
+// An OutputArrayName naming an input array replaces that array, without its role: with the name
+// of the input's normals, the texture values took the place of the normals.
+TEST(TxkProbeVolumeTexture, AnOutputNamedAsAnInputArrayReplacesItWithoutItsRole)
+{
+  auto volume = Volume<vtkFloatArray>(6, 5, 4, 2, false);
+  auto points = Points(volume, 10, 0.0, 5);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(points->GetNumberOfPoints());
+  normals->FillValue(0.5f);
+  points->GetPointData()->SetNormals(normals);
+  vtkNew<vtkTxkProbeVolumeTexture> probe;
+  probe->SetOutputArrayName("Normals");
+  vtkDataSet* out = Probe(probe, points, volume);
+  ASSERT_NE(out->GetPointData()->GetArray("Normals"), nullptr);
+  EXPECT_EQ(out->GetPointData()->GetArray("Normals")->GetNumberOfComponents(), 2);
+  EXPECT_EQ(out->GetPointData()->GetNormals(), nullptr);
+  EXPECT_EQ(out->GetPointData()->GetNumberOfArrays(), 1);
+}
+
 TEST(TxkProbeVolumeTexture, OutsideClampMatchesInterpolatorClampAndBorderGivesBorderValue)
 {
   auto image = Volume<vtkFloatArray>(8, 6, 5, 1, true);

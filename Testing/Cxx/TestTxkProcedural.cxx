@@ -527,6 +527,42 @@ TEST(ApplySolidTexture, FootprintIsTheMeanAdjacentEdgeLength)
   }
 }
 
+// Output names of input arrays replace those arrays, without their roles (with the name of the
+// input's normals, the colours took the place of the normals and the scalar was added twice).
+TEST(ApplySolidTexture, OutputsNamedAsInputArraysReplaceThemWithoutTheirRoles)
+{
+  auto mesh = Triangle(1.0);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(4);
+  normals->FillValue(0.5f);
+  mesh->GetPointData()->SetNormals(normals);
+  vtkNew<vtkFloatArray> scalarNamed;
+  scalarNamed->SetName("SolidTextureScalar");
+  scalarNamed->SetNumberOfTuples(4);
+  mesh->GetPointData()->AddArray(scalarNamed);
+  vtkNew<vtkTxkProceduralTexture> texture;
+  vtkNew<vtkTxkApplySolidTexture> apply;
+  apply->SetTexture(texture);
+  apply->SetInputData(mesh);
+  apply->SetOutputArrayName("Normals");
+  apply->ComputeScalarOn();
+  apply->Update();
+  vtkPointData* out = apply->GetOutput()->GetPointData();
+  EXPECT_EQ(out->GetNormals(), nullptr);
+  ASSERT_NE(out->GetScalars(), nullptr);
+  EXPECT_STREQ(out->GetScalars()->GetName(), "Normals");
+  EXPECT_EQ(out->GetScalars()->GetNumberOfComponents(), 4);
+  EXPECT_EQ(out->GetNumberOfArrays(), 2);
+  int scalarArrays = 0;
+  for (int a = 0; a < out->GetNumberOfArrays(); ++a)
+  {
+    scalarArrays += std::string(out->GetArrayName(a)) == "SolidTextureScalar" ? 1 : 0;
+  }
+  EXPECT_EQ(scalarArrays, 1);
+}
+
 TEST(ApplySolidTexture, ObjectCoordinatesKeepTheMaterialOnAMovedObject)
 {
   vtkNew<vtkSphereSource> sphere;
