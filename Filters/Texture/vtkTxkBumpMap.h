@@ -15,8 +15,10 @@
  * The output is the input with its active point normals replaced by a float array "Normals" of
  * unit normals. Points with no frame (only degenerate triangles, or none) keep their normal
  * (normalized); a zero input normal stays (0, 0, 0). The per-point frames are means over each
- * point's triangles: on a sphere of 64 x 32 facets the bump tilt is within 0.3 % of the analytic
- * one and the frame leans sideways by up to 4 % of the tilt (half that at 128 x 64).
+ * point's triangles: on a sphere of 64 x 32 facets a ramp's bump tilt is within 0.3 % of the
+ * analytic one and the frame leans sideways by up to 4.03 % of the tilt (2.03 % at 128 x 64;
+ * measured by the test RampOnASphereTiltsAlongTheMeridian, against the analytic normal at each
+ * vertex; other references, e.g. the facets' own normals, give other figures).
  * An 8-bit normal map cannot hold 0.5 exactly: its "flat" texel (128, 128, 255) tilts by 0.32°.
  */
 #ifndef vtkTxkBumpMap_h

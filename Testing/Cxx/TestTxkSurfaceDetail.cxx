@@ -361,7 +361,8 @@ MeridianErrors RampOnASphere(int thetaResolution, int phiResolution)
 
 // The tilt is right to second order in the mesh spacing. The vertex frames (means of the chord
 // triangles' frames over a ring triangulated along one diagonal) lean a little along the parallel,
-// to first order: 4 % of the tilt at 64 x 32, halving with each refinement.
+// to first order: 4.03 % of the tilt at 64 x 32 and 2.03 % at 128 x 64 (measured; the header
+// quotes these).
 TEST(TxkBumpMap, RampOnASphereTiltsAlongTheMeridian)
 {
   const MeridianErrors coarse = RampOnASphere(64, 32);
