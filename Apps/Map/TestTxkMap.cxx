@@ -4,6 +4,7 @@
 #include "vtkTxkTextureMapToPlane.h"
 #include "vtkTxkTextureMapToSphere.h"
 
+#include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -332,6 +333,36 @@ TEST(TxkMap, ReportsThePointsAndCellsItWrote)
     EXPECT_NE(ReadLog("block.log").find(expected), std::string::npos)
       << expected << '\n' << ReadLog("block.log");
   }
+}
+
+// vtkOBJReader gives MaterialIds and GroupIds one value per face, though points and lines are
+// cells too (the mapping refused such a mesh: "has 3 tuples for 6 cells"): txk-map pads them
+// with -1 for the points and lines, which VTK numbers first.
+TEST(TxkMap, OBJFacesAmongPointsAndLinesKeepTheirMaterials)
+{
+  const std::string in = Temp + "/faces-points-lines.obj", out = Temp + "/faces-points-lines.vtp";
+  std::ofstream(in) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nusemtl a\nf 1 2 3\nusemtl b\n"
+                       "l 3 4\nf 2 4 3\nusemtl c\np 1\nf 1 3 4\nl 1 2\n";
+  ASSERT_EQ(RunTxkMap("--in \"" + in + "\" --out \"" + out + "\"", "obj-lines.log"), 0)
+    << ReadLog("obj-lines.log");
+  auto written = ReadPolyData<vtkXMLPolyDataReader>(out);
+  ASSERT_EQ(written->GetNumberOfCells(), 6);
+  ASSERT_EQ(written->GetNumberOfPolys(), 3);
+  auto direct = ReadPolyData<vtkOBJReader>(in);
+  vtkDataArray* perFace = direct->GetCellData()->GetArray("MaterialIds");
+  vtkDataArray* padded = written->GetCellData()->GetArray("MaterialIds");
+  ASSERT_NE(perFace, nullptr);
+  ASSERT_NE(padded, nullptr);
+  ASSERT_EQ(perFace->GetNumberOfTuples(), 3);
+  ASSERT_EQ(padded->GetNumberOfTuples(), 6);
+  for (vtkIdType c = 0; c < 3; ++c)
+  {
+    EXPECT_EQ(padded->GetComponent(c, 0), -1.0) << "point or line cell " << c;
+    EXPECT_EQ(padded->GetComponent(3 + c, 0), perFace->GetComponent(c, 0)) << "face " << c;
+  }
+  EXPECT_NE(perFace->GetComponent(0, 0), perFace->GetComponent(2, 0)); // the faces' materials differ
+  ASSERT_NE(written->GetCellData()->GetArray("GroupIds"), nullptr);
+  EXPECT_EQ(written->GetCellData()->GetArray("GroupIds")->GetNumberOfTuples(), 6);
 }
 
 // ---- bad command lines and files ----

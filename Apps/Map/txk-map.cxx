@@ -6,6 +6,7 @@
 #include "vtkTxkTextureMapToSphere.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
@@ -288,6 +289,41 @@ Options ParseOptions(int argc, char* argv[])
   return options;
 }
 
+// vtkOBJReader gives its cell arrays (MaterialIds, GroupIds) one value per face, though the
+// points ('p') and lines ('l') it reads are cells too, numbered before the faces: such arrays
+// are padded with -1 (no material, no group) for those cells, so that every cell has a value.
+void PadOBJFaceArrays(vtkPolyData* mesh)
+{
+  const vtkIdType cells = mesh->GetNumberOfCells(), faces = mesh->GetNumberOfPolys();
+  const vtkIdType before = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+  if (before == 0 || faces + before != cells)
+  {
+    return;
+  }
+  vtkCellData* cellData = mesh->GetCellData();
+  for (int a = 0; a < cellData->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* perFace = cellData->GetArray(a);
+    if (!perFace || perFace->GetNumberOfTuples() != faces)
+    {
+      continue;
+    }
+    vtkSmartPointer<vtkDataArray> padded;
+    padded.TakeReference(perFace->NewInstance());
+    padded->SetName(perFace->GetName());
+    padded->SetNumberOfComponents(perFace->GetNumberOfComponents());
+    padded->SetNumberOfTuples(cells);
+    for (int c = 0; c < padded->GetNumberOfComponents(); ++c)
+    {
+      padded->FillComponent(c, -1.0);
+    }
+    padded->InsertTuples(before, faces, 0, perFace);
+    cellData->RemoveArray(a);
+    cellData->AddArray(padded);
+    --a; // the arrays after it moved down one
+  }
+}
+
 vtkSmartPointer<vtkDataSet> ReadMesh(const std::string& path, ErrorCollector& errors)
 {
   if (!std::ifstream(path).good())
@@ -377,6 +413,10 @@ vtkSmartPointer<vtkDataSet> ReadMesh(const std::string& path, ErrorCollector& er
   if (!mesh || mesh->GetNumberOfPoints() == 0)
   {
     throw std::runtime_error("'" + path + "' holds no mesh points (unreadable or empty file)");
+  }
+  if (FormatOf(path) == MeshFormat::OBJ)
+  {
+    PadOBJFaceArrays(vtkPolyData::SafeDownCast(mesh));
   }
   return mesh;
 }
