@@ -131,6 +131,16 @@ std::string DescribeArrayLengthMismatch(vtkDataSet* input)
       message << " has " << array->GetNumberOfTuples() << " tuples for " << check.Count << " "
               << check.Kind << "s: each " << check.Kind << " array needs one tuple per "
               << check.Kind;
+      // VTK's (and ParaView's) OBJ reader gives MaterialIds and GroupIds one value per face
+      // when the file also has points or lines, which are cells too.
+      auto* poly = vtkPolyData::SafeDownCast(input);
+      if (check.Kind[0] == 'c' && poly && poly->GetNumberOfPolys() == array->GetNumberOfTuples() &&
+        poly->GetNumberOfVerts() + poly->GetNumberOfLines() > 0)
+      {
+        message << " (it has one per face, as VTK's OBJ reader gives when the file also has "
+                   "points or lines: keep only the faces, e.g. with Extract Cells By Type, or "
+                   "remove the array)";
+      }
       return message.str();
     }
   }

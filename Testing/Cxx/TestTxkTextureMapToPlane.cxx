@@ -4,6 +4,7 @@
 
 #include "vtkTxkTextureMapToPlane.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -511,6 +512,30 @@ TEST(TxkTextureMapToPlaneBadInput, CellOfAMissingPoint)
   map->SetInputData(mesh);
   map->SetPlaneModeToLeastSquares();
   ExpectOneErrorAndEmptyOutput(map, ("Cell 0 refers to point " + std::to_string(missing)).c_str());
+}
+
+// VTK's OBJ reader gives MaterialIds one value per face when the file also has points or
+// lines: the error says so and how to mend the input.
+TEST(TxkTextureMapToPlaneBadInput, OBJFaceArraysAmongPointsAndLinesAreExplained)
+{
+  auto mesh = Sphere();
+  vtkNew<vtkCellArray> verts;
+  const vtkIdType point = 0;
+  verts->InsertNextCell(1, &point);
+  mesh->SetVerts(verts);
+  txktest::AddArrayOfLength(mesh->GetCellData(), "MaterialIds", mesh->GetNumberOfPolys());
+  vtkNew<vtkTxkTextureMapToPlane> map;
+  map->SetInputData(mesh);
+  ExpectOneErrorAndEmptyOutput(map, "one per face, as VTK's OBJ reader gives");
+  // A short cell array of another length gets no such guess.
+  auto other = Sphere();
+  txktest::AddArrayOfLength(other->GetCellData(), "Short", other->GetNumberOfCells() - 1);
+  vtkNew<vtkTxkTextureMapToPlane> plain;
+  plain->SetInputData(other);
+  TxkMessageCatcher catcher;
+  plain->Update();
+  ASSERT_EQ(catcher.Errors().size(), 1u) << catcher.AllErrors();
+  EXPECT_EQ(catcher.Errors()[0].find("OBJ"), std::string::npos) << catcher.AllErrors();
 }
 
 TEST(TxkTextureMapToPlaneBadInput, NaNPoint)
