@@ -180,6 +180,28 @@ TEST(TxkEnvironmentMap, NormalModeLooksUpTheNormal)
   }
 }
 
+// With the name of the input's normals, the colours replace them, as an ordinary array: the
+// output has no normals (rather than colours marked as normals).
+TEST(TxkEnvironmentMap, AnOutputNamedAsTheNormalsReplacesThemWithoutTheirRole)
+{
+  vtkSmartPointer<vtkPolyData> sphere = Sphere(16, 8);
+  ASSERT_NE(sphere->GetPointData()->GetNormals(), nullptr);
+  const std::string normalsName = sphere->GetPointData()->GetNormals()->GetName();
+  vtkNew<vtkTxkEnvironmentMap> map;
+  map->SetInputData(sphere);
+  map->SetTextureData(DirectionColours(16, 8));
+  map->SetMode(vtkTxkEnvironmentMap::NORMAL);
+  map->SetOutputArrayName(normalsName.c_str());
+  TxkMessageCatcher catcher;
+  map->Update();
+  ASSERT_TRUE(catcher.Errors().empty()) << catcher.AllErrors();
+  vtkPointData* out = map->GetOutput()->GetPointData();
+  EXPECT_EQ(out->GetNormals(), nullptr);
+  ASSERT_NE(out->GetArray(normalsName.c_str()), nullptr);
+  EXPECT_EQ(out->GetArray(normalsName.c_str())->GetDataType(), VTK_FLOAT);
+  EXPECT_EQ(out->GetNumberOfArrays(), sphere->GetPointData()->GetNumberOfArrays());
+}
+
 TEST(TxkEnvironmentMap, ConstantMapGivesConstantLinearColours)
 {
   for (const int space : { 0, 3 }) // AUTOMATIC (8-bit is sRGB), DATA
