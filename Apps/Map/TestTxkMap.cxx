@@ -27,6 +27,7 @@
 
 #include <sys/wait.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -443,8 +444,9 @@ TEST(TxkMapFailures, RefusesATruncatedLegacyFile)
 }
 
 // VTK 9.2's PLY reader aborts the process on PLY files cut short or with values missing (an
-// assertion for ASCII, a double free for binary): txk-map checks the file against its header
-// first, with exit status 1 and a message naming the element.
+// assertion for ASCII, a double free for binary), and crashes or misreads the faces on layouts
+// it assumes without checking: txk-map checks the file against its header and those
+// assumptions first, with exit status 1 and a message naming the element.
 TEST(TxkMapFailures, RefusesPLYFilesCutShortOrWithValuesMissing)
 {
   auto bytesOf = [](const std::string& path) {
@@ -473,7 +475,7 @@ TEST(TxkMapFailures, RefusesPLYFilesCutShortOrWithValuesMissing)
   };
   const Case cases[] = {
     { "ascii-cut-between-lines", ascii.substr(0, asciiCut), "ends at line" },
-    { "ascii-cut-inside-a-line", ascii.substr(0, 600000), "fewer than its properties need" },
+    { "ascii-cut-inside-a-line", ascii.substr(0, 600000), "does not end with a newline" },
     { "binary-cut-in-vertices", binary.substr(0, binaryData + 1000), "in element 'vertex'" },
     { "binary-cut-in-faces", binary.substr(0, binary.size() - 7), "in element 'face'" },
     { "list-count-missing", bytesOf(Models + "/PLY/issue623.ply"), "fewer than its properties need" },
@@ -485,6 +487,46 @@ TEST(TxkMapFailures, RefusesPLYFilesCutShortOrWithValuesMissing)
     { "count-not-a-number", "ply\nformat ascii 1.0\nelement vertex lots\n" + triangle,
       "a name and a count" },
     { "no-end-header", header, "no end_header" },
+    // What VTK's reader assumes of the layout (it crashed or misread the faces on each).
+    { "vertex-without-y",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float z\n" + face +
+        "0 0\n1 0\n0 1\n3 0 1 2\n",
+      "no property 'y'" },
+    { "faces-before-vertices",
+      "ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n" +
+        header.substr(std::string("ply\nformat ascii 1.0\n").size()) + "end_header\n3 0 1 2\n0 0 0\n1 0 0\n0 1 0\n",
+      "face element comes before the vertex element" },
+    { "edges-before-faces",
+      header + "element edge 1\nproperty int vertex1\nproperty int vertex2\n" + face +
+        "0 0 0\n1 0 0\n0 1 0\n0 1\n3 0 1 2\n",
+      "does not skip its data" },
+    { "normal-as-a-list", header + "property list uchar float nx\n" + face +
+        "0 0 0 1 1\n1 0 0 1 1\n0 1 0 1 1\n3 0 1 2\n", "'nx' of element 'vertex' is a list" },
+    { "face-of-300-points", header + face + "0 0 0\n1 0 0\n0 1 0\n300" + [] {
+        std::string indices;
+        for (int k = 0; k < 300; ++k)
+        {
+          indices += k % 2 ? " 1" : " 0";
+        }
+        return indices + "\n";
+      }(), "keeps 255 at most" },
+    { "index-out-of-range", header + face + "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n",
+      "names point 7, but there are 3" },
+    { "binary-index-out-of-range", [] {
+        std::string bytes = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                            "property float y\nproperty float z\nelement face 1\n"
+                            "property list uchar int vertex_indices\nend_header\n";
+        const float xyz[9] = { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
+        bytes.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
+        const std::int32_t indices[3] = { 0, 1, -2 };
+        bytes += '\3';
+        bytes.append(reinterpret_cast<const char*>(indices), sizeof indices);
+        return bytes;
+      }(), "names point -2, but there are 3" },
+    { "no-final-newline", header + face + triangle.substr(0, triangle.size() - 1),
+      "does not end with a newline" },
+    { "nul-inside-a-line", header + face + std::string("0 0 0\n1 0\0 0\n0 1 0\n3 0 1 2\n", 27),
+      "fewer than its properties need" },
   };
   for (const Case& c : cases)
   {
