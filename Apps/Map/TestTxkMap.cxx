@@ -27,10 +27,13 @@
 
 #include <sys/wait.h>
 
+#include <cctype>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -543,6 +546,132 @@ TEST(TxkMapFailures, RefusesPLYFilesCutShortOrWithValuesMissing)
               "ply-whole.log"),
     0)
     << ReadLog("ply-whole.log");
+}
+
+// Randomly damaged copies of the assimp cube PLYs (ASCII, binary, with uv): cut, bytes changed,
+// lines dropped or repeated, header counts and types changed. txk-map reads or refuses each
+// (status 0 or 1), never crashes: with a check of the sizes alone, 11 of these 72 copies
+// crashed VTK's reader. The seed is fixed, so the copies are the same in every run.
+TEST(TxkMapFailures, DamagedPLYFilesAreReadOrRefusedNeverCrashIt)
+{
+  auto bytesOf = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  std::mt19937 random(20261225);
+  auto below = [&random](std::size_t n) {
+    return static_cast<std::size_t>(std::uniform_int_distribution<std::size_t>(0, n - 1)(random));
+  };
+  auto splitLines = [](const std::string& text) {
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    for (std::size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1)
+    {
+      lines.push_back(text.substr(start, end - start));
+    }
+    lines.push_back(text.substr(start));
+    return lines;
+  };
+  auto joinLines = [](const std::vector<std::string>& lines) {
+    std::string text;
+    for (std::size_t i = 0; i < lines.size(); ++i)
+    {
+      text += (i ? "\n" : "") + lines[i];
+    }
+    return text;
+  };
+  const char* const numbers[] = { "0", "1", "2", "255", "256", "65536", "2147483647", "2147483648",
+    "-1", "99999999999" };
+  const char* const types[] = { "float", "uchar", "int", "uint", "double", "char", "short", "int8",
+    "float64", "float128" };
+  int crashes = 0, runs = 0;
+  for (const char* name : { "cube.ply", "cube_binary.ply", "cube_uv.ply" })
+  {
+    const std::string original = bytesOf(Models + "/PLY/" + name);
+    const std::size_t headerEnd = original.find("end_header\n") + 11;
+    ASSERT_GT(headerEnd, 11u) << name;
+    for (int copy = 0; copy < 24; ++copy, ++runs)
+    {
+      std::string damaged = original;
+      switch (copy % 6)
+      {
+        case 0: // cut anywhere
+          damaged.resize(below(damaged.size()));
+          break;
+        case 1: // change bytes anywhere
+          for (int k = 0; k < 1 + static_cast<int>(below(8)); ++k)
+          {
+            damaged[below(damaged.size())] = static_cast<char>(below(256));
+          }
+          break;
+        case 2: // drop a line
+        case 3: // repeat a line
+        {
+          std::vector<std::string> lines = splitLines(damaged);
+          const std::size_t line = below(lines.size());
+          if (copy % 6 == 2)
+          {
+            lines.erase(lines.begin() + static_cast<std::ptrdiff_t>(line));
+          }
+          else
+          {
+            lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(line), lines[line]);
+          }
+          damaged = joinLines(lines);
+          break;
+        }
+        case 4: // a header count changed
+        {
+          std::string header = damaged.substr(0, headerEnd);
+          std::vector<std::size_t> digits;
+          for (std::size_t i = 0; i < header.size(); ++i)
+          {
+            if (std::isdigit(static_cast<unsigned char>(header[i])) &&
+              (i == 0 || !std::isdigit(static_cast<unsigned char>(header[i - 1]))))
+            {
+              digits.push_back(i);
+            }
+          }
+          const std::size_t at = digits[below(digits.size())];
+          std::size_t length = 0;
+          while (at + length < header.size() && std::isdigit(static_cast<unsigned char>(header[at + length])))
+          {
+            ++length;
+          }
+          header.replace(at, length, numbers[below(std::size(numbers))]);
+          damaged = header + damaged.substr(headerEnd);
+          break;
+        }
+        default: // a header type changed
+        {
+          std::string header = damaged.substr(0, headerEnd);
+          const std::size_t at = header.find(" ", header.find("property", below(headerEnd)) + 1);
+          if (at != std::string::npos)
+          {
+            const std::size_t end = header.find_first_of(" \n", at + 1);
+            header.replace(at + 1, end - at - 1, types[below(std::size(types))]);
+          }
+          damaged = header + damaged.substr(headerEnd);
+          break;
+        }
+      }
+      const std::string path = Temp + "/damaged-" + std::to_string(runs) + ".ply";
+      std::ofstream(path, std::ios::binary) << damaged;
+      const int status = RunTxkMap("--in \"" + path + "\" --out \"" + Temp + "/damaged.vtp\"",
+        "damaged-ply.log");
+      if (status != 0 && status != 1)
+      {
+        ++crashes;
+        ADD_FAILURE() << name << " copy " << copy << " (" << path << "): status " << status << '\n'
+                      << ReadLog("damaged-ply.log");
+      }
+      else
+      {
+        std::remove(path.c_str());
+      }
+    }
+  }
+  EXPECT_EQ(crashes, 0) << "of " << runs;
 }
 
 // PLY and OBJ store texture coordinates as float: double ones beyond its range are refused with
