@@ -214,8 +214,8 @@ std::string CheckLayout(const std::vector<Element>& elements)
   return vertex ? std::string() : "the file has no vertex element";
 }
 
-// A face's point index as VTK's reader converts it (to int), or when it is outside [0, points),
-// the message; VTK reads the points of faces by these indices without checking them.
+// "" for a face's point index (as VTK's reader converts it, to int) in [0, points), else the
+// message: VTK reads the points of faces by these indices without checking them.
 std::string PointIndexError(long long value, long long points, long long face)
 {
   if (value >= 0 && value < points)

@@ -294,6 +294,10 @@ Options ParseOptions(int argc, char* argv[])
 // are padded with -1 (no material, no group) for those cells, so that every cell has a value.
 void PadOBJFaceArrays(vtkPolyData* mesh)
 {
+  if (!mesh)
+  {
+    return;
+  }
   const vtkIdType cells = mesh->GetNumberOfCells(), faces = mesh->GetNumberOfPolys();
   const vtkIdType before = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
   if (before == 0 || faces + before != cells)
@@ -353,7 +357,8 @@ vtkSmartPointer<vtkDataSet> ReadMesh(const std::string& path, ErrorCollector& er
       {
         throw std::runtime_error("'" + path + "' is not a PLY file");
       }
-      // VTK's reader aborts the process on a file cut short or with values missing.
+      // VTK's reader aborts the process on a file cut short, values missing, faces naming
+      // missing points and layouts it does not expect (TxkPLYCheck.h).
       const std::string damage = txkmap::CheckPLYFile(path);
       if (!damage.empty())
       {
