@@ -539,13 +539,18 @@ TEST(TxkMapFailures, RefusesPLYFilesCutShortOrWithValuesMissing)
       "--in \"" + path + "\" --out \"" + Temp + "/from-" + c.Name + ".vtp\"", 1, c.Message);
     EXPECT_EQ(log.find("wrote"), std::string::npos) << c.Name << '\n' << log;
   }
-  // The same header and data, whole, are read.
-  const std::string whole = Temp + "/whole-triangle.ply";
-  std::ofstream(whole, std::ios::binary) << header + face + triangle;
-  EXPECT_EQ(RunTxkMap("--in \"" + whole + "\" --out \"" + Temp + "/whole-triangle.vtp\"",
-              "ply-whole.log"),
-    0)
-    << ReadLog("ply-whole.log");
+  // The same header and data, whole, are read; and with a float list count, which VTK reads.
+  const std::string floatCount =
+    "element face 1\nproperty list float int vertex_indices\nend_header\n";
+  for (const std::string& faces : { face, floatCount })
+  {
+    const std::string whole = Temp + "/whole-triangle.ply";
+    std::ofstream(whole, std::ios::binary) << header + faces + triangle;
+    EXPECT_EQ(RunTxkMap("--in \"" + whole + "\" --out \"" + Temp + "/whole-triangle.vtp\"",
+                "ply-whole.log"),
+      0)
+      << faces << ReadLog("ply-whole.log");
+  }
 }
 
 // Randomly damaged copies of the assimp cube PLYs (ASCII, binary, with uv): cut, bytes changed,

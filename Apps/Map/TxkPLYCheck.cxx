@@ -226,8 +226,9 @@ std::string PointIndexError(long long value, long long points, long long face)
     std::to_string(points);
 }
 
-// A value of an ASCII word as VTK's reader takes it for a face index (atoi, strtoul or atof).
-long long ASCIIIndex(const std::string& word, const ValueType& type)
+// An ASCII word as VTK's reader converts it to int for a list count or a face index (atoi,
+// strtoul or atof, by the value's type); -1 beyond int.
+long long ASCIIIntValue(const std::string& word, const ValueType& type)
 {
   if (!type.Integer)
   {
@@ -275,7 +276,7 @@ std::string CheckASCII(const std::string& data, std::size_t pos, long long line,
         long long values = 1;
         if (property.List)
         {
-          const long long count = word < words.size() ? CountFrom(words[word]) : 0;
+          const long long count = word < words.size() ? ASCIIIntValue(words[word], property.Count) : 0;
           if (word < words.size() && count < 0)
           {
             return "line " + std::to_string(line) + ": the list count '" + words[word] +
@@ -300,7 +301,7 @@ std::string CheckASCII(const std::string& data, std::size_t pos, long long line,
           for (long long k = 1; k < values; ++k)
           {
             const std::string error =
-              PointIndexError(ASCIIIndex(words[word + k], property.Item), points, index);
+              PointIndexError(ASCIIIntValue(words[word + k], property.Item), points, index);
             if (!error.empty())
             {
               return "line " + std::to_string(line) + ": " + error;
@@ -325,8 +326,9 @@ std::uint64_t ReadUnsigned(const unsigned char* bytes, int size, bool bigEndian)
   return value;
 }
 
-// A binary face index as VTK's reader converts it to int (-1 for a float beyond int).
-long long BinaryIndex(const unsigned char* bytes, const ValueType& type, bool bigEndian)
+// A binary value as VTK's reader converts it to int for a list count or a face index (-1 for
+// a float beyond int).
+long long BinaryIntValue(const unsigned char* bytes, const ValueType& type, bool bigEndian)
 {
   const std::uint64_t raw = ReadUnsigned(bytes, type.Size, bigEndian);
   if (!type.Integer)
@@ -403,13 +405,14 @@ std::string CheckBinary(const std::string& data, std::size_t pos, bool bigEndian
         {
           return CutShort(element, index, "at byte " + std::to_string(pos));
         }
-        std::uint64_t raw = ReadUnsigned(bytes + pos, countSize, bigEndian);
-        const bool negative = property.Count.Signed && (raw >> (8 * countSize - 1)) != 0;
-        if (negative || raw > static_cast<std::uint64_t>(INT_MAX))
+        // As VTK's reader converts it, to int (a float count too).
+        const long long count = BinaryIntValue(bytes + pos, property.Count, bigEndian);
+        if (count < 0)
         {
           return "element '" + element.Name + "' " + std::to_string(index) + " (byte " +
             std::to_string(pos) + ") has a list count that is negative or beyond 2^31 - 1";
         }
+        const auto raw = static_cast<std::uint64_t>(count);
         if (IsFaceIndices(element, property) && raw > MostFacePoints)
         {
           return TooManyFacePoints(index, raw) + " (byte " + std::to_string(pos) + ")";
@@ -423,7 +426,7 @@ std::string CheckBinary(const std::string& data, std::size_t pos, bool bigEndian
         for (std::uint64_t k = 0; IsFaceIndices(element, property) && k < raw; ++k)
         {
           const std::string error = PointIndexError(
-            BinaryIndex(bytes + pos + k * property.Item.Size, property.Item, bigEndian), points, index);
+            BinaryIntValue(bytes + pos + k * property.Item.Size, property.Item, bigEndian), points, index);
           if (!error.empty())
           {
             return error + " (byte " + std::to_string(pos + k * property.Item.Size) + ")";
@@ -519,9 +522,9 @@ std::string CheckPLYFile(const std::string& path)
       if (property.List)
       {
         property.Count = TypeNamed(words[2]);
-        if (!property.Count.Integer)
+        if (property.Count.Size == 0)
         {
-          return where + "the list count type '" + words[2] + "' is not an integer type";
+          return where + "unknown count type '" + words[2] + "'";
         }
       }
       if (property.Item.Size == 0)
