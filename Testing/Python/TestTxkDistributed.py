@@ -35,7 +35,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from txk_mpi_driver import parse_arguments, run_serial_and_parallel, sphere_on_rank_zero  # noqa: E402
+from txk_mpi_driver import parse_arguments, run_and_load, sphere_on_rank_zero  # noqa: E402
 
 TEXKIT_MAPS = ["txk_plane", "txk_cylinder", "txk_sphere_centroid", "txk_sphere_box", "txk_two_stage",
                "txk_plane_huge", "txk_cylinder_huge", "txk_two_stage_huge",
@@ -360,14 +360,10 @@ def image_difference(first, second):
 
 
 def run_driver(args):
-    os.makedirs(args.out, exist_ok=True)
-    serial = os.path.join(args.out, "serial")
-    parallel = os.path.join(args.out, "parallel")
-    outputs = run_serial_and_parallel(args, os.path.abspath(__file__), serial, parallel)
-    if outputs is None:
+    run = run_and_load(args, os.path.abspath(__file__), "maps")
+    if run is None:
         return 1
-
-    s, p = np.load(serial + ".npz"), np.load(parallel + ".npz")
+    (serial, parallel), outputs, (s, p) = run
     with open(serial + ".json") as f:
         serial_summary = json.load(f)
     with open(parallel + ".json") as f:

@@ -23,7 +23,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from txk_mpi_driver import parse_arguments, run_serial_and_parallel, sphere_on_rank_zero  # noqa: E402
+from txk_mpi_driver import parse_arguments, run_and_load, sphere_on_rank_zero  # noqa: E402
 
 SOLID_WARNING = "brought no ghost cells: edge-length footprints"
 EMPTY_PIECE_ERROR = "The input has no points"
@@ -95,13 +95,10 @@ def point_differences(serial, parallel, name):
 
 
 def run_driver(args):
-    os.makedirs(args.out, exist_ok=True)
-    serial = os.path.join(args.out, "solid-carving-serial")
-    parallel = os.path.join(args.out, "solid-carving-parallel")
-    outputs = run_serial_and_parallel(args, os.path.abspath(__file__), serial, parallel, tail=3000)
-    if outputs is None:
+    run = run_and_load(args, os.path.abspath(__file__), "solid-carving", tail=3000)
+    if run is None:
         return 1
-    s, p = np.load(serial + ".npz"), np.load(parallel + ".npz")
+    _, outputs, (s, p) = run
     failures = []
 
     def check(condition, what):

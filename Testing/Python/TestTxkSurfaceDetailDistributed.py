@@ -17,7 +17,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from txk_mpi_driver import parse_arguments, run_serial_and_parallel  # noqa: E402
+from txk_mpi_driver import parse_arguments, run_and_load  # noqa: E402
 
 
 def run_worker(plugin, prefix, data_dir):
@@ -67,12 +67,10 @@ def largest_difference(serial, parallel, tag, name):
 
 
 def run_driver(args):
-    os.makedirs(args.out, exist_ok=True)
-    serial = os.path.join(args.out, "surface-detail-serial")
-    parallel = os.path.join(args.out, "surface-detail-parallel")
-    if run_serial_and_parallel(args, os.path.abspath(__file__), serial, parallel, tail=3000) is None:
+    run = run_and_load(args, os.path.abspath(__file__), "surface-detail", tail=3000)
+    if run is None:
         return 1
-    s, p = np.load(serial + ".npz"), np.load(parallel + ".npz")
+    _, _, (s, p) = run
     failures = []
 
     def check(condition, what):

@@ -58,6 +58,19 @@ def run_serial_and_parallel(args, script, serial, parallel, tail=4000):
     return outputs
 
 
+def run_and_load(args, script, name, tail=4000):
+    """run_serial_and_parallel with the prefixes args.out/NAME-serial and args.out/NAME-parallel
+    (the folder made when missing), then both workers' .npz results. Returns (prefixes, outputs,
+    results), each a (serial, parallel) pair, or None when a run failed."""
+    import numpy as np
+    os.makedirs(args.out, exist_ok=True)
+    prefixes = tuple(os.path.join(args.out, name + suffix) for suffix in ("-serial", "-parallel"))
+    outputs = run_serial_and_parallel(args, script, prefixes[0], prefixes[1], tail=tail)
+    if outputs is None:
+        return None
+    return prefixes, outputs, tuple(np.load(prefix + ".npz") for prefix in prefixes)
+
+
 def sphere_on_rank_zero(pv, **settings):
     """A ProgrammableSource with vtkSphereSource's sphere on rank 0 (or in a serial run) and
     nothing on the other ranks; `settings` name the sphere's setters without 'Set', e.g.
