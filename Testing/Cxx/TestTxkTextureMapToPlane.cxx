@@ -601,13 +601,8 @@ TEST(TxkTextureMapToPlaneBadInput, RecoversOnceTheInputIsFixed)
 TEST(TxkTextureMapToPlaneBadInput, CoordinatesBeyondTheFloatStorage)
 {
   auto mesh = Sphere();
+  txktest::ScalePoints(mesh, 1e150);
   vtkPoints* points = mesh->GetPoints();
-  for (vtkIdType id = 0; id < points->GetNumberOfPoints(); ++id)
-  {
-    double p[3];
-    points->GetPoint(id, p);
-    points->SetPoint(id, 1e150 * p[0], 1e150 * p[1], 1e150 * p[2]);
-  }
   vtkNew<vtkTxkTextureMapToPlane> map;
   map->SetInputData(mesh);
   map->SetComputeObjectCoordinates(true);

@@ -592,13 +592,7 @@ TEST(TxkTextureMapToSphere, InputArraysWithNaNArePassedOn)
 TEST(TxkTextureMapToSphereBadInput, JacobianBeyondTheFloatStorage)
 {
   auto tiny = UnitSphere();
-  vtkPoints* points = tiny->GetPoints();
-  for (vtkIdType id = 0; id < points->GetNumberOfPoints(); ++id)
-  {
-    double p[3];
-    points->GetPoint(id, p);
-    points->SetPoint(id, 1e-40 * p[0], 1e-40 * p[1], 1e-40 * p[2]);
-  }
+  txktest::ScalePoints(tiny, 1e-40);
   vtkNew<vtkTxkTextureMapToSphere> map;
   map->ComputeJacobianOn();
   map->SetInputData(tiny);

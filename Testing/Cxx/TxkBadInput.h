@@ -6,6 +6,7 @@
 #include "vtkDataSetAttributes.h"
 #include "vtkFloatArray.h"
 #include "vtkNew.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 
 #include <vector>
@@ -35,6 +36,18 @@ inline vtkIdType ReferToMissingPoint(vtkPolyData* mesh, vtkIdType beyond = 1000)
   ids[1] = mesh->GetNumberOfPoints() + beyond;
   mesh->GetPolys()->ReplaceCellAtId(0, npts, ids.data());
   return ids[1];
+}
+
+// Multiplies every point by `factor` (meshes far beyond the float range, or far below it).
+inline void ScalePoints(vtkPolyData* mesh, double factor)
+{
+  vtkPoints* points = mesh->GetPoints();
+  for (vtkIdType id = 0; id < points->GetNumberOfPoints(); ++id)
+  {
+    double p[3];
+    points->GetPoint(id, p);
+    points->SetPoint(id, factor * p[0], factor * p[1], factor * p[2]);
+  }
 }
 } // namespace txktest
 
