@@ -170,6 +170,10 @@ int vtkTxkCarveSurface::RequestData(
   vtkDataArray* density = nullptr;
   vtkTxkCarving::DensityRange range;
   const std::string volumeError = vtkTxkCarving::CheckDensityVolume(input, &density, &range);
+  // The piece's range tells whether it reaches IsoValue; the cut's slope comes from the whole
+  // volume's, so that pieces meet.
+  vtkTxkCarving::DensityRange whole = range;
+  vtkTxkCarving::WholeVolumeRange(outputVector->GetInformationObject(0), volumeError.empty(), &whole);
   if (!volumeError.empty())
   {
     vtkErrorMacro(<< volumeError);
@@ -221,8 +225,8 @@ int vtkTxkCarveSurface::RequestData(
   vtkNew<vtkFloatArray> field;
   field->SetName("CarvedDensity");
   field->SetNumberOfTuples(input->GetNumberOfPoints());
-  // A cut is given the slope of a density edge spanning the whole range over 4 voxels.
-  const double slope = std::max(range.Max - range.Min, 1e-30) / (4.0 * largestSpacing);
+  // A cut is given the slope of a density edge spanning the whole volume's range over 4 voxels.
+  const double slope = std::max(whole.Max - whole.Min, 1e-30) / (4.0 * largestSpacing);
   CarvedField worker{ this->IsoValue, slope, this->CarvingFunction, extent, &toPhysical,
     field->GetPointer(0) };
   if (!vtkArrayDispatch::Dispatch::Execute(density, worker))

@@ -1,6 +1,7 @@
 #include "vtkTxkCarveVolume.h"
 
 #include "vtkTxkCarvingHelpers.h"
+#include "vtkTxkPieceRequests.h"
 #include "vtkTxkSolidTexture.h"
 
 #include "vtkArrayDispatch.h"
@@ -305,14 +306,19 @@ int vtkTxkCarveVolume::RequestUpdateExtent(
     }
   }
   inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent, 6);
+  // One piece of several (ParaView asks for it by piece number, with the whole extent): the
+  // piece's extent grown by that voxel, as one request; the output is the piece's own extent.
+  vtkTxk::RequestNeighbourGhostExtent(inInfo, outInfo);
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
   if (inputVector[1]->GetNumberOfInformationObjects() > 0)
   {
     vtkInformation* maskInfo = inputVector[1]->GetInformationObject(0);
     int maskWhole[6];
     maskInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), maskWhole);
     // A mask of another extent is reported in RequestData; ask only for what it has.
-    maskInfo->Set(
-      vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), SameExtent(maskWhole, whole) ? extent : maskWhole, 6);
+    const int* maskExtent = SameExtent(maskWhole, whole) ? extent : maskWhole;
+    maskInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), maskExtent, 6);
+    vtkTxk::RequestExtentAsWhole(maskInfo, outInfo, maskExtent);
   }
   return 1;
 }
@@ -336,6 +342,9 @@ int vtkTxkCarveVolume::RequestData(
   vtkDataArray* density = nullptr;
   vtkTxkCarving::DensityRange range;
   const std::string volumeError = vtkTxkCarving::CheckDensityVolume(input, &density, &range);
+  // The opacity table spans the whole volume's densities, the same on every rank: a piece that
+  // is all air is transparent, not an error, and pieces get the same opacities.
+  vtkTxkCarving::WholeVolumeRange(outInfo, volumeError.empty(), &range);
   if (!volumeError.empty())
   {
     vtkErrorMacro(<< volumeError);
@@ -408,12 +417,18 @@ int vtkTxkCarveVolume::RequestData(
   }
 
   // ---- geometry of the output: the requested extent, the input's origin, spacing, direction ----
-  int outExtent[6];
+  int outExtent[6], owned[6];
   outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), outExtent);
+  const bool piece = vtkTxk::OwnedPieceExtent(inputVector[0]->GetInformationObject(0), outInfo, owned);
   for (int axis = 0; axis < 3; ++axis)
   {
     outExtent[2 * axis] = std::max(outExtent[2 * axis], inExtent[2 * axis]);
     outExtent[2 * axis + 1] = std::min(outExtent[2 * axis + 1], inExtent[2 * axis + 1]);
+    if (piece)
+    {
+      outExtent[2 * axis] = std::max(outExtent[2 * axis], owned[2 * axis]);
+      outExtent[2 * axis + 1] = std::min(outExtent[2 * axis + 1], owned[2 * axis + 1]);
+    }
   }
   output->SetExtent(outExtent);
   output->SetOrigin(input->GetOrigin());

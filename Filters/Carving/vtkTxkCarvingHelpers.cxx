@@ -1,6 +1,7 @@
 #include "vtkTxkCarvingHelpers.h"
 
 #include "vtkTxkArrayChecks.h"
+#include "vtkTxkRankReduction.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
@@ -108,6 +109,24 @@ std::string CheckDensityVolume(vtkImageData* volume, vtkDataArray** density, Den
   range->Min = scan.Min;
   range->Max = scan.Max;
   return std::string();
+}
+
+void WholeVolumeRange(vtkInformation* outputInfo, bool pieceChecked, DensityRange* range)
+{
+  const vtkTxk::RankReduction ranks = vtkTxk::RankReduction::ForRequest(outputInfo);
+  if (!ranks.IsDistributed())
+  {
+    return;
+  }
+  double low = pieceChecked ? range->Min : std::numeric_limits<double>::infinity();
+  double high = pieceChecked ? range->Max : -std::numeric_limits<double>::infinity();
+  ranks.Min(&low, 1);
+  ranks.Max(&high, 1);
+  if (pieceChecked)
+  {
+    range->Min = low;
+    range->Max = high;
+  }
 }
 
 IndexToPhysical::IndexToPhysical(vtkImageData* image)

@@ -8,6 +8,7 @@
 
 class vtkDataArray;
 class vtkImageData;
+class vtkInformation;
 class vtkImplicitFunction;
 
 namespace vtkTxkCarving
@@ -23,6 +24,14 @@ struct DensityRange
 /// Returns "" and sets *density and *range when it does, else one sentence for the caller's error
 /// message.
 std::string CheckDensityVolume(vtkImageData* volume, vtkDataArray** density, DensityRange* range);
+
+/// The whole volume's density range in a distributed run (outputInfo: the filter's output
+/// information during RequestData): every piece's range reduced over the ranks, so that
+/// parameters taken from it are the same on every rank (a piece's own range would carve each
+/// piece differently). A rank whose piece failed CheckDensityVolume (pieceChecked false) adds
+/// nothing and gets *range unchanged. Collective: every rank calls it once, right after the
+/// check, also one about to report an error. Serial: *range unchanged.
+void WholeVolumeRange(vtkInformation* outputInfo, bool pieceChecked, DensityRange* range);
 
 /// Index -> physical position of a vtkImageData (origin, spacing and direction), copied so
 /// threads can use it freely.

@@ -106,6 +106,16 @@ bool RequestNeighbourGhostExtent(vtkInformation* inputInfo, vtkInformation* outp
   {
     return false;
   }
+  return RequestExtentAsWhole(inputInfo, outputInfo, extent);
+}
+
+bool RequestExtentAsWhole(vtkInformation* inputInfo, vtkInformation* outputInfo, const int extent[6])
+{
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  if (!IsPieceOfSeveral(outputInfo))
+  {
+    return false;
+  }
   // As one whole request: a structured producer asked for a piece splits the extent again.
   inputInfo->Set(Pipeline::UPDATE_EXTENT(), extent, 6);
   inputInfo->Set(Pipeline::UPDATE_PIECE_NUMBER(), 0);

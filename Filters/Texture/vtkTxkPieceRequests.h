@@ -43,6 +43,12 @@ VTKTXKFILTERSTEXTURE_EXPORT bool RequestNeighbourGhostLevel(
 VTKTXKFILTERSTEXTURE_EXPORT bool RequestNeighbourGhostExtent(
   vtkInformation* inputInfo, vtkInformation* outputInfo);
 
+/// For RequestUpdateExtent of a filter with a structured input that sets the input's extent
+/// itself: asks inputInfo for that extent as one whole request (piece 0 of 1, no ghost levels)
+/// when IsPieceOfSeveral(outputInfo), for the reason above. Returns whether it did.
+VTKTXKFILTERSTEXTURE_EXPORT bool RequestExtentAsWhole(
+  vtkInformation* inputInfo, vtkInformation* outputInfo, const int extent[6]);
+
 /// For RequestData of a filter that called RequestNeighbourGhostExtent: the extent of the input's
 /// whole extent that outputInfo's piece owns, without ghost levels (vtkExtentTranslator's split).
 /// False, and extent untouched, when the request is not one piece of several or the input has no

@@ -16,6 +16,13 @@ vtkTxkCarveSurface's normals are central differences of the carved density, so t
 piece boundary need the next piece's voxel layer: on the Shepp-Logan phantom cut by a plane, every
 point's normal must equal the serial one, and the pieces together must hold the serial triangles,
 each once (the extra layer's triangles are the next piece's and are dropped), with no ghost marks.
+
+Both carving filters take a parameter from the density range: the cut's slope (vtkTxkCarveSurface)
+and the opacity table (vtkTxkCarveVolume). It must be the whole volume's range, not the piece's:
+on a Wavelet with a ramp added (each piece has its own range) the carved surface must equal the
+serial one point for point, and a volume dense in one octant only must carve on every rank, the
+rank whose piece is all air included (its piece transparent, not an error), each piece's voxels
+equal to the serial volume's.
 """
 import os
 import sys
@@ -27,6 +34,7 @@ from txk_mpi_driver import parse_arguments, run_and_load, sphere_on_rank_zero  #
 
 SOLID_WARNING = "brought no ghost cells: edge-length footprints"
 EMPTY_PIECE_ERROR = "The input has no points"
+INVISIBLE_ERROR = "The opacity function is zero"
 
 
 def run_worker(plugin, prefix):
@@ -68,6 +76,40 @@ def run_worker(plugin, prefix):
         result["carve_values"] = vtk_to_numpy(data.GetPointData().GetNormals()).astype(float)
         result["carve_triangles"] = np.array([data.GetNumberOfCells()])
         result["carve_ghosts"] = np.array([data.GetCellData().GetArray("vtkGhostType") is not None])
+
+    # Each piece its own density range: a ramp across the Wavelet.
+    wavelet = pv.Wavelet(WholeExtent=[-10, 10, -10, 10, -10, 10])
+    ramp = pv.Calculator(Input=wavelet, ResultArrayName="density", ResultArrayType="Float",
+                         Function="RTData + 10*coordsX + 10*coordsY + 10*coordsZ")
+    ramp_carved = TxkCarveSurface(Input=ramp, IsoValue=150.0)  # noqa: F821
+    ramp_carved.CarvingFunction = "Plane"
+    ramp_carved.CarvingFunction.Origin = [0.5, 0.5, 0.5]
+    data = servermanager.Fetch(ramp_carved)
+    if rank == 0:
+        result["ramp_points"] = vtk_to_numpy(data.GetPoints().GetData()).astype(float)
+        result["ramp_values"] = vtk_to_numpy(data.GetPointData().GetNormals()).astype(float)
+
+    # Dense in the octant x, y, z > 0 only: a piece without it is all air. Fetch gathers only
+    # rank 0's image, so every rank saves its own piece.
+    octant = pv.Calculator(Input=wavelet, ResultArrayName="density", ResultArrayType="Float",
+                           Function="(coordsX>0)*(coordsY>0)*(coordsZ>0)*100")
+    volume = TxkCarveVolume(Input=octant)  # noqa: F821
+    volume.SolidTexture = "Procedural Texture"
+    volume.OpacityFunction = "PiecewiseFunction"
+    volume.OpacityFunction.Points = [0.0, 0.0, 0.5, 0.0, 100.0, 1.0, 0.5, 0.0]
+    # And with a mask (zero for x < -3), which the pieces must get with the same extents.
+    mask = pv.Calculator(Input=wavelet, ResultArrayName="mask", ResultArrayType="Float",
+                         Function="coordsX>-3")
+    masked = TxkCarveVolume(Input=octant, Mask=mask)  # noqa: F821
+    masked.SolidTexture = "Procedural Texture"
+    masked.OpacityFunction = "PiecewiseFunction"
+    masked.OpacityFunction.Points = [0.0, 0.0, 0.5, 0.0, 100.0, 1.0, 0.5, 0.0]
+    for name, carver in (("volume", volume), ("masked", masked)):
+        carver.UpdatePipeline()
+        piece = carver.GetClientSideObject().GetOutputDataObject(0)
+        rgba = piece.GetPointData().GetScalars()
+        np.savez("%s-%s-rank%d.npz" % (prefix, name, rank), extent=np.array(piece.GetExtent()),
+                 rgba=vtk_to_numpy(rgba).astype(np.int32) if rgba is not None else np.zeros((0, 4), np.int32))
     if rank == 0:
         np.savez(prefix + ".npz", **result)
 
@@ -94,11 +136,36 @@ def point_differences(serial, parallel, name):
     return unmatched, largest, differing
 
 
+def piece_differences(prefixes, name, ranks):
+    """Each rank's image piece (NAME-rankR.npz of the parallel run) against the same voxels of the
+    serial image: (the serial voxels some piece covers, as a mask; voxels that differ; pieces
+    wholly transparent). The pieces share their boundary voxels."""
+    serial = np.load("%s-%s-rank0.npz" % (prefixes[0], name))
+    whole = serial["extent"]
+    dims = [whole[2 * a + 1] - whole[2 * a] + 1 for a in range(3)]
+    serial_rgba = serial["rgba"].reshape(dims[2], dims[1], dims[0], 4)
+    covered = np.zeros(serial_rgba.shape[:3], dtype=bool)
+    differing, air_pieces = 0, 0
+    for r in range(ranks):
+        piece = np.load("%s-%s-rank%d.npz" % (prefixes[1], name, r))
+        e = piece["extent"] - np.repeat(whole[0::2], 2)
+        window = (slice(e[4], e[5] + 1), slice(e[2], e[3] + 1), slice(e[0], e[1] + 1))
+        expected = serial_rgba[window]
+        got = piece["rgba"]
+        if got.size != expected.size:
+            differing += expected.size // 4 + 1
+            continue
+        differing += int(np.any(got.reshape(expected.shape) != expected, axis=3).sum())
+        covered[window] = True
+        air_pieces += int(got.size > 0 and not got[:, 3].any())
+    return covered, differing, air_pieces
+
+
 def run_driver(args):
     run = run_and_load(args, os.path.abspath(__file__), "solid-carving", tail=3000)
     if run is None:
         return 1
-    _, outputs, (s, p) = run
+    prefixes, outputs, (s, p) = run
     failures = []
 
     def check(condition, what):
@@ -133,6 +200,19 @@ def run_driver(args):
     check(int(p["carve_triangles"][0]) == int(s["carve_triangles"][0]) and not p["carve_ghosts"][0],
           "carved surface: the pieces hold the serial %d triangles (they hold %d), no ghost cells"
           % (int(s["carve_triangles"][0]), int(p["carve_triangles"][0])))
+
+    unmatched, largest, differing = point_differences(s, p, "ramp")
+    check(unmatched == 0 and largest == 0.0,
+          "carved surface of a density whose range differs by piece: %d points, all at serial "
+          "points with the serial normals (unmatched %d, %d differ, largest %g)"
+          % (len(p["ramp_points"]), unmatched, differing, largest))
+
+    for name, what in (("volume", "carved volume dense in one octant"),
+                       ("masked", "the same carved volume with a mask")):
+        covered, differing, air_pieces = piece_differences(prefixes, name, args.np)
+        check(INVISIBLE_ERROR not in outputs[1] and air_pieces > 0 and differing == 0 and covered.all(),
+              "%s: %d ranks' pieces (%d all air) cover %d of the serial %d voxels, %d voxels differ "
+              "from serial, no error" % (what, args.np, air_pieces, int(covered.sum()), covered.size, differing))
     return 1 if failures else 0
 
 
