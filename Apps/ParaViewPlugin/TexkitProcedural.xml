@@ -145,6 +145,10 @@
                             default_values="SolidTexture">
         <Documentation>Name of the image's point array (the active scalars).</Documentation>
       </StringVectorProperty>
+      <IdTypeVectorProperty name="NumberOfEvaluatedSamples" command="GetNumberOfEvaluatedSamples" information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>Samples evaluated by the last update: this process's piece only.</Documentation>
+      </IdTypeVectorProperty>
       <Hints>
         <ShowInMenu category="Texkit"/>
       </Hints>

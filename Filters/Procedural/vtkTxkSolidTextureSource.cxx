@@ -92,6 +92,8 @@ int vtkTxkSolidTextureSource::RequestInformation(
     this->InformationError.empty() ? this->WholeExtent : empty, 6);
   outInfo->Set(vtkDataObject::ORIGIN(), this->Origin, 3);
   outInfo->Set(vtkDataObject::SPACING(), this->Spacing, 3);
+  // Any sub-extent: a distributed run's pieces become extents, each rank evaluating its own.
+  outInfo->Set(CAN_PRODUCE_SUB_EXTENT(), 1);
   if (this->OutputMode == RGBA_SRGB_UCHAR)
   {
     vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_CHAR, 4);

@@ -22,7 +22,8 @@ and the opacity table (vtkTxkCarveVolume). It must be the whole volume's range, 
 on a Wavelet with a ramp added (each piece has its own range) the carved surface must equal the
 serial one point for point, and a volume dense in one octant only must carve on every rank, the
 rank whose piece is all air included (its piece transparent, not an error), each piece's voxels
-equal to the serial volume's.
+equal to the serial volume's. And vtkTxkSolidTextureSource must give each rank its own piece to
+evaluate (with no sub-extents, rank 0 made the whole volume and the others nothing).
 """
 import os
 import sys
@@ -104,12 +105,18 @@ def run_worker(plugin, prefix):
     masked.SolidTexture = "Procedural Texture"
     masked.OpacityFunction = "PiecewiseFunction"
     masked.OpacityFunction.Points = [0.0, 0.0, 0.5, 0.0, 100.0, 1.0, 0.5, 0.0]
-    for name, carver in (("volume", volume), ("masked", masked)):
-        carver.UpdatePipeline()
-        piece = carver.GetClientSideObject().GetOutputDataObject(0)
+    # A solid texture source: each rank evaluates its own piece only.
+    source = TxkSolidTextureSource(WholeExtent=[0, 20, 0, 20, 0, 20])  # noqa: F821
+    for name, producer in (("volume", volume), ("masked", masked), ("source", source)):
+        producer.UpdatePipeline()
+        piece = producer.GetClientSideObject().GetOutputDataObject(0)
         rgba = piece.GetPointData().GetScalars()
+        producer.UpdatePropertyInformation()
+        evaluated = producer.GetPropertyValue(
+            "NumberOfEvaluatedSamples" if name == "source" else "NumberOfEvaluatedVoxels")
         np.savez("%s-%s-rank%d.npz" % (prefix, name, rank), extent=np.array(piece.GetExtent()),
-                 rgba=vtk_to_numpy(rgba).astype(np.int32) if rgba is not None else np.zeros((0, 4), np.int32))
+                 rgba=vtk_to_numpy(rgba).astype(np.int32) if rgba is not None else np.zeros((0, 4), np.int32),
+                 evaluated=np.array([evaluated]))
     if rank == 0:
         np.savez(prefix + ".npz", **result)
 
@@ -213,6 +220,13 @@ def run_driver(args):
         check(INVISIBLE_ERROR not in outputs[1] and air_pieces > 0 and differing == 0 and covered.all(),
               "%s: %d ranks' pieces (%d all air) cover %d of the serial %d voxels, %d voxels differ "
               "from serial, no error" % (what, args.np, air_pieces, int(covered.sum()), covered.size, differing))
+
+    covered, differing, _ = piece_differences(prefixes, "source", args.np)
+    evaluated = [int(np.load("%s-source-rank%d.npz" % (prefixes[1], r))["evaluated"][0]) for r in range(args.np)]
+    check(differing == 0 and covered.all() and max(evaluated) < covered.size,
+          "solid texture source: %d ranks' pieces cover %d of the serial %d samples, %d differ, and "
+          "each rank evaluated only its piece (%s samples)"
+          % (args.np, int(covered.sum()), covered.size, differing, ", ".join(map(str, evaluated))))
     return 1 if failures else 0
 
 
