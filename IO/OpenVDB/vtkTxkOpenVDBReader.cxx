@@ -754,6 +754,13 @@ int vtkTxkOpenVDBReader::RequestData(
   }
   catch (const std::exception& e)
   {
+    // The clip prunes, which loads the leaves inside the box without LoadLeafValues' care: a leaf
+    // that failed there is left as LoadLeafValues describes, so the grid is never destroyed (its
+    // memory is given up, once per failed read).
+    if (grid)
+    {
+      static_cast<void>(new openvdb::GridBase::Ptr(std::move(grid))); // leaked on purpose
+    }
     vtkErrorMacro("Cannot read grid '" << this->ChosenGrid << "' of '" << this->FileName
                                       << "' (the file may be truncated or corrupt): " << Describe(e));
     this->SetErrorCode(vtkErrorCode::PrematureEndOfFileError);

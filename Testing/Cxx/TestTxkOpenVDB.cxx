@@ -975,15 +975,47 @@ TEST_F(OpenVDBTest, BadFilesGiveOneErrorAndAnEmptyOutput)
   }
   cases.push_back({ "corrupt.vdb", corrupt });
   // Bytes changed in a leaf node's compressed values, its size intact: the grid reads, and the
-  // leaf's values fail only when loaded (delayed loading). OpenVDB 10 then left that leaf to
-  // corrupt the heap when the grid went (found by corrupted files); reads of it below repeat to
-  // make that show.
+  // leaf's values fail only when loaded (delayed loading): in the sparse read's loading, and in the
+  // dense read's clip to the extent, which prunes and so loads the leaves inside. OpenVDB 10 then
+  // left that leaf to corrupt the heap when the grid went (found by corrupted files, in both
+  // reads); reads of it below repeat, in both modes, to make that show.
   std::vector<char> corruptLeaf = bytes;
   for (auto b = corruptLeaf.end() - 2000; b != corruptLeaf.end() - 1992; ++b)
   {
     *b = static_cast<char>(*b ^ 0x5a);
   }
   cases.push_back({ "corrupt-leaf.vdb", corruptLeaf });
+  // A dense grid (every leaf stored) whose last leaf's compressed chunk claims 2^40 bytes: the grid
+  // reads (delayed loading only seeks past the chunk), and loading that leaf throws bad_alloc, in
+  // the dense read's clip to its extent (the clip prunes, which loads the leaves inside). OpenVDB
+  // 10 had then left the leaf to crash the process when the grid went (found by damaged files).
+  const int denseExtent[6] = { 0, 23, 0, 23, 0, 23 };
+  const std::string denseGood = TempPath("dense-good.vdb");
+  ASSERT_TRUE(Write(MakeImage(denseExtent), denseGood));
+  std::vector<char> hugeLeaf = ReadFileBytes(denseGood);
+  {
+    // A blosc chunk: its size (int64), then blosc's header: format version 2, three bytes, the
+    // uncompressed size (int32, 512 floats for a whole leaf) and the compressed size (int32, the
+    // chunk's size again).
+    auto at = [&hugeLeaf](std::size_t p, auto value) {
+      std::memcpy(&value, hugeLeaf.data() + p, sizeof value);
+      return value;
+    };
+    std::size_t lastChunk = 0;
+    for (std::size_t p = 0; p + 24 <= hugeLeaf.size(); ++p)
+    {
+      const auto size = at(p, std::int64_t{ 0 });
+      if (size > 16 && size < 4096 && hugeLeaf[p + 8] == 2 && at(p + 12, std::int32_t{ 0 }) == 2048 &&
+        at(p + 20, std::int32_t{ 0 }) == size)
+      {
+        lastChunk = p;
+      }
+    }
+    ASSERT_GT(lastChunk, 0u) << "no blosc chunk of a whole leaf found";
+    const std::int64_t huge = std::int64_t{ 1 } << 40;
+    std::memcpy(hugeLeaf.data() + lastChunk, &huge, sizeof huge);
+  }
+  cases.push_back({ "huge-leaf-chunk.vdb", hugeLeaf });
   // The sphere's voxel size (the map's scale, right after its type name) zeroed: OpenVDB reads
   // the map, then throws when asked for its affine form (found by damaged files: it escaped the
   // reader and ended the process).
@@ -1003,8 +1035,9 @@ TEST_F(OpenVDBTest, BadFilesGiveOneErrorAndAnEmptyOutput)
 
   for (const auto& c : cases)
   {
-    const bool leaf = c.first == "corrupt-leaf.vdb";
-    for (int mode : leaf ? std::vector<int>{ 0, 1, 1, 1, 1, 1, 1, 1, 1 } : std::vector<int>{ 0, 1 })
+    const bool leaf = c.first == "corrupt-leaf.vdb" || c.first == "huge-leaf-chunk.vdb";
+    for (int mode : leaf ? std::vector<int>{ 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1 }
+                         : std::vector<int>{ 0, 1 })
     {
       FailedRead failed = ReadExpectingError(TempPath(c.first), nullptr, mode);
       ASSERT_EQ(failed.Errors.size(), 1u) << c.first << " mode " << mode << ":\n"
@@ -1024,6 +1057,12 @@ TEST_F(OpenVDBTest, BadFilesGiveOneErrorAndAnEmptyOutput)
       if (leaf && mode == 1)
       {
         EXPECT_NE(failed.Errors[0].find("Cannot read the voxels"), std::string::npos) << failed.Errors[0];
+      }
+      if (c.first == "huge-leaf-chunk.vdb" && mode == 0)
+      {
+        // In the clip, before the leaves are loaded one by one.
+        EXPECT_NE(failed.Errors[0].find("Cannot read grid 'density' of"), std::string::npos)
+          << failed.Errors[0];
       }
       EXPECT_NE(failed.ErrorCode, 0) << c.first;
       ExpectEmpty(failed.Output);
