@@ -1,6 +1,6 @@
 # txk-carve: a density volume carved out of wood or marble, rendered to PNG. The scene pieces are
 # a library the demo gallery links too.
-add_library(TexkitCarveScene STATIC TxkCarveScene.cxx)
+add_library(TexkitCarveScene STATIC TxkCarveScene.cxx TxkNIfTICheck.cxx)
 target_include_directories(TexkitCarveScene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(TexkitCarveScene
   PUBLIC
@@ -8,7 +8,7 @@ target_link_libraries(TexkitCarveScene
   PRIVATE
     Texkit::FiltersCarving
     VTK::CommonDataModel VTK::IOImage VTK::ImagingGeneral VTK::RenderingOpenGL2 VTK::RenderingVolume
-    VTK::RenderingVolumeOpenGL2)
+    VTK::RenderingVolumeOpenGL2 VTK::zlib)
 # The GPU ray caster is created in this library: its OpenGL override must be registered here.
 vtk_module_autoinit(TARGETS TexkitCarveScene MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 
@@ -22,6 +22,18 @@ vtk_module_autoinit(TARGETS txk-carve MODULES VTK::RenderingOpenGL2 VTK::Renderi
 install(TARGETS txk-carve RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 if (BUILD_TESTING)
+  # The NIfTI check against files VTK writes, damaged ones, and VTK's reader on what passes.
+  add_executable(TestTxkNIfTICheck TestTxkNIfTICheck.cxx)
+  target_link_libraries(TestTxkNIfTICheck PRIVATE
+    TexkitCarveScene Texkit::FiltersCarving GTest::gtest GTest::gtest_main
+    VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::zlib)
+  file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary/txk-carve")
+  target_compile_definitions(TestTxkNIfTICheck PRIVATE
+    TEXKIT_TEST_TEMP_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary/txk-carve")
+  gtest_discover_tests(TestTxkNIfTICheck
+    TEST_PREFIX "app."
+    PROPERTIES LABELS unit
+    DISCOVERY_TIMEOUT 60)
   # --help documents every option; a small phantom carved end to end prints its voxel counts.
   add_test(NAME app.txk-carve-help COMMAND txk-carve --help)
   set_tests_properties(app.txk-carve-help PROPERTIES LABELS unit

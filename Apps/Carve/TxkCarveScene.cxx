@@ -1,5 +1,7 @@
 #include "TxkCarveScene.h"
 
+#include "TxkNIfTICheck.h"
+
 #include "vtkTxkProceduralTexture.h"
 #include "vtkTxkSheppLoganSource.h"
 
@@ -71,6 +73,13 @@ vtkSmartPointer<vtkImageData> ReadVolume(const std::string& path, std::string* e
   if (!std::ifstream(path).good())
   {
     *error = "volume " + path + " is missing (the head is in the Debian package mricron-data)";
+    return nullptr;
+  }
+  // VTK's reader crashes on some damaged headers and reads files cut short without a word.
+  const std::string refused = txkcarve::CheckNIfTIFile(path);
+  if (!refused.empty())
+  {
+    *error = refused;
     return nullptr;
   }
   vtkNew<vtkNIFTIImageReader> reader;
