@@ -25,7 +25,7 @@ if (BUILD_TESTING)
   # The NIfTI check against files VTK writes, damaged ones, and VTK's reader on what passes.
   add_executable(TestTxkNIfTICheck TestTxkNIfTICheck.cxx)
   target_link_libraries(TestTxkNIfTICheck PRIVATE
-    TexkitCarveScene Texkit::FiltersCarving GTest::gtest GTest::gtest_main
+    TexkitCarveScene TexkitTestSupport Texkit::FiltersCarving GTest::gtest GTest::gtest_main
     VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::zlib)
   file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary/txk-carve")
   target_compile_definitions(TestTxkNIfTICheck PRIVATE

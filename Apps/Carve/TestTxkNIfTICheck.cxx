@@ -2,6 +2,8 @@
 // and no damaged copy the check lets through crashes VTK's reader.
 #include "TxkNIfTICheck.h"
 
+#include "TxkFileBytes.h"
+
 #include "vtkTxkSheppLoganSource.h"
 
 #include "vtkImageData.h"
@@ -19,7 +21,6 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 #include <limits>
 #include <random>
 #include <string>
@@ -30,18 +31,6 @@ namespace
 std::string TempPath(const std::string& name)
 {
   return std::string(TEXKIT_TEST_TEMP_DIR) + "/" + name;
-}
-
-std::vector<char> ReadBytes(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  return std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void WriteBytes(const std::string& path, const std::vector<char>& bytes)
-{
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 // A 12^3 float phantom written by VTK's NIfTI writer (the format follows the name's extension).
@@ -91,7 +80,7 @@ TEST(TxkNIfTICheck, DamagedFilesAreRefusedWithTheReason)
 {
   const std::string good = TempPath("damage-me.nii");
   WritePhantom(good);
-  const std::vector<char> bytes = ReadBytes(good);
+  const std::vector<char> bytes = txktest::ReadFileBytes(good);
   ASSERT_EQ(bytes.size(), 352u + 12u * 12u * 12u * 4u);
   struct Case
   {
@@ -130,16 +119,16 @@ TEST(TxkNIfTICheck, DamagedFilesAreRefusedWithTheReason)
     "the .img file beside it is missing" });
   for (const Case& c : cases)
   {
-    WriteBytes(TempPath(c.Name), c.Bytes);
+    txktest::WriteFileBytes(TempPath(c.Name), c.Bytes);
     const std::string refused = txkcarve::CheckNIfTIFile(TempPath(c.Name));
     EXPECT_TRUE(Mentions(refused, c.Words)) << c.Name << ": " << refused;
     EXPECT_TRUE(Mentions(refused, c.Name)) << refused;
   }
   // A gzip stream cut short.
   WritePhantom(TempPath("cut.nii.gz"));
-  std::vector<char> gz = ReadBytes(TempPath("cut.nii.gz"));
+  std::vector<char> gz = txktest::ReadFileBytes(TempPath("cut.nii.gz"));
   gz.resize(gz.size() / 2);
-  WriteBytes(TempPath("cut.nii.gz"), gz);
+  txktest::WriteFileBytes(TempPath("cut.nii.gz"), gz);
   EXPECT_TRUE(Mentions(txkcarve::CheckNIfTIFile(TempPath("cut.nii.gz")), "cut short"));
   // A pair without its .img, named by either file.
   WritePhantom(TempPath("lonely.hdr"));
@@ -155,7 +144,7 @@ TEST(TxkNIfTICheck, CopiesThatPassAreReadByVTK)
 {
   const std::string good = TempPath("fuzz-source.nii");
   WritePhantom(good);
-  const std::vector<char> bytes = ReadBytes(good);
+  const std::vector<char> bytes = txktest::ReadFileBytes(good);
   std::mt19937 random(20261225);
   auto below = [&random](std::size_t n) { return static_cast<std::size_t>(random() % n); };
   int passed = 0, refused = 0;
@@ -191,7 +180,7 @@ TEST(TxkNIfTICheck, CopiesThatPassAreReadByVTK)
       }
     }
     const std::string path = TempPath("fuzz-copy.nii");
-    WriteBytes(path, damaged);
+    txktest::WriteFileBytes(path, damaged);
     if (!txkcarve::CheckNIfTIFile(path).empty())
     {
       ++refused;

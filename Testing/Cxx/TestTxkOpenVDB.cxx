@@ -2,6 +2,7 @@
 // (non-unit spacing, a rotated direction, an origin far from 0, negative extents, a 1-voxel grid,
 // Vec3f), grid listing and choice, requested extents that read only what they need, and bad files.
 // Test files are written into the test's temporary folder, by the writer or by OpenVDB directly.
+#include "TxkFileBytes.h"
 #include "TxkMessageCatcher.h"
 
 #include "vtkTxkOpenVDBReader.h"
@@ -138,18 +139,8 @@ void ExpectSameVoxels(vtkImageData* expected, vtkImageData* actual, double toler
   }
 }
 
-// A file's bytes, and a file written with them (damaged copies of good files).
-std::vector<char> ReadFileBytes(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  return std::vector<char>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void WriteFileBytes(const std::string& path, const std::vector<char>& bytes)
-{
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
+using txktest::ReadFileBytes;
+using txktest::WriteFileBytes;
 
 // The largest difference between the image's first component over `extent` (its own, x fastest)
 // and the Pattern written as floats.
