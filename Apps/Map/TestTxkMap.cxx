@@ -446,6 +446,31 @@ TEST(TxkMapFailures, RefusesATruncatedLegacyFile)
   EXPECT_EQ(log.find("wrote"), std::string::npos) << log;
 }
 
+// The legacy reader hands a file to an inner reader of its data's type, whose errors reach only
+// the output window: a binary file with bytes missing in its cells ("Error reading polygons")
+// was written out as its points without cells, with exit status 0 (found by damaged copies).
+TEST(TxkMapFailures, RefusesALegacyFileWhoseCellsCannotBeRead)
+{
+  const std::string full = Temp + "/whole-binary.vtk", damaged = Temp + "/cells-damaged.vtk";
+  ASSERT_EQ(RunTxkMap("--in \"" + Models + "/PLY/Wuson.ply\" --out \"" + full + "\"",
+              "cells-damaged-source.log"),
+    0)
+    << ReadLog("cells-damaged-source.log");
+  {
+    std::ifstream in(full, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t connectivity = bytes.find("CONNECTIVITY");
+    ASSERT_NE(connectivity, std::string::npos);
+    ASSERT_GT(connectivity, 500u);
+    // 400 bytes of the cell offsets before the connectivity's keyword dropped.
+    bytes.erase(connectivity - 450, 400);
+    std::ofstream(damaged, std::ios::binary) << bytes;
+  }
+  const std::string log = ExpectFailure(
+    "--in \"" + damaged + "\" --out \"" + Temp + "/from-cells-damaged.vtp\"", 1, "Error reading");
+  EXPECT_EQ(log.find("wrote"), std::string::npos) << log;
+}
+
 // VTK 9.2's PLY reader aborts the process on PLY files cut short or with values missing (an
 // assertion for ASCII, a double free for binary), and crashes or misreads the faces on layouts
 // it assumes without checking: txk-map checks the file against its header and those

@@ -139,7 +139,11 @@ public:
       self->Messages.push_back(text);
     });
   }
-  void Watch(vtkObject* object) { object->AddObserver(vtkCommand::ErrorEvent, this->Callback); }
+  // Returns the observer's tag (to remove it from an object that outlives the collector).
+  unsigned long Watch(vtkObject* object)
+  {
+    return object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+  }
   bool Any() const { return !this->Messages.empty(); }
   std::string First() const { return this->Messages.empty() ? std::string() : this->Messages[0]; }
 
@@ -402,8 +406,13 @@ vtkSmartPointer<vtkDataSet> ReadMesh(const std::string& path, ErrorCollector& er
   });
   vtkOutputWindow* window = vtkOutputWindow::GetInstance();
   const unsigned long observer = window->AddObserver(vtkCommand::WarningEvent, onWarning);
+  // The legacy reader hands the file to an inner reader of the data's type, whose errors (such
+  // as "Error reading polygons": it then gives the points without their cells) reach only the
+  // output window.
+  const unsigned long innerErrors = errors.Watch(window);
   reader->Update();
   window->RemoveObserver(observer);
+  window->RemoveObserver(innerErrors);
   vtkDataSet* mesh = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
   if (errors.Any())
   {
