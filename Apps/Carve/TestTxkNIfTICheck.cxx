@@ -100,6 +100,18 @@ TEST(TxkNIfTICheck, DamagedFilesAreRefusedWithTheReason)
   // VTK 9.2's reader segfaulted on this one (found by damaged copies of the ch2 head).
   cases.push_back({ "unknown-type.nii", changed([](std::vector<char>& b) { Put<std::int16_t>(b, 70, 4423); }),
     "data type 4423 is unknown" });
+  // Types NIfTI has and VTK's reader does not read: it aborted on float128 (asking for 320 billion
+  // doubles for 12^3 voxels) and segfaulted on complex256.
+  cases.push_back({ "float128.nii", changed([](std::vector<char>& b) {
+    Put<std::int16_t>(b, 70, 1536);
+    Put<std::int16_t>(b, 72, 128);
+  }),
+    "data type 1536 is unknown or not one VTK reads" });
+  cases.push_back({ "complex256.nii", changed([](std::vector<char>& b) {
+    Put<std::int16_t>(b, 70, 2048);
+    Put<std::int16_t>(b, 72, 256);
+  }),
+    "data type 2048 is unknown or not one VTK reads" });
   cases.push_back({ "wrong-bits.nii", changed([](std::vector<char>& b) { Put<std::int16_t>(b, 72, 8); }),
     "32 bits per voxel, the header says 8" });
   cases.push_back({ "no-dimensions.nii", changed([](std::vector<char>& b) { Put<std::int16_t>(b, 40, 0); }),
