@@ -165,8 +165,8 @@ bool EndsWith(const std::string& text, const std::string& end)
   return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
 }
 
-// A pair's other file: the first of `suffixes` (".img" or ".hdr", plain or gzipped) that exists
-// beside path, or "".
+// A pair's other file beside path: path's name with `suffix` (".img" or ".hdr"), plain or
+// gzipped, the first that exists; or "".
 std::string PairFile(const std::string& path, const char* suffix)
 {
   std::string base = path;
