@@ -52,10 +52,16 @@ int RunTxkMap(const std::string& arguments, const std::string& log)
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// A file's bytes ("" when it cannot be read).
+std::string FileBytes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 std::string ReadLog(const std::string& log)
 {
-  std::ifstream in(Temp + "/" + log);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return FileBytes(Temp + "/" + log);
 }
 
 template <typename Reader>
@@ -436,8 +442,7 @@ TEST(TxkMapFailures, RefusesATruncatedLegacyFile)
     0)
     << ReadLog("truncated-source.log");
   {
-    std::ifstream in(full, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string bytes = FileBytes(full);
     ASSERT_GT(bytes.size(), 3000u);
     std::ofstream(cut, std::ios::binary) << bytes.substr(0, 3000);
   }
@@ -457,8 +462,7 @@ TEST(TxkMapFailures, RefusesALegacyFileWhoseCellsCannotBeRead)
     0)
     << ReadLog("cells-damaged-source.log");
   {
-    std::ifstream in(full, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string bytes = FileBytes(full);
     const std::size_t connectivity = bytes.find("CONNECTIVITY");
     ASSERT_NE(connectivity, std::string::npos);
     ASSERT_GT(connectivity, 500u);
@@ -477,17 +481,13 @@ TEST(TxkMapFailures, RefusesALegacyFileWhoseCellsCannotBeRead)
 // assumptions first, with exit status 1 and a message naming the element.
 TEST(TxkMapFailures, RefusesPLYFilesCutShortOrWithValuesMissing)
 {
-  auto bytesOf = [](const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
-  const std::string ascii = bytesOf(Models + "/PLY/Wuson.ply");
+  const std::string ascii = FileBytes(Models + "/PLY/Wuson.ply");
   const std::string binaryPath = Temp + "/wuson-binary.ply";
   ASSERT_EQ(RunTxkMap("--in \"" + Models + "/PLY/Wuson.ply\" --out \"" + binaryPath + "\"",
               "ply-binary-source.log"),
     0)
     << ReadLog("ply-binary-source.log");
-  const std::string binary = bytesOf(binaryPath);
+  const std::string binary = FileBytes(binaryPath);
   const std::size_t binaryData = binary.find("end_header\n") + 11;
   ASSERT_GT(binary.size(), binaryData + 1000);
   const std::size_t asciiCut = ascii.rfind('\n', 600000) + 1; // after a whole vertex line
@@ -506,7 +506,7 @@ TEST(TxkMapFailures, RefusesPLYFilesCutShortOrWithValuesMissing)
     { "ascii-cut-inside-a-line", ascii.substr(0, 600000), "does not end with a newline" },
     { "binary-cut-in-vertices", binary.substr(0, binaryData + 1000), "in element 'vertex'" },
     { "binary-cut-in-faces", binary.substr(0, binary.size() - 7), "in element 'face'" },
-    { "list-count-missing", bytesOf(Models + "/PLY/issue623.ply"), "fewer than its properties need" },
+    { "list-count-missing", FileBytes(Models + "/PLY/issue623.ply"), "fewer than its properties need" },
     { "blank-data-line", header + face + "0 0 0\n\n1 0 0\n0 1 0\n3 0 1 2\n", "has 0 values" },
     { "unknown-type", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float128 x\n" + triangle,
       "unknown value type 'float128'" },
@@ -584,10 +584,6 @@ TEST(TxkMapFailures, RefusesPLYFilesCutShortOrWithValuesMissing)
 // crashed VTK's reader. The seed is fixed, so the copies are the same in every run.
 TEST(TxkMapFailures, DamagedPLYFilesAreReadOrRefusedNeverCrashIt)
 {
-  auto bytesOf = [](const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
   std::mt19937 random(20261225);
   auto below = [&random](std::size_t n) {
     return static_cast<std::size_t>(std::uniform_int_distribution<std::size_t>(0, n - 1)(random));
@@ -617,7 +613,7 @@ TEST(TxkMapFailures, DamagedPLYFilesAreReadOrRefusedNeverCrashIt)
   int crashes = 0, runs = 0;
   for (const char* name : { "cube.ply", "cube_binary.ply", "cube_uv.ply" })
   {
-    const std::string original = bytesOf(Models + "/PLY/" + name);
+    const std::string original = FileBytes(Models + "/PLY/" + name);
     const std::size_t headerEnd = original.find("end_header\n") + 11;
     ASSERT_GT(headerEnd, 11u) << name;
     for (int copy = 0; copy < 24; ++copy, ++runs)
