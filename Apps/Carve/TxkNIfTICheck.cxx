@@ -31,7 +31,8 @@ class Input
 {
 public:
   explicit Input(const std::string& path)
-    : File(gzopen(path.c_str(), "rb"))
+    : Path(path)
+    , File(gzopen(path.c_str(), "rb"))
   {
   }
   ~Input()
@@ -53,10 +54,16 @@ public:
     return got > 0 ? static_cast<std::size_t>(got) : 0;
   }
 
-  // The bytes left, counted by reading them; -1 when the stream is damaged (a gzip stream cut
-  // short or corrupt).
+  // The bytes left: of a plain file from its size (VTK's reader reads it next, once is enough),
+  // of a gzip stream by reading it; -1 when the stream is damaged (cut short or corrupt).
   std::int64_t CountRest()
   {
+    if (gzdirect(this->File))
+    {
+      std::ifstream plain(this->Path, std::ios::binary | std::ios::ate);
+      const std::int64_t size = plain ? static_cast<std::int64_t>(plain.tellg()) : -1;
+      return size < 0 ? -1 : std::max<std::int64_t>(0, size - gztell(this->File));
+    }
     std::unique_ptr<char[]> chunk(new char[1 << 16]);
     std::int64_t total = 0;
     for (;;)
@@ -77,6 +84,7 @@ public:
   }
 
 private:
+  std::string Path;
   gzFile File;
 };
 
