@@ -1,6 +1,7 @@
 #include "vtkTxkApplySolidTexture.h"
 
 #include "vtkTxkArrayChecks.h"
+#include "vtkTxkOutputArrays.h"
 #include "vtkTxkPieceRequests.h"
 #include "vtkTxkRankReduction.h"
 #include "vtkTxkSolidTexture.h"
@@ -357,14 +358,10 @@ int vtkTxkApplySolidTexture::RequestData(
   vtkDataSetAttributes* attributes = atCells
     ? static_cast<vtkDataSetAttributes*>(output->GetCellData())
     : static_cast<vtkDataSetAttributes*>(output->GetPointData());
-  // Input arrays of the same names are removed first: SetScalars and AddArray would put the
-  // new arrays in their places and roles (e.g. as the texture coordinates).
-  attributes->RemoveArray(colors->GetName());
-  attributes->SetScalars(colors);
+  vtkTxk::ReplaceArray(attributes, colors, /*asScalars=*/true);
   if (scalars)
   {
-    attributes->RemoveArray(scalars->GetName());
-    attributes->AddArray(scalars);
+    vtkTxk::ReplaceArray(attributes, scalars);
   }
   if (this->ReadsNeighbourCells())
   {

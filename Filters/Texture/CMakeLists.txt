@@ -18,6 +18,7 @@ vtk_module_add_module(Texkit::FiltersTexture
   PRIVATE_HEADERS
     vtkTxkActiveTCoords.h
     vtkTxkArrayChecks.h
+    vtkTxkOutputArrays.h
     vtkTxkSMPParallelFor.h
     vtkTxkAxisMapping.h
     vtkTxkLargeArray.h
@@ -32,6 +33,7 @@ vtk_module_add_module(Texkit::FiltersTexture
   SOURCES
     vtkTxkActiveTCoords.cxx
     vtkTxkArrayChecks.cxx
+    vtkTxkOutputArrays.cxx
     vtkTxkAxisMapping.cxx
     vtkTxkTextureImageConversion.cxx
     vtkTxkTextureSampling.cxx

@@ -2,6 +2,7 @@
 #include "vtkTxkPieceRequests.h"
 
 #include "vtkTxkArrayChecks.h"
+#include "vtkTxkOutputArrays.h"
 #include "vtkTxkRankReduction.h"
 #include "vtkTxkTextureImageConversion.h"
 #include "vtkTxkTextureSampling.h"
@@ -640,14 +641,9 @@ int vtkTxkApplyTexture::RequestData(
   });
 
   output->ShallowCopy(input);
-  // An input array of the same name is removed first: AddArray would put the colours in its
-  // place and so in its role (with the input's texture coordinates' name, the colours became
-  // the output's texture coordinates).
-  vtkDataSetAttributes* attributes = atCells
-    ? static_cast<vtkDataSetAttributes*>(output->GetCellData())
-    : static_cast<vtkDataSetAttributes*>(output->GetPointData());
-  attributes->RemoveArray(result->GetName());
-  attributes->AddArray(result);
+  vtkTxk::ReplaceArray(atCells ? static_cast<vtkDataSetAttributes*>(output->GetCellData())
+                               : static_cast<vtkDataSetAttributes*>(output->GetPointData()),
+    result);
   if (this->FootprintSource == FOOTPRINT_MESH)
   {
     vtkTxk::RemoveNeighbourGhostLevel(output, outputVector->GetInformationObject(0));

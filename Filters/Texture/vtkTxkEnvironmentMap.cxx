@@ -1,5 +1,6 @@
 #include "vtkTxkEnvironmentMap.h"
 
+#include "vtkTxkOutputArrays.h"
 #include "vtkTxkPieceRequests.h"
 #include "vtkTxkSurfaceDetailInput.h"
 #include "vtkTxkTextureSampling.h"
@@ -142,8 +143,7 @@ int vtkTxkEnvironmentMap::RequestData(
     }
   });
   output->ShallowCopy(input);
-  output->GetPointData()->RemoveArray(this->OutputArrayName);
-  output->GetPointData()->AddArray(colors);
+  vtkTxk::ReplaceArray(output->GetPointData(), colors);
   vtkTxk::RemoveNeighbourGhostLevel(output, outputVector->GetInformationObject(0));
   return 1;
 }

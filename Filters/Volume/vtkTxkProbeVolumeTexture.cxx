@@ -1,5 +1,6 @@
 #include "vtkTxkProbeVolumeTexture.h"
 #include "vtkTxkArrayChecks.h"
+#include "vtkTxkOutputArrays.h"
 #include "vtkTxkPieceRequests.h"
 
 #include "vtkTxkVolumeConversion.h"
@@ -236,10 +237,7 @@ int vtkTxkProbeVolumeTexture::RequestData(
         out + static_cast<std::size_t>(id) * channels);
     }
   });
-  // An input array of the same name is removed first: AddArray would put the result in its place
-  // and role (with the name of the input's normals, the result became the normals).
-  output->GetPointData()->RemoveArray(result->GetName());
-  output->GetPointData()->AddArray(result);
+  vtkTxk::ReplaceArray(output->GetPointData(), result);
 
   vtkFieldData* fd = output->GetFieldData();
   auto levels = vtkSmartPointer<vtkIntArray>::New();
